@@ -1,0 +1,58 @@
+/**
+ * Ricochet's collision maths: pure functions over readonly {x, y} values, no DOM, no timers, no
+ * randomness. The names and meanings below are the contract in DESIGN.md ("Physics contract");
+ * tests outside the repo and the lab depend on them.
+ */
+export {
+  type Vec2,
+  vec2,
+  ZERO,
+  add,
+  sub,
+  scale,
+  mulAdd,
+  negate,
+  dot,
+  cross,
+  length,
+  lengthSquared,
+  distance,
+  normalize,
+  perpendicular,
+  project,
+  reflect,
+  bounce,
+  lerp,
+  isFiniteVec,
+} from './vec2';
+export {
+  type Segment,
+  type Circle,
+  type Aabb,
+  segment,
+  wallVector,
+  wallCenter,
+  wallNormal,
+} from './shapes';
+export {
+  closestPointOnSegment,
+  segmentParameter,
+  distanceToSegment,
+  circleHitsSegment,
+  closestPointOnAabb,
+  distanceToAabb,
+  circleHitsAabb,
+  circlesOverlap,
+} from './closest';
+export { type Hit, sweepCircleSegment, sweepCircleAabb, sweepCircles } from './sweep';
+export {
+  type Ball,
+  type Method,
+  type StepOptions,
+  type StepResult,
+  METHODS,
+  DEFAULT_SUBSTEPS,
+  DEFAULT_MAX_BOUNCES,
+  advanceBall,
+} from './advance';
+export { requireFinite, requireNonNegative, requireInteger, requireVec } from './validate';
