@@ -1,0 +1,82 @@
+import { Howl, Howler } from 'howler';
+import {
+  HowlerSoundBank,
+  type AudioContextLike,
+  type HowlerBankOptions,
+  type HowlerDeps,
+} from './howlerSoundBank';
+import { SilentSoundBank } from './silentSoundBank';
+import {
+  clampFinite,
+  DEFAULT_SOUND_SETTINGS,
+  type SoundBank,
+  type SoundSettings,
+} from './soundBank';
+
+/** The real howler and page, for `HowlerSoundBank`. */
+export function realHowlerDeps(): HowlerDeps {
+  return {
+    createHowl: (spec) => new Howl(spec),
+    // Howler creates its AudioContext lazily with the first Howl; null means HTML5 Audio.
+    audioContext: (): AudioContextLike | null =>
+      Howler.usingWebAudio && Howler.ctx ? Howler.ctx : null,
+    onUserGesture: (listener) => {
+      const events = ['pointerdown', 'keydown', 'touchend'] as const;
+      const once = (): void => {
+        remove();
+        listener();
+      };
+      const remove = (): void => {
+        for (const type of events) document.removeEventListener(type, once, true);
+      };
+      for (const type of events) document.addEventListener(type, once, true);
+      return remove;
+    },
+  };
+}
+
+/** Why this environment cannot play sound at all, or undefined if it might. */
+export function audioUnavailableReason(scope: typeof globalThis = globalThis): string | undefined {
+  if (typeof scope.window === 'undefined' || typeof scope.document === 'undefined') {
+    return 'sound off: no browser audio here';
+  }
+  const hasWebAudio =
+    typeof scope.AudioContext !== 'undefined' ||
+    typeof (scope as { webkitAudioContext?: unknown }).webkitAudioContext !== 'undefined';
+  const hasHtml5Audio = typeof scope.Audio !== 'undefined';
+  if (!hasWebAudio && !hasHtml5Audio)
+    return 'sound off: this browser has no Web Audio or HTML5 audio';
+  if (Howler.noAudio) return 'sound off: this browser has no audio support';
+  return undefined;
+}
+
+/** Settings from storage or a URL may be anything; keep only sane values. */
+function sanitize(settings: Partial<SoundSettings> | undefined): SoundSettings {
+  return {
+    muted: typeof settings?.muted === 'boolean' ? settings.muted : DEFAULT_SOUND_SETTINGS.muted,
+    music: typeof settings?.music === 'boolean' ? settings.music : DEFAULT_SOUND_SETTINGS.music,
+    volume:
+      typeof settings?.volume === 'number' && Number.isFinite(settings.volume)
+        ? clampFinite(settings.volume, 0, 1, DEFAULT_SOUND_SETTINGS.volume)
+        : DEFAULT_SOUND_SETTINGS.volume,
+  };
+}
+
+/**
+ * The page's sound: a howler bank when the browser can play audio, otherwise a silent bank that
+ * is 'off' and says why. Never throws.
+ */
+export function createSoundBank(
+  settings?: Partial<SoundSettings>,
+  options: HowlerBankOptions = {},
+): SoundBank {
+  const clean = sanitize(settings);
+  const unavailable = audioUnavailableReason();
+  if (unavailable !== undefined) return new SilentSoundBank(clean, 'off', unavailable);
+  try {
+    return new HowlerSoundBank(clean, realHowlerDeps(), options);
+  } catch (error) {
+    const detail = error instanceof Error ? error.message : String(error);
+    return new SilentSoundBank(clean, 'off', `sound off: could not start audio (${detail})`);
+  }
+}
