@@ -1,0 +1,74 @@
+/**
+ * The `window.ricochet` automation hook (DESIGN.md): one object per game page for end-to-end
+ * tests and for curious students in the browser console.
+ *
+ *   installRicochet(hookForLoop(loop, { scene: 'pong', state, worldToScreen, screenToWorld }));
+ *
+ * `state()` returns a JSON-safe snapshot in world units; `worldToScreen`/`screenToWorld` use CSS
+ * pixels of the page (relative to the viewport, so a test can click there).
+ */
+import type { Loop } from './loop';
+
+export type HookPoint = Readonly<{ x: number; y: number }>;
+
+export type RicochetHook = {
+  /** 'pong' | 'worksheet' | 'pool' | … */
+  readonly scene: string;
+  readonly paused: boolean;
+  pause(): void;
+  resume(): void;
+  /** Advance n fixed steps (default 1) while paused. */
+  step(n?: number): void;
+  /** A JSON snapshot of the scene as drawn now, in world units. */
+  state(): unknown;
+  worldToScreen(p: HookPoint): HookPoint;
+  screenToWorld(p: HookPoint): HookPoint;
+  /** Optional: the storage key of this page's saved settings (for reliability tests). */
+  readonly settingsKey?: string;
+};
+
+declare global {
+  interface Window {
+    ricochet?: RicochetHook;
+  }
+}
+
+export type HookParts = Readonly<{
+  scene: string;
+  state(): unknown;
+  worldToScreen(p: HookPoint): HookPoint;
+  screenToWorld(p: HookPoint): HookPoint;
+  settingsKey?: string;
+  /** Extra members (for example `setTimeScale`) copied onto the hook. */
+  extra?: Record<string, unknown>;
+}>;
+
+/** Builds a hook whose pause state and stepping are the loop's own (`paused` stays live). */
+export function hookForLoop(loop: Loop, parts: HookParts): RicochetHook {
+  const hook: RicochetHook = {
+    ...(parts.extra ?? {}),
+    scene: parts.scene,
+    get paused() {
+      return loop.paused;
+    },
+    pause: () => loop.pause('user'),
+    resume: () => loop.resume(),
+    step: (n = 1) => loop.step(n),
+    state: () => parts.state(),
+    worldToScreen: (p) => parts.worldToScreen(p),
+    screenToWorld: (p) => parts.screenToWorld(p),
+    ...(parts.settingsKey !== undefined ? { settingsKey: parts.settingsKey } : {}),
+  };
+  return hook;
+}
+
+/** Exposes `hook` as `window.ricochet` (read-only binding) and returns it. */
+export function installRicochet(hook: RicochetHook, target: Window = window): RicochetHook {
+  Object.defineProperty(target, 'ricochet', {
+    value: hook,
+    configurable: true,
+    enumerable: true,
+    writable: false,
+  });
+  return hook;
+}

@@ -1,0 +1,252 @@
+/**
+ * Fixed-timestep game loop with an accumulator (after Glenn Fiedler, "Fix Your Timestep!", and
+ * the loops in LittleJS and Excalibur).
+ *
+ * - `update(dt)` always receives the same fixed `dt` (seconds), so scene rules are deterministic.
+ * - The real frame time is clamped to `maxFrame` seconds, so a long frame or a hidden tab never
+ *   triggers a burst of catch-up updates (no spiral of death).
+ * - `render(alpha)` runs once per frame with `alpha = accumulator / dt` in [0, 1) for
+ *   interpolation between the previous and current fixed states.
+ * - The clock and the frame scheduler are injected, so tests step time by hand.
+ * - `pause()` stops simulated time (rendering goes on, so dragging while paused is drawn);
+ *   `step(n)` advances exactly n fixed steps while paused; `timeScale` gives slow motion.
+ * - `resume()` restarts the frame clock, so the time spent paused is never replayed.
+ */
+
+/** Milliseconds since an arbitrary origin, like `performance.now()`. */
+export type Clock = { now(): number };
+
+/** Schedules one callback for the next frame, like `requestAnimationFrame`. */
+export type FrameScheduler = {
+  request(callback: () => void): number;
+  cancel(handle: number): void;
+};
+
+/** Why the loop was paused; `'user'` for the pause button, the rest from `pauseWhenHidden`. */
+export type PauseReason = 'user' | 'hidden' | 'blur' | 'step';
+
+export type LoopOptions = Readonly<{
+  /** Fixed step in seconds, e.g. 1/120. */
+  dt: number;
+  /** Advances the simulation by exactly `dt` seconds. */
+  update(dt: number): void;
+  /** Draws the current state; `alpha` is the fraction of a step accumulated but not simulated. */
+  render(alpha: number): void;
+  /** Longest real frame (seconds) counted; longer frames are clamped. Default 0.25. */
+  maxFrame?: number;
+  clock?: Clock;
+  scheduler?: FrameScheduler;
+  /** Called whenever the loop pauses or resumes (to update a pause button, say). */
+  onPausedChange?(paused: boolean, reason: PauseReason): void;
+}>;
+
+export type Loop = {
+  /** Starts requesting frames. Idempotent. */
+  start(): void;
+  /** Stops requesting frames. Idempotent. */
+  stop(): void;
+  pause(reason?: PauseReason): void;
+  resume(): void;
+  /** Pauses (if running) and advances exactly `n` fixed steps, then renders. */
+  step(n?: number): void;
+  /** Runs one frame now (the scheduler calls this; tests may too). */
+  frame(): void;
+  readonly paused: boolean;
+  readonly pauseReason: PauseReason | null;
+  readonly running: boolean;
+  /** Simulated seconds not yet turned into a step, in [0, dt). */
+  readonly accumulator: number;
+  /** Fixed steps run since creation. */
+  readonly ticks: number;
+  readonly dt: number;
+  /** Multiplies real time: 1 normal, 0.25 and 0.0625 slow motion. Must be finite and > 0. */
+  timeScale: number;
+};
+
+/** The time scales offered by the pages' slow-motion control. */
+export const TIME_SCALES = [1, 1 / 4, 1 / 16] as const;
+
+const browserClock: Clock = { now: () => performance.now() };
+const browserScheduler: FrameScheduler = {
+  request: (cb) => requestAnimationFrame(() => cb()),
+  cancel: (h) => cancelAnimationFrame(h),
+};
+
+// Floating-point slack: 3 × (1/60) accumulated in pieces may land a hair under 3/60.
+const EPS = 1e-9;
+
+/** Creates a stopped, unpaused loop; call `start()`. */
+export function createLoop(options: LoopOptions): Loop {
+  const { dt, update, render } = options;
+  if (!Number.isFinite(dt) || dt <= 0) throw new RangeError(`loop dt must be > 0, got ${dt}`);
+  const maxFrame = options.maxFrame ?? 0.25;
+  if (!Number.isFinite(maxFrame) || maxFrame <= 0) {
+    throw new RangeError(`loop maxFrame must be > 0, got ${maxFrame}`);
+  }
+  const clock = options.clock ?? browserClock;
+  const scheduler = options.scheduler ?? browserScheduler;
+
+  let running = false;
+  let handle: number | null = null;
+  let last: number | null = null; // clock reading at the previous frame; null = restart timing
+  let accumulator = 0;
+  let ticks = 0;
+  let paused = false;
+  let pauseReason: PauseReason | null = null;
+  let timeScale = 1;
+
+  const schedule = (): void => {
+    handle = scheduler.request(onFrame);
+  };
+  const onFrame = (): void => {
+    handle = null;
+    if (!running) return;
+    loop.frame();
+    if (running && handle === null) schedule();
+  };
+
+  const loop: Loop = {
+    start() {
+      if (running) return;
+      running = true;
+      last = null;
+      schedule();
+    },
+    stop() {
+      running = false;
+      if (handle !== null) scheduler.cancel(handle);
+      handle = null;
+    },
+    pause(reason = 'user') {
+      if (paused) return;
+      paused = true;
+      pauseReason = reason;
+      options.onPausedChange?.(true, reason);
+    },
+    resume() {
+      if (!paused) return;
+      const reason = pauseReason ?? 'user';
+      paused = false;
+      pauseReason = null;
+      last = null; // the time spent paused is not simulated
+      options.onPausedChange?.(false, reason);
+    },
+    step(n = 1) {
+      if (!Number.isInteger(n) || n < 0)
+        throw new RangeError(`step(n) needs an integer n ≥ 0, got ${n}`);
+      loop.pause('step');
+      for (let i = 0; i < n; i++) {
+        update(dt);
+        ticks++;
+      }
+      render(accumulator / dt);
+    },
+    frame() {
+      const now = clock.now();
+      let elapsed = last === null ? 0 : (now - last) / 1000;
+      last = now;
+      if (!Number.isFinite(elapsed) || elapsed < 0) elapsed = 0; // clock went backwards
+      if (elapsed > maxFrame) elapsed = maxFrame;
+      if (!paused) {
+        accumulator += elapsed * timeScale;
+        while (accumulator + EPS >= dt) {
+          update(dt);
+          ticks++;
+          accumulator -= dt;
+        }
+        if (accumulator < 0) accumulator = 0;
+      }
+      render(accumulator / dt);
+    },
+    get paused() {
+      return paused;
+    },
+    get pauseReason() {
+      return pauseReason;
+    },
+    get running() {
+      return running;
+    },
+    get accumulator() {
+      return accumulator;
+    },
+    get ticks() {
+      return ticks;
+    },
+    get dt() {
+      return dt;
+    },
+    get timeScale() {
+      return timeScale;
+    },
+    set timeScale(s: number) {
+      if (!Number.isFinite(s) || s <= 0) throw new RangeError(`timeScale must be > 0, got ${s}`);
+      timeScale = s;
+    },
+  };
+  return loop;
+}
+
+/** The parts of `document`/`window` that `pauseWhenHidden` listens to. */
+export type VisibilitySource = EventTarget & { readonly hidden: boolean };
+
+export type PauseWhenHiddenOptions = Readonly<{
+  /** Also pause on window blur (default true). Needs `blurTarget` (default: `window` if any). */
+  blur?: boolean;
+  blurTarget?: EventTarget;
+  /**
+   * Resume by itself when the tab is shown/focused again, if it was this hook that paused it
+   * (default false: a class returning to the tab finds the game paused and presses resume).
+   */
+  resumeOnShow?: boolean;
+}>;
+
+/**
+ * Pauses `loop` when `doc` becomes hidden (and on window blur). A pause the user made is never
+ * undone by this hook. Returns a function that removes the listeners.
+ */
+export function pauseWhenHidden(
+  loop: Loop,
+  doc: VisibilitySource,
+  options: PauseWhenHiddenOptions = {},
+): () => void {
+  const resumeOnShow = options.resumeOnShow ?? false;
+  const useBlur = options.blur ?? true;
+  const blurTarget =
+    options.blurTarget ?? (typeof window !== 'undefined' ? (window as EventTarget) : undefined);
+
+  const hide = (reason: 'hidden' | 'blur'): void => {
+    if (!loop.paused) loop.pause(reason);
+  };
+  const show = (): void => {
+    if (
+      resumeOnShow &&
+      loop.paused &&
+      (loop.pauseReason === 'hidden' || loop.pauseReason === 'blur')
+    ) {
+      loop.resume();
+    }
+  };
+  const onVisibility = (): void => {
+    if (doc.hidden) hide('hidden');
+    else show();
+  };
+  const onBlur = (): void => hide('blur');
+  const onFocus = (): void => {
+    if (!doc.hidden) show();
+  };
+
+  doc.addEventListener('visibilitychange', onVisibility);
+  if (useBlur && blurTarget) {
+    blurTarget.addEventListener('blur', onBlur);
+    blurTarget.addEventListener('focus', onFocus);
+  }
+  if (doc.hidden) hide('hidden');
+  return () => {
+    doc.removeEventListener('visibilitychange', onVisibility);
+    if (useBlur && blurTarget) {
+      blurTarget.removeEventListener('blur', onBlur);
+      blurTarget.removeEventListener('focus', onFocus);
+    }
+  };
+}

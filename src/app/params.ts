@@ -1,0 +1,169 @@
+/**
+ * URL parameter validation. A `ParamReader` reads typed values from a query string and never
+ * throws: a bad value is ignored, the default is used, and a human-readable problem is recorded
+ * so the page can show "ignored bad parameter … using …".
+ *
+ *   const params = new ParamReader(location.search);
+ *   const speed = params.number('speed', 300, { min: 1, max: 5000 });
+ *   const mode = params.oneOf('mode', ['ai', '2p'] as const, 'ai');
+ *   params.reportUnknown();          // "unknown parameter 'foo' ignored"
+ *   if (params.problems.length) showNotice(params.problems.join(' '));
+ */
+
+export type NumberRule = Readonly<{
+  min?: number;
+  max?: number;
+  /** Require a whole number. */
+  integer?: boolean;
+}>;
+
+export type Vector = Readonly<{ x: number; y: number }>;
+
+function formatNumber(n: number): string {
+  return Number.isInteger(n) ? String(n) : String(Number(n.toPrecision(6)));
+}
+
+function describeRule(rule: NumberRule): string {
+  const kind = rule.integer ? 'a whole number' : 'a number';
+  const { min, max } = rule;
+  if (min !== undefined && max !== undefined) {
+    return `${kind} from ${formatNumber(min)} to ${formatNumber(max)}`;
+  }
+  if (min !== undefined) return `${kind} ≥ ${formatNumber(min)}`;
+  if (max !== undefined) return `${kind} ≤ ${formatNumber(max)}`;
+  return kind;
+}
+
+function showValue(v: unknown): string {
+  if (typeof v === 'object' && v !== null) {
+    if ('x' in v && 'y' in v) return `${(v as Vector).x},${(v as Vector).y}`;
+    if (Array.isArray(v)) return v.join(',');
+  }
+  return String(v);
+}
+
+/** Parses one finite number with the rule, or returns a reason it is not acceptable. */
+export function parseNumber(text: string, rule: NumberRule = {}): number | { error: string } {
+  const t = text.trim();
+  // Number('') is 0 and Number('0x10') is 16: accept plain decimal notation only.
+  if (!/^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(t))
+    return { error: `expected ${describeRule(rule)}` };
+  const n = Number(t);
+  if (!Number.isFinite(n)) return { error: `expected ${describeRule(rule)}` };
+  if (rule.integer && !Number.isInteger(n)) return { error: `expected ${describeRule(rule)}` };
+  if ((rule.min !== undefined && n < rule.min) || (rule.max !== undefined && n > rule.max)) {
+    return { error: `expected ${describeRule(rule)}` };
+  }
+  return n;
+}
+
+export class ParamReader {
+  /** Human-readable problems found so far, one sentence each. */
+  readonly problems: string[] = [];
+  private readonly params: URLSearchParams;
+  private readonly read = new Set<string>();
+
+  constructor(search: string | URLSearchParams) {
+    this.params = typeof search === 'string' ? new URLSearchParams(search) : search;
+  }
+
+  /** True when the parameter is present (even if empty). */
+  has(name: string): boolean {
+    this.read.add(name);
+    return this.params.has(name);
+  }
+
+  /** The raw text, or undefined when absent. Repeated parameters: the last one wins. */
+  raw(name: string): string | undefined {
+    this.read.add(name);
+    const all = this.params.getAll(name);
+    return all.length ? all[all.length - 1] : undefined;
+  }
+
+  /** A finite number within the rule's range, or `fallback`. */
+  number(name: string, fallback: number, rule: NumberRule = {}): number {
+    const text = this.raw(name);
+    if (text === undefined) return fallback;
+    const n = parseNumber(text, rule);
+    if (typeof n === 'number') return n;
+    return this.reject(name, text, n.error, fallback);
+  }
+
+  /** One of `options` (exact, case-sensitive), or `fallback`. */
+  oneOf<const T extends string>(name: string, options: readonly T[], fallback: T): T {
+    const text = this.raw(name);
+    if (text === undefined) return fallback;
+    if ((options as readonly string[]).includes(text)) return text as T;
+    return this.reject(name, text, `expected one of ${options.join(', ')}`, fallback);
+  }
+
+  /** 1/true/yes/on or 0/false/no/off; a bare `?name` means true. */
+  boolean(name: string, fallback: boolean): boolean {
+    const text = this.raw(name);
+    if (text === undefined) return fallback;
+    const t = text.trim().toLowerCase();
+    if (t === '' || t === '1' || t === 'true' || t === 'yes' || t === 'on') return true;
+    if (t === '0' || t === 'false' || t === 'no' || t === 'off') return false;
+    return this.reject(name, text, 'expected true or false', fallback);
+  }
+
+  /** A vector written "x,y", each part a finite number within the rule, or `fallback`. */
+  vector(name: string, fallback: Vector, rule: NumberRule = {}): Vector {
+    const text = this.raw(name);
+    if (text === undefined) return fallback;
+    const parts = text.split(',');
+    const why = `expected "x,y" with each ${describeRule(rule)}`;
+    if (parts.length !== 2) return this.reject(name, text, why, fallback);
+    const x = parseNumber(parts[0] ?? '', rule);
+    const y = parseNumber(parts[1] ?? '', rule);
+    if (typeof x !== 'number' || typeof y !== 'number')
+      return this.reject(name, text, why, fallback);
+    return { x, y };
+  }
+
+  /**
+   * A comma-separated list, each item parsed by `item` (return undefined to reject it); the
+   * whole list falls back when any item is bad or the count is outside [minItems, maxItems].
+   */
+  list<T>(
+    name: string,
+    item: (text: string) => T | undefined,
+    fallback: readonly T[],
+    options: Readonly<{ minItems?: number; maxItems?: number; describe?: string }> = {},
+  ): readonly T[] {
+    const text = this.raw(name);
+    if (text === undefined) return fallback;
+    const what = options.describe ?? 'a comma-separated list';
+    const parts = text === '' ? [] : text.split(',');
+    const min = options.minItems ?? 0;
+    const max = options.maxItems ?? Infinity;
+    if (parts.length < min || parts.length > max) {
+      const count = max === Infinity ? `at least ${min}` : `${min} to ${max}`;
+      return this.reject(name, text, `expected ${what} of ${count} items`, fallback);
+    }
+    const out: T[] = [];
+    for (const p of parts) {
+      const v = item(p.trim());
+      if (v === undefined)
+        return this.reject(name, text, `expected ${what}; bad item "${p}"`, fallback);
+      out.push(v);
+    }
+    return out;
+  }
+
+  /** Records a problem for each parameter present that no reader method asked for. */
+  reportUnknown(): void {
+    for (const name of new Set(this.params.keys())) {
+      if (!this.read.has(name)) this.problems.push(`Ignored unknown parameter "${name}".`);
+    }
+  }
+
+  /** Records a custom problem (for cross-field checks) and returns `fallback`. */
+  reject<T>(name: string, text: string, why: string, fallback: T): T {
+    const shown = text.length > 40 ? `${text.slice(0, 40)}…` : text;
+    this.problems.push(
+      `Ignored bad parameter ${name}=${JSON.stringify(shown)} (${why}); using ${showValue(fallback)}.`,
+    );
+    return fallback;
+  }
+}

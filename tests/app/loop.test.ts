@@ -1,0 +1,262 @@
+import { describe, expect, it } from 'vitest';
+import { createLoop, pauseWhenHidden, type FrameScheduler } from '../../src/app/loop';
+
+/** A clock and frame scheduler driven by hand: `advance(ms)` moves time and runs one frame. */
+function fakeTime() {
+  let t = 1000;
+  let pending: (() => void) | null = null;
+  let nextHandle = 1;
+  const scheduler: FrameScheduler = {
+    request(cb) {
+      pending = cb;
+      return nextHandle++;
+    },
+    cancel() {
+      pending = null;
+    },
+  };
+  return {
+    clock: { now: () => t },
+    scheduler,
+    /** Moves the clock by `ms` then runs the pending frame, if any. */
+    advance(ms: number) {
+      t += ms;
+      const cb = pending;
+      pending = null;
+      cb?.();
+    },
+    get hasPending() {
+      return pending !== null;
+    },
+  };
+}
+
+function setup(dt = 1 / 100, maxFrame?: number) {
+  const time = fakeTime();
+  const updates: number[] = [];
+  const alphas: number[] = [];
+  const loop = createLoop({
+    dt,
+    maxFrame,
+    clock: time.clock,
+    scheduler: time.scheduler,
+    update: (d) => updates.push(d),
+    render: (a) => alphas.push(a),
+  });
+  return { time, loop, updates, alphas };
+}
+
+describe('createLoop', () => {
+  it('runs one fixed update per dt of real time and passes alpha = accumulator / dt', () => {
+    const { time, loop, updates, alphas } = setup(1 / 100);
+    loop.start();
+    time.advance(0); // first frame only sets the timing origin
+    expect(updates).toHaveLength(0);
+    time.advance(25); // 2.5 steps
+    expect(updates).toEqual([0.01, 0.01]);
+    expect(alphas.at(-1)).toBeCloseTo(0.5, 9);
+    time.advance(5); // +0.5 step -> exactly one more
+    expect(updates).toHaveLength(3);
+    expect(alphas.at(-1)).toBeCloseTo(0, 6);
+    expect(loop.ticks).toBe(3);
+  });
+
+  it('keeps exact step counts despite floating-point sums (3 × 1/60 s = 3 steps)', () => {
+    const { time, loop, updates } = setup(1 / 60);
+    loop.start();
+    time.advance(0);
+    for (let i = 0; i < 3; i++) time.advance(1000 / 60);
+    expect(updates).toHaveLength(3);
+  });
+
+  it('clamps a long frame to maxFrame (no spiral of death)', () => {
+    const { time, loop, updates } = setup(1 / 100, 0.25);
+    loop.start();
+    time.advance(0);
+    time.advance(10_000); // a 10 s hitch
+    expect(updates).toHaveLength(25);
+  });
+
+  it('ignores a clock that goes backwards', () => {
+    const { time, loop, updates } = setup(1 / 100);
+    loop.start();
+    time.advance(0);
+    time.advance(-500);
+    expect(updates).toHaveLength(0);
+    time.advance(10);
+    expect(updates).toHaveLength(1);
+  });
+
+  it('does not simulate while paused but keeps rendering, and does not replay the pause', () => {
+    const { time, loop, updates, alphas } = setup(1 / 100);
+    loop.start();
+    time.advance(0);
+    time.advance(15); // 1 step, accumulator 0.5 step
+    loop.pause();
+    expect(loop.paused).toBe(true);
+    const rendersBefore = alphas.length;
+    time.advance(100);
+    time.advance(100);
+    expect(updates).toHaveLength(1);
+    expect(alphas.length).toBe(rendersBefore + 2);
+    expect(alphas.at(-1)).toBeCloseTo(0.5, 9);
+    loop.resume();
+    time.advance(100_000); // first frame after resume: timing restarts, nothing replayed
+    expect(updates).toHaveLength(1);
+    time.advance(5); // the kept half step + 0.5 step = one step
+    expect(updates).toHaveLength(2);
+  });
+
+  it('step(n) advances exactly n fixed steps while paused, pausing first if running', () => {
+    const { time, loop, updates, alphas } = setup(1 / 100);
+    loop.start();
+    time.advance(0);
+    loop.step(3);
+    expect(loop.paused).toBe(true);
+    expect(loop.pauseReason).toBe('step');
+    expect(updates).toHaveLength(3);
+    expect(alphas.length).toBeGreaterThan(0); // stepped state is drawn at once
+    loop.step();
+    expect(updates).toHaveLength(4);
+    time.advance(1000);
+    expect(updates).toHaveLength(4);
+    expect(() => loop.step(-1)).toThrow(RangeError);
+    expect(() => loop.step(1.5)).toThrow(RangeError);
+  });
+
+  it('slows time by timeScale (1/4 and 1/16) with the same fixed dt', () => {
+    const { time, loop, updates } = setup(1 / 100);
+    loop.start();
+    time.advance(0);
+    loop.timeScale = 1 / 4;
+    time.advance(40); // 10 ms of simulated time
+    expect(updates).toEqual([0.01]);
+    loop.timeScale = 1 / 16;
+    for (let i = 0; i < 16; i++) time.advance(10); // 160 ms real -> 10 ms simulated
+    expect(updates).toHaveLength(2);
+    expect(() => {
+      loop.timeScale = 0;
+    }).toThrow(RangeError);
+    expect(() => {
+      loop.timeScale = Number.NaN;
+    }).toThrow(RangeError);
+  });
+
+  it('stop() cancels the scheduled frame and start() restarts timing', () => {
+    const { time, loop, updates } = setup(1 / 100);
+    loop.start();
+    time.advance(0);
+    loop.stop();
+    expect(loop.running).toBe(false);
+    expect(time.hasPending).toBe(false);
+    time.advance(1000);
+    loop.start();
+    time.advance(1000); // first frame after start sets the origin only
+    expect(updates).toHaveLength(0);
+  });
+
+  it('reports pause changes with a reason', () => {
+    const time = fakeTime();
+    const seen: string[] = [];
+    const loop = createLoop({
+      dt: 0.01,
+      clock: time.clock,
+      scheduler: time.scheduler,
+      update: () => {},
+      render: () => {},
+      onPausedChange: (p, r) => seen.push(`${p}:${r}`),
+    });
+    loop.pause();
+    loop.pause(); // no duplicate
+    loop.resume();
+    expect(seen).toEqual(['true:user', 'false:user']);
+  });
+
+  it('rejects a bad dt', () => {
+    for (const dt of [0, -1, Number.NaN, Infinity]) {
+      expect(() => createLoop({ dt, update: () => {}, render: () => {} })).toThrow(RangeError);
+    }
+  });
+});
+
+/** A document stand-in whose `hidden` flag tests flip. */
+function fakeDoc() {
+  const target = new EventTarget() as EventTarget & { hidden: boolean };
+  target.hidden = false;
+  return {
+    doc: target,
+    setHidden(h: boolean) {
+      target.hidden = h;
+      target.dispatchEvent(new Event('visibilitychange'));
+    },
+  };
+}
+
+describe('pauseWhenHidden', () => {
+  it('pauses when hidden; after showing again the gap is not replayed', () => {
+    const { time, loop, updates } = setup(1 / 100);
+    const { doc, setHidden } = fakeDoc();
+    const win = new EventTarget();
+    pauseWhenHidden(loop, doc, { blurTarget: win });
+    loop.start();
+    time.advance(0);
+    time.advance(20);
+    expect(updates).toHaveLength(2);
+    setHidden(true);
+    expect(loop.paused).toBe(true);
+    expect(loop.pauseReason).toBe('hidden');
+    time.advance(60_000); // the browser throttles frames; a minute passes
+    setHidden(false);
+    expect(loop.paused).toBe(true); // stays paused until the user resumes
+    time.advance(16);
+    expect(updates).toHaveLength(2);
+    loop.resume();
+    time.advance(60_000);
+    expect(updates).toHaveLength(2);
+  });
+
+  it('resumeOnShow resumes only a pause it made, without replaying the gap', () => {
+    const { time, loop, updates } = setup(1 / 100);
+    const { doc, setHidden } = fakeDoc();
+    pauseWhenHidden(loop, doc, { resumeOnShow: true, blur: false });
+    loop.start();
+    time.advance(0);
+    setHidden(true);
+    time.advance(5000);
+    setHidden(false);
+    expect(loop.paused).toBe(false);
+    time.advance(30_000);
+    expect(updates).toHaveLength(0);
+    time.advance(10);
+    expect(updates).toHaveLength(1);
+
+    loop.pause('user');
+    setHidden(true);
+    setHidden(false);
+    expect(loop.paused).toBe(true); // the user's pause is kept
+    expect(loop.pauseReason).toBe('user');
+  });
+
+  it('pauses on blur and removes its listeners when disposed', () => {
+    const { loop } = setup();
+    const { doc, setHidden } = fakeDoc();
+    const win = new EventTarget();
+    const dispose = pauseWhenHidden(loop, doc, { blurTarget: win });
+    win.dispatchEvent(new Event('blur'));
+    expect(loop.paused).toBe(true);
+    expect(loop.pauseReason).toBe('blur');
+    loop.resume();
+    dispose();
+    win.dispatchEvent(new Event('blur'));
+    setHidden(true);
+    expect(loop.paused).toBe(false);
+  });
+
+  it('pauses at once if the document is already hidden', () => {
+    const { loop } = setup();
+    const { doc } = fakeDoc();
+    doc.hidden = true;
+    pauseWhenHidden(loop, doc, { blur: false });
+    expect(loop.paused).toBe(true);
+  });
+});

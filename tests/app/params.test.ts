@@ -1,0 +1,101 @@
+import { describe, expect, it } from 'vitest';
+import { ParamReader, parseNumber } from '../../src/app/params';
+
+describe('parseNumber', () => {
+  it('accepts plain decimal and exponent notation', () => {
+    expect(parseNumber('12')).toBe(12);
+    expect(parseNumber(' -0.5 ')).toBe(-0.5);
+    expect(parseNumber('.25')).toBe(0.25);
+    expect(parseNumber('1e3')).toBe(1000);
+  });
+
+  it('rejects what Number() would quietly accept or turn into NaN/Infinity', () => {
+    for (const t of ['', ' ', '0x10', 'abc', 'NaN', 'Infinity', '1e999', '1,5', '3px', '--1']) {
+      expect(parseNumber(t), t).toEqual({ error: expect.any(String) });
+    }
+  });
+
+  it('checks ranges and whole numbers', () => {
+    expect(parseNumber('5', { min: 0, max: 10 })).toBe(5);
+    expect(parseNumber('11', { min: 0, max: 10 })).toEqual({
+      error: 'expected a number from 0 to 10',
+    });
+    expect(parseNumber('-1', { min: 0 })).toEqual({ error: 'expected a number ≥ 0' });
+    expect(parseNumber('2.5', { integer: true })).toEqual({ error: 'expected a whole number' });
+  });
+});
+
+describe('ParamReader', () => {
+  it('returns defaults with no problems when parameters are absent', () => {
+    const p = new ParamReader('');
+    expect(p.number('speed', 300)).toBe(300);
+    expect(p.oneOf('mode', ['ai', '2p'] as const, 'ai')).toBe('ai');
+    expect(p.vector('v', { x: 1, y: 2 })).toEqual({ x: 1, y: 2 });
+    expect(p.boolean('debug', false)).toBe(false);
+    expect(p.problems).toEqual([]);
+  });
+
+  it('reads good values', () => {
+    const p = new ParamReader('?speed=450&mode=2p&v=-3,4.5&debug&dts=1,2,4&mute=off');
+    expect(p.number('speed', 300, { min: 1, max: 1000 })).toBe(450);
+    expect(p.oneOf('mode', ['ai', '2p'] as const, 'ai')).toBe('2p');
+    expect(p.vector('v', { x: 0, y: 0 })).toEqual({ x: -3, y: 4.5 });
+    expect(p.boolean('debug', false)).toBe(true);
+    expect(p.boolean('mute', true)).toBe(false);
+    expect(p.list('dts', (t) => (/^\d+$/.test(t) ? Number(t) : undefined), [])).toEqual([1, 2, 4]);
+    expect(p.problems).toEqual([]);
+  });
+
+  it('ignores bad values with a readable problem naming the parameter and the default', () => {
+    const p = new ParamReader('speed=fast&mode=cheat&v=1,NaN&debug=maybe');
+    expect(p.number('speed', 300, { min: 1, max: 1000 })).toBe(300);
+    expect(p.oneOf('mode', ['ai', '2p'] as const, 'ai')).toBe('ai');
+    expect(p.vector('v', { x: 0, y: 1 })).toEqual({ x: 0, y: 1 });
+    expect(p.boolean('debug', false)).toBe(false);
+    expect(p.problems).toEqual([
+      'Ignored bad parameter speed="fast" (expected a number from 1 to 1000); using 300.',
+      'Ignored bad parameter mode="cheat" (expected one of ai, 2p); using ai.',
+      'Ignored bad parameter v="1,NaN" (expected "x,y" with each a number); using 0,1.',
+      'Ignored bad parameter debug="maybe" (expected true or false); using false.',
+    ]);
+  });
+
+  it('rejects a vector with the wrong number of parts or out of range', () => {
+    const p = new ParamReader('a=1&b=1,2,3&c=5,-1');
+    expect(p.vector('a', { x: 0, y: 0 })).toEqual({ x: 0, y: 0 });
+    expect(p.vector('b', { x: 0, y: 0 })).toEqual({ x: 0, y: 0 });
+    expect(p.vector('c', { x: 0, y: 0 }, { min: 0 })).toEqual({ x: 0, y: 0 });
+    expect(p.problems).toHaveLength(3);
+  });
+
+  it('rejects a whole list when one item is bad or the count is wrong', () => {
+    const p = new ParamReader('a=1,x,3&b=1,2,3');
+    const num = (t: string) => (/^\d+$/.test(t) ? Number(t) : undefined);
+    expect(p.list('a', num, [9])).toEqual([9]);
+    expect(p.list('b', num, [9], { maxItems: 2 })).toEqual([9]);
+    expect(p.problems[0]).toMatch(/bad item "x"/);
+    expect(p.problems[1]).toMatch(/0 to 2 items/);
+  });
+
+  it('uses the last of repeated parameters and truncates very long values in messages', () => {
+    const long = 'x'.repeat(100);
+    const p = new ParamReader(`n=1&n=2&m=${long}`);
+    expect(p.number('n', 0)).toBe(2);
+    p.number('m', 0);
+    expect(p.problems[0]!.length).toBeLessThan(120);
+  });
+
+  it('reports parameters nobody read', () => {
+    const p = new ParamReader('speed=1&typo=2');
+    p.number('speed', 0);
+    p.reportUnknown();
+    expect(p.problems).toEqual(['Ignored unknown parameter "typo".']);
+  });
+
+  it('survives a broken percent-encoding', () => {
+    const p = new ParamReader('?speed=%E0%A4%A&mode=%');
+    expect(p.number('speed', 7)).toBe(7);
+    expect(p.oneOf('mode', ['a'] as const, 'a')).toBe('a');
+    expect(p.problems).toHaveLength(2);
+  });
+});
