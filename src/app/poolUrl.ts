@@ -1,0 +1,183 @@
+/**
+ * The pool page's URL state, so a teacher (or the lab) can share one exact collision:
+ *
+ *   pool.html?scene=worksheet&ball=-4,-1&v=6,0.5&r=0.5&wall=3,-3,5,3
+ *            &walls=ax,ay,bx,by;ax,ay,bx,by&method=swept&substeps=4&dt=0.01&paused=1
+ *
+ * `wall` is the wall with the draggable handles (a = bottom, b = top); `walls` are extra walls
+ * (lab cases). `table=minx,miny,maxx,maxy` is optional; without it the view fits the walls.
+ * `scene=pool` opens the full table instead (method, substeps, dt and paused apply to it too).
+ *
+ * DOM-free: it runs in node, in a worker and on the page.
+ */
+import type { Method, Segment, Vec2 } from '../physics';
+import {
+  DEFAULT_WORKSHEET_SPEC,
+  MAX_DT,
+  MAX_EXTRA_WALLS,
+  MAX_SUBSTEPS,
+  METHODS,
+  SPEED_LIMIT,
+  WORLD_LIMIT,
+  type FullWorksheetSpec,
+  type WorksheetSpec,
+  resolveWorksheetSpec,
+} from '../sim/worksheet/worksheetScene';
+import { ParamReader, parseNumber } from './params';
+
+export type PoolScene = 'worksheet' | 'pool';
+
+/** What the URL asked for, with every problem found, one sentence each. */
+export type ParsedPoolUrl = Readonly<{
+  scene: PoolScene;
+  spec: FullWorksheetSpec; // the default scene when anything in it was bad
+  problems: readonly string[];
+  fellBack: boolean; // true when a bad value made us show the default worksheet scene
+  /** Which parameters were present (so the table scene can take method/substeps/dt/paused). */
+  given: Readonly<{ method: boolean; substeps: boolean; dt: boolean; paused: boolean }>;
+}>;
+
+/** Shortest decimal text that reads back as the same number ('+' is escaped for URLs). */
+function num(n: number): string {
+  return String(n).replace('+', '%2B');
+}
+
+function pair(v: Vec2): string {
+  return `${num(v.x)},${num(v.y)}`;
+}
+
+function seg(s: Segment): string {
+  return `${pair(s.a)},${pair(s.b)}`;
+}
+
+/**
+ * The query string (starting with '?') that opens `spec` in the worksheet debugger of pool.html.
+ * Stable signature, used by the lab: `'pool.html' + encodeWorksheetUrl(spec)`. Only the fields
+ * given are written (the rest take their defaults when parsed); numbers round-trip exactly.
+ */
+export function encodeWorksheetUrl(spec: WorksheetSpec): string {
+  const parts = [`scene=worksheet`, `ball=${pair(spec.ball)}`];
+  if (spec.velocity) parts.push(`v=${pair(spec.velocity)}`);
+  if (spec.radius !== undefined) parts.push(`r=${num(spec.radius)}`);
+  if (spec.wall) parts.push(`wall=${seg(spec.wall)}`);
+  if (spec.walls && spec.walls.length > 0) parts.push(`walls=${spec.walls.map(seg).join(';')}`);
+  if (spec.method) parts.push(`method=${spec.method}`);
+  if (spec.substeps !== undefined) parts.push(`substeps=${num(spec.substeps)}`);
+  if (spec.dt !== undefined) parts.push(`dt=${num(spec.dt)}`);
+  if (spec.paused !== undefined) parts.push(`paused=${spec.paused ? 1 : 0}`);
+  if (spec.table) parts.push(`table=${pair(spec.table.min)},${pair(spec.table.max)}`);
+  return `?${parts.join('&')}`;
+}
+
+const COORD = { min: -WORLD_LIMIT, max: WORLD_LIMIT } as const;
+
+/** Four numbers "ax,ay,bx,by" within the world, or a reason. */
+function parseFour(text: string): readonly [number, number, number, number] | string {
+  const parts = text.split(',');
+  if (parts.length !== 4) return 'expected four numbers "ax,ay,bx,by"';
+  const out: number[] = [];
+  for (const p of parts) {
+    const n = parseNumber(p, COORD);
+    if (typeof n !== 'number')
+      return `expected four numbers from ${-WORLD_LIMIT} to ${WORLD_LIMIT}`;
+    out.push(n);
+  }
+  return [out[0] ?? 0, out[1] ?? 0, out[2] ?? 0, out[3] ?? 0];
+}
+
+function parseSegment(text: string): Segment | string {
+  const f = parseFour(text);
+  if (typeof f === 'string') return f;
+  const s = { a: { x: f[0], y: f[1] }, b: { x: f[2], y: f[3] } };
+  if (s.a.x === s.b.x && s.a.y === s.b.y) return 'a wall with a = b has no direction';
+  return s;
+}
+
+/**
+ * Reads the pool page's URL. Never throws. Any bad scene value (NaN, out of range, a negative
+ * radius, a wall with a = b, garbage) gives the default worksheet scene and a problem saying
+ * what was ignored; unknown parameters are reported and otherwise ignored.
+ */
+export function parseWorksheetUrl(search: string): ParsedPoolUrl {
+  const p = new ParamReader(search);
+  const d = DEFAULT_WORKSHEET_SPEC;
+  const scene = p.oneOf('scene', ['worksheet', 'pool'] as const, 'worksheet');
+  const before = p.problems.length;
+  const ball = p.vector('ball', d.ball, COORD);
+  const velocity = p.vector('v', d.velocity, { min: -SPEED_LIMIT, max: SPEED_LIMIT });
+  const radius = p.number('r', d.radius, { min: 1e-9, max: WORLD_LIMIT });
+  let wall = d.wall;
+  const wallText = p.raw('wall');
+  if (wallText !== undefined) {
+    const s = parseSegment(wallText);
+    if (typeof s === 'string') p.reject('wall', wallText, s, seg(d.wall));
+    else wall = s;
+  }
+  let walls: readonly Segment[] = [];
+  const wallsText = p.raw('walls');
+  if (wallsText !== undefined && wallsText !== '') {
+    const items = wallsText.split(';');
+    const parsed: Segment[] = [];
+    let bad: string | null =
+      items.length > MAX_EXTRA_WALLS ? `at most ${MAX_EXTRA_WALLS} walls` : null;
+    for (let i = 0; bad === null && i < items.length; i++) {
+      const s = parseSegment(items[i] ?? '');
+      if (typeof s === 'string') bad = `wall ${i + 1}: ${s}`;
+      else parsed.push(s);
+    }
+    if (bad !== null) p.reject('walls', wallsText, bad, 'no extra walls');
+    else walls = parsed;
+  }
+  let table: FullWorksheetSpec['table'] | undefined;
+  const tableText = p.raw('table');
+  if (tableText !== undefined) {
+    const f = parseFour(tableText);
+    if (typeof f === 'string') p.reject('table', tableText, f, 'a fitted view');
+    else if (!(f[2] > f[0] && f[3] > f[1])) {
+      p.reject('table', tableText, 'expected max > min on both axes', 'a fitted view');
+    } else table = { min: { x: f[0], y: f[1] }, max: { x: f[2], y: f[3] } };
+  }
+  const method: Method = p.oneOf('method', METHODS, d.method);
+  const substeps = p.number('substeps', d.substeps, { min: 1, max: MAX_SUBSTEPS, integer: true });
+  const dt = p.number('dt', d.dt, { min: 1e-6, max: MAX_DT });
+  const paused = p.boolean('paused', d.paused);
+  const given = {
+    method: p.has('method'),
+    substeps: p.has('substeps'),
+    dt: p.has('dt'),
+    paused: p.has('paused'),
+  };
+  const sceneProblems = p.problems.length > before;
+  p.reportUnknown();
+  const problems = [...p.problems];
+
+  // Only geometry that was given makes a custom scene; otherwise the default table is kept.
+  const custom = ['ball', 'v', 'r', 'wall', 'walls', 'table'].some((k) => p.has(k));
+  let spec: FullWorksheetSpec = { ...d, method, substeps, dt, paused };
+  let fellBack = false;
+  if (sceneProblems) {
+    fellBack = true;
+    spec = d;
+  } else if (custom) {
+    try {
+      spec = resolveWorksheetSpec({
+        ball,
+        velocity,
+        radius,
+        wall,
+        walls,
+        method,
+        substeps,
+        dt,
+        paused,
+        ...(table ? { table } : {}),
+      });
+    } catch (err) {
+      problems.push(`Ignored the scene in the URL (${(err as Error).message}).`);
+      fellBack = true;
+      spec = d;
+    }
+  }
+  if (fellBack) problems.push('Showing the default worksheet scene instead.');
+  return { scene, spec, problems, fellBack, given };
+}
