@@ -6,7 +6,7 @@ import { closestPointOnSegment } from './closest';
 import type { Segment } from './shapes';
 import { type Hit, sweepCircleSegment } from './sweep';
 import { requireInteger, requireNonNegative, requireVec } from './validate';
-import type { Vec2 } from './vec2';
+import { type Vec2, unitOrNull } from './vec2';
 
 /** A moving ball: centre position, velocity (world units per second) and radius. */
 export type Ball = Readonly<{ position: Vec2; velocity: Vec2; radius: number }>;
@@ -123,9 +123,10 @@ function discreteSteps(
       if (dist > r) continue;
       let nx: number;
       let ny: number;
-      if (dist > 0) {
-        nx = ox / dist;
-        ny = oy / dist;
+      const u = dist > 0 ? unitOrNull(ox, oy) : null;
+      if (u !== null) {
+        nx = u.x;
+        ny = u.y;
       } else {
         // The centre lies on the wall: use the face normal facing against the velocity.
         const n = faceNormalAgainst(wall, vx, vy);
@@ -161,8 +162,7 @@ function faceNormalAgainst(wall: Segment, vx: number, vy: number): Vec2 | null {
     nx = -nx;
     ny = -ny;
   }
-  const len = Math.hypot(nx, ny);
-  return len > 0 ? { x: nx / len, y: ny / len } : null;
+  return unitOrNull(nx, ny);
 }
 
 /**

@@ -18,6 +18,7 @@ export {
   lengthSquared,
   distance,
   normalize,
+  unitOrNull,
   perpendicular,
   project,
   reflect,

@@ -15,7 +15,7 @@
  */
 import { closestPointOnAabb, closestPointOnSegment } from './closest';
 import type { Aabb, Circle, Segment } from './shapes';
-import type { Vec2 } from './vec2';
+import { type Vec2, unitOrNull } from './vec2';
 
 /** A time of impact: when (t ∈ [0, 1] of the motion), where (on the shape) and which way (unit, shape → circle). */
 export type Hit = Readonly<{ t: number; point: Vec2; normal: Vec2 }>;
@@ -51,12 +51,6 @@ function rayEntersCircle(
   return t > 0 ? t : 0;
 }
 
-/** A unit vector from (x, y), or null for the zero vector. */
-function unitOrNull(x: number, y: number): Vec2 | null {
-  const len = Math.hypot(x, y);
-  return len > 0 ? { x: x / len, y: y / len } : null;
-}
-
 /**
  * The first touch of a circle moving by `motion` with segment s, treated as a capsule (round
  * ends, so a hit near an end gets the normal from that end to the centre). A zero-length segment
@@ -82,7 +76,7 @@ export function sweepCircleSegment(c: Circle, motion: Vec2, s: Segment): Hit | n
   if (dist <= r) {
     let n: Vec2 | null;
     if (dist > 0) {
-      n = { x: ox / dist, y: oy / dist };
+      n = unitOrNull(ox, oy);
     } else if (dd > 0) {
       // The centre is on the segment itself: take the face normal on the side it came from.
       const len = Math.sqrt(dd);
@@ -157,7 +151,7 @@ export function sweepCircleAabb(c: Circle, motion: Vec2, box: Aabb): Hit | null 
     let n: Vec2;
     let point: Vec2;
     if (dist > 0) {
-      n = { x: ox / dist, y: oy / dist };
+      n = unitOrNull(ox, oy)!;
       point = q;
     } else {
       // The centre is inside the box: push out through the nearest face (least penetration).
@@ -217,7 +211,7 @@ export function sweepCircles(a: Circle, motionA: Vec2, b: Circle, motionB: Vec2)
   let n: Vec2 | null;
   if (dist <= R) {
     // Starting touched or overlapped: a hit at t = 0 only if approaching.
-    n = dist > 0 ? { x: fx / dist, y: fy / dist } : unitOrNull(-mx, -my);
+    n = dist > 0 ? unitOrNull(fx, fy) : unitOrNull(-mx, -my);
     if (n === null || n.x * mx + n.y * my >= 0) return null;
     t = 0;
   } else {

@@ -66,9 +66,21 @@ export function distance(a: Vec2, b: Vec2): number {
 
 /** v / |v|; the zero vector stays zero (Unity's Vector2.normalized does the same). */
 export function normalize(v: Vec2): Vec2 {
-  const len = Math.hypot(v.x, v.y);
-  if (len === 0) return ZERO;
-  return { x: v.x / len, y: v.y / len };
+  return unitOrNull(v.x, v.y) ?? ZERO;
+}
+
+/**
+ * The unit vector along (x, y), or null for the zero vector. Dividing by the larger component
+ * first keeps it unit even for subnormal inputs, where x / hypot(x, y) loses all precision
+ * (found by a property test: (−5e−324, 5e−324) normalised to (−1, 1)).
+ */
+export function unitOrNull(x: number, y: number): Vec2 | null {
+  const m = Math.max(Math.abs(x), Math.abs(y));
+  if (m === 0 || !Number.isFinite(m)) return null;
+  const sx = x / m;
+  const sy = y / m;
+  const len = Math.hypot(sx, sy);
+  return { x: sx / len, y: sy / len };
 }
 
 /** v turned 90° counter-clockwise: (−y, x), like Unity's Vector2.Perpendicular and Box2D's b2LeftPerp. */

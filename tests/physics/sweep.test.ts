@@ -1,0 +1,192 @@
+import { describe, expect, it } from 'vitest';
+import {
+  dot,
+  sub,
+  sweepCircleAabb,
+  sweepCircleSegment,
+  sweepCircles,
+  vec2,
+} from '../../src/physics';
+import '../matchers';
+
+const floor = { a: vec2(0, 0), b: vec2(10, 0) };
+const ball = (x: number, y: number, radius = 1) => ({ center: vec2(x, y), radius });
+
+describe('sweepCircleSegment (a capsule; Ericson §5.3.7)', () => {
+  it('interior: falls straight onto the wall and touches when distance = radius', () => {
+    const hit = sweepCircleSegment(ball(5, 3), vec2(0, -4), floor);
+    expect(hit).not.toBeNull();
+    expect(hit!.t).toBeCloseTo(0.5, 12); // travels 2 of 4 before the gap closes
+    expect(hit!.point).toBeVec(5, 0);
+    expect(hit!.normal).toBeVec(0, 1);
+  });
+
+  it('interior from below: the normal points toward the centre, away from the wall', () => {
+    const hit = sweepCircleSegment(ball(5, -3), vec2(0, 4), floor);
+    expect(hit!.t).toBeCloseTo(0.5, 12);
+    expect(hit!.normal).toBeVec(0, -1);
+  });
+
+  it('an angled approach: t from the normal component only', () => {
+    const hit = sweepCircleSegment(ball(2, 2), vec2(4, -2), floor);
+    expect(hit!.t).toBeCloseTo(0.5, 12);
+    expect(hit!.point).toBeVec(4, 0);
+  });
+
+  it('end a: a hit near an end gets the normal from the end point to the centre', () => {
+    // moving right at height 0.6 toward end a: touches when (x−0)² + 0.6² = 1 → x = −0.8
+    const hit = sweepCircleSegment(ball(-3, 0.6), vec2(4, 0), floor);
+    expect(hit!.t).toBeCloseTo((3 - 0.8) / 4, 12);
+    expect(hit!.point).toBeVec(0, 0);
+    expect(hit!.normal).toBeVec(-0.8, 0.6);
+  });
+
+  it('end b: head-on into the far end', () => {
+    const hit = sweepCircleSegment(ball(14, 0), vec2(-6, 0), floor);
+    expect(hit!.t).toBeCloseTo(3 / 6, 12);
+    expect(hit!.point).toBeVec(10, 0);
+    expect(hit!.normal).toBeVec(1, 0);
+  });
+
+  it('tangent: grazing the wall (touching while moving parallel) is no hit', () => {
+    expect(sweepCircleSegment(ball(-5, 1), vec2(20, 0), floor)).toBeNull();
+    // grazing an end cap tangentially: passes at exactly distance r from end b
+    expect(sweepCircleSegment(ball(11, -5), vec2(0, 10), floor)).toBeNull();
+  });
+
+  it('misses: stops short, passes beside, or moves away', () => {
+    expect(sweepCircleSegment(ball(5, 3), vec2(0, -1.9), floor)).toBeNull();
+    expect(sweepCircleSegment(ball(12, 3), vec2(0, -6), floor)).toBeNull();
+    expect(sweepCircleSegment(ball(5, 3), vec2(0, 4), floor)).toBeNull();
+  });
+
+  it('touching at the start and approaching: t = 0', () => {
+    const hit = sweepCircleSegment(ball(5, 1), vec2(0, -1), floor);
+    expect(hit!.t).toBe(0);
+    expect(hit!.normal).toBeVec(0, 1);
+  });
+
+  it('overlapping at the start and approaching: t = 0 with the normal toward the centre', () => {
+    const hit = sweepCircleSegment(ball(5, 0.5), vec2(1, -1), floor);
+    expect(hit!.t).toBe(0);
+    expect(hit!.point).toBeVec(5, 0);
+    expect(hit!.normal).toBeVec(0, 1);
+  });
+
+  it('overlapping and moving away, or sliding parallel: no hit (no sticking)', () => {
+    expect(sweepCircleSegment(ball(5, 0.5), vec2(0, 3), floor)).toBeNull();
+    expect(sweepCircleSegment(ball(5, 0.5), vec2(3, 0), floor)).toBeNull();
+    expect(sweepCircleSegment(ball(5, 1), vec2(0, 0), floor)).toBeNull();
+  });
+
+  it('a centre exactly on the wall takes the face normal against the motion', () => {
+    const hit = sweepCircleSegment(ball(5, 0), vec2(0, -1), floor);
+    expect(hit!.t).toBe(0);
+    expect(hit!.normal).toBeVec(0, 1);
+    const up = sweepCircleSegment(ball(5, 0), vec2(0, 1), floor);
+    expect(up!.normal).toBeVec(0, -1);
+  });
+
+  it('a zero-length segment is a point', () => {
+    const dot0 = { a: vec2(3, 3), b: vec2(3, 3) };
+    const hit = sweepCircleSegment(ball(0, 3), vec2(4, 0), dot0);
+    expect(hit!.t).toBeCloseTo(0.5, 12);
+    expect(hit!.point).toBeVec(3, 3);
+    expect(hit!.normal).toBeVec(-1, 0);
+    expect(sweepCircleSegment(ball(0, 5), vec2(4, 0), dot0)).toBeNull();
+  });
+
+  it('does not tunnel at absurd speed: a paper wall hit by a ball moving 1e6 radii', () => {
+    const paper = { a: vec2(0, -1), b: vec2(0, 1) };
+    const hit = sweepCircleSegment(ball(-2, 0, 0.01), vec2(1e4, 0), paper);
+    expect(hit).not.toBeNull();
+    expect(hit!.t * 1e4).toBeCloseTo(2 - 0.01, 9);
+    expect(hit!.normal).toBeVec(-1, 0);
+  });
+
+  it('the hit normal always opposes the motion (Excalibur-style convention pin)', () => {
+    const hit = sweepCircleSegment(ball(1, 5), vec2(3, -9), floor)!;
+    expect(dot(vec2(3, -9), hit.normal)).toBeLessThan(0);
+    const centre = vec2(1 + 3 * hit.t, 5 - 9 * hit.t);
+    expect(dot(sub(centre, hit.point), hit.normal)).toBeGreaterThan(0);
+  });
+});
+
+describe('sweepCircleAabb (a rounded box)', () => {
+  const box = { min: vec2(0, 0), max: vec2(2, 4) };
+
+  it('face: hits the left face', () => {
+    const hit = sweepCircleAabb(ball(-3, 2), vec2(4, 0), box);
+    expect(hit!.t).toBeCloseTo(0.5, 12);
+    expect(hit!.point).toBeVec(0, 2);
+    expect(hit!.normal).toBeVec(-1, 0);
+  });
+
+  it('face: hits the top face', () => {
+    const hit = sweepCircleAabb(ball(1, 7), vec2(0, -4), box);
+    expect(hit!.t).toBeCloseTo(0.5, 12);
+    expect(hit!.normal).toBeVec(0, 1);
+  });
+
+  it('corner: a diagonal approach to a corner is rounded', () => {
+    const s = Math.SQRT1_2;
+    const hit = sweepCircleAabb(ball(5, 7), vec2(-3, -3), box);
+    // the centre is (2, 4) + (3, 3)(1 − t); it touches the corner when 3√2(1 − t) = 1
+    expect(hit!.t).toBeCloseTo(1 - 1 / (3 * Math.SQRT2), 12);
+    expect(hit!.point).toBeVec(2, 4);
+    expect(hit!.normal).toBeVec(s, s);
+  });
+
+  it('passes a corner without touching: no hit', () => {
+    expect(sweepCircleAabb(ball(3.8, 6), vec2(0, -10), box)).toBeNull();
+  });
+
+  it('starting inside the box and approaching the nearest face: t = 0', () => {
+    const hit = sweepCircleAabb(ball(0.2, 2, 0.1), vec2(1, 0), box);
+    expect(hit!.t).toBe(0);
+    expect(hit!.normal).toBeVec(-1, 0);
+    expect(sweepCircleAabb(ball(0.2, 2, 0.1), vec2(-1, 0), box)).toBeNull();
+  });
+
+  it('touching and moving away is no hit', () => {
+    expect(sweepCircleAabb(ball(3, 2), vec2(1, 0), box)).toBeNull();
+  });
+
+  it('never lets a fast ball through a thin paddle', () => {
+    const paddle = { min: vec2(0, -1), max: vec2(0.1, 1) };
+    const hit = sweepCircleAabb(ball(-5, 0.3, 0.2), vec2(1e5, 0), paddle);
+    expect(hit).not.toBeNull();
+    expect(hit!.normal).toBeVec(-1, 0);
+  });
+});
+
+describe('sweepCircles', () => {
+  it('head-on: both move, touch when the gap closes', () => {
+    const hit = sweepCircles(ball(0, 0), vec2(2, 0), ball(4, 0), vec2(-2, 0));
+    expect(hit!.t).toBeCloseTo(0.5, 12); // centres 4 apart must close to 2, at 4 per unit t
+    expect(hit!.normal).toBeVec(-1, 0); // from b toward a
+    expect(hit!.point).toBeVec(2, 0); // on b, whose centre is at 3 then
+  });
+
+  it('a stationary target hit off-centre', () => {
+    const hit = sweepCircles(ball(0, 1), vec2(10, 0), ball(5, 0), vec2(0, 0));
+    // |(x−5, 1)| = 2 → x = 5 − √3
+    expect(hit!.t).toBeCloseTo((5 - Math.sqrt(3)) / 10, 12);
+    expect(hit!.normal).toBeVec(-Math.sqrt(3) / 2, 0.5);
+  });
+
+  it('moving together never touch; separating after contact is no hit', () => {
+    expect(sweepCircles(ball(0, 0), vec2(1, 0), ball(3, 0), vec2(1, 0))).toBeNull();
+    expect(sweepCircles(ball(0, 0), vec2(-1, 0), ball(2, 0), vec2(0, 0))).toBeNull();
+  });
+
+  it('overlapping and approaching: t = 0', () => {
+    const hit = sweepCircles(ball(0, 0), vec2(1, 0), ball(1.5, 0), vec2(0, 0));
+    expect(hit!.t).toBe(0);
+    expect(hit!.normal).toBeVec(-1, 0);
+  });
+
+  it('grazing: tangent pass is no hit', () => {
+    expect(sweepCircles(ball(-5, 2), vec2(10, 0), ball(0, 0), vec2(0, 0))).toBeNull();
+  });
+});
