@@ -1,7 +1,8 @@
 import { defineConfig } from 'vitest/config';
 
-// Two projects: `unit` (pure maths, rules, lab; node) and `browser` (the built site served
-// locally and driven in Debian's Chromium through playwright-core). `npm test` runs both.
+// Projects: `unit` (pure maths, rules, lab; node) and `browser` (the built site served locally
+// and driven in Debian's Chromium through playwright-core) make `npm test`; `soak` (long runs:
+// a million Pong steps, 100,000 pool steps) is `npm run test:soak`, run by .ci/run.
 export default defineConfig({
   test: {
     projects: [
@@ -22,6 +23,14 @@ export default defineConfig({
           fileParallelism: false,
           testTimeout: 60_000,
           hookTimeout: 180_000,
+        },
+      },
+      {
+        test: {
+          name: 'soak',
+          include: ['tests/soak/**/*.test.ts'],
+          environment: 'node',
+          testTimeout: 900_000,
         },
       },
     ],
