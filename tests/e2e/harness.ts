@@ -1,0 +1,169 @@
+/**
+ * Browser-test harness: Debian's Chromium driven by playwright-core.
+ *
+ * Usage in a test file under tests/e2e/ (the `browser` Vitest project builds and serves the site
+ * once, see globalSetup.ts):
+ *
+ *   import { afterAll, beforeAll, expect, inject, it } from 'vitest';
+ *   import { launchBrowser, openPage, pageUrl, type Browser } from './harness';
+ *
+ *   let browser: Browser;
+ *   beforeAll(async () => { browser = await launchBrowser(); });
+ *   afterAll(async () => { await browser?.close(); });
+ *
+ *   it('pong loads', async () => {
+ *     const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'pong.html'));
+ *     await opened.page.waitForFunction(() => window.ricochet !== undefined);
+ *     const state = await opened.page.evaluate(() => window.ricochet!.state());
+ *     expect(opened.problems()).toEqual([]);   // no console error, page error, failed request
+ *     await opened.close();
+ *   });
+ *
+ * - `launchBrowser({ audio: true })` adds `--autoplay-policy=no-user-gesture-required --mute-audio`.
+ * - `openPage` makes a FRESH browser context per page (fresh localStorage), records console
+ *   errors, uncaught page errors, failed requests (network failures and HTTP status >= 400) and
+ *   any request to another origin (these are blocked, the site must not need the network).
+ *   Options: `viewport`, `deviceScaleFactor`, `initScript` (runs before any page script),
+ *   `reducedMotion`, `waitUntil`.
+ * - `problems()` returns human-readable lines; `expect(opened.problems()).toEqual([])` prints them.
+ */
+import { chromium, type Browser, type BrowserContext, type Page } from 'playwright-core';
+
+export type { Browser, BrowserContext, Page };
+
+export const CHROMIUM = '/usr/bin/chromium';
+
+/** The flags COMMON.md asks for: headless, no sandbox (root), no background network. */
+export const CHROMIUM_ARGS = [
+  '--headless',
+  '--no-sandbox',
+  '--disable-gpu',
+  '--disable-quic',
+  '--no-first-run',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+];
+
+export const AUDIO_ARGS = ['--autoplay-policy=no-user-gesture-required', '--mute-audio'];
+
+/** Starts Chromium with a fresh profile. Close it in afterAll. */
+export async function launchBrowser(options: { audio?: boolean } = {}): Promise<Browser> {
+  return chromium.launch({
+    executablePath: CHROMIUM,
+    headless: true,
+    args: [...CHROMIUM_ARGS, ...(options.audio ? AUDIO_ARGS : [])],
+  });
+}
+
+/** `page` resolved against a base URL ending in '/', e.g. pageUrl(inject('baseUrl'), 'pool.html'). */
+export function pageUrl(base: string, page: string): string {
+  return new URL(page, base).href;
+}
+
+export type OpenOptions = Readonly<{
+  viewport?: { width: number; height: number };
+  deviceScaleFactor?: number;
+  /** A function or script source run in the page before any of its scripts. */
+  initScript?: string | (() => void);
+  reducedMotion?: 'reduce' | 'no-preference';
+  waitUntil?: 'load' | 'domcontentloaded' | 'networkidle';
+}>;
+
+export type OpenedPage = {
+  page: Page;
+  context: BrowserContext;
+  consoleErrors: string[];
+  pageErrors: string[];
+  failedRequests: string[];
+  /** Requests to any origin other than the page's own (blocked). */
+  otherOrigins: string[];
+  /** Every problem above, one readable line each; [] when the page is clean. */
+  problems(): string[];
+  close(): Promise<void>;
+};
+
+/** Opens `url` in a fresh context, recording errors and failed or foreign requests. */
+export async function openPage(
+  browser: Browser,
+  url: string,
+  options: OpenOptions = {},
+): Promise<OpenedPage> {
+  const context = await browser.newContext({
+    viewport: options.viewport ?? { width: 1280, height: 720 },
+    deviceScaleFactor: options.deviceScaleFactor ?? 1,
+    reducedMotion: options.reducedMotion ?? 'no-preference',
+  });
+  if (options.initScript) await context.addInitScript(options.initScript);
+
+  const origin = new URL(url).origin;
+  const consoleErrors: string[] = [];
+  const pageErrors: string[] = [];
+  const failedRequests: string[] = [];
+  const otherOrigins: string[] = [];
+
+  await context.route(
+    (u) => u.protocol.startsWith('http') && u.origin !== origin,
+    async (route) => {
+      otherOrigins.push(route.request().url());
+      await route.abort('blockedbyclient');
+    },
+  );
+
+  const page = await context.newPage();
+  page.on('console', (msg) => {
+    if (msg.type() === 'error') {
+      const loc = msg.location();
+      consoleErrors.push(`${msg.text()}${loc.url ? ` (${loc.url}:${loc.lineNumber})` : ''}`);
+    }
+  });
+  page.on('pageerror', (err) => pageErrors.push(`${err.name}: ${err.message}`));
+  page.on('requestfailed', (req) => {
+    const u = req.url();
+    if (new URL(u).origin !== origin) return; // already listed in otherOrigins
+    failedRequests.push(`${req.method()} ${u}: ${req.failure()?.errorText ?? 'failed'}`);
+  });
+  page.on('response', (res) => {
+    if (res.status() >= 400)
+      failedRequests.push(`${res.request().method()} ${res.url()}: HTTP ${res.status()}`);
+  });
+
+  await page.goto(url, { waitUntil: options.waitUntil ?? 'load' });
+
+  return {
+    page,
+    context,
+    consoleErrors,
+    pageErrors,
+    failedRequests,
+    otherOrigins,
+    problems: () => [
+      ...consoleErrors.map((e) => `console error: ${e}`),
+      ...pageErrors.map((e) => `page error: ${e}`),
+      ...failedRequests.map((e) => `failed request: ${e}`),
+      ...otherOrigins.map((e) => `request to another origin: ${e}`),
+    ],
+    close: () => context.close(),
+  };
+}
+
+/** Waits until the page has installed `window.ricochet` (game pages do this on start-up). */
+export async function waitForHook(page: Page, timeout = 15_000): Promise<void> {
+  await page.waitForFunction(() => window.ricochet !== undefined, undefined, { timeout });
+}
+
+/** Waits for `n` animation frames in the page (lets the loop run). */
+export async function frames(page: Page, n = 2): Promise<void> {
+  await page.evaluate(
+    (count) =>
+      new Promise<void>((done) => {
+        let left = count;
+        const tick = (): void => {
+          if (--left <= 0) done();
+          else requestAnimationFrame(tick);
+        };
+        requestAnimationFrame(tick);
+      }),
+    n,
+  );
+}

@@ -1,0 +1,73 @@
+/**
+ * Every page loads cleanly from the server root AND from a deep sub-path of a static host
+ * (/some/class/ricochet/): no console error, no uncaught page error, no failed request (network
+ * failure or HTTP >= 400), no request to any other origin, and no error notice on screen.
+ */
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { frames, launchBrowser, openPage, pageUrl, type Browser } from './harness';
+
+export const PAGES = ['index.html', 'pong.html', 'pool.html', 'lab.html'] as const;
+
+let browser: Browser;
+beforeAll(async () => {
+  browser = await launchBrowser({ audio: true });
+});
+afterAll(async () => {
+  await browser?.close();
+});
+
+const bases = [
+  ['the server root', () => inject('baseUrl')],
+  ['the deep sub-path', () => inject('subpathUrl')],
+] as const;
+
+describe.each(bases)('served from %s', (_name, base) => {
+  it.each(PAGES)('%s loads with no errors, failed or foreign requests', async (name) => {
+    const url = pageUrl(base(), name);
+    const opened = await openPage(browser, url, { waitUntil: 'networkidle' });
+    try {
+      await frames(opened.page, 10); // let the page start its loop, load sounds and workers
+      expect(opened.page.url()).toBe(url);
+      await expect(opened.page.title()).resolves.toMatch(/Ricochet/);
+      const errorNotices = await opened.page
+        .locator('.notice[data-kind="error"]')
+        .allTextContents();
+      expect(errorNotices).toEqual([]);
+      expect(opened.problems()).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+});
+
+describe('the sub-path server', () => {
+  it('really is a sub-path: the root of that origin is not the site', async () => {
+    const sub = new URL(inject('subpathUrl'));
+    const res = await fetch(new URL('/index.html', sub.origin));
+    expect(res.status).toBe(404);
+  });
+});
+
+describe('the harness itself', () => {
+  it('notices console errors, page errors, 404s and requests to other origins', async () => {
+    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
+    try {
+      await opened.page.evaluate(async () => {
+        console.error('deliberate console error');
+        setTimeout(() => {
+          throw new Error('deliberate page error');
+        });
+        await fetch('./no-such-file.js').catch(() => undefined);
+        await fetch('http://203.0.113.9/tracker.js').catch(() => undefined);
+      });
+      await frames(opened.page, 3);
+      const problems = opened.problems().join('\n');
+      expect(problems).toMatch(/console error: deliberate console error/);
+      expect(problems).toMatch(/page error: Error: deliberate page error/);
+      expect(problems).toMatch(/no-such-file\.js: HTTP 404/);
+      expect(problems).toMatch(/another origin: http:\/\/203\.0\.113\.9\/tracker\.js/);
+    } finally {
+      await opened.close();
+    }
+  });
+});
