@@ -401,6 +401,7 @@ const CHORDS: readonly Readonly<{ root: string; tones: readonly string[] }>[] = 
 ];
 
 /** The tune: [note or '-' for a rest, length in eighths]; eight eighths per bar. */
+// prettier-ignore
 const MELODY: readonly (readonly [string, number])[] = [
   ['E5', 2], ['G5', 2], ['C6', 2], ['G5', 1], ['E5', 1], // C
   ['A5', 3], ['G5', 1], ['E5', 2], ['C5', 2], // Am
@@ -410,7 +411,7 @@ const MELODY: readonly (readonly [string, number])[] = [
   ['C6', 2], ['B5', 1], ['A5', 1], ['E5', 2], ['A5', 2], // Am
   ['A5', 2], ['G5', 1], ['F5', 1], ['C5', 2], ['F5', 2], // F
   ['D5', 2], ['G5', 2], ['B4', 2], ['D5', 1], ['-', 1], // G, back to the top
-]; // prettier-ignore
+];
 
 /** Renders the seamless music loop: bass, arpeggio, lead and drums over CHORDS. */
 export function renderMusic(): Float32Array {

@@ -36,7 +36,8 @@ export function encodeWav16(samples: ArrayLike<number>, sampleRate: number): Uin
     const raw = samples[i] ?? 0;
     const s = Number.isNaN(raw) ? 0 : Math.max(-1, Math.min(1, raw));
     // Symmetric scaling: −1 → −32767, 1 → 32767 (keeps 0 at 0 and avoids overflow).
-    view.setInt16(WAV_HEADER_BYTES + i * bytesPerSample, Math.round(s * 32767), true);
+    const level = Math.sign(s) * Math.round(Math.abs(s) * 32767); // round half away from 0
+    view.setInt16(WAV_HEADER_BYTES + i * bytesPerSample, level, true);
   }
   return bytes;
 }
