@@ -1,0 +1,277 @@
+/**
+ * Where each method is expected to fail, checked both ways: the naive methods really do fail
+ * there (so the debugger and the lab have something true to show), and `swept` does not.
+ */
+import { describe, expect, it } from 'vitest';
+import {
+  type Ball,
+  type Method,
+  type Segment,
+  advanceBall,
+  distanceToSegment,
+  length,
+  vec2,
+} from '../../src/physics';
+import '../matchers';
+
+const ball = (x: number, y: number, vx: number, vy: number, radius = 1): Ball => ({
+  position: vec2(x, y),
+  velocity: vec2(vx, vy),
+  radius,
+});
+
+/** Runs `steps` steps and returns every state (the start included). */
+function run(
+  start: Ball,
+  walls: readonly Segment[],
+  dt: number,
+  steps: number,
+  method: Method,
+  substeps = 4,
+) {
+  const states: Ball[] = [start];
+  let b = start;
+  for (let i = 0; i < steps; i++) {
+    b = advanceBall(b, walls, dt, { method, substeps, maxBounces: 256 }).ball;
+    states.push(b);
+  }
+  return states;
+}
+
+/** A paper wall: the zero-thickness segment x = 0, |y| ≤ 10. */
+const paper: Segment = { a: vec2(0, -10), b: vec2(0, 10) };
+
+/** True when the ball, fired at the paper wall from x < 0, ended up on the far side. */
+function tunnels(stepLength: number, phase: number, method: Method, substeps = 4): boolean {
+  // Start so that after k whole steps the centre sits at phase·stepLength before the wall's
+  // capture band, to try every alignment of steps with the wall.
+  const r = 1;
+  const x0 = -3 * stepLength - r - phase * stepLength;
+  const states = run(ball(x0, 0, stepLength, 0), [paper], 1, 8, method, substeps);
+  return states.some((s) => s.position.x > r);
+}
+
+describe('tunnelling: where one long step jumps a wall', () => {
+  const phases = Array.from({ length: 41 }, (_, i) => i / 40);
+
+  /** True when some step of a ball fired at the paper wall ends overlapping it. */
+  function detected(stepLength: number, phase: number): boolean {
+    const x0 = -3 * stepLength - 1 - phase * stepLength;
+    return Array.from({ length: 8 }, (_, k) => x0 + (k + 1) * stepLength).some(
+      (x) => Math.abs(x) <= 1,
+    );
+  }
+
+  it('overlap detection misses the wall entirely only once a step exceeds 2r + thickness', () => {
+    for (const L of [0.5, 1, 1.5, 1.99]) {
+      for (const p of phases) expect(detected(L, p)).toBe(true);
+    }
+    for (const L of [2.2, 3, 10]) expect(phases.some((p) => !detected(L, p))).toBe(true);
+  });
+
+  it('discrete never tunnels a paper wall while a step is shorter than r', () => {
+    for (const L of [0.25, 0.5, 0.99]) {
+      for (const p of phases) expect(tunnels(L, p, 'discrete')).toBe(false);
+    }
+  });
+
+  it('discrete and pushout tunnel a paper wall for some alignment once a step exceeds r', () => {
+    // Finding: the textbook bound is 2r + thickness, but with the approach check a step that ends
+    // with the centre past a zero-thickness wall's line sees the normal flip to the far side
+    // ("moving away"), so the ball is let through: for a paper wall the bound is r.
+    for (const method of ['discrete', 'pushout'] as const) {
+      for (const L of [1.2, 1.9, 2.2, 10, 1000]) {
+        expect(phases.some((p) => tunnels(L, p, method))).toBe(true);
+      }
+    }
+  });
+
+  it('substep ×4 tunnels once a sub-step exceeds r, not before', () => {
+    for (const p of phases) expect(tunnels(3.9, p, 'substep', 4)).toBe(false); // 0.975 per sub-step
+    expect(phases.some((p) => tunnels(4.8, p, 'substep', 4))).toBe(true); // 1.2 per sub-step
+  });
+
+  it('swept never tunnels, at step lengths from 1e-6 to 1e6 radii', () => {
+    for (const L of [1e-6, 1e-3, 1, 2.2, 1e3, 1e6]) {
+      for (const p of phases) expect(tunnels(L, p, 'swept')).toBe(false);
+    }
+  });
+});
+
+describe('sticking: a bounce without an approach check', () => {
+  /** The worksheet's bug: bounce (e = 0.5) whenever overlapping, approaching or not. */
+  function naiveStep(b: Ball, wall: Segment, dt: number): Ball {
+    const position = vec2(b.position.x + b.velocity.x * dt, b.position.y + b.velocity.y * dt);
+    const overlapping = distanceToSegment(position, wall) <= b.radius;
+    const velocity = overlapping ? vec2(b.velocity.x, -0.5 * b.velocity.y) : b.velocity;
+    return { position, velocity, radius: b.radius };
+  }
+  const floor: Segment = { a: vec2(-100, 0), b: vec2(100, 0) };
+
+  it('without the check the ball jitters inside the wall, flipping every step', () => {
+    // Enters 0.5 deep in one step and leaves at half the speed, so it is still inside after the
+    // next step and flips back in: stuck for good, shaking (with e = 1 and a constant speed a
+    // flat wall lets go after one step; a slower exit, a speed-up or a moving paddle sticks).
+    let b = ball(0, 1.1, 0, -12);
+    let flips = 0;
+    for (let i = 0; i < 20; i++) {
+      const next = naiveStep(b, floor, 0.05);
+      if (Math.sign(next.velocity.y) !== Math.sign(b.velocity.y)) flips++;
+      b = next;
+    }
+    expect(flips).toBeGreaterThan(10);
+    expect(b.position.y).toBeLessThan(1); // still stuck in the wall
+  });
+
+  it('with the approach check (every method) it bounces once and leaves', () => {
+    for (const method of ['discrete', 'pushout', 'substep', 'swept'] as const) {
+      let b = ball(0, 1.1, 0, -12);
+      for (let i = 0; i < 20; i++) {
+        b = advanceBall(b, [floor], 0.05, { method, restitution: 0.5 }).ball;
+      }
+      expect(b.position.y).toBeGreaterThan(1);
+      expect(b.velocity.y).toBeCloseTo(6, 9);
+    }
+  });
+});
+
+describe('an acute wedge (10°): the ball driven into the apex', () => {
+  const half = (5 * Math.PI) / 180;
+  const wedge: Segment[] = [
+    { a: vec2(0, 0), b: vec2(50 * Math.cos(half), 50 * Math.sin(half)) },
+    { a: vec2(0, 0), b: vec2(50 * Math.cos(half), -50 * Math.sin(half)) },
+  ];
+  const start = ball(40, 0.3, -30, 0, 0.5);
+
+  it('discrete ends steps deep inside the walls (penetration over half a radius)', () => {
+    const states = run(start, wedge, 1 / 30, 200, 'discrete');
+    const depth = Math.max(
+      ...states.map((s) => Math.max(...wedge.map((w) => 0.5 - distanceToSegment(s.position, w)))),
+    );
+    expect(depth).toBeGreaterThan(0.25);
+  });
+
+  it('swept never overlaps either wall and comes back out of the wedge', () => {
+    const states = run(start, wedge, 1 / 30, 200, 'swept');
+    for (const s of states) {
+      for (const w of wedge) expect(distanceToSegment(s.position, w)).toBeGreaterThan(0.5 - 1e-9);
+      expect(length(s.velocity)).toBeCloseTo(30, 9);
+    }
+    expect(states.at(-1)!.velocity.x).toBeGreaterThan(0); // turned around
+  });
+});
+
+describe('grazing hits at a wall end', () => {
+  const wall: Segment = { a: vec2(0, 0), b: vec2(5, 0) };
+
+  it('swept catches a graze on the round end and bounces along the end normal', () => {
+    // comes at end a = (0, 0) at height 0.8 < r = 1: touches the cap when the centre is at x = −0.6
+    const { ball: after, hits } = advanceBall(ball(-3, 0.8, 10, 0), [wall], 0.5, {
+      method: 'swept',
+    });
+    expect(hits).toHaveLength(1);
+    expect(hits[0]!.normal).toBeVec(-0.6, 0.8);
+    expect(length(after.velocity)).toBeCloseTo(10, 12);
+    expect(after.velocity.y).toBeGreaterThan(0);
+  });
+
+  it('discrete with a long step misses the same graze entirely', () => {
+    const { ball: after, hits } = advanceBall(ball(-3, 0.8, 10, 0), [wall], 0.5, {
+      method: 'discrete',
+    });
+    expect(hits).toHaveLength(0);
+    expect(after.velocity).toBeVec(10, 0);
+  });
+});
+
+describe('a ball starting inside a wall', () => {
+  const floor: Segment = { a: vec2(-10, 0), b: vec2(10, 0) };
+
+  it('swept: approaching, it bounces at once; leaving, it is let go', () => {
+    const into = advanceBall(ball(0, 0.3, 1, -2), [floor], 0.1, { method: 'swept' });
+    expect(into.hits[0]!.t).toBe(0);
+    expect(into.ball.velocity).toBeVec(1, 2);
+    const out = advanceBall(ball(0, 0.3, 1, 2), [floor], 0.1, { method: 'swept' });
+    expect(out.hits).toHaveLength(0);
+    expect(out.ball.position).toBeVec(0.1, 0.5);
+  });
+
+  it('pushout moves it out to just touching; discrete leaves it inside', () => {
+    const p = advanceBall(ball(0, 0.3, 0, -1), [floor], 0.1, { method: 'pushout' });
+    expect(p.ball.position.y).toBeCloseTo(1, 12);
+    const d = advanceBall(ball(0, 0.3, 0, -1), [floor], 0.1, { method: 'discrete' });
+    expect(d.ball.position.y).toBeCloseTo(0.2, 12);
+  });
+});
+
+describe('walls meeting at a shared end point: no ghost bumps', () => {
+  // A floor made of two collinear pieces meeting at x = 0.
+  const floor: Segment[] = [
+    { a: vec2(-20, 0), b: vec2(0, 0) },
+    { a: vec2(0, 0), b: vec2(20, 0) },
+  ];
+
+  it('swept: a bounce right at the seam has the flat normal', () => {
+    const { hits, ball: after } = advanceBall(ball(-1, 2, 1, -1), floor, 2, { method: 'swept' });
+    expect(hits).toHaveLength(1);
+    expect(hits[0]!.normal).toBeVec(0, 1);
+    expect(after.velocity).toBeVec(1, 1);
+  });
+
+  it('swept: a ball skimming along the floor crosses the seam without a sideways kick', () => {
+    const states = run(ball(-10, 1, 7, -0.001), floor, 1 / 60, 180, 'swept');
+    for (const s of states) {
+      expect(s.velocity.x).toBeCloseTo(7, 12);
+      expect(Math.abs(s.velocity.y)).toBeCloseTo(0.001, 12);
+    }
+  });
+
+  it('discrete and pushout: a ball landing deep just past the seam gets a ghost bump', () => {
+    // One step lands the centre at (0.05, 0.85): the first piece's closest point is its end (0, 0),
+    // so its contact normal tilts by 3.4° and the bounce kicks the ball sideways. Swept touches at
+    // y = 1 before sinking in, where the seam's end normal is straight up.
+    for (const method of ['discrete', 'pushout'] as const) {
+      const { ball: after } = advanceBall(ball(0, 1.05, 3, -12), floor, 1 / 60, { method });
+      expect(Math.abs(after.velocity.x - 3)).toBeGreaterThan(0.5);
+    }
+    const { ball: swept } = advanceBall(ball(0, 1.05, 3, -12), floor, 1 / 60, { method: 'swept' });
+    expect(swept.velocity).toBeVec(3, 12);
+  });
+});
+
+describe('timesteps and speeds at the extremes (swept against the exact answer)', () => {
+  // A ball in the box |x| ≤ 10, |y| ≤ 5 with r = 1: each axis is a triangle wave ("unfolding").
+  const box: Segment[] = [
+    { a: vec2(-10, -5), b: vec2(10, -5) },
+    { a: vec2(10, -5), b: vec2(10, 5) },
+    { a: vec2(10, 5), b: vec2(-10, 5) },
+    { a: vec2(-10, 5), b: vec2(-10, -5) },
+  ];
+  const fold = (x0: number, v: number, t: number, half: number) => {
+    const span = 2 * half;
+    const u = (((x0 + half + v * t) % (2 * span)) + 2 * span) % (2 * span);
+    return (u <= span ? u : 2 * span - u) - half;
+  };
+  const cases = [
+    { speed: 1e-6, dt: 1e-9, steps: 1000 },
+    { speed: 1, dt: 1e-6, steps: 1000 },
+    { speed: 3, dt: 10, steps: 10 },
+    { speed: 1e3, dt: 1 / 60, steps: 600 },
+    { speed: 1e6, dt: 1 / 60, steps: 20 },
+  ];
+  for (const { speed, dt, steps } of cases) {
+    it(`speed ${speed}, dt ${dt}: matches the exact path`, () => {
+      const v = vec2(speed * 0.8, speed * 0.6);
+      let b = ball(0.3, -0.2, v.x, v.y);
+      for (let i = 0; i < steps; i++) {
+        b = advanceBall(b, box, dt, { method: 'swept', maxBounces: 100000 }).ball;
+      }
+      const T = dt * steps;
+      const pathLength = speed * T;
+      const tol = 1e-9 * Math.max(1, pathLength);
+      expect(Math.abs(b.position.x - fold(0.3, v.x, T, 9))).toBeLessThan(tol);
+      expect(Math.abs(b.position.y - fold(-0.2, v.y, T, 4))).toBeLessThan(tol);
+      expect(length(b.velocity)).toBeCloseTo(speed, 6);
+    });
+  }
+});
