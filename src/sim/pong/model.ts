@@ -1,0 +1,42 @@
+/**
+ * What the Pong scene models, declared in one place (DESIGN.md, "Model no more than a scene
+ * needs"); the page's model panel shows exactly this.
+ */
+import { BUG_INFO, BUG_NAMES, type PongConfig, hasBugs } from './config';
+
+export type PongModel = Readonly<{
+  scene: 'pong';
+  shapes: readonly string[];
+  /** The collision method in use now (it changes with the classic-bug switches). */
+  method: string;
+  effects: readonly string[];
+  notModelled: readonly string[];
+  units: string;
+}>;
+
+/** The scene's model under `config`. */
+export function describePongModel(config: PongConfig): PongModel {
+  const bugs = BUG_NAMES.filter((name) => config.bugs[name]).map((name) => BUG_INFO[name].label);
+  return {
+    scene: 'pong',
+    shapes: [
+      `one circle: the ball (r = ${config.ballRadius})`,
+      'two segment walls: the top and bottom boundaries (axis-aligned)',
+      `two axis-aligned boxes: the paddles (${config.paddleWidth} × ${config.paddleHeight}), moved by the players`,
+    ],
+    method: hasBugs(config)
+      ? `discrete (the worksheet's check) with classic bugs on: ${bugs.join(', ')}`
+      : 'swept: earliest time of impact over sweepCircleSegment (walls) and sweepCircleAabb ' +
+        "(paddles, in each paddle's moving frame), move there, bounce, repeat — never tunnels",
+    effects: [
+      'wall bounce: vf = vi + 2·proj(−vi, n), restitution 1',
+      `paddle return angle set by where the ball meets the paddle (up to ±${Math.round(
+        (config.maxBounceAngle * 180) / Math.PI,
+      )}°)`,
+      `speed-up of ${config.speedUpPerHit} per paddle hit, capped at ${config.maxSpeed}`,
+      `serve from the side that lost the point after a ${config.countdown} s countdown; first to ${config.targetScore}`,
+    ],
+    notModelled: ['friction', 'rotation and spin', 'mass', 'solver iterations', 'air drag'],
+    units: 'world units, y up (like Unity), field centred on the origin; time in seconds',
+  };
+}
