@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import type { Method } from '../../../src/physics';
+import '../../matchers';
 import {
   type PoolBall,
   type PoolContact,
@@ -14,6 +15,7 @@ import {
 } from '../../../src/sim/pool/poolScene';
 import { POOL_PHYSICS } from '../../../src/sim/pool/model';
 import { buildTable, insideArea } from '../../../src/sim/pool/table';
+import { aimPreview } from '../../../src/sim/pool/aim';
 
 const R = 0.028575;
 
@@ -298,5 +300,26 @@ describe('purity', () => {
       return JSON.stringify(s.balls);
     };
     expect(run()).toBe(run());
+  });
+});
+
+describe('ghost-ball aim', () => {
+  it('straight at the apex: the ghost touches ball 1 and the object ball goes straight on', () => {
+    const s = rackBreak();
+    const cue = ball(s, 0).position;
+    const apex = ball(s, 1).position;
+    const aim = aimPreview(s, { x: apex.x - cue.x, y: apex.y - cue.y });
+    expect(aim?.ballId).toBe(1);
+    expect(aim && Math.hypot(aim.ghost.x - apex.x, aim.ghost.y - apex.y)).toBeCloseTo(2 * R, 9);
+    // A full hit: the object ball leaves along the line of centres, the aim itself.
+    const len = Math.hypot(apex.x - cue.x, apex.y - cue.y);
+    expect(aim?.objectDirection).toBeVec((apex.x - cue.x) / len, (apex.y - cue.y) / len, 1e-9);
+  });
+  it('toward an empty cushion: the ghost stops one radius from it and reflects', () => {
+    const s = rackBreak();
+    const aim = aimPreview(s, { x: 0, y: 1 });
+    expect(aim?.ballId).toBeNull();
+    expect(aim?.ghost.y).toBeCloseTo(0.635 - R, 9);
+    expect(aim?.cueDirection).toBeVec(0, -1, 1e-9);
   });
 });
