@@ -24,7 +24,7 @@
  *   errors, uncaught page errors, failed requests (network failures and HTTP status >= 400) and
  *   any request to another origin (these are blocked, the site must not need the network).
  *   Options: `viewport`, `deviceScaleFactor`, `initScript` (runs before any page script),
- *   `reducedMotion`, `waitUntil`.
+ *   `reducedMotion`, `waitUntil`, `bypassCSP`.
  * - `problems()` returns human-readable lines; `expect(opened.problems()).toEqual([])` prints them.
  */
 import { chromium, type Browser, type BrowserContext, type Page } from 'playwright-core';
@@ -68,6 +68,8 @@ export type OpenOptions = Readonly<{
   initScript?: string | (() => void);
   reducedMotion?: 'reduce' | 'no-preference';
   waitUntil?: 'load' | 'domcontentloaded' | 'networkidle';
+  /** Ignore the pages' Content-Security-Policy (only for tests that inject code). */
+  bypassCSP?: boolean;
 }>;
 
 export type OpenedPage = {
@@ -93,6 +95,7 @@ export async function openPage(
     viewport: options.viewport ?? { width: 1280, height: 720 },
     deviceScaleFactor: options.deviceScaleFactor ?? 1,
     reducedMotion: options.reducedMotion ?? 'no-preference',
+    bypassCSP: options.bypassCSP ?? false,
   });
   if (options.initScript) await context.addInitScript(options.initScript);
 

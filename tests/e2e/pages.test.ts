@@ -3,6 +3,8 @@
  * (/some/class/ricochet/): no console error, no uncaught page error, no failed request (network
  * failure or HTTP >= 400), no request to any other origin, and no error notice on screen.
  */
+import { readFile } from 'node:fs/promises';
+import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { frames, launchBrowser, openPage, pageUrl, type Browser } from './harness';
 
@@ -40,6 +42,38 @@ describe.each(bases)('served from %s', (_name, base) => {
   });
 });
 
+describe('Content-Security-Policy', () => {
+  it.each(PAGES)('built %s has a strict CSP and no inline script', async (name) => {
+    const html = await readFile(join(inject('distDir'), name), 'utf8');
+    const meta = /<meta\s+http-equiv="Content-Security-Policy"\s+content="([^"]+)"/i.exec(html);
+    expect(meta, 'CSP <meta> tag').not.toBeNull();
+    const csp = meta![1]!;
+    expect(csp).toMatch(/script-src 'self'(;|$)/);
+    expect(csp).toMatch(/default-src 'self'/);
+    expect(csp).not.toMatch(/unsafe-eval/);
+    expect(csp).toMatch(/object-src 'none'/);
+    // Every <script> has a src: no inline code (the CSP would block it anyway).
+    for (const tag of html.match(/<script\b[^>]*>/gi) ?? []) expect(tag).toMatch(/\ssrc=/);
+  });
+
+  it('blocks what it should: an injected inline script does not run and is reported', async () => {
+    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
+    try {
+      const ran = await opened.page.evaluate(async () => {
+        const s = document.createElement('script');
+        s.textContent = 'window.__inlineRan = true';
+        document.body.append(s);
+        await new Promise((r) => setTimeout(r, 50));
+        return (window as unknown as { __inlineRan?: boolean }).__inlineRan === true;
+      });
+      expect(ran).toBe(false);
+      expect(opened.consoleErrors.join('\n')).toMatch(/Content Security Policy/);
+    } finally {
+      await opened.close();
+    }
+  });
+});
+
 describe('the sub-path server', () => {
   it('really is a sub-path: the root of that origin is not the site', async () => {
     const sub = new URL(inject('subpathUrl'));
@@ -50,7 +84,10 @@ describe('the sub-path server', () => {
 
 describe('the harness itself', () => {
   it('notices console errors, page errors, 404s and requests to other origins', async () => {
-    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
+    // bypassCSP: the site's CSP would refuse the foreign fetch before the network sees it.
+    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'), {
+      bypassCSP: true,
+    });
     try {
       await opened.page.evaluate(async () => {
         console.error('deliberate console error');
