@@ -1,0 +1,284 @@
+/**
+ * The sound layer in real Chromium: the generated WAVs are served, load and decode through
+ * howler in `HowlerSoundBank`, from the server root and from a deep sub-path; the bank waits for
+ * the browser's audio unlock; a missing file or a browser without audio gives 'off' with a reason
+ * and never an error.
+ *
+ * src/audio is bundled on its own (an IIFE exposing `RicochetAudio`) and added to a page of the
+ * built site, so this checks the bank itself, independent of any page's wiring. The page context
+ * bypasses the site's CSP only so that the test bundle can be injected.
+ */
+import { resolve } from 'node:path';
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { build } from 'vite';
+import { MUSIC_NAME, SOUND_NAMES } from '../../src/audio/soundBank';
+import { launchBrowser, pageUrl, type Browser, type Page } from './harness';
+
+const root = resolve(import.meta.dirname, '..', '..');
+const WAVS = [...SOUND_NAMES, MUSIC_NAME].map((n) => `${n}.wav`);
+
+type BankView = { status: string; reason: string | undefined };
+
+declare global {
+  interface Window {
+    RicochetAudio: typeof import('../../src/audio/index');
+    testBank: import('../../src/audio/index').SoundBank;
+  }
+}
+
+/** Bundles src/audio/index.ts (with howler) into one classic script. */
+async function bundleAudio(): Promise<string> {
+  const result = await build({
+    configFile: false,
+    root,
+    base: './',
+    logLevel: 'warn',
+    build: {
+      write: false,
+      minify: false,
+      lib: {
+        entry: resolve(root, 'src/audio/index.ts'),
+        formats: ['iife'],
+        name: 'RicochetAudio',
+        fileName: () => 'audio.js',
+      },
+    },
+  });
+  const outputs = Array.isArray(result) ? result : [result];
+  for (const out of outputs) {
+    if ('output' in out) {
+      for (const file of out.output) {
+        // Init scripts may run wrapped in a function, so publish the IIFE's global explicitly.
+        if (file.type === 'chunk') return `${file.code}\n;window.RicochetAudio = RicochetAudio;`;
+      }
+    }
+  }
+  throw new Error('vite produced no chunk for src/audio');
+}
+
+let bundle: string;
+let audioBrowser: Browser;
+let lockedBrowser: Browser;
+
+beforeAll(async () => {
+  bundle = await bundleAudio();
+  audioBrowser = await launchBrowser({ audio: true });
+  lockedBrowser = await launchBrowser(); // Chromium's normal autoplay policy: audio needs a gesture
+});
+afterAll(async () => {
+  await audioBrowser?.close();
+  await lockedBrowser?.close();
+});
+
+type Opened = {
+  page: Page;
+  errors: string[];
+  wavResponses: Map<string, number>;
+  close(): Promise<void>;
+};
+
+/**
+ * Opens a page of the built site with the audio bundle loaded (as an init script, before any
+ * page script), recording errors and WAV responses. `extraInit` runs before the bundle.
+ */
+async function openWithAudio(
+  browser: Browser,
+  url: string,
+  extraInit?: () => void,
+  afterBundle?: () => void,
+): Promise<Opened> {
+  const context = await browser.newContext({ bypassCSP: true });
+  if (extraInit) await context.addInitScript(extraInit);
+  await context.addInitScript({ content: bundle });
+  if (afterBundle) await context.addInitScript(afterBundle);
+  const page = await context.newPage();
+  const errors: string[] = [];
+  const wavResponses = new Map<string, number>();
+  page.on('pageerror', (e) => errors.push(`page error: ${e.message}`));
+  page.on('console', (m) => {
+    if (m.type() === 'error') errors.push(`console error: ${m.text()}`);
+  });
+  page.on('response', (r) => {
+    const name = new URL(r.url()).pathname.split('/').pop() ?? '';
+    if (name.endsWith('.wav')) wavResponses.set(name, r.status());
+  });
+  await page.goto(url);
+  return { page, errors, wavResponses, close: () => context.close() };
+}
+
+/** Creates `window.testBank` in the page with the given base URL (undefined = the default). */
+async function createBank(page: Page, baseUrl?: string): Promise<void> {
+  await page.evaluate((base) => {
+    window.testBank = window.RicochetAudio.createSoundBank(
+      { muted: false, volume: 0.5, music: true },
+      base === undefined ? {} : { baseUrl: base },
+    );
+  }, baseUrl);
+}
+
+async function waitForStatus(page: Page, status: string): Promise<BankView> {
+  await page.waitForFunction((s) => window.testBank.status === s, status, { timeout: 20_000 });
+  return page.evaluate(() => ({ status: window.testBank.status, reason: window.testBank.reason }));
+}
+
+const bases = [
+  ['the server root', () => inject('baseUrl')],
+  ['the deep sub-path', () => inject('subpathUrl')],
+] as const;
+
+describe.each(bases)('served from %s', (_name, base) => {
+  it("loads and decodes every WAV through howler and becomes 'ready' with music playing", async () => {
+    const opened = await openWithAudio(audioBrowser, pageUrl(base(), 'index.html'));
+    try {
+      await createBank(opened.page); // the default folder: relative to the page
+      expect(await waitForStatus(opened.page, 'ready')).toEqual({
+        status: 'ready',
+        reason: undefined,
+      });
+      expect(Object.fromEntries(opened.wavResponses)).toEqual(
+        Object.fromEntries(WAVS.map((w) => [w, 200])),
+      );
+      const audio = await opened.page.evaluate(() => {
+        for (const name of [
+          'paddle',
+          'wall',
+          'score',
+          'win',
+          'cue',
+          'ball',
+          'cushion',
+          'pocket',
+        ] as const) {
+          window.testBank.play(name, { volume: 0.5, rate: 1.2, pan: 0.3 });
+        }
+        const howler = (
+          window as unknown as {
+            Howler: {
+              ctx: AudioContext;
+              usingWebAudio: boolean;
+              _howls: { _src: string; playing(): boolean; duration(): number }[];
+            };
+          }
+        ).Howler;
+        const durations = Object.fromEntries(
+          howler._howls.map((h) => [h._src.split('/').pop(), Math.round(h.duration() * 100) / 100]),
+        );
+        const music = howler._howls.find((h) => h._src.endsWith('music.wav'));
+        return {
+          webAudio: howler.usingWebAudio,
+          context: howler.ctx.state,
+          durations,
+          musicPlaying: music?.playing() ?? false,
+          paddlePlaying:
+            howler._howls.find((h) => h._src.endsWith('paddle.wav'))?.playing() ?? false,
+        };
+      });
+      expect(audio.webAudio).toBe(true);
+      expect(audio.context).toBe('running');
+      expect(audio.musicPlaying).toBe(true);
+      expect(audio.paddlePlaying).toBe(true);
+      // Decoded lengths match the generated files (music 302400 samples at 22050 Hz = 13.71 s).
+      expect(audio.durations['music.wav']).toBeCloseTo(13.71, 1);
+      for (const wav of WAVS) expect(audio.durations[wav], wav).toBeGreaterThan(0.02);
+      // Switching music off pauses the loop.
+      const musicAfterOff = await opened.page.evaluate(() => {
+        window.testBank.setMusic(false);
+        const howler = (
+          window as unknown as { Howler: { _howls: { _src: string; playing(): boolean }[] } }
+        ).Howler;
+        return howler._howls.find((h) => h._src.endsWith('music.wav'))?.playing();
+      });
+      expect(musicAfterOff).toBe(false);
+      expect(opened.errors).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+});
+
+describe('when something goes wrong', () => {
+  it("a missing sound folder gives 'off' with a reason naming the file; play does not throw", async () => {
+    const opened = await openWithAudio(audioBrowser, pageUrl(inject('baseUrl'), 'index.html'));
+    try {
+      await createBank(opened.page, 'no-such-folder/');
+      const view = await waitForStatus(opened.page, 'off');
+      expect(view.reason).toMatch(/^sound off: \w+\.wav failed to load \(.+\)$/);
+      await opened.page.evaluate(() => window.testBank.play('paddle', { volume: 1 }));
+      expect(opened.errors.filter((e) => !/404|Failed to load resource/.test(e))).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+
+  it("without a user gesture it is 'locked' with a reason, and a click unlocks it", async () => {
+    // Playwright's page.evaluate counts as a user gesture in Chromium, so the bank is created by
+    // the page itself at load, and its status history is read only afterwards.
+    const opened = await openWithAudio(
+      lockedBrowser,
+      pageUrl(inject('baseUrl'), 'index.html'),
+      undefined,
+      () => {
+        const w = window as unknown as Record<string, unknown>;
+        document.addEventListener('DOMContentLoaded', () => {
+          const bank = window.RicochetAudio.createSoundBank({
+            muted: false,
+            volume: 0.5,
+            music: true,
+          });
+          const log: string[] = [bank.status];
+          bank.onStatus((s) => log.push(s));
+          w.statusLog = log;
+          w.activatedAtStart = navigator.userActivation?.hasBeenActive ?? null;
+          window.testBank = bank;
+        });
+      },
+    );
+    try {
+      const locked = await waitForStatus(opened.page, 'locked');
+      expect(locked.reason).toBe('sound starts after a click, tap or key press');
+      expect(
+        await opened.page.evaluate(
+          () => (window as unknown as { activatedAtStart: unknown }).activatedAtStart,
+        ),
+      ).toBe(false);
+      await opened.page.evaluate(() => window.testBank.play('paddle')); // ignored while locked
+      await opened.page.mouse.click(10, 10);
+      expect(await waitForStatus(opened.page, 'ready')).toEqual({
+        status: 'ready',
+        reason: undefined,
+      });
+      const log = await opened.page.evaluate(
+        () => (window as unknown as { statusLog: string[] }).statusLog,
+      );
+      expect(log[0]).toBe('locked');
+      expect(log.at(-1)).toBe('ready');
+      // "The AudioContext was not allowed to start" is Chromium's warning, not an error.
+      expect(opened.errors).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+
+  it('a browser without Web Audio or HTML5 audio gets the silent bank, off with a reason', async () => {
+    const opened = await openWithAudio(
+      audioBrowser,
+      pageUrl(inject('baseUrl'), 'index.html'),
+      () => {
+        const w = window as unknown as Record<string, unknown>;
+        delete w.AudioContext;
+        delete w.webkitAudioContext;
+        delete w.Audio;
+      },
+    );
+    try {
+      await createBank(opened.page);
+      const view = await waitForStatus(opened.page, 'off');
+      expect(view.reason).toBe('sound off: this browser has no Web Audio or HTML5 audio');
+      await opened.page.evaluate(() => window.testBank.play('win'));
+      expect(opened.wavResponses.size).toBe(0);
+      expect(opened.errors).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+});
