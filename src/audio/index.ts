@@ -1,5 +1,5 @@
 /**
- * The audio layer: pages import from here (usage: /work/notes/audio-notes.md).
+ * The audio layer: pages import from here.
  *
  *   const sound = createSoundBank({ muted, volume, music });   // never throws
  *   sound.onStatus((status, reason) => ...);                  // show `reason` when 'off'
