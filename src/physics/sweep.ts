@@ -99,8 +99,8 @@ export function sweepCircleSegment(c: Circle, motion: Vec2, s: Segment): Hit | n
     const uy = dy / len;
     const s0 = ux * (py - ay) - uy * (px - ax);
     const sm = ux * my - uy * mx;
+    const side = s0 > 0 ? 1 : -1;
     if (Math.abs(s0) > r) {
-      const side = s0 > 0 ? 1 : -1;
       if (sm * side < 0) {
         let t = (side * r - s0) / sm;
         if (t <= 1) {
@@ -116,6 +116,19 @@ export function sweepCircleSegment(c: Circle, motion: Vec2, s: Segment): Hit | n
             };
           }
         }
+      }
+    } else {
+      // Within r of the line although the closest-point test above found the ball just out of
+      // reach: the two roundings disagree at the boundary. Over the interior that is a touch
+      // now; taking it as one keeps a ball wedged in a corner from slipping through.
+      const u0 = ((px - ax) * dx + (py - ay) * dy) / dd;
+      if (u0 >= 0 && u0 <= 1) {
+        if (sm * side >= 0) return null; // leaving or sliding: the distance cannot shrink
+        return {
+          t: 0,
+          point: { x: ax + u0 * dx, y: ay + u0 * dy },
+          normal: { x: -side * uy, y: side * ux },
+        };
       }
     }
   }

@@ -104,6 +104,24 @@ describe('sweepCircleSegment (a capsule; Ericson §5.3.7)', () => {
     expect(hit!.normal).toBeVec(-1, 0);
   });
 
+  it('regression: a ball touching a wall to within rounding is hit at once, not let through', () => {
+    // Found by fuzzing a triangular table: a ball driven into a 60° corner bounced off one wall
+    // and headed straight into the other, which it touched at distance r + 5e−17 by the
+    // closest-point test but r − 1e−17 by the line's signed distance. Neither branch claimed the
+    // touch and the sweep said "no hit", so the ball sank 1e−7 into the wall. Now the interior
+    // branch takes a touch over the interior as t = 0.
+    const pts = [vec2(5, 0), vec2(-2.499999999999999, 4.330127018922194)];
+    const wall = { a: pts[0]!, b: pts[1]! };
+    const hit = sweepCircleSegment(
+      { center: vec2(4.9, 0), radius: 0.05 },
+      vec2(0.1463322614648004, 0.2534549116434876),
+      wall,
+    );
+    expect(hit).not.toBeNull();
+    expect(hit!.t).toBe(0);
+    expect(hit!.normal).toBeVec(-0.5, -Math.sqrt(3) / 2);
+  });
+
   it('the hit normal always opposes the motion (Excalibur-style convention pin)', () => {
     const hit = sweepCircleSegment(ball(1, 5), vec2(3, -9), floor)!;
     expect(dot(vec2(3, -9), hit.normal)).toBeLessThan(0);
