@@ -25,6 +25,10 @@ export type RicochetHook = {
   screenToWorld(p: HookPoint): HookPoint;
   /** Optional: the storage key of this page's saved settings (for reliability tests). */
   readonly settingsKey?: string;
+  /** Optional (set by hookForLoop): fixed steps run so far, live. */
+  readonly ticks?: number;
+  /** Optional (set by hookForLoop): the fixed step in seconds. */
+  readonly dt?: number;
 };
 
 declare global {
@@ -43,7 +47,10 @@ export type HookParts = Readonly<{
   extra?: Record<string, unknown>;
 }>;
 
-/** Builds a hook whose pause state and stepping are the loop's own (`paused` stays live). */
+/**
+ * Builds a hook whose pause state and stepping are the loop's own (`paused` and `ticks` stay
+ * live). The reliability e2e tests rely on `ticks` to see that the loop runs.
+ */
 export function hookForLoop(loop: Loop, parts: HookParts): RicochetHook {
   const hook: RicochetHook = {
     ...(parts.extra ?? {}),
@@ -51,6 +58,10 @@ export function hookForLoop(loop: Loop, parts: HookParts): RicochetHook {
     get paused() {
       return loop.paused;
     },
+    get ticks() {
+      return loop.ticks;
+    },
+    dt: loop.dt,
     pause: () => loop.pause('user'),
     resume: () => loop.resume(),
     step: (n = 1) => loop.step(n),
