@@ -11,3 +11,11 @@ export * from './soundBank';
 export { SilentSoundBank, type RecordedPlay } from './silentSoundBank';
 export { HowlerSoundBank, type HowlerDeps, type HowlHandle } from './howlerSoundBank';
 export { createSoundBank, audioUnavailableReason } from './createSoundBank';
+export {
+  pongEventSound,
+  poolEventSound,
+  playCues,
+  type SoundCue,
+  type PongSoundField,
+  type PoolSoundTable,
+} from './sceneSounds';
