@@ -1,0 +1,339 @@
+/**
+ * Runs a grid of experiments (scene × method × speed × dt) and measures each case: first one
+ * run with every metric recorded, then the cost — a warm-up run, then the median of `repeats`
+ * timed repeats (each long enough to be above the timer's resolution). Shared by the bench
+ * (node) and the lab page's worker; time comes from an injected `now()` in milliseconds.
+ */
+import type { Ball } from '../physics/index';
+import { classifyFailure, MetricsRecorder, type CaseMetrics, type Failure } from './metrics';
+import { methodSpec, type MethodName } from './methods';
+import { solveReference, type Reference } from './reference';
+import { buildScene, type LabScene, type SceneId } from './scenes';
+
+export type GridPlan = Readonly<{
+  scenes: readonly SceneId[];
+  methods: readonly MethodName[];
+  /** Speeds of the (fastest) ball, in radii per second. */
+  speeds: readonly number[];
+  /** Time steps, in seconds. */
+  dts: readonly number[];
+  /** Timed repeats per case (the median is reported). */
+  repeats: number;
+  /** Each timed repeat runs the case as many times as it takes to last at least this long. */
+  minRepeatMs: number;
+  /** Scales every scene's simulated duration (the quick grid runs shorter scenes). */
+  durationScale?: number;
+}>;
+
+export type Row = Readonly<{
+  scene: SceneId;
+  method: MethodName;
+  speed: number;
+  dt: number;
+  nsPerSimSecond: number;
+  positionError: number;
+  tunnels: number;
+  escapes: number;
+  maxPenetration: number;
+  energyDrift: number;
+  sticks: number;
+  angleError: number;
+  contacts: number;
+  bounces: number;
+  pathLength: number;
+  steps: number;
+  failure: Failure | 'error';
+  /** Method counters (auto: discreteSteps, sweptSteps). */
+  stats: Readonly<Record<string, number>>;
+  /** The balls just before the first failing step, so the case can be opened at that moment. */
+  failureBalls: readonly Ball[] | null;
+  failureStep: number | null;
+  /**
+   * How ill-conditioned the case is: the exact solution started 1e-12 radii away ends up
+   * `sensitivity` × 1e-12 radii away (max over the step times). Where this is huge (a chaotic
+   * break) no method can track the reference beyond round-off × sensitivity.
+   */
+  sensitivity: number;
+  /** Set when the method threw: the message. */
+  error?: string;
+}>;
+
+export type Progress = Readonly<{ done: number; total: number; row: Row }>;
+
+export type RunOptions = Readonly<{
+  /** Milliseconds from a monotonic clock (performance.now in node and in the worker). */
+  now: () => number;
+  onProgress?: (p: Progress) => void;
+  signal?: AbortSignal;
+  /** Lets pending messages (a cancel) in; called between cases every ~50 ms. */
+  yieldToEvents?: () => Promise<void>;
+}>;
+
+export type GridResult = Readonly<{ rows: Row[]; cancelled: boolean }>;
+
+/** The cases of a plan, in order: scene, speed, dt, method (so a reference is reused). */
+export function planCases(
+  plan: GridPlan,
+): { scene: SceneId; speed: number; dt: number; method: MethodName }[] {
+  const out: { scene: SceneId; speed: number; dt: number; method: MethodName }[] = [];
+  for (const scene of plan.scenes)
+    for (const speed of plan.speeds)
+      for (const dt of plan.dts)
+        for (const method of plan.methods) out.push({ scene, speed, dt, method });
+  return out;
+}
+
+function median(xs: number[]): number {
+  const s = xs.slice().sort((a, b) => a - b);
+  const m = s.length >> 1;
+  return s.length % 2 ? s[m]! : (s[m - 1]! + s[m]!) / 2;
+}
+
+/** Milliseconds taken by `steps` steps of dt (creation and disposal not counted). */
+function timeOnce(
+  method: MethodName,
+  scene: LabScene,
+  dt: number,
+  steps: number,
+  now: () => number,
+): number {
+  const sim = methodSpec(method).create(scene);
+  try {
+    const t0 = now();
+    for (let k = 0; k < steps; k++) sim.step(dt);
+    return now() - t0;
+  } finally {
+    sim.dispose();
+  }
+}
+
+/** Every metric of one run of the case. */
+export function measureCase(
+  method: MethodName,
+  scene: LabScene,
+  reference: Reference,
+  dt: number,
+): { metrics: CaseMetrics; stats: Readonly<Record<string, number>> } {
+  const steps = Math.max(1, Math.round(scene.duration / dt));
+  const sim = methodSpec(method).create(scene, { recordPaths: true });
+  try {
+    const rec = new MetricsRecorder(scene, reference, dt);
+    rec.observe(sim.balls());
+    for (let k = 0; k < steps; k++) {
+      sim.step(dt);
+      rec.observe(sim.balls(), sim.paths());
+    }
+    return { metrics: rec.result(), stats: sim.stats() };
+  } finally {
+    sim.dispose();
+  }
+}
+
+/** The median cost of the case in ns per simulated second, after a warm-up run. */
+export function timeCase(
+  method: MethodName,
+  scene: LabScene,
+  dt: number,
+  plan: Pick<GridPlan, 'repeats' | 'minRepeatMs'>,
+  now: () => number,
+): number {
+  const steps = Math.max(1, Math.round(scene.duration / dt));
+  const warm = timeOnce(method, scene, dt, steps, now);
+  const inner = Math.max(1, Math.min(1000, Math.ceil(plan.minRepeatMs / Math.max(warm, 1e-3))));
+  const samples: number[] = [];
+  for (let r = 0; r < Math.max(1, plan.repeats); r++) {
+    let total = 0;
+    for (let i = 0; i < inner; i++) total += timeOnce(method, scene, dt, steps, now);
+    samples.push(total / inner);
+  }
+  const simSeconds = steps * dt;
+  return (median(samples) * 1e6) / simSeconds;
+}
+
+/** Runs every case of the plan; stops early (cancelled: true) when the signal aborts. */
+export async function runGrid(plan: GridPlan, options: RunOptions): Promise<GridResult> {
+  const cases = planCases(plan);
+  const rows: Row[] = [];
+  const refs = new Map<
+    string,
+    { scene: LabScene; ref: Reference | Error; nudged: Reference | null }
+  >();
+  warmUp(plan, options.now);
+  let lastYield = options.now();
+  for (let c = 0; c < cases.length; c++) {
+    if (options.signal?.aborted) return { rows, cancelled: true };
+    const { scene: id, speed, dt, method } = cases[c]!;
+    const key = `${id}@${speed}`;
+    let entry = refs.get(key);
+    if (!entry) {
+      refs.clear(); // cases come grouped by scene and speed: one reference at a time
+      const built = buildScene(id, speed);
+      const scene = { ...built, duration: built.duration * (plan.durationScale ?? 1) };
+      let ref: Reference | Error;
+      let nudged: Reference | null = null;
+      try {
+        ref = solveReference(scene);
+        nudged = solveReference(nudge(scene, PERTURBATION));
+      } catch (err) {
+        ref = err instanceof Error ? err : new Error(String(err));
+      }
+      entry = { scene, ref, nudged };
+      refs.set(key, entry);
+    }
+    const row = runCase(method, entry.scene, entry.ref, speed, dt, plan, options.now, entry.nudged);
+    rows.push(row);
+    options.onProgress?.({ done: c + 1, total: cases.length, row });
+    if (options.yieldToEvents && options.now() - lastYield > 50) {
+      await options.yieldToEvents();
+      lastYield = options.now();
+    }
+  }
+  return { rows, cancelled: options.signal?.aborted === true };
+}
+
+/** The size of the start nudge used to measure a case's sensitivity, in radii. */
+export const PERTURBATION = 1e-12;
+
+/** The scene with its first ball moved by `d` radii along x. */
+function nudge(scene: LabScene, d: number): LabScene {
+  const [first, ...rest] = scene.balls;
+  if (!first) return scene;
+  const moved = {
+    ...first,
+    position: { x: first.position.x + d * scene.radius, y: first.position.y },
+  };
+  return { ...scene, balls: [moved, ...rest] };
+}
+
+/** max over the step times of |nudged − ref| / r, divided by the nudge. */
+function sensitivityOf(
+  scene: LabScene,
+  ref: Reference,
+  nudged: Reference | null,
+  dt: number,
+): number {
+  if (nudged === null) return NaN;
+  const steps = Math.max(1, Math.round(scene.duration / dt));
+  let worst = 0;
+  for (let k = 0; k <= steps; k++) {
+    const a = ref.sample(k * dt);
+    const b = nudged.sample(k * dt);
+    for (let i = 0; i < a.length; i++) {
+      const d = Math.hypot(
+        a[i]!.position.x - b[i]!.position.x,
+        a[i]!.position.y - b[i]!.position.y,
+      );
+      if (d > worst) worst = d;
+    }
+  }
+  return worst / scene.radius / PERTURBATION;
+}
+
+/** Runs every method of the plan once on a small case, untimed, so the first timings are not cold. */
+function warmUp(plan: GridPlan, now: () => number): void {
+  const scene = buildScene('pong', 600);
+  for (const m of plan.methods) timeOnce(m, scene, 1 / 60, 60, now);
+}
+
+function runCase(
+  method: MethodName,
+  scene: LabScene,
+  ref: Reference | Error,
+  speed: number,
+  dt: number,
+  plan: GridPlan,
+  now: () => number,
+  nudged: Reference | null,
+): Row {
+  const base = { scene: scene.id, method, speed, dt };
+  try {
+    if (ref instanceof Error) throw new Error(`reference failed: ${ref.message}`);
+    const { metrics: m, stats } = measureCase(method, scene, ref, dt);
+    const ns = timeCase(method, scene, dt, plan, now);
+    return {
+      ...base,
+      nsPerSimSecond: ns,
+      positionError: m.positionError,
+      tunnels: m.tunnels,
+      escapes: m.escapes,
+      maxPenetration: m.maxPenetration,
+      energyDrift: m.energyDrift,
+      sticks: m.sticks,
+      angleError: m.angleError,
+      contacts: m.contacts,
+      bounces: m.bounces,
+      pathLength: m.pathLength,
+      steps: m.steps,
+      failure: classifyFailure(m),
+      stats,
+      failureBalls: m.firstFailure?.balls ?? null,
+      failureStep: m.firstFailure?.step ?? null,
+      sensitivity: sensitivityOf(scene, ref, nudged, dt),
+    };
+  } catch (err) {
+    return {
+      ...base,
+      nsPerSimSecond: NaN,
+      positionError: NaN,
+      tunnels: 0,
+      escapes: 0,
+      maxPenetration: NaN,
+      energyDrift: NaN,
+      sticks: 0,
+      angleError: NaN,
+      contacts: 0,
+      bounces: 0,
+      pathLength: 0,
+      steps: 0,
+      failure: 'error',
+      stats: {},
+      failureBalls: null,
+      failureStep: null,
+      sensitivity: NaN,
+      error: err instanceof Error ? err.message : String(err),
+    };
+  }
+}
+
+/** The grids: quick (a few seconds on 2 cores) and full (every speed and step). */
+export const QUICK_PLAN: GridPlan = {
+  scenes: ['pong', 'bounce-house', 'paper-wall', 'wedge-5', 'wedge-30', 'grazing', 'pool-break'],
+  methods: [
+    'discrete',
+    'pushout',
+    'substep-2',
+    'substep-4',
+    'substep-8',
+    'substep-16',
+    'swept',
+    'auto',
+    'matter-js',
+    'matter-js-substep',
+    'planck',
+    'planck-bullet',
+  ],
+  speeds: [30, 3000],
+  dts: [1 / 60],
+  repeats: 3,
+  minRepeatMs: 1,
+  durationScale: 0.5,
+};
+
+export const FULL_PLAN: GridPlan = {
+  ...QUICK_PLAN,
+  scenes: [
+    'pong',
+    'bounce-house',
+    'paper-wall',
+    'wedge-5',
+    'wedge-15',
+    'wedge-30',
+    'grazing',
+    'pool-break',
+  ],
+  speeds: [6, 30, 120, 600, 3000, 15000, 60000],
+  dts: [1 / 30, 1 / 60, 1 / 120, 1 / 240],
+  repeats: 7,
+  minRepeatMs: 5,
+  durationScale: 1,
+};
