@@ -57,3 +57,4 @@ export {
   advanceBall,
 } from './advance';
 export { requireFinite, requireNonNegative, requireInteger, requireVec } from './validate';
+export { sinDet, cosDet, atan2Det } from './trig';
