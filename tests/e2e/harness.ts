@@ -24,7 +24,7 @@
  *   errors, uncaught page errors, failed requests (network failures and HTTP status >= 400) and
  *   any request to another origin (these are blocked, the site must not need the network).
  *   Options: `viewport`, `deviceScaleFactor`, `initScript` (runs before any page script),
- *   `reducedMotion`, `waitUntil`, `bypassCSP`.
+ *   `reducedMotion`, `waitUntil`, `bypassCSP`, `fakeClock`.
  * - `problems()` returns human-readable lines; `expect(opened.problems()).toEqual([])` prints them.
  */
 import { chromium, type Browser, type BrowserContext, type Page } from 'playwright-core';
@@ -70,6 +70,11 @@ export type OpenOptions = Readonly<{
   waitUntil?: 'load' | 'domcontentloaded' | 'networkidle';
   /** Ignore the pages' Content-Security-Policy (only for tests that inject code). */
   bypassCSP?: boolean;
+  /**
+   * Install Playwright's fake clock before the page loads (Date, performance.now, timers and
+   * requestAnimationFrame); drive it with `page.clock.pauseAt / runFor`.
+   */
+  fakeClock?: boolean;
 }>;
 
 export type OpenedPage = {
@@ -98,6 +103,7 @@ export async function openPage(
     bypassCSP: options.bypassCSP ?? false,
   });
   if (options.initScript) await context.addInitScript(options.initScript);
+  if (options.fakeClock) await context.clock.install();
 
   const origin = new URL(url).origin;
   const consoleErrors: string[] = [];
