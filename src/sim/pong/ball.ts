@@ -17,6 +17,8 @@ import {
   type Vec2,
   closestPointOnAabb,
   closestPointOnSegment,
+  cosDet,
+  sinDet,
   reflect,
   sweepCircleAabb,
   sweepCircleSegment,
@@ -65,7 +67,8 @@ function capSpeed(v: Vec2, max: number): Vec2 {
  *   v'     = s' · (sign · cos θ, sin θ)
  * where sign = +1 for the left paddle (the field is toward +x) and −1 for the right. A hit at the
  * paddle's centre goes back flat; one at its ends leaves at ±maxBounceAngle; nothing about the
- * incoming angle is kept, so the player, not the reflection, decides the angle.
+ * incoming angle is kept, so the player, not the reflection, decides the angle. (sinDet/cosDet:
+ * the same last bit in node and every browser, so replays match.)
  */
 export function paddleReturnVelocity(
   config: PongConfig,
@@ -78,7 +81,7 @@ export function paddleReturnVelocity(
   const offset = Math.max(-1, Math.min(1, (ballY - paddleY) / reach));
   const theta = offset * config.maxBounceAngle;
   const s = Math.min(speedOf(incoming) + config.speedUpPerHit, config.maxSpeed);
-  return { x: sideSign(side) * s * Math.cos(theta), y: s * Math.sin(theta) };
+  return { x: sideSign(side) * s * cosDet(theta), y: s * sinDet(theta) };
 }
 
 /** Moves the ball by one step with the rule path the config selects. */

@@ -2,7 +2,7 @@
  * Pong's rules as one pure step: `stepPong(state, input, dt) → { state, events }`. No DOM, no
  * clock, no audio: the page turns events into sounds and announcements.
  */
-import { requireFinite, requireNonNegative } from '../../physics';
+import { cosDet, requireFinite, requireNonNegative, sinDet } from '../../physics';
 import { squeezeRoom } from './config';
 import { moveBall } from './ball';
 import { nextInRange } from './random';
@@ -82,8 +82,8 @@ function serve(state: PongState, events: PongEvent[]): PongState {
   const d = nextInRange(state.rng, -c.serveAngle, c.serveAngle);
   const dir = sideSign(state.server);
   const velocity = {
-    x: dir * c.serveSpeed * Math.cos(d.value),
-    y: c.serveSpeed * Math.sin(d.value),
+    x: dir * c.serveSpeed * cosDet(d.value),
+    y: c.serveSpeed * sinDet(d.value),
   };
   events.push({ type: 'serve', side: state.server, velocity });
   return {
