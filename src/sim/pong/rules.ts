@@ -29,7 +29,7 @@ function validatePaddleInput(field: string, p: PaddleInput): void {
 
 /**
  * The paddle's new centre y after one step of `input`: at most paddleSpeed·dt, within its travel,
- * and — while the ball is beside one of its ends (their x ranges overlap) — never so near the wall
+ * and — while the ball is beside one of its ends (their x ranges overlap during the step) — never so near the wall
  * on that side that less than squeezeRoom is left for the ball. So a ball is never trapped between
  * a paddle's end and a wall (a gap closing to nothing would need endless bounces in one step).
  */
@@ -47,7 +47,9 @@ function movePaddle(state: PongState, side: Side, input: PaddleInput, dt: number
   let lo = -travel;
   const ball = state.ball.position;
   const r = state.ball.radius;
-  if (ball.x + r > box.min.x && ball.x - r < box.max.x) {
+  // The x range the ball sweeps this step (a fast ball can enter the slot during the step).
+  const x1 = ball.x + state.ball.velocity.x * dt;
+  if (Math.max(ball.x, x1) + r > box.min.x && Math.min(ball.x, x1) - r < box.max.x) {
     const limit = c.height / 2 - squeezeRoom(c) - c.paddleHeight / 2;
     if (ball.y >= box.max.y) hi = Math.max(Math.min(y, travel), Math.min(hi, limit));
     if (ball.y <= box.min.y) lo = Math.min(Math.max(y, -travel), Math.max(lo, -limit));

@@ -255,6 +255,25 @@ describe('paddles', () => {
       expect(distanceToAabb(s.ball.position, s.paddles[0])).toBeGreaterThanOrEqual(R - 1e-9);
     }
   });
+  it('never close the slot on a fast ball entering it during the step (regression from the soak)', () => {
+    // Found by the million-step soak (hard vs hard, step 221,049): the ball, not yet beside the
+    // paddle at the start of the step, entered the slot between the paddle's end and the wall
+    // during it while the paddle rose into the last 2r; it was squeezed at the corner, used up its
+    // bounces and was left 0.0008 inside the paddle. The squeeze rule now uses the x range the
+    // ball sweeps over the step.
+    let s = playing(
+      { x: -6.9641675476889615, y: 4.282643519518653 },
+      { x: -21.363744125991172, y: 5.252659985110188 },
+      {},
+      [3.19, 0],
+    );
+    const input = { left: { axis: 0.58, target: null }, right: { axis: 0, target: null } };
+    for (let i = 0; i < 5; i++) {
+      s = stepPong(s, input, PONG_DT).state;
+      expect(distanceToAabb(s.ball.position, s.paddles[0])).toBeGreaterThanOrEqual(R - 1e-9);
+      if (i === 0) expect(C.height / 2 - s.paddles[0].max.y).toBeGreaterThanOrEqual(2 * R);
+    }
+  });
 });
 
 describe('no tunnelling at any speed', () => {
