@@ -8,22 +8,11 @@ import type { Ball } from '../physics/index';
 import { classifyFailure, MetricsRecorder, type CaseMetrics, type Failure } from './metrics';
 import { methodSpec, type MethodName } from './methods';
 import { solveReference, type Reference } from './reference';
+import type { GridPlan } from './plans';
 import { buildScene, type LabScene, type SceneId } from './scenes';
 
-export type GridPlan = Readonly<{
-  scenes: readonly SceneId[];
-  methods: readonly MethodName[];
-  /** Speeds of the (fastest) ball, in radii per second. */
-  speeds: readonly number[];
-  /** Time steps, in seconds. */
-  dts: readonly number[];
-  /** Timed repeats per case (the median is reported). */
-  repeats: number;
-  /** Each timed repeat runs the case as many times as it takes to last at least this long. */
-  minRepeatMs: number;
-  /** Scales every scene's simulated duration (the quick grid runs shorter scenes). */
-  durationScale?: number;
-}>;
+export type { GridPlan } from './plans';
+export { ALL_METHODS, FULL_PLAN, mapsPlan, QUICK_PLAN } from './plans';
 
 export type Row = Readonly<{
   scene: SceneId;
@@ -294,46 +283,3 @@ function runCase(
     };
   }
 }
-
-/** The grids: quick (a few seconds on 2 cores) and full (every speed and step). */
-export const QUICK_PLAN: GridPlan = {
-  scenes: ['pong', 'bounce-house', 'paper-wall', 'wedge-5', 'wedge-30', 'grazing', 'pool-break'],
-  methods: [
-    'discrete',
-    'pushout',
-    'substep-2',
-    'substep-4',
-    'substep-8',
-    'substep-16',
-    'swept',
-    'auto',
-    'matter-js',
-    'matter-js-substep',
-    'planck',
-    'planck-bullet',
-  ],
-  speeds: [30, 3000],
-  dts: [1 / 60],
-  repeats: 3,
-  minRepeatMs: 1,
-  durationScale: 0.5,
-};
-
-export const FULL_PLAN: GridPlan = {
-  ...QUICK_PLAN,
-  scenes: [
-    'pong',
-    'bounce-house',
-    'paper-wall',
-    'wedge-5',
-    'wedge-15',
-    'wedge-30',
-    'grazing',
-    'pool-break',
-  ],
-  speeds: [6, 30, 120, 600, 3000, 15000, 60000],
-  dts: [1 / 30, 1 / 60, 1 / 120, 1 / 240],
-  repeats: 7,
-  minRepeatMs: 5,
-  durationScale: 1,
-};

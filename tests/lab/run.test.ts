@@ -70,3 +70,11 @@ describe('runGrid', () => {
     expect(result.rows).toHaveLength(2);
   });
 });
+
+describe('plans', () => {
+  it('list every registered method, in the registry order', async () => {
+    const { ALL_METHODS } = await import('../../src/lab/plans');
+    const { METHOD_NAMES } = await import('../../src/lab/methods');
+    expect(ALL_METHODS).toEqual(METHOD_NAMES);
+  });
+});
