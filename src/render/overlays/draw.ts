@@ -1,0 +1,243 @@
+/**
+ * Drawing primitives for overlays, in CSS pixels through a world↔screen view: arrows, labels with
+ * a dark halo (readable on the cloth and on a projector), dashed lines, capsules. Layers call
+ * these; they never compute physics.
+ */
+import type { View } from '../canvas';
+
+export type Pt = Readonly<{ x: number; y: number }>;
+
+/** What every layer draws with: a 2D context in CSS pixels and the scene's view. */
+export type Draw = Readonly<{ ctx: CanvasRenderingContext2D; view: View; font: number }>;
+
+/** The overlay palette (the shared theme plus two for the construction). */
+export const COLORS = {
+  text: '#e8eef7',
+  muted: '#a9b6c9',
+  wall: '#f1f5fb',
+  wallVec: '#e8eef7',
+  normal: '#4cc9f0',
+  vi: '#ffd166',
+  negVi: '#f8961e',
+  projection: '#c77dff',
+  vf: '#06d6a0',
+  danger: '#ef476f',
+  ok: '#06d6a0',
+  halo: 'rgba(8, 14, 24, 0.92)',
+  capsule: 'rgba(76, 201, 240, 0.22)',
+  capsuleEdge: 'rgba(76, 201, 240, 0.85)',
+} as const;
+
+/** Formats a number for a label: fixed decimals, no "-0". */
+export function fmt(n: number, digits = 2): string {
+  if (!Number.isFinite(n)) return String(n);
+  const s = n.toFixed(digits);
+  return /^-0\.?0*$/.test(s) ? s.slice(1) : s;
+}
+
+/** "(x, y)" for a label. */
+export function fmtVec(v: Pt, digits = 2): string {
+  return `(${fmt(v.x, digits)}, ${fmt(v.y, digits)})`;
+}
+
+export type LineStyle = Readonly<{ color: string; width?: number; dash?: readonly number[] }>;
+
+/** A line between two world points. */
+export function line(d: Draw, a: Pt, b: Pt, style: LineStyle): void {
+  const { ctx, view } = d;
+  const p = view.worldToScreen(a);
+  const q = view.worldToScreen(b);
+  ctx.save();
+  ctx.strokeStyle = style.color;
+  ctx.lineWidth = style.width ?? 3;
+  ctx.lineCap = 'round';
+  ctx.setLineDash(style.dash ? [...style.dash] : []);
+  ctx.beginPath();
+  ctx.moveTo(p.x, p.y);
+  ctx.lineTo(q.x, q.y);
+  ctx.stroke();
+  ctx.restore();
+}
+
+/** An arrow from world point a to world point b, head at b (head size in CSS px). */
+export function arrow(d: Draw, a: Pt, b: Pt, style: LineStyle & { head?: number }): void {
+  const { ctx, view } = d;
+  const p = view.worldToScreen(a);
+  const q = view.worldToScreen(b);
+  const len = Math.hypot(q.x - p.x, q.y - p.y);
+  if (!(len > 0.5)) return;
+  const head = Math.min(style.head ?? 16, len * 0.6);
+  const ux = (q.x - p.x) / len;
+  const uy = (q.y - p.y) / len;
+  const bx = q.x - ux * head;
+  const by = q.y - uy * head;
+  ctx.save();
+  // A dark halo under the shaft keeps thin arrows visible on the cloth.
+  ctx.lineCap = 'round';
+  ctx.setLineDash(style.dash ? [...style.dash] : []);
+  ctx.strokeStyle = COLORS.halo;
+  ctx.lineWidth = (style.width ?? 4) + 3;
+  ctx.beginPath();
+  ctx.moveTo(p.x, p.y);
+  ctx.lineTo(bx, by);
+  ctx.stroke();
+  ctx.strokeStyle = style.color;
+  ctx.lineWidth = style.width ?? 4;
+  ctx.beginPath();
+  ctx.moveTo(p.x, p.y);
+  ctx.lineTo(bx, by);
+  ctx.stroke();
+  ctx.setLineDash([]);
+  ctx.fillStyle = style.color;
+  ctx.strokeStyle = COLORS.halo;
+  ctx.lineWidth = 2;
+  ctx.beginPath();
+  ctx.moveTo(q.x, q.y);
+  ctx.lineTo(bx - uy * head * 0.5, by + ux * head * 0.5);
+  ctx.lineTo(bx + uy * head * 0.5, by - ux * head * 0.5);
+  ctx.closePath();
+  ctx.stroke();
+  ctx.fill();
+  ctx.restore();
+}
+
+export type LabelOptions = Readonly<{
+  color?: string;
+  size?: number; // CSS px; default the Draw's font size
+  align?: CanvasTextAlign;
+  baseline?: CanvasTextBaseline;
+  dx?: number; // CSS px offset
+  dy?: number;
+  bold?: boolean;
+}>;
+
+/** Text at a world point, with a dark halo. */
+export function label(d: Draw, at: Pt, text: string, options: LabelOptions = {}): void {
+  const p = d.view.worldToScreen(at);
+  labelScreen(d.ctx, { x: p.x + (options.dx ?? 0), y: p.y + (options.dy ?? 0) }, text, {
+    ...options,
+    size: options.size ?? d.font,
+  });
+}
+
+/** Text at a screen point (CSS px), with a dark halo. */
+export function labelScreen(
+  ctx: CanvasRenderingContext2D,
+  at: Pt,
+  text: string,
+  options: LabelOptions = {},
+): void {
+  ctx.save();
+  ctx.font = `${options.bold === false ? 500 : 700} ${options.size ?? 18}px system-ui, sans-serif`;
+  ctx.textAlign = options.align ?? 'left';
+  ctx.textBaseline = options.baseline ?? 'middle';
+  ctx.lineJoin = 'round';
+  // Keep the whole label on the canvas: shift it in from the edges.
+  const w = ctx.measureText(text).width;
+  const cw = ctx.canvas.clientWidth || Infinity;
+  const ch = ctx.canvas.clientHeight || Infinity;
+  const align = ctx.textAlign;
+  const left =
+    align === 'center' ? at.x - w / 2 : align === 'right' || align === 'end' ? at.x - w : at.x;
+  const shift = Math.max(4 - left, Math.min(0, cw - 4 - (left + w)));
+  const half = (options.size ?? 18) * 0.6;
+  const x = at.x + shift;
+  const y = Math.min(Math.max(at.y, half + 2), ch - half - 2);
+  ctx.strokeStyle = COLORS.halo;
+  ctx.lineWidth = Math.max(4, (options.size ?? 18) / 3.5);
+  ctx.strokeText(text, x, y);
+  ctx.fillStyle = options.color ?? COLORS.text;
+  ctx.fillText(text, x, y);
+  ctx.restore();
+}
+
+/** A filled and/or stroked circle at a world centre with a world radius. */
+export function circle(
+  d: Draw,
+  center: Pt,
+  radius: number,
+  style: Readonly<{ fill?: string; stroke?: string; width?: number; dash?: readonly number[] }>,
+): void {
+  const { ctx, view } = d;
+  const p = view.worldToScreen(center);
+  const r = Math.max(0.5, view.toScreenLength(radius));
+  ctx.save();
+  ctx.beginPath();
+  ctx.arc(p.x, p.y, r, 0, Math.PI * 2);
+  if (style.fill) {
+    ctx.fillStyle = style.fill;
+    ctx.fill();
+  }
+  if (style.stroke) {
+    ctx.strokeStyle = style.stroke;
+    ctx.lineWidth = style.width ?? 2;
+    ctx.setLineDash(style.dash ? [...style.dash] : []);
+    ctx.stroke();
+  }
+  ctx.restore();
+}
+
+/** A dot of a fixed screen size (CSS px) at a world point. */
+export function dot(d: Draw, at: Pt, sizePx: number, color: string): void {
+  const p = d.view.worldToScreen(at);
+  const { ctx } = d;
+  ctx.save();
+  ctx.beginPath();
+  ctx.arc(p.x, p.y, sizePx, 0, Math.PI * 2);
+  ctx.fillStyle = color;
+  ctx.fill();
+  ctx.strokeStyle = COLORS.halo;
+  ctx.lineWidth = 2;
+  ctx.stroke();
+  ctx.restore();
+}
+
+/** The capsule swept by a circle of world radius r from `from` to `to`. */
+export function capsule(d: Draw, from: Pt, to: Pt, r: number): void {
+  const { ctx, view } = d;
+  const p = view.worldToScreen(from);
+  const q = view.worldToScreen(to);
+  const rs = Math.max(1, view.toScreenLength(r));
+  const ang = Math.atan2(q.y - p.y, q.x - p.x);
+  ctx.save();
+  ctx.beginPath();
+  ctx.arc(q.x, q.y, rs, ang - Math.PI / 2, ang + Math.PI / 2);
+  ctx.arc(p.x, p.y, rs, ang + Math.PI / 2, ang + (3 * Math.PI) / 2);
+  ctx.closePath();
+  ctx.fillStyle = COLORS.capsule;
+  ctx.fill();
+  ctx.strokeStyle = COLORS.capsuleEdge;
+  ctx.lineWidth = 2;
+  ctx.setLineDash([6, 5]);
+  ctx.stroke();
+  ctx.restore();
+}
+
+/** A polyline through world points (for trails), fading from old to new. */
+export function trail(d: Draw, points: readonly Pt[], color: string, widthPx: number): void {
+  if (points.length < 2) return;
+  const { ctx, view } = d;
+  ctx.save();
+  ctx.lineCap = 'round';
+  ctx.lineJoin = 'round';
+  ctx.strokeStyle = color;
+  ctx.lineWidth = widthPx;
+  const n = points.length;
+  // Draw in a few chunks of rising opacity: cheap and reads as a fade.
+  const chunks = 6;
+  for (let c = 0; c < chunks; c++) {
+    const i0 = Math.floor((c * (n - 1)) / chunks);
+    const i1 = Math.floor(((c + 1) * (n - 1)) / chunks);
+    if (i1 <= i0) continue;
+    ctx.globalAlpha = 0.15 + (0.75 * (c + 1)) / chunks;
+    ctx.beginPath();
+    const s = view.worldToScreen(points[i0] as Pt);
+    ctx.moveTo(s.x, s.y);
+    for (let i = i0 + 1; i <= i1; i++) {
+      const q = view.worldToScreen(points[i] as Pt);
+      ctx.lineTo(q.x, q.y);
+    }
+    ctx.stroke();
+  }
+  ctx.restore();
+}

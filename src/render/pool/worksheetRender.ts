@@ -1,0 +1,272 @@
+/**
+ * Draws the worksheet scene: the green table, the wall with its bottom (a) and top (b) handles,
+ * the white ball (drawn differently while it overlaps the wall), the cue, and the overlays the
+ * user switched on. All numbers come from the sim's snapshot.
+ */
+import type { WorksheetOverlay } from '../../sim/worksheet/worksheetScene';
+import type { View } from '../canvas';
+import {
+  COLORS,
+  type Draw,
+  type Pt,
+  arrow,
+  circle,
+  fmt,
+  label,
+  labelScreen,
+  line,
+} from '../overlays/draw';
+import {
+  type BounceData,
+  type Capsule,
+  type InsetBox,
+  bounceInsetLayer,
+  type ContactMark,
+  bounceLayer,
+  capsuleLayer,
+  contactsLayer,
+  distanceLayer,
+  normalLayer,
+  trailsLayer,
+  wallCentreLayer,
+  wallVecLayer,
+} from '../overlays/layers';
+
+export type WorksheetLayers = {
+  wallVec: boolean;
+  wallCentre: boolean;
+  normal: boolean;
+  distance: boolean;
+  vi: boolean;
+  negVi: boolean;
+  projection: boolean;
+  twoP: boolean;
+  vf: boolean;
+  trails: boolean;
+  contacts: boolean;
+  capsule: boolean;
+};
+
+export const ALL_WORKSHEET_LAYERS: WorksheetLayers = {
+  wallVec: true,
+  wallCentre: true,
+  normal: true,
+  distance: true,
+  vi: true,
+  negVi: true,
+  projection: true,
+  twoP: true,
+  vf: true,
+  trails: true,
+  contacts: true,
+  capsule: true,
+};
+
+export type CueDrawing = Readonly<{
+  ball: Pt;
+  pointer: Pt;
+  direction: Pt;
+  power: number; // 0..1
+  speed: number;
+  aimLength: number; // world length of the aim line
+}>;
+
+export type WorksheetFrame = Readonly<{
+  view: View;
+  size: Readonly<{ width: number; height: number }>;
+  table: Readonly<{ min: Pt; max: Pt }>;
+  ball: Readonly<{ position: Pt; radius: number; velocity: Pt }>;
+  wall: Readonly<{ a: Pt; b: Pt }>;
+  walls: readonly Readonly<{ a: Pt; b: Pt }>[];
+  colliding: boolean;
+  overlay: WorksheetOverlay;
+  lastBounceCenter: Pt | null;
+  trails: readonly (readonly Pt[])[];
+  contacts: readonly ContactMark[];
+  capsule: Capsule | null;
+  cue: CueDrawing | null;
+  hoverHandle: 'a' | 'b' | null;
+  dragging: 'ball' | 'a' | 'b' | null;
+  layers: WorksheetLayers;
+  font: number;
+}>;
+
+/** The cue stick, aim line and power meter, shared with the table. */
+export function drawCue(d: Draw, cue: CueDrawing): void {
+  const { ball, pointer, direction, power } = cue;
+  const aimEnd = {
+    x: ball.x + direction.x * cue.aimLength,
+    y: ball.y + direction.y * cue.aimLength,
+  };
+  line(d, ball, aimEnd, { color: 'rgba(255,255,255,0.85)', width: 2, dash: [10, 8] });
+  // The stick: from the pointer back along the line, pointing at the ball.
+  line(d, pointer, ball, { color: 'rgba(255, 209, 102, 0.55)', width: 4, dash: [3, 6] });
+  const p = d.view.worldToScreen(pointer);
+  const { ctx } = d;
+  const w = 120;
+  const h = 14;
+  ctx.save();
+  ctx.fillStyle = COLORS.halo;
+  ctx.fillRect(p.x + 18, p.y + 14, w + 4, h + 4);
+  const color = power < 0.5 ? COLORS.ok : power < 0.85 ? COLORS.vi : COLORS.danger;
+  ctx.fillStyle = color;
+  ctx.fillRect(p.x + 20, p.y + 16, w * power, h);
+  ctx.strokeStyle = COLORS.text;
+  ctx.lineWidth = 1.5;
+  ctx.strokeRect(p.x + 20, p.y + 16, w, h);
+  ctx.restore();
+  labelScreen(
+    ctx,
+    { x: p.x + 20, y: p.y + 16 + h + d.font * 0.8 },
+    `power ${Math.round(power * 100)}% · ${fmt(cue.speed, 1)} /s`,
+    {
+      size: d.font,
+      color,
+    },
+  );
+}
+
+/**
+ * Where the construction's inset goes: the corner of the table farthest from the contact and the
+ * ball, so it covers neither.
+ */
+function insetBox(f: WorksheetFrame, contact: Pt): InsetBox {
+  const tl = f.view.worldToScreen({ x: f.table.min.x, y: f.table.max.y });
+  const br = f.view.worldToScreen({ x: f.table.max.x, y: f.table.min.y });
+  const width = Math.min(520, (br.x - tl.x) * 0.54);
+  const height = Math.min(360, (br.y - tl.y) * 0.56);
+  const c = f.view.worldToScreen(contact);
+  const b = f.view.worldToScreen(f.ball.position);
+  const corners = [
+    { x: tl.x + 8, y: tl.y + 8 },
+    { x: br.x - 8 - width, y: tl.y + 8 },
+    { x: tl.x + 8, y: br.y - 8 - height },
+    { x: br.x - 8 - width, y: br.y - 8 - height },
+  ];
+  let best = corners[0] as Pt;
+  let bestD = -Infinity;
+  for (const k of corners) {
+    const cx = k.x + width / 2;
+    const cy = k.y + height / 2;
+    const dd = Math.min(Math.hypot(cx - c.x, cy - c.y), Math.hypot(cx - b.x, cy - b.y));
+    if (dd > bestD) {
+      bestD = dd;
+      best = k;
+    }
+  }
+  return { x: best.x, y: best.y, width, height };
+}
+
+/** Draws one frame of the worksheet scene. */
+export function drawWorksheet(ctx: CanvasRenderingContext2D, f: WorksheetFrame): void {
+  const d: Draw = { ctx, view: f.view, font: f.font };
+  const L = f.layers;
+  // Cloth and rail.
+  const tl = f.view.worldToScreen({ x: f.table.min.x, y: f.table.max.y });
+  const br = f.view.worldToScreen({ x: f.table.max.x, y: f.table.min.y });
+  ctx.save();
+  ctx.fillStyle = '#5b3a1e';
+  ctx.fillRect(tl.x - 14, tl.y - 14, br.x - tl.x + 28, br.y - tl.y + 28);
+  ctx.fillStyle = '#1f6e43';
+  ctx.fillRect(tl.x, tl.y, br.x - tl.x, br.y - tl.y);
+  ctx.restore();
+
+  if (L.trails) trailsLayer(d, f.trails);
+  if (L.capsule && f.capsule) capsuleLayer(d, [f.capsule]);
+
+  // Extra walls (lab cases) and the wall with handles.
+  for (const w of f.walls) line(d, w.a, w.b, { color: COLORS.wall, width: 5 });
+  line(d, f.wall.a, f.wall.b, { color: COLORS.wall, width: 7 });
+  for (const end of ['a', 'b'] as const) {
+    const p = f.wall[end];
+    const active = f.hoverHandle === end || f.dragging === end;
+    circle(d, p, d.view.toWorldLength(active ? 15 : 12), {
+      fill: active ? COLORS.vi : '#0f1724',
+      stroke: COLORS.vi,
+      width: 3,
+    });
+    label(d, p, end === 'a' ? 'a  bottom' : 'b  top', {
+      color: COLORS.vi,
+      dx: 22,
+      dy: end === 'a' ? 14 : -14,
+    });
+  }
+
+  const o = f.overlay;
+  let bounce: BounceData | null = null;
+  if (L.wallVec)
+    wallVecLayer(d, { a: f.wall.a, b: f.wall.b, wallVec: o.wallVec, normal: o.normal });
+  if (L.wallCentre) wallCentreLayer(d, { centre: o.wallCentre });
+  if (L.normal && o.normal) normalLayer(d, { centre: o.wallCentre, normal: o.normal });
+  if (L.distance) {
+    distanceLayer(d, {
+      center: f.ball.position,
+      closest: o.closest,
+      distance: o.distance,
+      radius: o.radius,
+      colliding: f.colliding,
+    });
+  }
+  if (
+    o.vi &&
+    o.negVi &&
+    o.projection &&
+    o.twoP &&
+    o.vf &&
+    o.contact &&
+    o.bounceNormal &&
+    f.lastBounceCenter
+  ) {
+    const speed = Math.hypot(o.vi.x, o.vi.y);
+    const span = Math.min(f.table.max.x - f.table.min.x, f.table.max.y - f.table.min.y);
+    bounce = {
+      center: f.lastBounceCenter,
+      point: o.contact,
+      normal: o.bounceNormal,
+      vi: o.vi,
+      negVi: o.negVi,
+      projection: o.projection,
+      twoP: o.twoP,
+      vf: o.vf,
+      scale: speed > 0 ? (span * 0.25) / speed : 0,
+      show: { vi: L.vi, negVi: L.negVi, projection: L.projection, twoP: L.twoP, vf: L.vf },
+    };
+    bounceLayer(d, bounce);
+  }
+  if (L.contacts) contactsLayer(d, f.contacts);
+
+  // The ball: white; red ring and a red tint while it overlaps a wall.
+  const r = f.ball.radius;
+  circle(d, f.ball.position, r, {
+    fill: f.colliding ? '#ffd6de' : '#f7f7f2',
+    stroke: f.colliding ? COLORS.danger : '#c9ced6',
+    width: f.colliding ? 6 : 2,
+    ...(f.colliding ? { dash: [8, 5] } : {}),
+  });
+  const v = f.ball.velocity;
+  if (v.x !== 0 || v.y !== 0) {
+    const sp = Math.hypot(v.x, v.y);
+    const len = d.view.toWorldLength(50) + r;
+    arrow(
+      d,
+      f.ball.position,
+      { x: f.ball.position.x + (v.x / sp) * len, y: f.ball.position.y + (v.y / sp) * len },
+      {
+        color: COLORS.vi,
+        width: 3,
+        head: 12,
+      },
+    );
+  }
+  if (bounce && (L.vi || L.negVi || L.projection || L.twoP || L.vf)) {
+    bounceInsetLayer(ctx, insetBox(f, bounce.point), bounce, Math.max(14, f.font - 2));
+  }
+  if (f.cue) drawCue(d, f.cue);
+  if (f.colliding) {
+    labelScreen(ctx, { x: f.size.width / 2, y: 34 }, 'collision detected', {
+      size: Math.round(f.font * 1.6),
+      color: COLORS.danger,
+      align: 'center',
+    });
+  }
+}
