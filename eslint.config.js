@@ -17,7 +17,14 @@ export default tseslint.config(
     // The physics layer is pure: no DOM, no timers, no randomness.
     files: ['src/physics/**/*.ts'],
     rules: {
-      'no-restricted-globals': ['error', 'window', 'document', 'setTimeout', 'setInterval', 'performance'],
+      'no-restricted-globals': [
+        'error',
+        'window',
+        'document',
+        'setTimeout',
+        'setInterval',
+        'performance',
+      ],
       'no-restricted-properties': ['error', { object: 'Math', property: 'random' }],
     },
   },
