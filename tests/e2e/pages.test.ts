@@ -29,7 +29,8 @@ describe.each(bases)('served from %s', (_name, base) => {
     const opened = await openPage(browser, url, { waitUntil: 'networkidle' });
     try {
       await frames(opened.page, 10); // let the page start its loop, load sounds and workers
-      expect(opened.page.url()).toBe(url);
+      // Same page, no redirect (a page may add its state to the query string).
+      expect(new URL(opened.page.url()).pathname).toBe(new URL(url).pathname);
       await expect(opened.page.title()).resolves.toMatch(/Ricochet/);
       const errorNotices = await opened.page
         .locator('.notice[data-kind="error"]')
