@@ -203,6 +203,22 @@ describe.each(GAME_PAGES)('%s', (name) => {
     }
   });
 
+  it('takes touch on its canvas without the browser scrolling or zooming (touch-action: none)', async () => {
+    const opened = await openGame(name);
+    try {
+      const touchAction = await opened.page.evaluate(() => {
+        const all = Array.from(document.querySelectorAll('canvas'));
+        const c = all.reduce((a, b) =>
+          b.clientWidth * b.clientHeight > a.clientWidth * a.clientHeight ? b : a,
+        );
+        return getComputedStyle(c).touchAction;
+      });
+      expect(touchAction).toBe('none');
+    } finally {
+      await opened.close();
+    }
+  });
+
   it('keeps working with no Web Audio', async () => {
     const opened = await openGame(name, {
       initScript: () => {
@@ -363,4 +379,32 @@ describe.each(GAME_PAGES)('%s', (name) => {
       await opened.close();
     }
   });
+});
+
+describe('keyboard focus', () => {
+  it.each(['index.html', ...GAME_PAGES, 'lab.html'])(
+    '%s: Tab reaches a control and the focus is visible',
+    async (name) => {
+      const opened = await openPage(browser, pageUrl(inject('baseUrl'), name));
+      try {
+        await opened.page.keyboard.press('Tab');
+        const focus = await opened.page.evaluate(() => {
+          const el = document.activeElement as HTMLElement | null;
+          if (!el || el === document.body) return null;
+          const cs = getComputedStyle(el);
+          return {
+            tag: el.tagName,
+            ring:
+              (cs.outlineStyle !== 'none' && parseFloat(cs.outlineWidth) > 0) ||
+              cs.boxShadow !== 'none',
+          };
+        });
+        expect(focus, 'something has focus after Tab').not.toBeNull();
+        expect(focus!.ring, `${focus!.tag} shows a focus ring`).toBe(true);
+        expect(opened.problems()).toEqual([]);
+      } finally {
+        await opened.close();
+      }
+    },
+  );
 });
