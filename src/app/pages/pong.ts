@@ -750,7 +750,6 @@ function snapshot(): unknown {
     field: { width: game.config.width, height: game.config.height },
     bugs,
     lastContact: game.lastContact,
-    sound: { status: sound.status, reason: sound.reason ?? null, muted: sound.muted },
   };
 }
 
@@ -771,6 +770,14 @@ installRicochet(
         startGame(m, d);
       },
       menu: () => toMenu(),
+      /** The sound bank's status (kept out of state(), which must not change while paused). */
+      sound: () => ({
+        status: sound.status,
+        reason: sound.reason ?? null,
+        muted: sound.muted,
+        volume: sound.volume,
+        music: sound.musicOn,
+      }),
     },
   }),
 );
