@@ -2,7 +2,8 @@
  * The app shell under hostile conditions, in real Chromium, for every game page (each exposes
  * `window.ricochet`, built with `hookForLoop` so `ticks` shows the fixed-step loop running):
  *
- * - no Web Audio (AudioContext deleted before any page script runs);
+ * - no Web Audio (AudioContext deleted before any page script runs), and no audio at all (Audio
+ *   deleted too): the game runs on, and a page with sound controls says sound is off;
  * - localStorage that throws on every access;
  * - a viewport resize, a live devicePixelRatio change, and a page opened at DPR 2: the canvas
  *   stays crisp (backing store = CSS size × DPR) and worldToScreen still lands on the canvas;
@@ -12,7 +13,7 @@
  * Time is driven by Playwright's fake clock (`page.clock`), so the loop's frame times are exact
  * and these tests do not depend on how busy the machine is.
  */
-import { afterAll, beforeAll, beforeEach, describe, expect, inject, it } from 'vitest';
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import {
   launchBrowser,
   openPage,
@@ -166,32 +167,7 @@ async function visibleNotices(page: Page): Promise<string[]> {
   return page.locator('.notice:visible').allInnerTexts();
 }
 
-/** Whether a page installs window.ricochet within a few seconds (real clock). */
-async function exposesHook(name: string): Promise<boolean> {
-  const opened = await openPage(browser, pageUrl(inject('baseUrl'), name));
-  try {
-    await opened.page.waitForFunction(() => window.ricochet !== undefined, undefined, {
-      timeout: 8_000,
-    });
-    return true;
-  } catch {
-    return false;
-  } finally {
-    await opened.close();
-  }
-}
-
 describe.each(GAME_PAGES)('%s', (name) => {
-  let hooked = false;
-  beforeAll(async () => {
-    hooked = await exposesHook(name);
-  });
-  beforeEach((ctx) => {
-    // Pages are wired up by their own authors; until one installs window.ricochet its tests
-    // show as skipped with this reason (never as passed).
-    if (!hooked) ctx.skip(`${name} does not expose window.ricochet yet`);
-  });
-
   it('starts cleanly and runs its fixed-step loop (baseline)', async () => {
     const opened = await openGame(name);
     try {
@@ -219,7 +195,7 @@ describe.each(GAME_PAGES)('%s', (name) => {
     }
   });
 
-  it('keeps working with no Web Audio', async () => {
+  it('keeps working with no Web Audio (HTML5 audio only)', async () => {
     const opened = await openGame(name, {
       initScript: () => {
         const w = window as unknown as Record<string, unknown>;
@@ -233,6 +209,29 @@ describe.each(GAME_PAGES)('%s', (name) => {
       await expectRunning(opened.page);
       await opened.page.evaluate(() => window.ricochet!.step(30));
       await expectFiniteState(opened.page);
+      expect(opened.problems()).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+
+  it('keeps working with no audio at all, and a page with sound says it is off', async () => {
+    const opened = await openGame(name, {
+      initScript: () => {
+        const w = window as unknown as Record<string, unknown>;
+        for (const k of ['AudioContext', 'webkitAudioContext', 'OfflineAudioContext', 'Audio']) {
+          delete w[k];
+        }
+      },
+    });
+    try {
+      await expectRunning(opened.page);
+      await opened.page.evaluate(() => window.ricochet!.step(30));
+      await expectFiniteState(opened.page);
+      const text = await opened.page.evaluate(() => document.body.innerText);
+      if (/\b(sound|music|mute)\b/i.test(text)) {
+        expect(text, 'a page with sound controls says sound is off').toMatch(/sound (is )?off/i);
+      }
       expect(opened.problems()).toEqual([]);
     } finally {
       await opened.close();
