@@ -282,3 +282,54 @@ describe('when something goes wrong', () => {
     }
   });
 });
+
+describe('pong.html with a sound file that fails to load', () => {
+  it('says sound is off, naming the file, and the game goes on', async () => {
+    const context = await audioBrowser.newContext({ viewport: { width: 1280, height: 720 } });
+    const errors: string[] = [];
+    try {
+      // paddle.wav is "missing" on the server; every other file is served as usual.
+      await context.route('**/audio/paddle.wav', (route) =>
+        route.fulfill({ status: 404, contentType: 'text/plain', body: 'not found' }),
+      );
+      const page = await context.newPage();
+      page.on('pageerror', (e) => errors.push(`page error: ${e.message}`));
+      page.on('console', (m) => {
+        // The 404 itself is reported by Chromium as a failed resource; anything else is a bug.
+        if (m.type() === 'error' && !/Failed to load resource/.test(m.text()))
+          errors.push(m.text());
+      });
+      await page.goto(pageUrl(inject('baseUrl'), 'pong.html'));
+      await page.waitForFunction(() => window.ricochet !== undefined);
+      const soundOf = (): Promise<{ status: string; reason: string | null }> =>
+        page.evaluate(() =>
+          (
+            window.ricochet as unknown as { sound(): { status: string; reason: string | null } }
+          ).sound(),
+        );
+      await expect.poll(async () => (await soundOf()).status, { timeout: 15_000 }).toBe('off');
+      expect((await soundOf()).reason).toMatch(/^sound off: paddle\.wav failed to load/);
+      await expect.poll(() => page.locator('#sound-status').textContent()).toMatch(/sound is off/i);
+      await expect
+        .poll(() => page.locator('.notice').allTextContents())
+        .toContainEqual(expect.stringMatching(/paddle\.wav failed to load.*game goes on/i));
+
+      // The game still starts, serves and moves the ball.
+      await page.click('#start-1p');
+      const moved = await page.evaluate(() => {
+        type S = { phase: string; ball: { position: { x: number; y: number } } };
+        const r = window.ricochet!;
+        for (let i = 0; i < 400 && (r.state() as S).phase !== 'play'; i++) r.step(1);
+        const a = (r.state() as S).ball.position;
+        r.step(30);
+        const b = (r.state() as S).ball.position;
+        return { phase: (r.state() as S).phase, distance: Math.hypot(b.x - a.x, b.y - a.y) };
+      });
+      expect(moved.phase).toBe('play');
+      expect(moved.distance).toBeGreaterThan(0.5);
+      expect(errors).toEqual([]);
+    } finally {
+      await context.close();
+    }
+  });
+});
