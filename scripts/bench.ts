@@ -87,6 +87,7 @@ function printRows(rows: readonly Row[]): void {
     'energy',
     'sticks',
     'angle°',
+    'sens',
     'failure',
   ];
   const body = rows.map((r) => [
@@ -102,6 +103,7 @@ function printRows(rows: readonly Row[]): void {
     fmt(r.energyDrift),
     String(r.sticks),
     fmt(r.angleError),
+    fmt(r.sensitivity),
     r.error ? `error: ${r.error}` : r.failure,
   ]);
   console.log(table(header, body));

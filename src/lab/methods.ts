@@ -13,6 +13,7 @@ import {
 import { chooseAutoMethod, pairClearance, wallClearance } from './auto';
 import { createMatterSimulation, createPlanckSimulation } from './engines';
 import { stepBallsDiscrete, stepBallsSwept } from './multiBall';
+import { LAB_MAX_BOUNCES_VALUE } from './plans';
 import type { LabScene } from './scenes';
 
 export type MethodName =
@@ -67,7 +68,7 @@ function contactCentres(result: StepResult): Vec2[] {
  * endless loops, and at 2000 radii per step in a 30-radius room a step holds ~70 bounces, so at
  * 32 the ball would stop short and lose time. Every other option is the physics' default.
  */
-export const LAB_MAX_BOUNCES = 256;
+export const LAB_MAX_BOUNCES = LAB_MAX_BOUNCES_VALUE;
 
 function ricochetOptions(name: MethodName): StepOptions {
   switch (name) {

@@ -241,8 +241,12 @@ export class MetricsRecorder {
           normal = hit.normal;
         }
       }
+      // A step the method reports as several bounces is a contact whatever its final velocity
+      // (after a second wall it may head back toward the first one).
       const touched =
-        best >= 0 && normal !== null && b1.velocity.x * normal.x + b1.velocity.y * normal.y > 0;
+        best >= 0 &&
+        normal !== null &&
+        (via.length > 1 || b1.velocity.x * normal.x + b1.velocity.y * normal.y > 0);
       if (!touched && !ballContact[i]) continue;
       this.contacts++;
       const last = this.last[i];

@@ -20,6 +20,9 @@ export type GridPlan = Readonly<{
   durationScale?: number;
 }>;
 
+/** advanceBall's bounce cap as the lab sets it for swept and auto (methods.ts LAB_MAX_BOUNCES). */
+export const LAB_MAX_BOUNCES_VALUE = 256;
+
 /** Every method, in the order of the tables and charts (the same as METHOD_SPECS). */
 export const ALL_METHODS: readonly MethodName[] = [
   'discrete',

@@ -21,6 +21,8 @@ export type Reference = Readonly<{
   sample(t: number): readonly Ball[];
   /** The exact kinetic energy at time t (constant between contacts). */
   energyAt(t: number): number;
+  /** The most contacts the exact solution has within one step of length dt. */
+  maxContactsPerStep(dt: number): number;
 }>;
 
 export function kineticEnergy(balls: readonly Ball[]): number {
@@ -76,5 +78,16 @@ export function solveReference(scene: LabScene): Reference {
       }));
     },
     energyAt: (t) => energies[lastAt(t)]!,
+    maxContactsPerStep(dt) {
+      const counts = new Map<number, number>();
+      let worst = 0;
+      for (let k = 1; k < events.length; k++) {
+        const step = Math.floor(events[k]!.time / dt);
+        const n = (counts.get(step) ?? 0) + 1;
+        counts.set(step, n);
+        if (n > worst) worst = n;
+      }
+      return worst;
+    },
   };
 }

@@ -43,6 +43,8 @@ export type Row = Readonly<{
    * break) no method can track the reference beyond round-off × sensitivity.
    */
   sensitivity: number;
+  /** The most contacts the exact solution makes within one step (above 256, swept's cap binds). */
+  maxContactsPerStep: number;
   /** Set when the method threw: the message. */
   error?: string;
 }>;
@@ -258,6 +260,7 @@ function runCase(
       failureBalls: m.firstFailure?.balls ?? null,
       failureStep: m.firstFailure?.step ?? null,
       sensitivity: sensitivityOf(scene, ref, nudged, dt),
+      maxContactsPerStep: ref.maxContactsPerStep(dt),
     };
   } catch (err) {
     return {
@@ -279,6 +282,7 @@ function runCase(
       failureBalls: null,
       failureStep: null,
       sensitivity: NaN,
+      maxContactsPerStep: 0,
       error: err instanceof Error ? err.message : String(err),
     };
   }

@@ -3,6 +3,7 @@
  * ratio compares cases measured in the same run, on the same machine). Shared by the bench and
  * the lab page.
  */
+import { LAB_MAX_BOUNCES_VALUE } from './plans';
 import type { MethodName } from './methods';
 import type { Row } from './run';
 import type { SceneId } from './scenes';
@@ -98,18 +99,23 @@ export function summarise(rows: readonly Row[]): Summary {
       detail: `${exact.length - bad.length}/${exact.length} cases clean`,
     });
     const posBad = exact.filter((r) => !(r.positionError <= 1e-6 * r.pathLength));
-    const posBadCalm = posBad.filter((r) => !(r.sensitivity > CHAOTIC_SENSITIVITY));
+    const chaotic = posBad.filter((r) => r.sensitivity > CHAOTIC_SENSITIVITY);
+    const capped = posBad.filter(
+      (r) => !(r.sensitivity > CHAOTIC_SENSITIVITY) && r.maxContactsPerStep > LAB_MAX_BOUNCES_VALUE,
+    );
+    const other = posBad.filter((r) => !chaotic.includes(r) && !capped.includes(r));
     targets.push({
       name: 'swept and auto: position error ≤ 1e-6 of path length',
       holds: posBad.length === 0,
       detail:
-        `${exact.length - posBad.length}/${exact.length} cases within; ` +
-        `${posBad.length - posBadCalm.length} of the misses are chaotic (a 1e-12 r nudge of the exact ` +
-        `solution grows by > ${CHAOTIC_SENSITIVITY.toExponential(0)}), ${posBadCalm.length} are not` +
-        (posBadCalm.length > 0
-          ? ` (${posBadCalm
+        `${exact.length - posBad.length}/${exact.length} cases within; of the ${posBad.length} misses, ` +
+        `${chaotic.length} are chaotic (a 1e-12 r nudge of the exact solution grows by more than ` +
+        `${CHAOTIC_SENSITIVITY.toExponential(0)}×), ${capped.length} have more than ` +
+        `${LAB_MAX_BOUNCES_VALUE} exact bounces in one step (the bounce cap binds), ${other.length} other` +
+        (other.length > 0
+          ? ` (${other
               .slice(0, 4)
-              .map((r) => `${r.method} ${r.scene} ${r.speed} r/s`)
+              .map((r) => `${r.method} ${r.scene} ${r.speed} r/s dt ${r.dt.toPrecision(3)}`)
               .join('; ')})`
           : ''),
     });
@@ -152,14 +158,24 @@ export function summarise(rows: readonly Row[]): Summary {
     for (const engine of ['matter-js-substep', 'planck-bullet'] as const) {
       const q = find(scene, 'swept', engine);
       if (!q) continue;
-      const errs = (m: MethodName) =>
-        rows.filter((r) => r.scene === scene && r.method === m).map((r) => r.positionError);
-      const mine = Math.max(...errs('swept'));
-      const theirs = Math.max(...errs(engine));
+      // Errors compared cell by cell: in how many cells is swept's error the lower one.
+      const theirs = new Map<string, number>();
+      for (const r of rows) {
+        if (r.scene === scene && r.method === engine) theirs.set(cellKey(r), r.positionError);
+      }
+      let lower = 0;
+      let cells = 0;
+      for (const r of rows) {
+        if (r.scene !== scene || r.method !== 'swept') continue;
+        const other = theirs.get(cellKey(r));
+        if (other === undefined) continue;
+        cells++;
+        if (r.positionError <= other) lower++;
+      }
       targets.push({
         name: `swept faster than ${engine} on ${scene}, at lower error`,
-        holds: q.mean < 1 && mine < theirs,
-        detail: `swept/${engine} = ${fmt(q.mean)}× (worst cell ${fmt(q.worst)}×); max position error ${fmt(mine)} r vs ${fmt(theirs)} r`,
+        holds: q.mean < 1 && lower === cells,
+        detail: `swept/${engine} = ${fmt(q.mean)}× (worst cell ${fmt(q.worst)}×); swept's position error is no higher in ${lower}/${cells} cells`,
       });
     }
   }

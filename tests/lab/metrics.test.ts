@@ -152,3 +152,15 @@ describe('energy and angle', () => {
     expect(classifyFailure(m)).toBe('energy');
   });
 });
+
+describe('regressions', () => {
+  it('does not call a swept step with two bounces and then the first wall again a stick', () => {
+    // Found by the full bench: bounce house at 3000 r/s, dt 1/120. Step 111 bounced off two
+    // walls, and its final velocity pointed back toward the first one, so the step was not
+    // recorded as a contact at all; the ball's next hit, on the wall it had met at step 110,
+    // then looked like a repeat contact with no other contact between: a false stick.
+    const m = run(buildScene('bounce-house', 3000), 'swept', 1 / 120);
+    expect(m.sticks).toBe(0);
+    expect(m.contacts).toBeGreaterThan(200);
+  });
+});

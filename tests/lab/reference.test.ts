@@ -66,6 +66,9 @@ describe('solveReference', () => {
       expect(b!.velocity.x).toBe(want.vx);
     }
     expect(ref.pathLength).toBeCloseTo(375, 9);
+    // 37.5 r/s over an 8-radius span: a bounce every 8/37.5 ≈ 0.213 s, so 4 or 5 per second.
+    expect([4, 5]).toContain(ref.maxContactsPerStep(1));
+    expect(ref.maxContactsPerStep(100)).toBe(ref.bounces);
     expect(ref.energyAt(5)).toBeCloseTo(ref.energy0, 12);
   });
 
