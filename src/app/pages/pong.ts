@@ -199,7 +199,8 @@ volumeEl.addEventListener('input', () => {
 // ---------------------------------------------------------------------------------------------
 // The match
 
-type Mode = 'demo' | '1p' | '2p';
+/** demo: the menu's attract mode; watch: computer vs computer on screen (for a class). */
+type Mode = 'demo' | 'watch' | '1p' | '2p';
 type Screen = 'menu' | 'game';
 
 let mode: Mode = 'demo';
@@ -246,7 +247,7 @@ function startGame(next: Mode, difficulty: Difficulty = settings.difficulty): vo
   traces = [];
   demoWatch = null;
   ai =
-    next === 'demo'
+    next === 'demo' || next === 'watch'
       ? {
           left: createAi('left', 'medium', seedCounter + 1),
           right: createAi('right', 'hard', seedCounter + 2),
@@ -260,7 +261,9 @@ function startGame(next: Mode, difficulty: Difficulty = settings.difficulty): vo
     announce(
       next === '1p'
         ? `Game on against the ${difficulty} computer, first to ${settings.target}. Move with W and S or the arrow keys.`
-        : `Two-player game, first to ${settings.target}. Left: W and S. Right: arrow keys.`,
+        : next === 'watch'
+          ? `Computer against computer, first to ${settings.target}.`
+          : `Two-player game, first to ${settings.target}. Left: W and S. Right: arrow keys.`,
     );
     canvas.focus({ preventScroll: true });
   }
@@ -505,6 +508,7 @@ targetEl.addEventListener('change', () => {
 
 el('start-1p').addEventListener('click', () => startGame('1p'));
 el('start-2p').addEventListener('click', () => startGame('2p'));
+el('start-watch').addEventListener('click', () => startGame('watch'));
 el('again').addEventListener('click', () => {
   restartRequested = true;
   if (loop.paused) loop.resume();
@@ -630,7 +634,7 @@ tools.add(actions, 'allOff').name('All bugs off');
 
 function showDemo(name: BugName): void {
   const demo = bugDemo(name, game.config);
-  if (screen !== 'game' || mode === '1p' || mode === 'demo') {
+  if (screen !== 'game' || mode !== '2p') {
     mode = '2p';
     screen = 'game';
     ai = { left: null, right: null };
@@ -697,14 +701,16 @@ function renderNumbers(): void {
       `${game.trace?.method ?? (Object.values(bugs).some(Boolean) ? 'discrete' : 'swept')}, ${game.phase}${loop.paused ? ' (paused)' : ''}`,
     ],
     ['ball p', fmtVec(b.position)],
-    ['ball v', `${fmtVec(b.velocity)} |v| ${fmt(speed, 1)}`],
-    ['step |v|·dt', `${fmt(stepLength, 3)} (paddle + 2r = ${fmt(gap, 2)})`],
+    ['ball v', fmtVec(b.velocity)],
+    ['|v|', `${fmt(speed)} (cap ${fmt(game.config.maxSpeed, 0)})`],
+    ['step |v|·dt', `${fmt(stepLength, 3)} vs w + 2r ${fmt(gap)}`],
     ['last hit', c ? `${c.kind} ${c.target}${c.face ? ` (${c.face})` : ''}` : '—'],
     ['contact', c ? fmtVec(c.point) : '—'],
     ['normal n', c ? fmtVec(c.normal) : '—'],
     ['speed in', c ? `−v·n = ${fmt(c.speed)}` : '—'],
-    ['v → v′', c ? `${fmtVec(c.velocityBefore, 1)} → ${fmtVec(c.velocityAfter, 1)}` : '—'],
-    ['rally', `${game.rally} hits, ${game.trace?.contacts.length ?? 0} contacts this step`],
+    ['v before', c ? fmtVec(c.velocityBefore) : '—'],
+    ['v after', c ? fmtVec(c.velocityAfter) : '—'],
+    ['rally', `${game.rally} hits · ${game.trace?.contacts.length ?? 0} contacts this step`],
   ];
   const frag = document.createDocumentFragment();
   for (const [k, v] of rows) {
@@ -762,9 +768,9 @@ installRicochet(
     settingsKey: SETTINGS_KEY,
     extra: {
       /** Starts a game: `start('1p', 'hard')` or `start('2p')`. */
-      start: (m: '1p' | '2p' = '1p', d: Difficulty = settings.difficulty) => {
-        if (m !== '1p' && m !== '2p')
-          throw new RangeError(`start(mode): '1p' or '2p' (got ${String(m)})`);
+      start: (m: '1p' | '2p' | 'watch' = '1p', d: Difficulty = settings.difficulty) => {
+        if (m !== '1p' && m !== '2p' && m !== 'watch')
+          throw new RangeError(`start(mode): '1p', '2p' or 'watch' (got ${String(m)})`);
         if (!DIFFICULTIES.includes(d))
           throw new RangeError(`start(mode, difficulty): easy, medium or hard`);
         startGame(m, d);

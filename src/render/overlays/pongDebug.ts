@@ -44,6 +44,7 @@ export function paddleNormalsLayer(d: Draw, paddles: readonly [Aabb, Aabb]): voi
     label(d, add(front, mul(n, 0.95)), `n = ${fmtVec(n, 0)}`, {
       color: COLORS.normal,
       dx: sign * 6,
+      dy: -d.font,
       align: sign > 0 ? 'left' : 'right',
     });
     const mid = (box.min.x + box.max.x) / 2;
@@ -94,18 +95,22 @@ export function contactLayer(d: Draw, contact: Contact | null): void {
   const tip = add(contact.point, mul(contact.normal, 1.1));
   dot(d, contact.point, 7, COLORS.danger);
   arrow(d, contact.point, tip, { color: COLORS.danger, width: 3, head: 12 });
+  const text = `contact ${fmtVec(contact.point)}  n = ${fmtVec(contact.normal)}  in ${fmt(contact.speed, 1)}/s`;
   const towardField = contact.point.x < 0 ? 1 : -1;
-  label(
-    d,
-    tip,
-    `contact ${fmtVec(contact.point)}  n = ${fmtVec(contact.normal)}  in ${fmt(contact.speed, 1)}/s`,
-    {
+  const align = towardField > 0 ? 'left' : 'right';
+  if (contact.kind === 'wall') {
+    // Beside the arrow's tip, inside the field.
+    label(d, tip, text, {
       color: COLORS.danger,
       dx: towardField * 8,
-      dy: contact.normal.y > 0 ? -14 : contact.normal.y < 0 ? 14 : -18,
-      align: towardField > 0 ? 'left' : 'right',
-    },
-  );
+      dy: contact.normal.y > 0 ? -14 : 14,
+      align,
+    });
+  } else {
+    // A paddle's: over toward the middle of the field, clear of the paddle's own labels.
+    const at = { x: contact.point.x, y: contact.point.y + (contact.point.y > 0 ? -1.3 : 1.3) };
+    label(d, at, text, { color: COLORS.danger, dx: towardField * 8, align });
+  }
 }
 
 export type PongDebugData = Readonly<{
