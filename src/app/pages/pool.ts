@@ -37,7 +37,9 @@ import {
   ALL_WORKSHEET_LAYERS,
   type CueDrawing,
   type WorksheetLayers,
+  drawBounceInset,
   drawWorksheet,
+  worksheetBounceData,
 } from '../../render/pool/worksheetRender';
 import { type HookPoint, type RicochetHook, installRicochet } from '../automation';
 import { type Grab, attachPointer, dragTo, startGrab } from '../input';
@@ -137,6 +139,8 @@ function byId<T extends HTMLElement>(id: string): T {
 
 const canvas = byId<HTMLCanvasElement>('canvas');
 const crisp = createCrispCanvas(canvas, { container: byId('stage') });
+const insetStage = byId('inset-stage');
+const inset = createCrispCanvas(byId<HTMLCanvasElement>('inset'), { container: insetStage });
 const statusEl = byId('status');
 const numbersEl = byId('numbers');
 const logEl = byId('log');
@@ -643,6 +647,8 @@ function setScene(next: PoolScene): void {
   controls.playing = !activeLoop().paused;
   gui.controllersRecursive().forEach((c) => c.updateDisplay());
   const ws = scene === 'worksheet';
+  insetStage.hidden = !ws;
+  if (ws) inset.resize();
   speedCtrl.show(ws);
   resetCtrl.show(ws);
   rerackCtrl.show(!ws);
@@ -698,11 +704,6 @@ function updateSide(colliding: boolean): void {
         `${fmt(o.distance)} ${colliding ? '≤' : '>'} ${fmt(o.radius)}`,
         colliding ? 'c-hit' : '',
       ) +
-      row('vi', o.vi ? fmtVec(o.vi) : '— (no bounce yet)', 'c-vi') +
-      row('−vi', o.negVi ? fmtVec(o.negVi) : '—', 'c-negvi') +
-      row('P = proj(−vi, n)', o.projection ? fmtVec(o.projection) : '—', 'c-p') +
-      row('2P', o.twoP ? fmtVec(o.twoP) : '—', 'c-p') +
-      row('vf = vi + 2P', o.vf ? fmtVec(o.vf) : '—', 'c-vf') +
       row('|vi| → |vf|', `${speed(o.vi)} → ${speed(o.vf)}`) +
       row(
         'method · dt',
@@ -763,11 +764,12 @@ function cueDrawing(view: View): CueDrawing | null {
   };
 }
 
-function contactMarks(now: number): ContactMark[] {
+/** Contact marks fade out over `life` seconds of scene time (shorter on the busy table). */
+function contactMarks(now: number, life: number): ContactMark[] {
   return marks.map((m) => ({
     point: m.point,
     normal: m.normal,
-    age: Math.max(0, now - m.time) / 2,
+    age: Math.max(0, now - m.time) / life,
   }));
 }
 
@@ -789,7 +791,7 @@ function render(): void {
       overlay: snap.overlay,
       lastBounceCenter: worksheet.lastBounce?.center ?? null,
       trails: [...trails.values()],
-      contacts: contactMarks(worksheet.time),
+      contacts: contactMarks(worksheet.time, 2),
       capsule: worksheet.lastSweep,
       cue: cueDrawing(view),
       hoverHandle,
@@ -797,6 +799,14 @@ function render(): void {
       layers: settings.layers,
       font,
     });
+    inset.clear('#0a111c');
+    const bounce = worksheetBounceData({
+      overlay: snap.overlay,
+      lastBounceCenter: worksheet.lastBounce?.center ?? null,
+      layers: settings.layers,
+      table: worksheet.table,
+    });
+    drawBounceInset(inset.ctx, inset.size, bounce, inset.size.width >= 460 ? 18 : 15);
     updateSide(snap.colliding);
   } else {
     const cue = cueDrawing(view);
@@ -812,7 +822,7 @@ function render(): void {
       table: table.table,
       balls: table.balls,
       trails: [...trails.values()],
-      contacts: contactMarks(table.time),
+      contacts: contactMarks(table.time, 0.6),
       capsules: table.lastSweeps,
       aim,
       cue,
@@ -837,6 +847,7 @@ function render(): void {
 }
 
 crisp.onResize(() => render());
+inset.onResize(() => render());
 
 // ---------------------------------------------------------------------------------------------
 // window.ricochet

@@ -38,13 +38,19 @@ export function wallVecLayer(
   label(d, mid, `wallVec = b − a = ${fmtVec(data.wallVec)}`, {
     color: COLORS.wallVec,
     align: leftward ? 'right' : 'left',
+    dy: -d.font * 1.3,
   });
 }
 
-/** The wall's centre (a + b) / 2. */
-export function wallCentreLayer(d: Draw, data: Readonly<{ centre: Pt }>): void {
+/** The wall's centre (a + b) / 2, labelled on the side away from the normal. */
+export function wallCentreLayer(d: Draw, data: Readonly<{ centre: Pt; normal: Pt | null }>): void {
   dot(d, data.centre, 7, COLORS.wallVec);
-  label(d, data.centre, `centre ${fmtVec(data.centre)}`, { dx: -14, align: 'right', dy: d.font });
+  const right = data.normal ? data.normal.x <= 0 : true;
+  label(d, data.centre, `centre ${fmtVec(data.centre)}`, {
+    dx: right ? 16 : -16,
+    align: right ? 'left' : 'right',
+    dy: d.font * 1.3,
+  });
 }
 
 /** normalVec = normalize(perpendicular(wallVec)), from the wall's centre, a fixed screen length. */
@@ -67,11 +73,18 @@ export function distanceLayer(
   const color = data.colliding ? COLORS.danger : COLORS.text;
   line(d, data.center, data.closest, { color, width: 3, dash: [4, 6] });
   dot(d, data.closest, 6, color);
-  const mid = mul(add(data.center, data.closest), 0.5);
+  // The label sits beside the distance line's middle, off to one side (perpendicular).
+  const dx = data.closest.x - data.center.x;
+  const dy = data.closest.y - data.center.y;
+  const len = Math.hypot(dx, dy) || 1;
+  const off = d.view.toWorldLength(d.font * 1.2);
+  const mid = {
+    x: (data.center.x + data.closest.x) / 2 - (dy / len) * off,
+    y: (data.center.y + data.closest.y) / 2 + (dx / len) * off,
+  };
   const sign = data.colliding ? '≤' : '>';
   label(d, mid, `distance ${fmt(data.distance)} ${sign} r ${fmt(data.radius)}`, {
     color,
-    dy: -d.font * 1.1,
     align: 'center',
   });
 }
@@ -203,44 +216,69 @@ export function bounceInsetLayer(
     labelScreen(ctx, p, text, { size: font, color, align });
   if (b.show.vi) {
     arrow(d, viTail, o, { color: COLORS.vi, width: 5 });
-    tag({ x: viTail.x, y: viTail.y - font * 0.9 }, `vi ${fmtVec(b.vi, 1)}`, COLORS.vi);
+    // Beside the middle of the incoming arrow, on the side away from the normal.
+    const lx = o.x - viTail.x;
+    const ly = o.y - viTail.y;
+    const ll = Math.hypot(lx, ly) || 1;
+    const nx = v(b.normal).x;
+    const ny = v(b.normal).y;
+    const sgn = (-ly / ll) * nx + (lx / ll) * ny > 0 ? -1 : 1;
+    tag(
+      {
+        x: (viTail.x + o.x) / 2 + sgn * (-ly / ll) * font * 1.4,
+        y: (viTail.y + o.y) / 2 + sgn * (lx / ll) * font * 1.4,
+      },
+      `vi ${fmtVec(b.vi)}`,
+      COLORS.vi,
+    );
   }
   if (b.show.negVi) {
     arrow(d, o, viTail, { color: COLORS.negVi, width: 3, dash: [8, 6], head: 12 });
-    tag({ x: viTail.x, y: viTail.y + font * 0.9 }, `−vi ${fmtVec(b.negVi, 1)}`, COLORS.negVi);
+    {
+      // Past −vi's tip, along its direction, so it never sits on vi's label.
+      const ux = viTail.x - o.x;
+      const uy = viTail.y - o.y;
+      const ul = Math.hypot(ux, uy) || 1;
+      tag(
+        { x: viTail.x + (ux / ul) * 8, y: viTail.y + (uy / ul) * 8 + font * 0.9 },
+        `−vi ${fmtVec(b.negVi)}`,
+        COLORS.negVi,
+        ux < 0 ? 'right' : 'left',
+      );
+    }
   }
   if (b.show.projection) {
     line(d, viTail, pTip, { color: COLORS.projection, width: 2, dash: [2, 6] });
     arrow(d, o, pTip, { color: COLORS.projection, width: 5 });
-    tag({ x: pTip.x, y: pTip.y - font * 0.9 }, `P ${fmtVec(b.projection, 1)}`, COLORS.projection);
+    tag({ x: pTip.x, y: pTip.y - font * 0.9 }, `P ${fmtVec(b.projection)}`, COLORS.projection);
   }
   if (b.show.twoP) {
     arrow(d, o, viGhost, { color: COLORS.vi, width: 2, dash: [6, 8], head: 10 });
     arrow(d, viGhost, vfTip, { color: COLORS.projection, width: 4, dash: [12, 6] });
     const mid = { x: (viGhost.x + vfTip.x) / 2, y: (viGhost.y + vfTip.y) / 2 };
-    tag({ x: mid.x + 10, y: mid.y }, `2P ${fmtVec(b.twoP, 1)}`, COLORS.projection, 'left');
+    tag({ x: mid.x + 10, y: mid.y }, `2P ${fmtVec(b.twoP)}`, COLORS.projection, 'left');
   }
   if (b.show.vf) {
     arrow(d, o, vfTip, { color: COLORS.vf, width: 6 });
-    tag({ x: vfTip.x, y: vfTip.y - font * 0.9 }, `vf ${fmtVec(b.vf, 1)}`, COLORS.vf);
+    tag({ x: vfTip.x, y: vfTip.y - font * 0.9 }, `vf ${fmtVec(b.vf)}`, COLORS.vf);
   }
   dot(d, o, 5, COLORS.danger);
 }
 
 export type ContactMark = Readonly<{ point: Pt; normal: Pt; age: number }>;
 
-/** Contact points and their normals (newest brightest). */
-export function contactsLayer(d: Draw, contacts: readonly ContactMark[]): void {
-  const len = d.view.toWorldLength(40);
+/** Contact points and their normals (newest brightest); `lengthPx` is the normal's length. */
+export function contactsLayer(d: Draw, contacts: readonly ContactMark[], lengthPx = 40): void {
+  const len = d.view.toWorldLength(lengthPx);
   for (const c of contacts) {
-    const alpha = Math.max(0.25, 1 - c.age);
+    if (c.age >= 1) continue;
     d.ctx.save();
-    d.ctx.globalAlpha = alpha;
-    dot(d, c.point, 5, COLORS.danger);
+    d.ctx.globalAlpha = Math.max(0.25, 1 - c.age);
+    dot(d, c.point, lengthPx < 30 ? 3 : 5, COLORS.danger);
     arrow(d, c.point, add(c.point, mul(c.normal, len)), {
       color: COLORS.normal,
       width: 2,
-      head: 9,
+      head: lengthPx < 30 ? 6 : 9,
     });
     d.ctx.restore();
   }

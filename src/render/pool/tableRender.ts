@@ -160,6 +160,8 @@ export function drawTable(ctx: CanvasRenderingContext2D, f: TableFrame): void {
   if (f.layers.trails) trailsLayer(d, f.trails, 'rgba(255, 209, 102, 0.8)');
   if (f.layers.capsule) capsuleLayer(d, f.capsules);
 
+  if (f.layers.contacts) contactsLayer(d, f.contacts, 22);
+  for (const b of f.balls) if (!b.pocketed) drawBall(d, b, b.id === f.dragId);
   if (f.layers.aim && f.aim) {
     const a = f.aim;
     line(d, a.from, a.ghost, { color: 'rgba(255,255,255,0.9)', width: 2, dash: [8, 6] });
@@ -190,8 +192,6 @@ export function drawTable(ctx: CanvasRenderingContext2D, f: TableFrame): void {
     }
   }
 
-  for (const b of f.balls) if (!b.pocketed) drawBall(d, b, b.id === f.dragId);
-  if (f.layers.contacts) contactsLayer(d, f.contacts);
   if (f.cue) drawCue(d, f.cue);
   if (f.refused) {
     const cue = f.balls.find((b) => b.id === f.dragId);

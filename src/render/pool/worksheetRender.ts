@@ -101,10 +101,17 @@ export function drawCue(d: Draw, cue: CueDrawing): void {
   line(d, ball, aimEnd, { color: 'rgba(255,255,255,0.85)', width: 2, dash: [10, 8] });
   // The stick: from the pointer back along the line, pointing at the ball.
   line(d, pointer, ball, { color: 'rgba(255, 209, 102, 0.55)', width: 4, dash: [3, 6] });
-  const p = d.view.worldToScreen(pointer);
+  const raw = d.view.worldToScreen(pointer);
   const { ctx } = d;
   const w = 120;
   const h = 14;
+  // Keep the meter on the canvas even when the pointer is near an edge.
+  const cw = ctx.canvas.clientWidth || Infinity;
+  const chh = ctx.canvas.clientHeight || Infinity;
+  const p = {
+    x: Math.min(Math.max(raw.x, -12), cw - w - 30),
+    y: Math.min(Math.max(raw.y, 0), chh - h - 30 - d.font * 1.6),
+  };
   ctx.save();
   ctx.fillStyle = COLORS.halo;
   ctx.fillRect(p.x + 18, p.y + 14, w + 4, h + 4);
@@ -126,35 +133,70 @@ export function drawCue(d: Draw, cue: CueDrawing): void {
   );
 }
 
+/** The last bounce's construction, for the scene and the inset; null before any bounce. */
+export function worksheetBounceData(
+  f: Pick<WorksheetFrame, 'overlay' | 'lastBounceCenter' | 'layers' | 'table'>,
+): BounceData | null {
+  const o = f.overlay;
+  const L = f.layers;
+  if (!o.vi || !o.negVi || !o.projection || !o.twoP || !o.vf || !o.contact) return null;
+  if (!o.bounceNormal || !f.lastBounceCenter) return null;
+  const speed = Math.hypot(o.vi.x, o.vi.y);
+  const span = Math.min(f.table.max.x - f.table.min.x, f.table.max.y - f.table.min.y);
+  return {
+    center: f.lastBounceCenter,
+    point: o.contact,
+    normal: o.bounceNormal,
+    vi: o.vi,
+    negVi: o.negVi,
+    projection: o.projection,
+    twoP: o.twoP,
+    vf: o.vf,
+    scale: speed > 0 ? (span * 0.25) / speed : 0,
+    show: { vi: L.vi, negVi: L.negVi, projection: L.projection, twoP: L.twoP, vf: L.vf },
+  };
+}
+
 /**
- * Where the construction's inset goes: the corner of the table farthest from the contact and the
- * ball, so it covers neither.
+ * The construction panel (its own canvas beside the scene, so it never covers the ball): the
+ * lecture slide's tip-to-tail drawing of the last bounce, or a hint before the first one.
  */
-function insetBox(f: WorksheetFrame, contact: Pt): InsetBox {
-  const tl = f.view.worldToScreen({ x: f.table.min.x, y: f.table.max.y });
-  const br = f.view.worldToScreen({ x: f.table.max.x, y: f.table.min.y });
-  const width = Math.min(520, (br.x - tl.x) * 0.54);
-  const height = Math.min(360, (br.y - tl.y) * 0.56);
-  const c = f.view.worldToScreen(contact);
-  const b = f.view.worldToScreen(f.ball.position);
-  const corners = [
-    { x: tl.x + 8, y: tl.y + 8 },
-    { x: br.x - 8 - width, y: tl.y + 8 },
-    { x: tl.x + 8, y: br.y - 8 - height },
-    { x: br.x - 8 - width, y: br.y - 8 - height },
-  ];
-  let best = corners[0] as Pt;
-  let bestD = -Infinity;
-  for (const k of corners) {
-    const cx = k.x + width / 2;
-    const cy = k.y + height / 2;
-    const dd = Math.min(Math.hypot(cx - c.x, cy - c.y), Math.hypot(cx - b.x, cy - b.y));
-    if (dd > bestD) {
-      bestD = dd;
-      best = k;
-    }
+export function drawBounceInset(
+  ctx: CanvasRenderingContext2D,
+  size: Readonly<{ width: number; height: number }>,
+  bounce: BounceData | null,
+  font: number,
+): void {
+  const box: InsetBox = { x: 1, y: 1, width: size.width - 2, height: size.height - 2 };
+  if (bounce) {
+    bounceInsetLayer(ctx, box, bounce, font);
+    return;
   }
-  return { x: best.x, y: best.y, width, height };
+  labelScreen(ctx, { x: size.width / 2, y: size.height / 2 - font }, 'No bounce yet.', {
+    size: font,
+    align: 'center',
+    color: COLORS.muted,
+  });
+  labelScreen(
+    ctx,
+    { x: size.width / 2, y: size.height / 2 + font * 0.6 },
+    'Shoot the ball at the wall:',
+    {
+      size: font,
+      align: 'center',
+      color: COLORS.muted,
+    },
+  );
+  labelScreen(
+    ctx,
+    { x: size.width / 2, y: size.height / 2 + font * 2 },
+    'vf = vi + 2·proj(−vi, n) appears here',
+    {
+      size: font,
+      align: 'center',
+      color: COLORS.muted,
+    },
+  );
 }
 
 /** Draws one frame of the worksheet scene. */
@@ -193,10 +235,9 @@ export function drawWorksheet(ctx: CanvasRenderingContext2D, f: WorksheetFrame):
   }
 
   const o = f.overlay;
-  let bounce: BounceData | null = null;
   if (L.wallVec)
     wallVecLayer(d, { a: f.wall.a, b: f.wall.b, wallVec: o.wallVec, normal: o.normal });
-  if (L.wallCentre) wallCentreLayer(d, { centre: o.wallCentre });
+  if (L.wallCentre) wallCentreLayer(d, { centre: o.wallCentre, normal: o.normal });
   if (L.normal && o.normal) normalLayer(d, { centre: o.wallCentre, normal: o.normal });
   if (L.distance) {
     distanceLayer(d, {
@@ -207,32 +248,8 @@ export function drawWorksheet(ctx: CanvasRenderingContext2D, f: WorksheetFrame):
       colliding: f.colliding,
     });
   }
-  if (
-    o.vi &&
-    o.negVi &&
-    o.projection &&
-    o.twoP &&
-    o.vf &&
-    o.contact &&
-    o.bounceNormal &&
-    f.lastBounceCenter
-  ) {
-    const speed = Math.hypot(o.vi.x, o.vi.y);
-    const span = Math.min(f.table.max.x - f.table.min.x, f.table.max.y - f.table.min.y);
-    bounce = {
-      center: f.lastBounceCenter,
-      point: o.contact,
-      normal: o.bounceNormal,
-      vi: o.vi,
-      negVi: o.negVi,
-      projection: o.projection,
-      twoP: o.twoP,
-      vf: o.vf,
-      scale: speed > 0 ? (span * 0.25) / speed : 0,
-      show: { vi: L.vi, negVi: L.negVi, projection: L.projection, twoP: L.twoP, vf: L.vf },
-    };
-    bounceLayer(d, bounce);
-  }
+  const bounce = worksheetBounceData(f);
+  if (bounce) bounceLayer(d, bounce);
   if (L.contacts) contactsLayer(d, f.contacts);
 
   // The ball: white; red ring and a red tint while it overlaps a wall.
@@ -257,9 +274,6 @@ export function drawWorksheet(ctx: CanvasRenderingContext2D, f: WorksheetFrame):
         head: 12,
       },
     );
-  }
-  if (bounce && (L.vi || L.negVi || L.projection || L.twoP || L.vf)) {
-    bounceInsetLayer(ctx, insetBox(f, bounce.point), bounce, Math.max(14, f.font - 2));
   }
   if (f.cue) drawCue(d, f.cue);
   if (f.colliding) {

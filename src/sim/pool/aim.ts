@@ -72,9 +72,12 @@ export function aimPreview(state: TableState, direction: Vec2): AimPreview | nul
     normal: n,
     ballId: best.ballId,
     objectDirection: best.ballId !== null ? { x: -n.x, y: -n.y } : null,
+    // A full hit leaves no tangent part: the cue ball stops (null), rather than a made-up direction.
     cueDirection:
       best.ballId !== null
-        ? normalize(tangent)
+        ? Math.hypot(tangent.x, tangent.y) > 1e-6
+          ? normalize(tangent)
+          : null
         : normalize({ x: d.x - 2 * dn * n.x, y: d.y - 2 * dn * n.y }),
   };
 }

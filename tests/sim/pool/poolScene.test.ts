@@ -314,6 +314,9 @@ describe('ghost-ball aim', () => {
     // A full hit: the object ball leaves along the line of centres, the aim itself.
     const len = Math.hypot(apex.x - cue.x, apex.y - cue.y);
     expect(aim?.objectDirection).toBeVec((apex.x - cue.x) / len, (apex.y - cue.y) / len, 1e-9);
+    // Regression: a full hit has no tangent part; normalising the rounding noise used to give
+    // the cue ball a random direction on screen. It stops instead.
+    expect(aim?.cueDirection).toBeNull();
   });
   it('toward an empty cushion: the ghost stops one radius from it and reflects', () => {
     const s = rackBreak();
