@@ -61,10 +61,11 @@ export type HowlerBankOptions = Readonly<{
 const MUSIC_GAIN = 0.45;
 const LOCKED_REASON = 'sound starts after a click, tap or key press';
 
-/** Turns howler's error (a code, a message or an Error) into a short phrase. */
+/** Turns howler's error (a code, a message or an Error) into a short phrase, no final period. */
 function describeError(error: unknown): string {
-  if (error instanceof Error) return error.message;
-  if (typeof error === 'string' && error.length > 0) return error;
+  const phrase = (text: string): string => text.trim().replace(/\.+$/, '') || 'unknown error';
+  if (error instanceof Error) return phrase(error.message);
+  if (typeof error === 'string' && error.length > 0) return phrase(error);
   if (typeof error === 'number') {
     // howler passes MediaError codes for HTML5 Audio.
     const codes: Record<number, string> = {

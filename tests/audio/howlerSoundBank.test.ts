@@ -151,7 +151,7 @@ describe('HowlerSoundBank failures', () => {
     const bank = new HowlerSoundBank(ON, deps, { baseUrl: 'audio/' });
     deps.howl('music.wav').failLoading('Decoding audio data failed.');
     deps.howl('win.wav').failLoading(2);
-    expect(bank.reason).toBe('sound off: music.wav failed to load (Decoding audio data failed.)');
+    expect(bank.reason).toBe('sound off: music.wav failed to load (Decoding audio data failed)');
   });
 
   it("turns 'off' when creating the Howls throws (never reaches the game)", () => {
@@ -171,7 +171,7 @@ describe('HowlerSoundBank failures', () => {
     deps.loadAll();
     deps.howl('cue.wav').spec.onplayerror(1, 'Playback was unable to start.');
     expect(bank.status).toBe('off');
-    expect(bank.reason).toBe('sound off: cue.wav failed to play (Playback was unable to start.)');
+    expect(bank.reason).toBe('sound off: cue.wav failed to play (Playback was unable to start)');
   });
 
   it('a listener that throws does not break the bank or other listeners', () => {
