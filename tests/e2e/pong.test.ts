@@ -127,6 +127,38 @@ describe('pong.html', () => {
     }
   });
 
+  it('a mouse drag on the field moves the player paddle to the pointer', async () => {
+    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'pong.html'));
+    const { page } = opened;
+    try {
+      await waitForHook(page);
+      await page.click('#start-1p');
+      await page.evaluate(() => window.ricochet!.pause());
+      // Press on the field's left half at world y = 2.5 and step: the paddle heads there.
+      const at = await page.evaluate(() => window.ricochet!.worldToScreen({ x: -3, y: 2.5 }));
+      await page.mouse.move(at.x, at.y);
+      await page.mouse.down();
+      await page.evaluate(() => window.ricochet!.step(60));
+      expect(paddleY(await snap(page), 0)).toBeCloseTo(2.5, 6);
+      const low = await page.evaluate(() => window.ricochet!.worldToScreen({ x: -3, y: -1 }));
+      await page.mouse.move(low.x, low.y);
+      await page.evaluate(() => window.ricochet!.step(60));
+      expect(paddleY(await snap(page), 0)).toBeCloseTo(-1, 6);
+      await page.mouse.up();
+      await page.evaluate(() => window.ricochet!.step(30));
+      expect(paddleY(await snap(page), 0)).toBeCloseTo(-1, 6); // released: it stays
+      // And the mapping round-trips.
+      const back = await page.evaluate(() =>
+        window.ricochet!.screenToWorld(window.ricochet!.worldToScreen({ x: 1.5, y: -2 })),
+      );
+      expect(back.x).toBeCloseTo(1.5, 9);
+      expect(back.y).toBeCloseTo(-2, 9);
+      expect(opened.problems()).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+
   it('mute with M is saved and still on after a reload', async () => {
     const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'pong.html'));
     const { page } = opened;

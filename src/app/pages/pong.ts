@@ -402,7 +402,11 @@ function render(alpha: number): void {
   });
   if (settings.debug) {
     drawPongDebug(
-      { ctx: crisp.ctx, view, font: 17 },
+      {
+        ctx: crisp.ctx,
+        view,
+        font: Math.round(Math.max(15, Math.min(24, crisp.size.height / 36))),
+      },
       { state: game, ball: pose.ball, paddles: pose.paddles, traces },
     );
     const now = performance.now();
