@@ -271,7 +271,7 @@ function drawMaps(scene: SceneId): void {
     caption.textContent = m;
     const head = table.createTHead().insertRow();
     const corner = document.createElement('th');
-    corner.textContent = 'r/s \\ dt';
+    corner.textContent = 'r/s ╲ dt';
     head.append(corner);
     for (const dt of dts) {
       const th = document.createElement('th');
@@ -284,7 +284,7 @@ function drawMaps(scene: SceneId): void {
       const tr = body.insertRow();
       const th = document.createElement('th');
       th.scope = 'row';
-      th.textContent = fmt(speed);
+      th.textContent = speed.toLocaleString('en-GB');
       tr.append(th);
       for (const dt of dts) {
         const td = tr.insertCell();
