@@ -4,6 +4,14 @@
  * the pointer, the debugger panel (lil-gui), the URL, saved settings and `window.ricochet`.
  */
 import GUI, { type Controller } from 'lil-gui';
+import {
+  type SoundCue,
+  createSoundBank,
+  impactToPlayOptions,
+  panForPosition,
+  playCues,
+  poolEventSound,
+} from '../../audio';
 import type { Method, Vec2 } from '../../physics';
 import { aimPreview } from '../../sim/pool/aim';
 import { POOL_MODEL, POOL_PHYSICS } from '../../sim/pool/model';
@@ -55,6 +63,7 @@ installGlobalErrorHandler();
 // Saved settings (versioned, validated; corrupt data → defaults with a notice)
 
 type Settings = {
+  muted: boolean;
   layers: WorksheetLayers;
   aim: boolean;
   timeScale: number;
@@ -64,6 +73,7 @@ type Settings = {
 const SETTINGS_VERSION = 1;
 const SETTINGS_KEY = settingsKey('pool');
 const DEFAULT_SETTINGS: Settings = {
+  muted: false,
   layers: { ...ALL_WORKSHEET_LAYERS },
   aim: true,
   timeScale: 1,
@@ -85,7 +95,14 @@ function validateSettings(raw: unknown): Settings | undefined {
   if (typeof r.aim !== 'boolean') return undefined;
   if (typeof ts !== 'number' || !(TIME_SCALES as readonly number[]).includes(ts)) return undefined;
   if (typeof ms !== 'number' || !Number.isFinite(ms) || ms < 1 || ms > 500) return undefined;
-  return { layers: out as WorksheetLayers, aim: r.aim, timeScale: ts, worksheetMaxSpeed: ms };
+  if (r.muted !== undefined && typeof r.muted !== 'boolean') return undefined;
+  return {
+    muted: r.muted === true,
+    layers: out as WorksheetLayers,
+    aim: r.aim,
+    timeScale: ts,
+    worksheetMaxSpeed: ms,
+  };
 }
 
 const loaded = loadSettings(SETTINGS_KEY, SETTINGS_VERSION, validateSettings, DEFAULT_SETTINGS);
@@ -145,6 +162,7 @@ const statusEl = byId('status');
 const numbersEl = byId('numbers');
 const logEl = byId('log');
 const modelEl = byId('model');
+const helpEl = byId('help');
 const tabWs = byId<HTMLButtonElement>('tab-worksheet');
 const tabPool = byId<HTMLButtonElement>('tab-pool');
 
@@ -164,6 +182,39 @@ function currentView(): View {
     crisp.size,
     { yUp: true, margin: 12 },
   );
+}
+
+// ---------------------------------------------------------------------------------------------
+// Sound: scene events → sounds; a sound that fails never stops the page, and it says so
+
+const sound = createSoundBank({ muted: settings.muted, volume: 0.8, music: false });
+let soundOffShown = false;
+sound.onStatus((status, reason) => {
+  if (status === 'off' && !soundOffShown) {
+    soundOffShown = true;
+    showNotice(`Sound is off (${reason ?? 'unavailable'}); everything else works.`, {
+      kind: 'info',
+    });
+  }
+});
+
+/** The worksheet's sounds: the cue on a shot, a cushion knock on each wall contact. */
+function worksheetSound(e: WorksheetEvent): SoundCue | null {
+  if (e.type === 'shot') {
+    return {
+      name: 'cue',
+      options: impactToPlayOptions(Math.hypot(e.velocity.x, e.velocity.y), 20),
+    };
+  }
+  if (e.type !== 'contact') return null;
+  const t = worksheet.table;
+  return {
+    name: 'cushion',
+    options: {
+      ...impactToPlayOptions(e.speedIn, 20),
+      pan: panForPosition(e.point.x, t.min.x, t.max.x),
+    },
+  };
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -188,6 +239,7 @@ function log(text: string, energy = false): void {
 }
 
 function onWorksheetEvents(events: readonly WorksheetEvent[]): void {
+  playCues(sound, events.map(worksheetSound));
   for (const e of events) {
     if (e.type === 'contact') {
       marks.push({ point: e.point, normal: e.normal, time: e.time });
@@ -206,6 +258,11 @@ function onWorksheetEvents(events: readonly WorksheetEvent[]): void {
 }
 
 function onPoolEvents(events: readonly PoolEvent[]): void {
+  const hx = table.table.dimensions.length / 2;
+  playCues(
+    sound,
+    events.map((e) => poolEventSound(e, { minX: -hx, maxX: hx, refSpeed: 6 })),
+  );
   for (const e of events) {
     if (e.type === 'contact') {
       marks.push({ point: e.point, normal: e.normal, time: e.time });
@@ -543,6 +600,15 @@ const speedCtrl = gui
 const resetCtrl = gui.add(controls, 'resetBall').name('reset ball');
 const rerackCtrl = gui.add(controls, 'rerack').name('re-rack');
 gui.add(controls, 'copyLink').name('copy link to this scene');
+const soundControl = { on: !settings.muted };
+gui
+  .add(soundControl, 'on')
+  .name('sound')
+  .onChange((on: boolean) => {
+    sound.setMuted(!on);
+    settings.muted = !on;
+    persist();
+  });
 
 const layersFolder = gui.addFolder('Overlays');
 const layerNames: Record<keyof WorksheetLayers, string> = {
@@ -663,6 +729,9 @@ function setScene(next: PoolScene): void {
       : 'Pool table. Drag a ball to move it; press elsewhere and pull back from the cue ball to shoot.',
   );
   showModel(ws ? WORKSHEET_MODEL : POOL_MODEL, ws ? worksheet.method : table.method);
+  helpEl.innerHTML = ws
+    ? 'Drag the ball or a wall end (<b>a</b> bottom, <b>b</b> top). Press elsewhere and pull away from the ball to aim; release to shoot; <kbd>Esc</kbd> or a second button cancels. <kbd>Space</kbd> pause, <kbd>.</kbd> step.'
+    : 'Press on the cloth and pull away from the cue ball to aim (the ghost ball shows the first contact); release to shoot; <kbd>Esc</kbd> cancels. Drag any ball to move it. Not modelled: spin, throw, jumps — see Model.';
   updateUrl();
   render();
 }
