@@ -75,11 +75,11 @@ export function sweptPathLayer(d: Draw, traces: readonly StepTrace[], radius: nu
   }
 }
 
-/** The ball's velocity as an arrow (0.12 s of travel) with its components and speed. */
+/** The ball's velocity as an arrow (0.12 s of travel, at most 2.5 units) with its numbers. */
 export function velocityLayer(d: Draw, at: Vec2, v: Vec2): void {
   const speed = Math.hypot(v.x, v.y);
   if (!(speed > 0)) return;
-  const tip = add(at, mul(v, 0.12));
+  const tip = add(at, mul(v, Math.min(0.12, 2.5 / speed)));
   arrow(d, at, tip, { color: COLORS.vi, width: 4, head: 14 });
   label(d, tip, `v = ${fmtVec(v, 1)}  |v| = ${fmt(speed, 1)}`, {
     color: COLORS.vi,
