@@ -178,7 +178,7 @@ describe('pong.html', () => {
   });
 
   it('shows the win screen and restarts with Enter', async () => {
-    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'pong.html?target=3&seed=4'));
+    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'pong.html?target=2&seed=4'));
     const { page } = opened;
     try {
       await waitForHook(page);
@@ -190,11 +190,12 @@ describe('pong.html', () => {
       });
       const won = await snap(page);
       expect(won.phase).toBe('win');
-      expect(Math.max(...won.score)).toBe(3);
+      // target=2 is not a menu choice: the URL's score still applies (regression: it was ignored).
+      expect(Math.max(...won.score)).toBe(2);
       await expect.poll(() => page.locator('#win').isVisible()).toBe(true);
       await expect
         .poll(() => page.locator('#announce').textContent())
-        .toMatch(/wins 3 – \d|wins \d – 3/);
+        .toMatch(/wins 2 – \d|wins \d – 2/);
       await page.evaluate(() => window.ricochet!.resume());
       await page.locator('#canvas').focus();
       await page.keyboard.press('Enter');

@@ -130,6 +130,8 @@ const urlSeed = params.has('seed')
   : null;
 settings.debug = params.boolean('debug', settings.debug);
 const urlTarget = params.number('target', settings.target, { min: 1, max: 99, integer: true });
+/** The score to play to this visit: the URL's, else the saved one (only menu choices are saved). */
+let matchTarget = urlTarget;
 settings.difficulty = params.oneOf('difficulty', DIFFICULTIES, settings.difficulty);
 params.reportUnknown();
 for (const problem of params.problems) showNotice(problem, { kind: 'warning' });
@@ -241,7 +243,7 @@ function startGame(next: Mode, difficulty: Difficulty = settings.difficulty): vo
   seedCounter++;
   game = createPongState({
     seed: seedCounter,
-    config: { targetScore: next === 'demo' ? 11 : settings.target, bugs },
+    config: { targetScore: next === 'demo' ? 11 : matchTarget, bugs },
   });
   prev = game;
   traces = [];
@@ -260,10 +262,10 @@ function startGame(next: Mode, difficulty: Difficulty = settings.difficulty): vo
   if (next !== 'demo') {
     announce(
       next === '1p'
-        ? `Game on against the ${difficulty} computer, first to ${settings.target}. Move with W and S or the arrow keys.`
+        ? `Game on against the ${difficulty} computer, first to ${matchTarget}. Move with W and S or the arrow keys.`
         : next === 'watch'
-          ? `Computer against computer, first to ${settings.target}.`
-          : `Two-player game, first to ${settings.target}. Left: W and S. Right: arrow keys.`,
+          ? `Computer against computer, first to ${matchTarget}.`
+          : `Two-player game, first to ${matchTarget}. Left: W and S. Right: arrow keys.`,
     );
     canvas.focus({ preventScroll: true });
   }
@@ -494,7 +496,6 @@ for (const b of document.querySelectorAll<HTMLButtonElement>('[data-difficulty]'
   b.addEventListener('click', () => chooseDifficulty(b.dataset.difficulty as Difficulty));
 }
 chooseDifficulty(settings.difficulty);
-settings.target = TARGETS.includes(urlTarget) ? urlTarget : settings.target;
 if (!TARGETS.includes(urlTarget)) {
   const opt = document.createElement('option');
   opt.value = String(urlTarget);
@@ -504,10 +505,11 @@ if (!TARGETS.includes(urlTarget)) {
 targetEl.value = String(urlTarget);
 targetEl.addEventListener('change', () => {
   const n = Number(targetEl.value);
+  matchTarget = n;
   if (TARGETS.includes(n)) {
     settings.target = n;
     save();
-  } else settings.target = n;
+  }
 });
 
 el('start-1p').addEventListener('click', () => startGame('1p'));
