@@ -188,15 +188,18 @@ function currentView(): View {
 // Sound: scene events → sounds; a sound that fails never stops the page, and it says so
 
 const sound = createSoundBank({ muted: settings.muted, volume: 0.8, music: false });
+let soundCtrl: Controller | null = null;
 let soundOffShown = false;
-sound.onStatus((status, reason) => {
-  if (status === 'off' && !soundOffShown) {
+function onSoundStatus(): void {
+  if (sound.status === 'off' && !soundOffShown) {
     soundOffShown = true;
-    showNotice(`Sound is off (${reason ?? 'unavailable'}); everything else works.`, {
+    showNotice(`Sound is off (${sound.reason ?? 'unavailable'}); everything else works.`, {
       kind: 'info',
     });
   }
-});
+  soundCtrl?.name(sound.status === 'off' ? 'sound (sound is off)' : 'sound');
+}
+sound.onStatus(onSoundStatus);
 
 /** The worksheet's sounds: the cue on a shot, a cushion knock on each wall contact. */
 function worksheetSound(e: WorksheetEvent): SoundCue | null {
@@ -601,7 +604,7 @@ const resetCtrl = gui.add(controls, 'resetBall').name('reset ball');
 const rerackCtrl = gui.add(controls, 'rerack').name('re-rack');
 gui.add(controls, 'copyLink').name('copy link to this scene');
 const soundControl = { on: !settings.muted };
-gui
+soundCtrl = gui
   .add(soundControl, 'on')
   .name('sound')
   .onChange((on: boolean) => {
@@ -609,6 +612,7 @@ gui
     settings.muted = !on;
     persist();
   });
+onSoundStatus();
 
 const layersFolder = gui.addFolder('Overlays');
 const layerNames: Record<keyof WorksheetLayers, string> = {
