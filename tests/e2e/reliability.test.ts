@@ -18,6 +18,7 @@ import {
   launchBrowser,
   openPage,
   pageUrl,
+  waitForHook,
   type Browser,
   type OpenedPage,
   type Page,
@@ -168,20 +169,12 @@ async function visibleNotices(page: Page): Promise<string[]> {
 }
 
 describe.each(GAME_PAGES)('%s', (name) => {
-  it('starts cleanly and runs its fixed-step loop (baseline)', async () => {
+  it('starts cleanly, runs its fixed-step loop and owns touch on its canvas', async () => {
     const opened = await openGame(name);
     try {
       await expectRunning(opened.page);
       await expectFiniteState(opened.page);
-      expect(opened.problems()).toEqual([]);
-    } finally {
-      await opened.close();
-    }
-  });
-
-  it('takes touch on its canvas without the browser scrolling or zooming (touch-action: none)', async () => {
-    const opened = await openGame(name);
-    try {
+      // touch-action: none, so dragging on the canvas never scrolls or zooms the page.
       const touchAction = await opened.page.evaluate(() => {
         const all = Array.from(document.querySelectorAll('canvas'));
         const c = all.reduce((a, b) =>
@@ -190,6 +183,7 @@ describe.each(GAME_PAGES)('%s', (name) => {
         return getComputedStyle(c).touchAction;
       });
       expect(touchAction).toBe('none');
+      expect(opened.problems()).toEqual([]);
     } finally {
       await opened.close();
     }
@@ -349,7 +343,8 @@ describe.each(GAME_PAGES)('%s', (name) => {
 
   it('replaces corrupt saved settings by defaults with a visible notice, losing nothing else', async (ctx) => {
     // Learn the page's settings key first.
-    const probe = await openGame(name);
+    const probe = await openPage(browser, pageUrl(inject('baseUrl'), name));
+    await waitForHook(probe.page);
     const key = await probe.page.evaluate(() => window.ricochet!.settingsKey);
     await probe.close();
     if (key === undefined) {
