@@ -235,12 +235,15 @@ export function bounceInsetLayer(
   if (b.show.negVi) {
     arrow(d, o, viTail, { color: COLORS.negVi, width: 3, dash: [8, 6], head: 12 });
     {
-      // Past −vi's tip, along its direction, so it never sits on vi's label.
+      // Past −vi's tip, on the normal's side (vi's label is on the other side).
       const ux = viTail.x - o.x;
       const uy = viTail.y - o.y;
       const ul = Math.hypot(ux, uy) || 1;
       tag(
-        { x: viTail.x + (ux / ul) * 8, y: viTail.y + (uy / ul) * 8 + font * 0.9 },
+        {
+          x: viTail.x + (ux / ul) * 8 + v(b.normal).x * font,
+          y: viTail.y + (uy / ul) * 8 + v(b.normal).y * font,
+        },
         `−vi ${fmtVec(b.negVi)}`,
         COLORS.negVi,
         ux < 0 ? 'right' : 'left',
