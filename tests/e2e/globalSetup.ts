@@ -116,12 +116,17 @@ export default async function setup(project: TestProject): Promise<() => Promise
   } else {
     madeDir = await mkdtemp(join(tmpdir(), 'ricochet-e2e-'));
     outDir = join(madeDir, 'dist');
-    await build({
-      root,
-      configFile: join(root, 'vite.config.ts'),
-      logLevel: 'warn',
-      build: { outDir, emptyOutDir: true },
-    });
+    try {
+      await build({
+        root,
+        configFile: join(root, 'vite.config.ts'),
+        logLevel: 'warn',
+        build: { outDir, emptyOutDir: true },
+      });
+    } catch (err) {
+      await rm(madeDir, { recursive: true, force: true });
+      throw err;
+    }
   }
 
   const previewServer = await preview({
