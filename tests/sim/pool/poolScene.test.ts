@@ -326,3 +326,34 @@ describe('ghost-ball aim', () => {
     expect(aim?.cueDirection).toBeVec(0, -1, 1e-9);
   });
 });
+
+describe('every method runs the break (for the lab and the live method switch)', () => {
+  it.each(['discrete', 'pushout', 'substep', 'swept'] as const)(
+    '%s: a 10 m/s break settles with finite numbers, and balls are counted, never lost silently',
+    (method) => {
+      let s = rackBreak({ seed: 5, speed: 10, method, substeps: 8 });
+      let steps = 0;
+      while (!isSettled(s) && steps < 8000) {
+        s = stepTable(s).state;
+        steps++;
+      }
+      expect(isSettled(s)).toBe(true);
+      for (const b of s.balls) {
+        expect(Number.isFinite(b.position.x) && Number.isFinite(b.position.y)).toBe(true);
+      }
+      // Every ball is on the table, in a pocket, or counted as an escape.
+      const off = s.balls.filter((b) => b.pocketed);
+      expect(off.filter((b) => b.escaped).length).toBe(s.escapes);
+      expect(off.every((b) => b.escaped || b.pocket !== null)).toBe(true);
+    },
+  );
+
+  it('switching method mid-break is allowed and takes effect on the next step', () => {
+    let s = rackBreak({ seed: 2, speed: 10 });
+    for (let i = 0; i < 5; i++) s = stepTable(s).state;
+    s = applyPoolAction(s, { type: 'setMethod', method: 'substep', substeps: 16 }).state;
+    expect(s.method).toBe('substep');
+    expect(s.substeps).toBe(16);
+    expect(() => stepTable(s)).not.toThrow();
+  });
+});

@@ -255,3 +255,29 @@ describe('purity', () => {
     expect(JSON.parse(JSON.stringify(s))).toEqual(copy);
   });
 });
+
+describe('extra walls (lab cases opened in the debugger)', () => {
+  it('a ball in a closed box bounces off extra walls, each contact naming its wall', () => {
+    const box = [
+      { a: { x: -2, y: -1 }, b: { x: 2, y: -1 } },
+      { a: { x: 2, y: -1 }, b: { x: 2, y: 1 } },
+      { a: { x: 2, y: 1 }, b: { x: -2, y: 1 } },
+    ];
+    let s = createWorksheet({
+      ball: { x: 0, y: 0 },
+      velocity: { x: 7, y: 3 },
+      radius: 0.1,
+      wall: { a: { x: -2, y: 1 }, b: { x: -2, y: -1 } },
+      walls: box,
+    });
+    const hitWalls = new Set<number>();
+    for (let i = 0; i < 2000; i++) {
+      const r = stepWorksheet(s);
+      s = r.state;
+      for (const e of r.events) if (e.type === 'contact') hitWalls.add(e.wallIndex);
+      expect(r.events.some((e) => e.type === 'reset')).toBe(false);
+    }
+    expect([...hitWalls].sort()).toEqual([0, 1, 2, 3]);
+    expect(length(s.ball.velocity)).toBeCloseTo(Math.hypot(7, 3), 9);
+  });
+});
