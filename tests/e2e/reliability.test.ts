@@ -8,7 +8,9 @@
  * - a viewport resize, a live devicePixelRatio change, and a page opened at DPR 2: the canvas
  *   stays crisp (backing store = CSS size × DPR) and worldToScreen still lands on the canvas;
  * - the tab hidden and shown again: the game pauses and the gap is not replayed;
- * - corrupt saved settings: defaults plus a visible notice, other saved keys untouched.
+ * - corrupt saved settings: defaults plus a visible notice, other saved keys untouched;
+ * - garbage URL parameters (NaN, Infinity, negative dt, broken percent-encoding, markup): a
+ *   visible "ignored …" notice and the defaults.
  *
  * Time is driven by Playwright's fake clock (`page.clock`), so the loop's frame times are exact
  * and these tests do not depend on how busy the machine is.
@@ -41,8 +43,9 @@ type Pt = { x: number; y: number };
 async function openGame(
   name: string,
   options: Parameters<typeof openPage>[2] = {},
+  query = '',
 ): Promise<OpenedPage> {
-  const url = pageUrl(inject('baseUrl'), name);
+  const url = pageUrl(inject('baseUrl'), name) + query;
   const opened = await openPage(browser, url, { ...options, fakeClock: true });
   const now = await opened.page.evaluate(() => Date.now());
   await opened.page.clock.pauseAt(now + 1000); // a little ahead: real time flows until then
@@ -335,6 +338,21 @@ describe.each(GAME_PAGES)('%s', (name) => {
       expect(afterResume).toBeGreaterThan(0);
       expect(afterResume).toBeLessThanOrEqual(Math.ceil(perSecond * 0.1) + 2);
       await expectFiniteState(page);
+      expect(opened.problems()).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+
+  it('shrugs off garbage URL parameters: says what it ignored, runs on the defaults', async () => {
+    const garbage =
+      '?%E0%A4%A=1&scene=%3Cscript%3E&mode=cheat&target=-5&speed=NaN&dt=-1&ball=1,NaN' +
+      '&wall=x&method=warp&substeps=0&seed=1e999&case=%7B';
+    const opened = await openGame(name, {}, garbage);
+    try {
+      expect((await visibleNotices(opened.page)).join('\n')).toMatch(/ignored/i);
+      await expectRunning(opened.page);
+      await expectFiniteState(opened.page);
       expect(opened.problems()).toEqual([]);
     } finally {
       await opened.close();
