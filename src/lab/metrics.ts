@@ -16,7 +16,9 @@
  * - energyDrift: max over steps of |E − E_ref(t)| / E_0 (E = ½Σ|v|²).
  * - contacts: a ball contacts wall w in a step when w is the first wall its start-of-step motion
  *   (p_prev, v_prev·dt) sweeps into, and its velocity after the step points away from that
- *   contact's normal; ball pairs count when they approached and then separate within reach.
+ *   contact's normal (or the method reports several bounces in the step); a ball pair contacts
+ *   when, within reach, it approached at the start, separates at the end, and its relative
+ *   velocity changed.
  * - sticks: a contact with wall w when the ball's previous contacts were w alone, within
  *   STICK_WINDOW steps, with no other wall or ball between. In free flight a ball that bounced
  *   off a convex wall cannot meet it again without touching something else, so each such repeat
@@ -208,7 +210,14 @@ export class MetricsRecorder {
         if (rvx * dx + rvy * dy >= 0) continue;
         const a1 = cur[i]!;
         const b1 = cur[j]!;
-        if ((a1.velocity.x - b1.velocity.x) * dx + (a1.velocity.y - b1.velocity.y) * dy > 0) {
+        // Separating at the end (along the end-of-step line of centres, since an oblique hit
+        // turns it), and the relative velocity changed: two balls merely passing keep theirs.
+        const ex = a1.position.x - b1.position.x;
+        const ey = a1.position.y - b1.position.y;
+        const wx = a1.velocity.x - b1.velocity.x;
+        const wy = a1.velocity.y - b1.velocity.y;
+        const changed = Math.hypot(wx - rvx, wy - rvy) > 1e-9 * Math.hypot(rvx, rvy);
+        if (changed && wx * ex + wy * ey > 0) {
           ballContact[i] = true;
           ballContact[j] = true;
         }

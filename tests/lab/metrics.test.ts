@@ -164,3 +164,27 @@ describe('regressions', () => {
     expect(m.contacts).toBeGreaterThan(200);
   });
 });
+
+describe('regressions: ball contacts', () => {
+  it('sees an oblique ball–ball hit between two cushion hits, so the break has no false stick', () => {
+    // Found by the full bench: pool break at 3000 r/s, dt 1/240. Ball 1 hit a cushion (step
+    // 304), was clipped by ball 6 (step 305) and hit the same cushion again (step 306). The
+    // ball–ball contact was judged along the start-of-step line of centres, which an oblique hit
+    // turns, so it was missed and the second cushion hit looked like a repeat: a false stick.
+    const m = run({ ...buildScene('pool-break', 3000), duration: 1.3 }, 'swept', 1 / 240);
+    expect(m.sticks).toBe(0);
+  });
+
+  it('does not count two balls passing close by without touching as a contact', () => {
+    const s: LabScene = {
+      ...scene([], { position: { x: -5, y: 0 }, velocity: { x: 10, y: 0 }, radius: 1 }),
+      balls: [
+        { position: { x: -5, y: 0 }, velocity: { x: 10, y: 0 }, radius: 1 },
+        { position: { x: 5, y: 2.5 }, velocity: { x: -10, y: 0 }, radius: 1 },
+      ],
+    };
+    const m = run(s, 'swept', 0.25);
+    expect(m.bounces).toBe(0);
+    expect(m.contacts).toBe(0);
+  });
+});
