@@ -21,7 +21,10 @@ import {
   type Vec2,
   METHODS,
   advanceBall,
+  atan2Det,
+  cosDet,
   distanceToSegment,
+  sinDet,
   sweepCircleSegment,
   sweepCircles,
 } from '../../physics';
@@ -159,12 +162,12 @@ export function rackBreak(options: RackOptions = {}): TableState {
   const pitch = 2 * r + gap;
   const balls: PoolBall[] = [];
   const cue = { x: table.headSpot.x, y: table.headSpot.y + offset };
-  const toApex = Math.atan2(table.footSpot.y - cue.y, table.footSpot.x - cue.x);
+  const toApex = atan2Det(table.footSpot.y - cue.y, table.footSpot.x - cue.x);
   const heading = toApex + (angle * Math.PI) / 180;
   balls.push({
     id: 0,
     position: cue,
-    velocity: { x: speed * Math.cos(heading), y: speed * Math.sin(heading) },
+    velocity: { x: speed * cosDet(heading), y: speed * sinDet(heading) },
     radius: r,
     pocketed: false,
     pocket: null,
@@ -639,7 +642,7 @@ function returnCueBall(state: TableState): TableState {
   search: for (let ring = 0; ring < 40; ring++) {
     for (let k = 0; k < Math.max(1, ring * 6); k++) {
       const a = (k / Math.max(1, ring * 6)) * 2 * Math.PI;
-      const p = { x: head.x + ring * 2 * r * Math.cos(a), y: head.y + ring * 2 * r * Math.sin(a) };
+      const p = { x: head.x + ring * 2 * r * cosDet(a), y: head.y + ring * 2 * r * sinDet(a) };
       if (placementProblem({ ...probe, balls: [...probe.balls, cue] }, 0, p) === null) {
         spot = p;
         break search;

@@ -8,7 +8,7 @@
  * edge drops into that pocket; a ball whose centre crosses a cushion edge has tunnelled through
  * the cushion and escaped — which must never happen with the 'swept' method.
  */
-import type { Segment, Vec2 } from '../../physics';
+import { type Segment, type Vec2, atan2Det, cosDet, sinDet } from '../../physics';
 
 /** Table sizes (WPA 9-foot table; ball 57.15 mm). */
 export type TableDimensions = Readonly<{
@@ -56,9 +56,9 @@ export type TableGeometry = Readonly<{
 
 const DEG = Math.PI / 180;
 
-/** The unit vector at `angle` radians from the +x axis. */
+/** The unit vector at `angle` radians from the +x axis (deterministic trig: the same bits in every browser). */
 function dir(angle: number): Vec2 {
-  return { x: Math.cos(angle), y: Math.sin(angle) };
+  return { x: cosDet(angle), y: sinDet(angle) };
 }
 
 /**
@@ -136,7 +136,7 @@ export function buildTable(dims: TableDimensions = DEFAULT_DIMENSIONS): TableGeo
   for (let e = 0; e < 12; e += 2) {
     const a = at(e);
     const b = at(e + 1);
-    const heading = Math.atan2(b.y - a.y, b.x - a.x);
+    const heading = atan2Det(b.y - a.y, b.x - a.x);
     // The mouth before this cushion (edge e − 1) and after it (edge e + 1).
     const before = (((e - 1 + 12) % 12) - 1) / 2;
     const after = (e + 1 - 1) / 2;
