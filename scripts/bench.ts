@@ -7,6 +7,10 @@
  *   --clock cpu                            time with this process's CPU time (process.cpuUsage)
  *                                          instead of performance.now, for a loaded machine
  *   --scenes a,b  --methods a,b            restrict the grid
+ *   --pool-table                           only the src/sim/pool table section (see below)
+ *
+ * After the grid, a second section runs src/sim/pool's real table (pockets, rolling friction,
+ * e = 0.95 / 0.8) by each of its methods: cost and escapes only (src/lab/poolTable.ts says why).
  */
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';
@@ -15,9 +19,11 @@ import { performance } from 'node:perf_hooks';
 import { METHOD_NAMES, type MethodName } from '../src/lab/methods';
 import { FULL_PLAN, QUICK_PLAN, runGrid, type GridPlan, type Row } from '../src/lab/run';
 import { SCENE_IDS, type SceneId } from '../src/lab/scenes';
+import { runPoolTable, type PoolTableRow } from '../src/lab/poolTable';
 import { summarise, type Summary } from '../src/lab/summary';
 
 type Args = {
+  poolTable: boolean;
   quick: boolean;
   out: string | null;
   clock: 'wall' | 'cpu';
@@ -26,7 +32,14 @@ type Args = {
 };
 
 function parseArgs(argv: readonly string[]): Args {
-  const args: Args = { quick: false, out: null, clock: 'wall', scenes: null, methods: null };
+  const args: Args = {
+    poolTable: false,
+    quick: false,
+    out: null,
+    clock: 'wall',
+    scenes: null,
+    methods: null,
+  };
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i];
     const value = () => {
@@ -35,6 +48,7 @@ function parseArgs(argv: readonly string[]): Args {
       return v;
     };
     if (a === '--quick') args.quick = true;
+    else if (a === '--pool-table') args.poolTable = true;
     else if (a === '--out') args.out = value();
     else if (a === '--clock') {
       const v = value();
@@ -124,6 +138,26 @@ function printSummary(s: Summary): void {
     console.log(`${t.holds ? 'HOLDS  ' : 'FAILS  '} ${t.name}: ${t.detail}`);
 }
 
+function printPoolTable(rows: readonly PoolTableRow[]): void {
+  console.log(
+    '\nsrc/sim/pool table (pockets, rolling friction, e = 0.95 / 0.8): a 2 s break per method',
+  );
+  console.log(
+    table(
+      ['method', 'speed m/s', 'dt s', 'ns/sim-s', 'escapes', 'potted', 'overlap/r'],
+      rows.map((r) => [
+        r.method,
+        fmt(r.speed, 3),
+        fmt(r.dt, 3),
+        fmt(r.nsPerSimSecond, 3),
+        String(r.escapes),
+        String(r.potted),
+        fmt(r.maxOverlap),
+      ]),
+    ),
+  );
+}
+
 async function main(): Promise<void> {
   const args = parseArgs(process.argv.slice(2));
   const base = args.quick ? QUICK_PLAN : FULL_PLAN;
@@ -139,13 +173,15 @@ async function main(): Promise<void> {
           return (u.user + u.system) / 1000;
         }
       : () => performance.now();
-  const total = plan.scenes.length * plan.methods.length * plan.speeds.length * plan.dts.length;
+  const total = args.poolTable
+    ? 0
+    : plan.scenes.length * plan.methods.length * plan.speeds.length * plan.dts.length;
   console.log(
     `Ricochet lab bench: ${args.quick ? 'quick' : 'full'} grid, ${total} cases, clock ${args.clock === 'cpu' ? 'process CPU time' : 'performance.now'}`,
   );
   const started = performance.now();
   let lastPrint = started;
-  const result = await runGrid(plan, {
+  const result = await runGrid(args.poolTable ? { ...plan, scenes: [] } : plan, {
     now,
     onProgress: ({ done, total: all }) => {
       const t = performance.now();
@@ -164,9 +200,22 @@ async function main(): Promise<void> {
     grid: args.quick ? 'quick' : 'full',
     seconds: Math.round((performance.now() - started) / 100) / 10,
   };
-  printRows(result.rows);
+  if (!args.poolTable) {
+    printRows(result.rows);
+    printSummary(summarise(result.rows));
+  }
   const summary = summarise(result.rows);
-  printSummary(summary);
+  const withTable = args.poolTable || plan.scenes.includes('pool-break');
+  const poolTable = withTable
+    ? runPoolTable(
+        args.quick ? [3, 12] : [3, 12, 100, 1000],
+        args.quick ? [1 / 120] : [1 / 120, 1 / 30],
+        now,
+        args.quick ? 3 : 7,
+      )
+    : [];
+  if (withTable) printPoolTable(poolTable);
+  machine.seconds = Math.round((performance.now() - started) / 100) / 10;
   const out =
     args.out ?? `bench-results/bench-${machine.date.slice(0, 19).replace(/[:T]/g, '-')}.json`;
   mkdirSync(dirname(out), { recursive: true });
@@ -179,7 +228,7 @@ async function main(): Promise<void> {
         .map(([k]) => [k, null]),
     ),
   }));
-  writeFileSync(out, `${JSON.stringify({ machine, summary, rows }, null, 1)}\n`);
+  writeFileSync(out, `${JSON.stringify({ machine, summary, rows, poolTable }, null, 1)}\n`);
   console.log(
     `\n${machine.cpu}, ${machine.cores} cores, node ${machine.node}; ${machine.seconds} s. Wrote ${out}`,
   );
