@@ -74,7 +74,9 @@ function fmt(x: number, digits = 2): string {
   if (x === 0) return '0';
   const a = Math.abs(x);
   if (a >= 1e5 || a < 1e-2) return x.toExponential(digits - 1);
-  return x.toPrecision(digits + 1).replace(/\.?0+$/, '');
+  // Strip trailing zeros of a fraction only (a regression: "1000" once printed as "1").
+  const text = x.toPrecision(digits + 1);
+  return text.includes('.') ? text.replace(/\.?0+$/, '') : text;
 }
 
 /** Columns padded to their widest cell; numbers right-aligned. */

@@ -43,7 +43,7 @@ export type Row = Readonly<{
    * break) no method can track the reference beyond round-off × sensitivity.
    */
   sensitivity: number;
-  /** The most contacts the exact solution makes within one step (above 256, swept's cap binds). */
+  /** The most contacts the exact solution makes within one step (from 256, swept's cap binds). */
   maxContactsPerStep: number;
   /** Set when the method threw: the message. */
   error?: string;

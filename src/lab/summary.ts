@@ -101,7 +101,8 @@ export function summarise(rows: readonly Row[]): Summary {
     const posBad = exact.filter((r) => !(r.positionError <= 1e-6 * r.pathLength));
     const chaotic = posBad.filter((r) => r.sensitivity > CHAOTIC_SENSITIVITY);
     const capped = posBad.filter(
-      (r) => !(r.sensitivity > CHAOTIC_SENSITIVITY) && r.maxContactsPerStep > LAB_MAX_BOUNCES_VALUE,
+      (r) =>
+        !(r.sensitivity > CHAOTIC_SENSITIVITY) && r.maxContactsPerStep >= LAB_MAX_BOUNCES_VALUE,
     );
     const other = posBad.filter((r) => !chaotic.includes(r) && !capped.includes(r));
     targets.push({
@@ -110,8 +111,8 @@ export function summarise(rows: readonly Row[]): Summary {
       detail:
         `${exact.length - posBad.length}/${exact.length} cases within; of the ${posBad.length} misses, ` +
         `${chaotic.length} are chaotic (a 1e-12 r nudge of the exact solution grows by more than ` +
-        `${CHAOTIC_SENSITIVITY.toExponential(0)}×), ${capped.length} have more than ` +
-        `${LAB_MAX_BOUNCES_VALUE} exact bounces in one step (the bounce cap binds), ${other.length} other` +
+        `${CHAOTIC_SENSITIVITY.toExponential(0)}×), ${capped.length} have ${LAB_MAX_BOUNCES_VALUE} or more ` +
+        `exact bounces in one step (the bounce cap binds), ${other.length} other` +
         (other.length > 0
           ? ` (${other
               .slice(0, 4)
