@@ -9,6 +9,8 @@
  *   stays crisp (backing store = CSS size × DPR) and worldToScreen still lands on the canvas;
  * - the tab hidden and shown again: the game pauses and the gap is not replayed;
  * - corrupt saved settings: defaults plus a visible notice, other saved keys untouched;
+ * - an uncaught error: shown as a visible error notice, the game runs on;
+ * - prefers-reduced-motion: honoured by the theme, the game runs;
  * - garbage URL parameters (NaN, Infinity, negative dt, broken percent-encoding, markup): a
  *   visible "ignored …" notice and the defaults.
  *
@@ -144,6 +146,15 @@ async function mainCanvas(page: Page): Promise<CanvasInfo> {
 
 /** Backing store matches CSS size × DPR (within a pixel) and the ball is drawn on the canvas. */
 async function expectCrispAndMapped(page: Page, dpr: number): Promise<void> {
+  // Resize events and ResizeObserver callbacks come with the browser's real rendering frames,
+  // which the fake clock does not drive: give real time (up to 5 s) for them to arrive.
+  const crisp = (c: CanvasInfo): boolean =>
+    c.dpr === dpr && Math.abs(c.w - c.cssW * dpr) <= 1.5 && Math.abs(c.h - c.cssH * dpr) <= 1.5;
+  for (let i = 0; i < 100 && !crisp(await mainCanvas(page)); i++) {
+    await page.clock.runFor(16);
+    await new Promise((r) => setTimeout(r, 50));
+  }
+  await page.clock.runFor(16); // one more frame so the page redraws with the new view
   const c = await mainCanvas(page);
   expect(c.dpr).toBe(dpr);
   expect(c.cssW).toBeGreaterThan(100);
@@ -351,6 +362,53 @@ describe.each(GAME_PAGES)('%s', (name) => {
     const opened = await openGame(name, {}, garbage);
     try {
       expect((await visibleNotices(opened.page)).join('\n')).toMatch(/ignored/i);
+      await expectRunning(opened.page);
+      await expectFiniteState(opened.page);
+      expect(opened.problems()).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+
+  it('shows an unexpected error as a visible message and keeps running', async () => {
+    const opened = await openGame(name);
+    try {
+      // An exception in an event listener is reported to window 'error' like any uncaught
+      // error (a timer would be rethrown by the fake clock instead).
+      await opened.page.evaluate(() => {
+        const target = new EventTarget();
+        target.addEventListener('boom', () => {
+          throw new Error('deliberate failure from the test');
+        });
+        target.dispatchEvent(new Event('boom'));
+      });
+      await opened.page.clock.runFor(50);
+      const errors = await opened.page
+        .locator('.notice[data-kind="error"]:visible')
+        .allInnerTexts();
+      expect(errors.join('\n')).toMatch(/deliberate failure from the test/);
+      await expectRunning(opened.page);
+      // The one page error is the deliberate one; nothing else went wrong.
+      expect(opened.pageErrors).toEqual(['Error: deliberate failure from the test']);
+      expect(opened.consoleErrors).toEqual([]);
+      expect(opened.failedRequests).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+
+  it('honours prefers-reduced-motion and still runs', async () => {
+    const opened = await openGame(name, { reducedMotion: 'reduce' });
+    try {
+      const { reduce, transition } = await opened.page.evaluate(() => {
+        const b = document.querySelector('button');
+        return {
+          reduce: matchMedia('(prefers-reduced-motion: reduce)').matches,
+          transition: b ? parseFloat(getComputedStyle(b).transitionDuration) : 0,
+        };
+      });
+      expect(reduce).toBe(true);
+      expect(transition).toBeLessThan(0.001); // theme.css cuts transitions
       await expectRunning(opened.page);
       await expectFiniteState(opened.page);
       expect(opened.problems()).toEqual([]);
