@@ -233,11 +233,14 @@ function drawChart(scene: SceneId): void {
       label: 'Pareto front',
       data: paretoFront(all),
       borderColor: '#ffd166',
-      backgroundColor: '#ffd166',
+      backgroundColor: 'rgba(255, 209, 102, 0)',
       borderDash: [8, 6],
       borderWidth: 3,
-      pointRadius: 0,
-      pointStyle: 'line',
+      // A ring around each front case, so a front of one point still shows.
+      pointRadius: 13,
+      pointHoverRadius: 15,
+      pointBorderWidth: 3,
+      pointStyle: 'circle',
     });
   }
   chart.data.datasets = datasets as typeof chart.data.datasets;
