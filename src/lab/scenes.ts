@@ -326,4 +326,5 @@ export function buildScene(id: SceneId, speed: number): LabScene {
     case 'pool-break':
       return poolBreak(speed);
   }
+  throw new RangeError(`unknown scene "${String(id)}" (one of ${SCENE_IDS.join(', ')})`);
 }
