@@ -72,6 +72,18 @@ function validate(ball: Ball, walls: readonly Segment[], dt: number, options: St
   if (!Array.isArray(walls)) throw new RangeError('walls must be an array of segments');
   for (let i = 0; i < walls.length; i++) {
     const w = walls[i];
+    // Fast path: four finite checks and no strings; the messages are built only on failure.
+    if (
+      w &&
+      w.a &&
+      w.b &&
+      Number.isFinite(w.a.x) &&
+      Number.isFinite(w.a.y) &&
+      Number.isFinite(w.b.x) &&
+      Number.isFinite(w.b.y)
+    ) {
+      continue;
+    }
     if (typeof w !== 'object' || w === null) throw new RangeError(`walls[${i}] must be a segment`);
     requireVec(`walls[${i}].a`, w.a);
     requireVec(`walls[${i}].b`, w.b);
@@ -116,10 +128,24 @@ function discreteSteps(
     px += vx * h;
     py += vy * h;
     for (const wall of walls) {
+      const ax = wall.a.x;
+      const ay = wall.a.y;
+      const bx = wall.b.x;
+      const by = wall.b.y;
+      // Broad phase: the ball's box against the wall's (pad covers the round-off of the sums).
+      const pad = r + 1e-12 * (Math.abs(px) + Math.abs(py) + r);
+      if (
+        px - pad > (ax > bx ? ax : bx) ||
+        px + pad < (ax < bx ? ax : bx) ||
+        py - pad > (ay > by ? ay : by) ||
+        py + pad < (ay < by ? ay : by)
+      ) {
+        continue;
+      }
       const q = closestPointOnSegment({ x: px, y: py }, wall);
       const ox = px - q.x;
       const oy = py - q.y;
-      const dist = Math.hypot(ox, oy);
+      const dist = Math.sqrt(ox * ox + oy * oy);
       if (dist > r) continue;
       let nx: number;
       let ny: number;

@@ -13,7 +13,7 @@
  * shape by the radius (its Minkowski sum with the circle) and shoot the centre as a ray at it.
  * A segment grows into a capsule, a box into a rounded box, a circle into a bigger circle.
  */
-import { closestPointOnAabb, closestPointOnSegment } from './closest';
+import { closestPointOnAabb } from './closest';
 import type { Aabb, Circle, Segment } from './shapes';
 import { type Vec2, unitOrNull } from './vec2';
 
@@ -64,23 +64,43 @@ export function sweepCircleSegment(c: Circle, motion: Vec2, s: Segment): Hit | n
   const my = motion.y;
   const ax = s.a.x;
   const ay = s.a.y;
-  const dx = s.b.x - ax;
-  const dy = s.b.y - ay;
+  const bx = s.b.x;
+  const by = s.b.y;
+
+  // Broad phase: the box around the whole swept circle against the segment's box. Disjoint
+  // boxes cannot touch, and most walls are far from a ball, so this skips them in four
+  // comparisons. `pad` is r plus a margin for the round-off of the sums, so no touch is lost.
+  const pad = r + 1e-12 * (Math.abs(px) + Math.abs(py) + Math.abs(mx) + Math.abs(my) + r);
+  if (
+    (mx < 0 ? px + mx : px) - pad > (ax > bx ? ax : bx) ||
+    (mx < 0 ? px : px + mx) + pad < (ax < bx ? ax : bx) ||
+    (my < 0 ? py + my : py) - pad > (ay > by ? ay : by) ||
+    (my < 0 ? py : py + my) + pad < (ay < by ? ay : by)
+  ) {
+    return null;
+  }
+
+  const dx = bx - ax;
+  const dy = by - ay;
   const dd = dx * dx + dy * dy;
 
-  // Starting touched or overlapped: a hit at t = 0 only if approaching.
-  const q = closestPointOnSegment(c.center, s);
-  const ox = px - q.x;
-  const oy = py - q.y;
-  const dist = Math.hypot(ox, oy);
+  // Starting touched or overlapped: a hit at t = 0 only if approaching. The closest point is
+  // a + u·d with u = clamp(dot(p − a, d) / dot(d, d), 0, 1) (Ericson §5.1.2).
+  let u0 = dd > 0 ? ((px - ax) * dx + (py - ay) * dy) / dd : 0;
+  u0 = u0 < 0 ? 0 : u0 > 1 ? 1 : u0;
+  const qx = ax + u0 * dx;
+  const qy = ay + u0 * dy;
+  const ox = px - qx;
+  const oy = py - qy;
+  const dist = Math.sqrt(ox * ox + oy * oy);
   if (dist <= r) {
+    const q = { x: qx, y: qy };
     let n: Vec2 | null;
     if (dist > 0) {
       n = unitOrNull(ox, oy);
-    } else if (dd > 0) {
+    } else if (dx !== 0 || dy !== 0) {
       // The centre is on the segment itself: take the face normal on the side it came from.
-      const len = Math.sqrt(dd);
-      n = -dy * mx + dx * my > 0 ? { x: dy / len, y: -dx / len } : { x: -dy / len, y: dx / len };
+      n = -dy * mx + dx * my > 0 ? unitOrNull(dy, -dx) : unitOrNull(-dy, dx);
     } else {
       n = unitOrNull(-mx, -my);
     }
@@ -94,9 +114,11 @@ export function sweepCircleSegment(c: Circle, motion: Vec2, s: Segment): Hit | n
     // s0 + t·sm = side·r gives t; the touch is in the interior region when its parameter
     // u = dot(p(t) − a, d) / dot(d, d) is in [0, 1]. Entering through a flat side is then the
     // first touch of the whole (convex) capsule, so the ends need not be tried.
+    // û = d/|d|; below 1e-200 the squares are subnormal, so take the careful unit vector.
     const len = Math.sqrt(dd);
-    const ux = dx / len;
-    const uy = dy / len;
+    const unit = dd > 1e-200 ? null : unitOrNull(dx, dy)!;
+    const ux = unit ? unit.x : dx / len;
+    const uy = unit ? unit.y : dy / len;
     const s0 = ux * (py - ay) - uy * (px - ax);
     const sm = ux * my - uy * mx;
     const side = s0 > 0 ? 1 : -1;
@@ -136,7 +158,7 @@ export function sweepCircleSegment(c: Circle, motion: Vec2, s: Segment): Hit | n
   // end a and end b: the capsule's round caps are circles of radius r about each end point.
   // The first entry into the capsule is the earlier entry into either cap (Ericson §5.3.7).
   const ta = rayEntersCircle(px, py, mx, my, ax, ay, r);
-  const tb = dd > 0 ? rayEntersCircle(px, py, mx, my, s.b.x, s.b.y, r) : Infinity;
+  const tb = dd > 0 ? rayEntersCircle(px, py, mx, my, bx, by, r) : Infinity;
   const t = ta <= tb ? ta : tb;
   if (t === Infinity) return null;
   const end = ta <= tb ? s.a : s.b;

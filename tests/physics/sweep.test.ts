@@ -66,6 +66,17 @@ describe('sweepCircleSegment (a capsule; Ericson §5.3.7)', () => {
     expect(hit!.normal).toBeVec(0, 1);
   });
 
+  it('the broad phase never drops an exact touch, even far from the origin', () => {
+    // The bounding-box pre-test is padded for round-off: a ball exactly touching a wall whose
+    // box it only just reaches, at coordinates around 1e8, is still hit.
+    const far = { a: vec2(1e8, 1e8), b: vec2(1e8 + 10, 1e8) };
+    const hit = sweepCircleSegment(ball(1e8 + 5, 1e8 + 1), vec2(0, -1), far);
+    expect(hit?.t).toBe(0);
+    const corner = sweepCircleSegment(ball(1e8 - 1, 1e8), vec2(1, 0), far);
+    expect(corner?.t).toBe(0);
+    expect(sweepCircleSegment(ball(1e8 - 1.000001, 1e8), vec2(-1, 0), far)).toBeNull();
+  });
+
   it('overlapping at the start and approaching: t = 0 with the normal toward the centre', () => {
     const hit = sweepCircleSegment(ball(5, 0.5), vec2(1, -1), floor);
     expect(hit!.t).toBe(0);
