@@ -10,7 +10,7 @@ import {
   type StepResult,
   type Vec2,
 } from '../physics/index';
-import { chooseAutoMethod, pairClearance, wallClearance } from './auto';
+import { pairClearance, wallClearance } from './auto';
 import { createMatterSimulation, createPlanckSimulation } from './engines';
 import { stepBallsDiscrete, stepBallsSwept } from './multiBall';
 import { LAB_MAX_BOUNCES_VALUE } from './plans';
@@ -137,9 +137,21 @@ function createRicochet(
 }
 
 /**
+ * A discrete step that the auto rule has proved touches nothing: advanceBall's `discrete` move
+ * (p + v·dt, the same floating-point operations) without its overlap tests, which would all be
+ * empty.
+ */
+function freeFlight(b: Ball, dt: number): Ball {
+  return {
+    position: { x: b.position.x + b.velocity.x * dt, y: b.position.y + b.velocity.y * dt },
+    velocity: b.velocity,
+    radius: b.radius,
+  };
+}
+
+/**
  * `auto` (rule in src/lab/auto.ts): a free discrete move while the clearance budget covers the
- * step, a swept step otherwise. The discrete move is advanceBall's `discrete` with no walls to
- * test, since the rule has proved that none can be touched.
+ * step, a swept step otherwise.
  */
 function createAuto(scene: LabScene, sim: SimulationOptions = {}): Simulation {
   const record = sim.recordPaths === true;
@@ -149,7 +161,6 @@ function createAuto(scene: LabScene, sim: SimulationOptions = {}): Simulation {
     maxBounces: LAB_MAX_BOUNCES,
     restitution: scene.wallRestitution,
   };
-  const free: StepOptions = { method: 'discrete' };
   let balls: readonly Ball[] = scene.balls;
   const walls = scene.walls;
   const single = balls.length === 1;
@@ -162,12 +173,13 @@ function createAuto(scene: LabScene, sim: SimulationOptions = {}): Simulation {
     step(dt) {
       if (single) {
         const ball = balls[0]!;
-        if (!(chooseAutoMethod(ball, dt, wallBudget) === 'discrete')) {
-          wallBudget = wallClearance(ball, walls);
-        }
-        if (chooseAutoMethod(ball, dt, wallBudget) === 'discrete') {
-          wallBudget -= Math.hypot(ball.velocity.x, ball.velocity.y) * dt;
-          balls = [advanceBall(ball, [], dt, free).ball];
+        // The rule of chooseAutoMethod (discrete iff |v|·dt < clearance), with the travel
+        // computed once and the clearance measured only when the budget no longer covers it.
+        const travel = Math.hypot(ball.velocity.x, ball.velocity.y) * dt;
+        if (!(travel < wallBudget)) wallBudget = wallClearance(ball, walls);
+        if (travel < wallBudget) {
+          wallBudget -= travel;
+          balls = [freeFlight(ball, dt)];
           paths = null;
           discreteSteps++;
         } else {
@@ -192,7 +204,7 @@ function createAuto(scene: LabScene, sim: SimulationOptions = {}): Simulation {
       if (travel < wallBudget && 2 * travel < pairBudget) {
         wallBudget -= travel;
         pairBudget -= 2 * travel;
-        balls = balls.map((b) => advanceBall(b, [], dt, free).ball);
+        balls = balls.map((b) => freeFlight(b, dt));
         paths = null;
         discreteSteps++;
       } else {
