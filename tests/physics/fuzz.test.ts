@@ -5,7 +5,7 @@
  * restitution ≤ 1 the speed never grows. Each failing case is shrunk by fast-check.
  */
 import fc from 'fast-check';
-import { describe, expect, it } from 'vitest';
+import { afterAll, describe, expect, it } from 'vitest';
 import {
   type Method,
   type Segment,
@@ -18,8 +18,13 @@ import {
 } from '../../src/physics';
 import { checkProperty } from '../matchers';
 
-/** Counts the fuzzed cases, for the README's reliability figures. */
-export const fuzzCounts = { tables: 0, steps: 0 };
+/** Counts the fuzzed cases, for the README's reliability figures (printed after the run). */
+const fuzzCounts = { tables: 0, steps: 0 };
+afterAll(() => {
+  console.log(
+    `fuzz: ${fuzzCounts.tables} random closed tables, ${fuzzCounts.steps} swept steps checked`,
+  );
+});
 
 /** A star-shaped polygon around the origin (non-convex in general), as closed walls. */
 const starTable = fc
