@@ -8,7 +8,8 @@
  * is safe when |v|·dt < c: the ball stays strictly clear of every wall for the whole step, so
  * the discrete method's overlap tests would find nothing and the move is the exact free flight.
  * Otherwise (|v|·dt ≥ c) a discrete step could end overlapping a wall — a late bounce at best,
- * a tunnel when |v|·dt ≥ c + 2r — so the step is swept.
+ * a tunnel once it can carry the centre past a zero-thickness wall, |v|·dt > c + r (see
+ * tests/physics/failureModes.test.ts) — so the step is swept.
  *
  * The rule is stricter than "|v|·dt < r" (which only prevents tunnels) because a discrete
  * bounce detected late already moves the ball off the exact path by up to |v|·dt; only a step
