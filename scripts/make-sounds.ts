@@ -13,23 +13,15 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { MUSIC_NAME, SOUND_NAMES, type SoundName } from '../src/audio/soundBank';
 import { encodeWav16 } from '../src/audio/wav';
+import { mulberry32 } from '../src/sim/random';
 
 export const SAMPLE_RATE = 22050;
 
 // ---------------------------------------------------------------------------------------------
 // Deterministic randomness
 
-/** mulberry32: a tiny 32-bit seeded generator returning numbers in [0, 1). */
-export function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+// mulberry32: the scenes' seeded generator (src/sim/random.ts), shared so there is one copy.
+export { mulberry32 };
 
 /** Runs `render` with Math.random replaced by a seeded generator, then restores it. */
 function withSeededRandom<T>(seed: number, render: () => T): T {

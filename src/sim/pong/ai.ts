@@ -6,7 +6,7 @@
  * than its share of the paddle speed. Pure: its randomness is a seeded state it carries.
  */
 import { advanceBall } from '../../physics';
-import { nextGaussian, nextInRange, seedRandom } from './random';
+import { nextGaussian, nextInRange, seedRandom } from '../random';
 import {
   type PaddleInput,
   type PongState,

@@ -6,7 +6,7 @@ export * from './ball';
 export * from './ai';
 export * from './match';
 export * from './model';
-export * from './random';
+export * from '../random';
 
 /** The fixed step the page runs Pong at (seconds). */
 export const PONG_DT = 1 / 120;

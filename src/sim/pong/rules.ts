@@ -5,7 +5,7 @@
 import { cosDet, requireFinite, requireNonNegative, sinDet } from '../../physics';
 import { squeezeRoom } from './config';
 import { moveBall } from './ball';
-import { nextInRange } from './random';
+import { nextInRange } from '../random';
 import {
   type PaddleInput,
   type PongEvent,

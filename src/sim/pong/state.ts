@@ -4,7 +4,7 @@
  */
 import type { Aabb, Ball, Segment, Vec2 } from '../../physics';
 import { type PongConfig, type PongConfigInput, createPongConfig } from './config';
-import { nextRandom, seedRandom } from './random';
+import { nextRandom, seedRandom } from '../random';
 
 export type Side = 'left' | 'right';
 /** countdown → play → (point) → countdown … → win → (restart) → countdown. */

@@ -30,6 +30,7 @@ import {
 } from '../../physics';
 import { finite, integerIn, positive } from '../worksheet/checks';
 import type { SweepCapsule } from '../worksheet/worksheetScene';
+import { mulberry32 } from '../random';
 import { POOL_PHYSICS } from './model';
 import { type TableGeometry, buildTable, exitEdge, insideArea } from './table';
 
@@ -110,17 +111,8 @@ export const DEFAULT_TABLE_DT = 1 / 120;
 export const MAX_TABLE_SPEED = 1000;
 const MAX_SUBSTEPS = 64;
 
-/** A small deterministic PRNG (mulberry32, public domain): the same seed gives the same rack. */
-export function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+/** The rack's seeded generator (src/sim/random.ts): the same seed gives the same rack. */
+export { mulberry32 };
 
 /** The order of ball numbers in the rack, row by row from the apex (8 in the middle). */
 const RACK_ORDER = [1, 9, 2, 10, 8, 3, 11, 4, 12, 5, 13, 6, 14, 7, 15];

@@ -1,7 +1,8 @@
 /**
- * A small seeded pseudo-random generator for the Pong sim (serve angles, the AI's errors). It
- * lives in sim, not physics: physics has no randomness. The generator's whole state is one
- * 32-bit integer kept in the scene state, so every step stays a pure function.
+ * The scenes' one seeded pseudo-random generator (Pong's serve angles and AI errors, the pool
+ * rack's gaps, the generated sounds' noise). It lives in sim, not physics: physics has no
+ * randomness. The generator's whole state is one 32-bit integer kept in the scene state, so
+ * every step stays a pure function; `mulberry32(seed)` wraps it as a closure where that is simpler.
  *
  * Algorithm: mulberry32 (Tommy Ettinger, public domain) — a 32-bit counter passed through an
  * integer hash; period 2^32, good enough for games, not for cryptography.
@@ -40,4 +41,14 @@ export function nextGaussian(state: number): RandomDraw {
 export function nextInRange(state: number, min: number, max: number): RandomDraw {
   const d = nextRandom(state);
   return { value: min + (max - min) * d.value, state: d.state };
+}
+
+/** The same generator as a closure: each call returns the next uniform value in [0, 1). */
+export function mulberry32(seed: number): () => number {
+  let state = seed >>> 0;
+  return () => {
+    const d = nextRandom(state);
+    state = d.state;
+    return d.value;
+  };
 }
