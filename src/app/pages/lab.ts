@@ -245,6 +245,7 @@ function drawChart(scene: SceneId): void {
   }
   chart.data.datasets = datasets as typeof chart.data.datasets;
   chart.update();
+  byId<HTMLElement>('chart-empty').hidden = all.length > 0;
 }
 
 // --- maps -------------------------------------------------------------------------------------
