@@ -21,6 +21,8 @@ describe('lab.html', () => {
     const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'lab.html'));
     const { page } = opened;
     try {
+      // Before a run the chart says so instead of showing an empty grid; after it, it does not.
+      expect(await page.isVisible('#chart-empty')).toBe(true);
       await page.click('#run');
       await page.waitForFunction(() => document.body.dataset.labState === 'running');
       await page.waitForFunction(() => document.body.dataset.labState !== 'running', null, {
@@ -33,6 +35,7 @@ describe('lab.html', () => {
       });
       expect(bar.max).toBe(7 * 12 * 2); // quick grid: 7 scenes × 12 methods × 2 speeds × 1 dt
       expect(bar.value).toBe(bar.max);
+      expect(await page.isVisible('#chart-empty')).toBe(false);
 
       // The chart: the swept series' colour (#06d6a0) is on the canvas.
       await page.selectOption('#scene', 'paper-wall');
