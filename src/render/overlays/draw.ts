@@ -7,8 +7,22 @@ import type { View } from '../canvas';
 
 export type Pt = Readonly<{ x: number; y: number }>;
 
-/** What every layer draws with: a 2D context in CSS pixels and the scene's view. */
-export type Draw = Readonly<{ ctx: CanvasRenderingContext2D; view: View; font: number }>;
+/** A label's box on screen, CSS px. */
+export type LabelBox = Readonly<{ x: number; y: number; w: number; h: number }>;
+
+/**
+ * What every layer draws with: a 2D context in CSS pixels and the scene's view. `placed`, when
+ * given (a fresh array each frame), collects the boxes of the labels drawn so far, so a label that
+ * would cover an earlier one is moved up or down by a line until it is clear.
+ */
+export type Draw = Readonly<{
+  ctx: CanvasRenderingContext2D;
+  view: View;
+  font: number;
+  placed?: LabelBox[];
+  /** When given, labels are queued here and drawn by flushLabels at the end, above everything. */
+  deferred?: (() => void)[];
+}>;
 
 /** The overlay palette (the shared theme plus two for the construction). */
 export const COLORS = {
@@ -111,13 +125,36 @@ export type LabelOptions = Readonly<{
   bold?: boolean;
 }>;
 
-/** Text at a world point, with a dark halo. */
+/** Text at a world point, with a dark halo, moved off any label already placed this frame. */
 export function label(d: Draw, at: Pt, text: string, options: LabelOptions = {}): void {
   const p = d.view.worldToScreen(at);
-  labelScreen(d.ctx, { x: p.x + (options.dx ?? 0), y: p.y + (options.dy ?? 0) }, text, {
-    ...options,
-    size: options.size ?? d.font,
-  });
+  const size = options.size ?? d.font;
+  let spot = { x: p.x + (options.dx ?? 0), y: p.y + (options.dy ?? 0) };
+  if (d.placed) {
+    d.ctx.save();
+    d.ctx.font = `${options.bold === false ? 500 : 700} ${size}px system-ui, sans-serif`;
+    const w = d.ctx.measureText(text).width;
+    d.ctx.restore();
+    const h = size * 1.3;
+    const align = options.align ?? 'left';
+    const left = align === 'center' ? spot.x - w / 2 : align === 'right' ? spot.x - w : spot.x;
+    const boxAt = (k: number): LabelBox => ({ x: left, y: spot.y + k * h - h / 2, w, h });
+    const clear = (b: LabelBox) =>
+      d.placed!.every(
+        (o) => b.x + b.w <= o.x || o.x + o.w <= b.x || b.y + b.h <= o.y || o.y + o.h <= b.y,
+      );
+    const k = [0, 1, -1, 2, -2, 3, -3].find((n) => clear(boxAt(n))) ?? 0;
+    d.placed.push(boxAt(k));
+    spot = { x: spot.x, y: spot.y + k * h };
+  }
+  if (d.deferred) d.deferred.push(() => labelScreen(d.ctx, spot, text, { ...options, size }));
+  else labelScreen(d.ctx, spot, text, { ...options, size });
+}
+
+/** Draws the labels queued in `d.deferred`, so they sit above balls, walls and arrows. */
+export function flushLabels(d: Draw): void {
+  for (const draw of d.deferred ?? []) draw();
+  d.deferred?.splice(0);
 }
 
 /** Text at a screen point (CSS px), with a dark halo. */

@@ -6,7 +6,16 @@ import type { AimPreview } from '../../sim/pool/aim';
 import type { PoolBall } from '../../sim/pool/poolScene';
 import type { TableGeometry } from '../../sim/pool/table';
 import type { View } from '../canvas';
-import { COLORS, type Draw, type Pt, arrow, circle, labelScreen, line } from '../overlays/draw';
+import {
+  COLORS,
+  type Draw,
+  type Pt,
+  arrow,
+  circle,
+  flushLabels,
+  labelScreen,
+  line,
+} from '../overlays/draw';
 import {
   type Capsule,
   type ContactMark,
@@ -104,7 +113,12 @@ function drawBall(d: Draw, b: PoolBall, highlight: boolean): void {
 
 /** Draws one frame of the table. */
 export function drawTable(ctx: CanvasRenderingContext2D, f: TableFrame): void {
-  const d: Draw = { ctx, view: f.view, font: f.font };
+  const d: Draw = { ctx, view: f.view, font: f.font, placed: [], deferred: [] };
+  drawTableLayers(ctx, f, d);
+  flushLabels(d); // labels last, above everything, none covering another
+}
+
+function drawTableLayers(ctx: CanvasRenderingContext2D, f: TableFrame, d: Draw): void {
   const t = f.table;
   const hx = t.dimensions.length / 2;
   const hy = t.dimensions.width / 2;

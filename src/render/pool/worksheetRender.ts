@@ -12,6 +12,7 @@ import {
   arrow,
   circle,
   fmt,
+  flushLabels,
   label,
   labelScreen,
   line,
@@ -201,7 +202,12 @@ export function drawBounceInset(
 
 /** Draws one frame of the worksheet scene. */
 export function drawWorksheet(ctx: CanvasRenderingContext2D, f: WorksheetFrame): void {
-  const d: Draw = { ctx, view: f.view, font: f.font };
+  const d: Draw = { ctx, view: f.view, font: f.font, placed: [], deferred: [] };
+  drawWorksheetLayers(ctx, f, d);
+  flushLabels(d); // labels last, above everything, none covering another
+}
+
+function drawWorksheetLayers(ctx: CanvasRenderingContext2D, f: WorksheetFrame, d: Draw): void {
   const L = f.layers;
   // Cloth and rail.
   const tl = f.view.worldToScreen({ x: f.table.min.x, y: f.table.max.y });
