@@ -14,40 +14,33 @@ import { buildScene, type LabScene, type SceneId } from './scenes';
 export type { GridPlan } from './plans';
 export { ALL_METHODS, FULL_PLAN, mapsPlan, QUICK_PLAN } from './plans';
 
-export type Row = Readonly<{
-  scene: SceneId;
-  method: MethodName;
-  speed: number;
-  dt: number;
-  nsPerSimSecond: number;
-  positionError: number;
-  tunnels: number;
-  escapes: number;
-  maxPenetration: number;
-  energyDrift: number;
-  sticks: number;
-  angleError: number;
-  contacts: number;
-  bounces: number;
-  pathLength: number;
-  steps: number;
-  failure: Failure | 'error';
-  /** Method counters (auto: discreteSteps, sweptSteps). */
-  stats: Readonly<Record<string, number>>;
-  /** The balls just before the first failing step, so the case can be opened at that moment. */
-  failureBalls: readonly Ball[] | null;
-  failureStep: number | null;
-  /**
-   * How ill-conditioned the case is: the exact solution started 1e-12 radii away ends up
-   * `sensitivity` × 1e-12 radii away (max over the step times). Where this is huge (a chaotic
-   * break) no method can track the reference beyond round-off × sensitivity.
-   */
-  sensitivity: number;
-  /** The most contacts the exact solution makes within one step (from 256, swept's cap binds). */
-  maxContactsPerStep: number;
-  /** Set when the method threw: the message. */
-  error?: string;
-}>;
+/** The measured numbers of one case: CaseMetrics' counts, without its run-internal fields. */
+type MeasuredMetrics = Omit<CaseMetrics, 'nonFinite' | 'firstFailure'>;
+
+export type Row = MeasuredMetrics &
+  Readonly<{
+    scene: SceneId;
+    method: MethodName;
+    speed: number;
+    dt: number;
+    nsPerSimSecond: number;
+    failure: Failure | 'error';
+    /** Method counters (auto: discreteSteps, sweptSteps). */
+    stats: Readonly<Record<string, number>>;
+    /** The balls just before the first failing step, so the case can be opened at that moment. */
+    failureBalls: readonly Ball[] | null;
+    failureStep: number | null;
+    /**
+     * How ill-conditioned the case is: the exact solution started 1e-12 radii away ends up
+     * `sensitivity` × 1e-12 radii away (max over the step times). Where this is huge (a chaotic
+     * break) no method can track the reference beyond round-off × sensitivity.
+     */
+    sensitivity: number;
+    /** The most contacts the exact solution makes within one step (from 256, swept's cap binds). */
+    maxContactsPerStep: number;
+    /** Set when the method threw: the message. */
+    error?: string;
+  }>;
 
 export type Progress = Readonly<{ done: number; total: number; row: Row }>;
 
