@@ -5,7 +5,7 @@
  */
 import type { Aabb, Vec2 } from '../../physics';
 import type { Contact, PongState, StepTrace } from '../../sim/pong';
-import { COLORS, type Draw, arrow, capsule, dot, fmt, fmtVec, label } from './draw';
+import { COLORS, type Draw, arrow, capsule, dot, flushLabels, fmt, fmtVec, label } from './draw';
 
 const add = (a: Vec2, b: Vec2): Vec2 => ({ x: a.x + b.x, y: a.y + b.y });
 const mul = (v: Vec2, s: number): Vec2 => ({ x: v.x * s, y: v.y * s });
@@ -120,11 +120,13 @@ export type PongDebugData = Readonly<{
   traces: readonly StepTrace[];
 }>;
 
-/** All of the debug layers, in drawing order. */
+/** All of the debug layers, in drawing order; their labels last, none covering another. */
 export function drawPongDebug(d: Draw, data: PongDebugData): void {
-  sweptPathLayer(d, data.traces, data.state.ball.radius);
-  boundaryNormalsLayer(d, data.state);
-  paddleNormalsLayer(d, data.paddles);
-  contactLayer(d, data.state.lastContact);
-  velocityLayer(d, data.ball, data.state.ball.velocity);
+  const withLabels: Draw = { ...d, placed: d.placed ?? [], deferred: d.deferred ?? [] };
+  sweptPathLayer(withLabels, data.traces, data.state.ball.radius);
+  boundaryNormalsLayer(withLabels, data.state);
+  paddleNormalsLayer(withLabels, data.paddles);
+  contactLayer(withLabels, data.state.lastContact);
+  velocityLayer(withLabels, data.ball, data.state.ball.velocity);
+  flushLabels(withLabels);
 }
