@@ -89,6 +89,25 @@ function ricochetOptions(name: MethodName): StepOptions {
   }
 }
 
+/** One swept step of several balls among the scene's walls, with each ball's contact path when recording. */
+function sweptBallsStep(
+  scene: LabScene,
+  balls: readonly Ball[],
+  dt: number,
+  record: boolean,
+): { balls: readonly Ball[]; paths: Vec2[][] | null } {
+  const paths: Vec2[][] | null = record ? balls.map(() => []) : null;
+  const next = stepBallsSwept(
+    balls,
+    scene.walls,
+    dt,
+    scene.wallRestitution,
+    scene.ballRestitution,
+    paths ?? undefined,
+  );
+  return { balls: next, paths };
+}
+
 /** One of Ricochet's fixed methods on a scene: advanceBall for one ball, the multi-ball step for several. */
 function createRicochet(
   scene: LabScene,
@@ -109,15 +128,7 @@ function createRicochet(
         balls = [result.ball];
         if (record) paths = [contactCentres(result)];
       } else if (options.method === 'swept') {
-        paths = record ? balls.map(() => []) : null;
-        balls = stepBallsSwept(
-          balls,
-          walls,
-          dt,
-          scene.wallRestitution,
-          scene.ballRestitution,
-          paths ?? undefined,
-        );
+        ({ balls, paths } = sweptBallsStep(scene, balls, dt, record));
       } else {
         balls = stepBallsDiscrete(
           balls,
@@ -208,15 +219,7 @@ function createAuto(scene: LabScene, sim: SimulationOptions = {}): Simulation {
         paths = null;
         discreteSteps++;
       } else {
-        paths = record ? balls.map(() => []) : null;
-        balls = stepBallsSwept(
-          balls,
-          walls,
-          dt,
-          scene.wallRestitution,
-          scene.ballRestitution,
-          paths ?? undefined,
-        );
+        ({ balls, paths } = sweptBallsStep(scene, balls, dt, record));
         wallBudget = NaN;
         pairBudget = NaN;
         sweptSteps++;

@@ -138,17 +138,8 @@ describe.each(bases)('served from %s', (_name, base) => {
       expect(Object.fromEntries(opened.wavResponses)).toEqual(
         Object.fromEntries(WAVS.map((w) => [w, 200])),
       );
-      const audio = await opened.page.evaluate(() => {
-        for (const name of [
-          'paddle',
-          'wall',
-          'score',
-          'win',
-          'cue',
-          'ball',
-          'cushion',
-          'pocket',
-        ] as const) {
+      const audio = await opened.page.evaluate((names) => {
+        for (const name of names) {
           window.testBank.play(name, { volume: 0.5, rate: 1.2, pan: 0.3 });
         }
         const howler = (
@@ -172,7 +163,7 @@ describe.each(bases)('served from %s', (_name, base) => {
           paddlePlaying:
             howler._howls.find((h) => h._src.endsWith('paddle.wav'))?.playing() ?? false,
         };
-      });
+      }, SOUND_NAMES);
       expect(audio.webAudio).toBe(true);
       expect(audio.context).toBe('running');
       expect(audio.musicPlaying).toBe(true);
