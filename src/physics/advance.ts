@@ -2,11 +2,12 @@
  * advanceBall: one time step of a ball among walls, by one of four collision methods, from the
  * worksheet's naive check to a continuous sweep that never tunnels.
  */
-import { closestPointOnSegment } from './closest';
 import type { Segment } from './shapes';
-import { type Hit, sweepCircleSegment } from './sweep';
+import type { Hit } from './sweep';
 import { requireInteger, requireNonNegative, requireVec } from './validate';
-import { type Vec2, unitOrNull } from './vec2';
+import { bounce, type Vec2 } from './vec2';
+import { type Probe, discreteWall, earliestWall, wallsNear } from './wallContacts';
+import { isWallIndex, type WallIndex } from './wallIndex';
 
 /** A moving ball: centre position, velocity (world units per second) and radius. */
 export type Ball = Readonly<{ position: Vec2; velocity: Vec2; radius: number }>;
@@ -29,41 +30,63 @@ export type StepOptions = Readonly<{
   maxBounces?: number;
 }>;
 
-/** The ball after the step and every contact it made, in order. A hit's t is the fraction of dt at which it was resolved. */
-export type StepResult = Readonly<{ ball: Ball; hits: readonly Hit[] }>;
+/**
+ * The ball after the step and every contact it made, in order. A hit's t is the fraction of dt
+ * at which it was resolved. `capped` is true when 'swept' stopped at maxBounces with `timeLeft`
+ * seconds of the step not simulated (the ball waits at its last contact); otherwise false and 0.
+ */
+export type StepResult = Readonly<{
+  ball: Ball;
+  hits: readonly Hit[];
+  capped: boolean;
+  timeLeft: number;
+}>;
 
 /**
- * Advances `ball` by `dt` seconds among `walls` with the chosen method:
+ * Advances `ball` by `dt` seconds among `walls` (an array, or a WallIndex from createWallIndex:
+ * the same result, with smooth joints and only nearby walls looked at) with the chosen method:
  * - `discrete`: the worksheet's way — move by velocity·dt, then bounce off each wall the ball
  *   overlaps and approaches; the position stays where it is (so a long step tunnels).
  * - `pushout`: discrete, and also move the ball out along the normal until it just touches.
  * - `substep`: discrete done `substeps` times with dt / substeps.
  * - `swept`: continuous — move to the earliest time of impact over all walls, bounce, repeat with
  *   the time left, at most `maxBounces` times (then stay at the last contact for the rest of the
- *   step). Never tunnels and never ends a step overlapping a wall it approached.
- * Bounces use v' = v − (1 + e)(v·n)n. Bad input throws a RangeError naming the field.
+ *   step: `capped`, with `timeLeft`). Never tunnels and never ends a step overlapping a wall it
+ *   approached.
+ * Bounces use vec2's bounce, v' = v − (1 + e)(v·n)n. Bad input throws a RangeError naming the
+ * field. A centre exactly on a wall (or on a zero-length wall) under 'swept' bounces off the
+ * face that faces against its motion and is then moved out along that normal until it just
+ * touches, so it cannot bounce there again and again (see sweptStep).
  */
 export function advanceBall(
+  ball: Ball,
+  walls: readonly Segment[] | WallIndex,
+  dt: number,
+  options: StepOptions,
+): StepResult {
+  const index = isWallIndex(walls) ? walls : null;
+  const list = index === null ? (walls as readonly Segment[]) : index.walls;
+  validate(ball, index === null ? list : [], dt, options);
+  const e = options.restitution ?? 1;
+  switch (options.method) {
+    case 'discrete':
+      return discreteSteps(ball, list, index, dt, 1, e, false);
+    case 'pushout':
+      return discreteSteps(ball, list, index, dt, 1, e, true);
+    case 'substep':
+      return discreteSteps(ball, list, index, dt, options.substeps ?? DEFAULT_SUBSTEPS, e, false);
+    case 'swept':
+      return sweptStep(ball, list, index, dt, e, options.maxBounces ?? DEFAULT_MAX_BOUNCES);
+  }
+}
+
+/** Checks a ball, the walls (an index was checked when built), dt and the options; RangeError naming the field. */
+export function validate(
   ball: Ball,
   walls: readonly Segment[],
   dt: number,
   options: StepOptions,
-): StepResult {
-  validate(ball, walls, dt, options);
-  const e = options.restitution ?? 1;
-  switch (options.method) {
-    case 'discrete':
-      return discreteSteps(ball, walls, dt, 1, e, false);
-    case 'pushout':
-      return discreteSteps(ball, walls, dt, 1, e, true);
-    case 'substep':
-      return discreteSteps(ball, walls, dt, options.substeps ?? DEFAULT_SUBSTEPS, e, false);
-    case 'swept':
-      return sweptStep(ball, walls, dt, e, options.maxBounces ?? DEFAULT_MAX_BOUNCES);
-  }
-}
-
-function validate(ball: Ball, walls: readonly Segment[], dt: number, options: StepOptions): void {
+): void {
   if (typeof ball !== 'object' || ball === null) throw new RangeError('ball must be an object');
   requireVec('ball.position', ball.position);
   requireVec('ball.velocity', ball.velocity);
@@ -105,100 +128,62 @@ function validate(ball: Ball, walls: readonly Segment[], dt: number, options: St
 
 /**
  * The worksheet's discrete check, `count` times with dt / count: move by v·h, then for each wall
- * the ball overlaps (distance to the closest point ≤ r) and approaches (v·n < 0, n from the
- * closest point toward the centre), bounce; with `pushOut`, also set the centre to q + r·n so the
- * ball just touches.
+ * the ball overlaps and approaches, bounce (discreteWall; with `pushOut` also move it out).
  */
 function discreteSteps(
   ball: Ball,
   walls: readonly Segment[],
+  index: WallIndex | null,
   dt: number,
   count: number,
   e: number,
   pushOut: boolean,
 ): StepResult {
-  const r = ball.radius;
+  const b: Probe = {
+    px: ball.position.x,
+    py: ball.position.y,
+    vx: ball.velocity.x,
+    vy: ball.velocity.y,
+    r: ball.radius,
+  };
   const h = dt / count;
-  let px = ball.position.x;
-  let py = ball.position.y;
-  let vx = ball.velocity.x;
-  let vy = ball.velocity.y;
   const hits: Hit[] = [];
+  const scratch: number[] = [];
   for (let k = 0; k < count; k++) {
-    px += vx * h;
-    py += vy * h;
-    for (const wall of walls) {
-      const ax = wall.a.x;
-      const ay = wall.a.y;
-      const bx = wall.b.x;
-      const by = wall.b.y;
-      // Broad phase: the ball's box against the wall's (pad covers the round-off of the sums).
-      const pad = r + 1e-12 * (Math.abs(px) + Math.abs(py) + r);
-      if (
-        px - pad > (ax > bx ? ax : bx) ||
-        px + pad < (ax < bx ? ax : bx) ||
-        py - pad > (ay > by ? ay : by) ||
-        py + pad < (ay < by ? ay : by)
-      ) {
-        continue;
+    b.px += b.vx * h;
+    b.py += b.vy * h;
+    const near = wallsNear(walls, index, b, scratch);
+    const m = near === null ? walls.length : near.length;
+    for (let c = 0; c < m; c++) {
+      const contact = discreteWall(walls, index, near === null ? c : near[c]!, b, e, pushOut);
+      if (contact !== null) {
+        hits.push({ t: (k + 1) / count, point: contact.point, normal: contact.normal });
       }
-      const q = closestPointOnSegment({ x: px, y: py }, wall);
-      const ox = px - q.x;
-      const oy = py - q.y;
-      const dist = Math.sqrt(ox * ox + oy * oy);
-      if (dist > r) continue;
-      let nx: number;
-      let ny: number;
-      const u = dist > 0 ? unitOrNull(ox, oy) : null;
-      if (u !== null) {
-        nx = u.x;
-        ny = u.y;
-      } else {
-        // The centre lies on the wall: use the face normal facing against the velocity.
-        const n = faceNormalAgainst(wall, vx, vy);
-        if (n === null) continue;
-        nx = n.x;
-        ny = n.y;
-      }
-      const vn = vx * nx + vy * ny;
-      if (vn >= 0) continue; // not approaching: no bounce (this is what stops sticking)
-      const k2 = (1 + e) * vn;
-      vx -= k2 * nx;
-      vy -= k2 * ny;
-      if (pushOut) {
-        px = q.x + nx * r;
-        py = q.y + ny * r;
-      }
-      hits.push({ t: (k + 1) / count, point: q, normal: { x: nx, y: ny } });
     }
   }
-  return { ball: { position: { x: px, y: py }, velocity: { x: vx, y: vy }, radius: r }, hits };
+  return { ball: toBall(b), hits, capped: false, timeLeft: 0 };
 }
 
-/** The unit normal of `wall` on the side facing against velocity (vx, vy); for a point wall, −v̂. */
-function faceNormalAgainst(wall: Segment, vx: number, vy: number): Vec2 | null {
-  const dx = wall.b.x - wall.a.x;
-  const dy = wall.b.y - wall.a.y;
-  let nx = -dy;
-  let ny = dx;
-  if (nx === 0 && ny === 0) {
-    nx = -vx;
-    ny = -vy;
-  } else if (nx * vx + ny * vy > 0) {
-    nx = -nx;
-    ny = -ny;
-  }
-  return unitOrNull(nx, ny);
+function toBall(b: Probe): Ball {
+  return { position: { x: b.px, y: b.py }, velocity: { x: b.vx, y: b.vy }, radius: b.r };
 }
 
 /**
  * Continuous collision: repeatedly take the earliest time of impact over all walls within the
- * time left (sweepCircleSegment on each), move there, bounce, and go on with what remains. A sweep
- * ignores walls the ball is touching but leaving, so a fresh bounce is not hit again.
+ * time left (earliestWall), move there, bounce, and go on with what remains. A sweep ignores
+ * walls the ball is touching but leaving, so a fresh bounce is not hit again.
+ *
+ * Degenerate start: when the centre is exactly on the wall at the contact (distance 0 to the
+ * contact point: a centre on a segment, or on a zero-length wall), the sweep's normal is the
+ * face facing against the motion, which flips with every bounce, so the ball would bounce at
+ * t = 0 until the cap. The rule: after that bounce the centre moves out along the normal to
+ * point + r·n (just touching), which the next sweep sees as leaving. Bounded: one move per
+ * such contact.
  */
 function sweptStep(
   ball: Ball,
   walls: readonly Segment[],
+  index: WallIndex | null,
   dt: number,
   e: number,
   maxBounces: number,
@@ -210,32 +195,41 @@ function sweptStep(
   let vy = ball.velocity.y;
   let elapsed = 0;
   const hits: Hit[] = [];
-  while (hits.length < maxBounces) {
+  const scratch: number[] = [];
+  let capped = false;
+  for (;;) {
     const left = dt - elapsed;
     if (!(left > 0)) break;
-    const circle = { center: { x: px, y: py }, radius: r };
-    const motion = { x: vx * left, y: vy * left };
-    let best: Hit | null = null;
-    for (const wall of walls) {
-      const hit = sweepCircleSegment(circle, motion, wall);
-      if (hit !== null && (best === null || hit.t < best.t)) {
-        best = hit;
-        if (hit.t === 0) break;
-      }
-    }
-    if (best === null) {
-      px += motion.x;
-      py += motion.y;
+    if (hits.length >= maxBounces) {
+      capped = true;
       break;
     }
-    px += motion.x * best.t;
-    py += motion.y * best.t;
+    const mx = vx * left;
+    const my = vy * left;
+    const found = earliestWall(walls, index, px, py, r, mx, my, scratch);
+    if (found === null) {
+      px += mx;
+      py += my;
+      break;
+    }
+    const best = found.hit;
+    px += mx * best.t;
+    py += my * best.t;
     elapsed += left * best.t;
-    const vn = vx * best.normal.x + vy * best.normal.y;
-    vx -= (1 + e) * vn * best.normal.x;
-    vy -= (1 + e) * vn * best.normal.y;
+    const v = bounce({ x: vx, y: vy }, best.normal, e);
+    vx = v.x;
+    vy = v.y;
+    if (px === best.point.x && py === best.point.y) {
+      px = best.point.x + best.normal.x * r;
+      py = best.point.y + best.normal.y * r;
+    }
     hits.push({ t: dt > 0 ? elapsed / dt : 0, point: best.point, normal: best.normal });
   }
   // After maxBounces the ball stays at its last contact for the rest of the step.
-  return { ball: { position: { x: px, y: py }, velocity: { x: vx, y: vy }, radius: r }, hits };
+  return {
+    ball: { position: { x: px, y: py }, velocity: { x: vx, y: vy }, radius: r },
+    hits,
+    capped,
+    timeLeft: capped ? dt - elapsed : 0,
+  };
 }

@@ -58,3 +58,8 @@ export {
 } from './advance';
 export { requireFinite, requireNonNegative, requireInteger, requireVec } from './validate';
 export { sinDet, cosDet, atan2Det } from './trig';
+export { type WallIndex, createWallIndex, isWallIndex, queryWalls } from './wallIndex';
+export { chain, capHidden } from './joints';
+export { type BallsOptions, type BallsResult, type BallHit, type Capture } from './ballsTypes';
+export { advanceBalls, DEFAULT_MAX_EVENTS_PER_BALL } from './balls';
+export { sensorCrossing } from './sensors';

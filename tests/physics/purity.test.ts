@@ -24,6 +24,11 @@ const ball = deepFreeze({
   velocity: physics.vec2(3, -8),
   radius: 0.5,
 });
+const ball2 = deepFreeze({
+  position: physics.vec2(2.5, 1.2),
+  velocity: physics.vec2(-3, 1),
+  radius: 0.5,
+});
 const walls = deepFreeze([seg, { a: physics.vec2(4, 1), b: physics.vec2(4, 6) }]);
 
 const calls: [string, () => unknown][] = [
@@ -51,10 +56,22 @@ const calls: [string, () => unknown][] = [
     `advanceBall ${method}`,
     () => physics.advanceBall(ball, walls, 0.1, { method, restitution: 0.9 }),
   ]),
+  ...physics.METHODS.map((method): [string, () => unknown] => [
+    `advanceBalls ${method}`,
+    () =>
+      physics.advanceBalls([ball, ball2], walls, 0.1, {
+        method,
+        restitution: 0.9,
+        ballRestitution: 0.8,
+        sensors: walls,
+      }),
+  ]),
+  ['createWallIndex', () => physics.createWallIndex(walls)],
+  ['chain', () => physics.chain([v, w], { closed: true })],
 ];
 
 describe('physics functions never modify their inputs', () => {
-  const snapshot = () => JSON.stringify([v, w, seg, circle, circle2, box, ball, walls]);
+  const snapshot = () => JSON.stringify([v, w, seg, circle, circle2, box, ball, ball2, walls]);
   const before = snapshot();
   for (const [name, call] of calls) {
     it(name, () => {

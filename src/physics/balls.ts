@@ -1,0 +1,157 @@
+/**
+ * advanceBalls: one time step of several balls among walls (Box2D's world step, for discs), by
+ * the same four methods as advanceBall. The pool table and every multi-ball lab scene run on it.
+ *
+ * - 'discrete', 'pushout', 'substep' (discreteBalls.ts): each (sub)step moves every ball, bounces
+ *   it off the walls it overlaps and approaches (pushout: and moves it out), then bounces every
+ *   overlapping, approaching pair (pushout: and separates it, half each).
+ * - 'swept' (events.ts): event-driven; a priority queue of predicted contacts, invalidated per
+ *   ball, so every contact is resolved at its time of impact and nothing tunnels.
+ * Both families find nearby balls with the same uniform grid (ballGrid.ts) and nearby walls with
+ * the same WallIndex (built here from a plain array, or passed in, built once).
+ *
+ * Degenerate starts, for every method: two balls with exactly the same centre are first moved
+ * apart along n = −(vi − vj)/|vi − vj| (or +x when they move together), half of ri + rj each,
+ * so they just touch and the usual rules apply; the ball with the smaller index goes along +n.
+ * A centre exactly on a wall is handled by each family (see there). Bad input: RangeError
+ * naming the field.
+ */
+import { type Ball, type Method, validate as validateOne, DEFAULT_SUBSTEPS } from './advance';
+import { BallGrid } from './ballGrid';
+import { type Bodies, type BallsOptions, type BallsResult, coincidentNormal } from './ballsTypes';
+import { discreteBalls } from './discreteBalls';
+import { sweptBalls } from './events';
+import type { Segment } from './shapes';
+import { requireInteger, requireNonNegative, requireVec } from './validate';
+import { createWallIndex, isWallIndex, type WallIndex } from './wallIndex';
+
+/** Default cap on contacts per ball per 'swept' step (as advanceBall's maxBounces). */
+export const DEFAULT_MAX_EVENTS_PER_BALL = 32;
+
+/**
+ * Advances `balls` by `dt` seconds among `walls` (an array, or a WallIndex) with
+ * `options.method`; see the module comment. Returns the balls in the order given, every contact
+ * with what was hit and the velocities before and after, the captured balls (sensors), and
+ * whether a swept step was capped with how much time it could not simulate.
+ */
+export function advanceBalls(
+  balls: readonly Ball[],
+  walls: readonly Segment[] | WallIndex,
+  dt: number,
+  options: BallsOptions,
+): BallsResult {
+  if (!Array.isArray(balls)) throw new RangeError('balls must be an array of balls');
+  const index = isWallIndex(walls) ? walls : createWallIndex(walls as readonly Segment[]);
+  for (let i = 0; i < balls.length; i++) {
+    const b = balls[i];
+    if (typeof b !== 'object' || b === null) throw new RangeError(`balls[${i}] must be a ball`);
+    requireVec(`balls[${i}].position`, b.position);
+    requireVec(`balls[${i}].velocity`, b.velocity);
+    requireNonNegative(`balls[${i}].radius`, b.radius);
+  }
+  const method: Method = options?.method;
+  validateOne({ position: { x: 0, y: 0 }, velocity: { x: 0, y: 0 }, radius: 0 }, [], dt, {
+    method,
+    substeps: options.substeps,
+    restitution: options.restitution,
+  });
+  const ballE =
+    options.ballRestitution === undefined
+      ? 1
+      : requireNonNegative('options.ballRestitution', options.ballRestitution);
+  const maxEvents =
+    options.maxEvents === undefined
+      ? DEFAULT_MAX_EVENTS_PER_BALL * Math.max(1, balls.length)
+      : requireInteger('options.maxEvents', options.maxEvents, 1);
+  const sensors = options.sensors ?? [];
+  if (!Array.isArray(sensors)) throw new RangeError('options.sensors must be an array of segments');
+  sensors.forEach((s: Segment, i) => {
+    requireVec(`options.sensors[${i}].a`, s?.a);
+    requireVec(`options.sensors[${i}].b`, s?.b);
+  });
+
+  const bodies = toBodies(balls);
+  separateCoincident(bodies);
+  const wallE = options.restitution ?? 1;
+  const result =
+    method === 'swept'
+      ? sweptBalls(bodies, index, dt, wallE, ballE, maxEvents, sensors)
+      : discreteBalls(
+          bodies,
+          index,
+          dt,
+          method === 'substep' ? (options.substeps ?? DEFAULT_SUBSTEPS) : 1,
+          wallE,
+          ballE,
+          method === 'pushout',
+          sensors,
+        );
+  const out = [];
+  for (let i = 0; i < bodies.n; i++) {
+    out.push({
+      position: { x: bodies.px[i]!, y: bodies.py[i]! },
+      velocity: { x: bodies.vx[i]!, y: bodies.vy[i]! },
+      radius: bodies.r[i]!,
+    });
+  }
+  return { balls: out, ...result };
+}
+
+function toBodies(balls: readonly Ball[]): Bodies {
+  const n = balls.length;
+  const b: Bodies = {
+    n,
+    px: new Float64Array(n),
+    py: new Float64Array(n),
+    vx: new Float64Array(n),
+    vy: new Float64Array(n),
+    r: new Float64Array(n),
+    live: new Uint8Array(n).fill(1),
+  };
+  balls.forEach((ball, i) => {
+    b.px[i] = ball.position.x;
+    b.py[i] = ball.position.y;
+    b.vx[i] = ball.velocity.x;
+    b.vy[i] = ball.velocity.y;
+    b.r[i] = ball.radius;
+  });
+  return b;
+}
+
+/**
+ * The coincident-centre rule of the module comment. Coincident pairs are found with the grid
+ * (boxes of size 0 at each centre), in increasing index order, so the result is deterministic.
+ * A third ball on the same spot stays there, now overlapping the two moved apart (not
+ * coincident), which the usual rules handle. Bounded: at most one move per pair.
+ */
+export function separateCoincident(b: Bodies): void {
+  if (b.n < 2) return;
+  let minX = Infinity;
+  let minY = Infinity;
+  let maxX = -Infinity;
+  let maxY = -Infinity;
+  let rmax = 0;
+  for (let i = 0; i < b.n; i++) {
+    minX = Math.min(minX, b.px[i]!);
+    maxX = Math.max(maxX, b.px[i]!);
+    minY = Math.min(minY, b.py[i]!);
+    maxY = Math.max(maxY, b.py[i]!);
+    rmax = Math.max(rmax, b.r[i]!);
+  }
+  const grid = new BallGrid(b.n, minX, minY, maxX, maxY, Math.max(rmax, 1e-300));
+  for (let i = 0; i < b.n; i++) grid.insert(i, b.px[i]!, b.py[i]!, b.px[i]!, b.py[i]!);
+  const cands: number[] = [];
+  for (let i = 0; i < b.n; i++) {
+    grid.query(i, cands, true);
+    cands.sort((x, y) => x - y);
+    for (const j of cands) {
+      if (b.px[i] !== b.px[j] || b.py[i] !== b.py[j]) continue;
+      const [nx, ny] = coincidentNormal(b, i, j);
+      const half = (b.r[i]! + b.r[j]!) / 2;
+      b.px[i] = b.px[i]! + nx * half;
+      b.py[i] = b.py[i]! + ny * half;
+      b.px[j] = b.px[j]! - nx * half;
+      b.py[j] = b.py[j]! - ny * half;
+    }
+  }
+}
