@@ -7,7 +7,7 @@
  * frictionless, e = 1) is the one compared against an exact solution and the engines.
  */
 import type { Method } from '../physics/index';
-import { maxOverlap, rackBreak, stepTable } from '../sim/pool/poolScene';
+import { maxOverlap, rackBreak, stepTable } from '../sim/pool';
 
 export type PoolTableRow = Readonly<{
   method: string;

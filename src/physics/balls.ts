@@ -44,6 +44,20 @@ export function advanceBalls(
   const index = isWallIndex(walls) ? walls : createWallIndex(walls as readonly Segment[]);
   for (let i = 0; i < balls.length; i++) {
     const b = balls[i];
+    // Fast path: finite checks only; the messages are built on failure.
+    if (
+      b &&
+      b.position &&
+      b.velocity &&
+      Number.isFinite(b.position.x) &&
+      Number.isFinite(b.position.y) &&
+      Number.isFinite(b.velocity.x) &&
+      Number.isFinite(b.velocity.y) &&
+      b.radius >= 0 &&
+      Number.isFinite(b.radius)
+    ) {
+      continue;
+    }
     if (typeof b !== 'object' || b === null) throw new RangeError(`balls[${i}] must be a ball`);
     requireVec(`balls[${i}].position`, b.position);
     requireVec(`balls[${i}].velocity`, b.velocity);
@@ -126,6 +140,12 @@ function toBodies(balls: readonly Ball[]): Bodies {
  */
 export function separateCoincident(b: Bodies): void {
   if (b.n < 2) return;
+  // Quick exit: with no two equal x coordinates no two centres coincide (a numeric typed-array
+  // sort, then neighbours compared), which is every ordinary step.
+  const xs = b.px.slice().sort();
+  let shared = false;
+  for (let k = 1; k < xs.length && !shared; k++) shared = xs[k] === xs[k - 1];
+  if (!shared) return;
   let minX = Infinity;
   let minY = Infinity;
   let maxX = -Infinity;

@@ -11,11 +11,11 @@ import {
   isSettled,
   kineticEnergy,
   maxOverlap,
-  mulberry32,
+  insideArea,
   rackBreak,
   stepTable,
-} from '../../src/sim/pool/poolScene';
-import { insideArea } from '../../src/sim/pool/table';
+} from '../../src/sim/pool';
+import { mulberry32 } from '../../src/sim/random';
 
 const STEPS = 100_000;
 const OVERLAP_TOLERANCE = 1e-9; // metres

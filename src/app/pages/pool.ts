@@ -21,10 +21,10 @@ import {
   applyPoolAction,
   isSettled,
   kineticEnergy,
-  poolSnapshot,
   rackBreak,
   stepTable,
-} from '../../sim/pool/poolScene';
+} from '../../sim/pool';
+import { poolSnapshot } from '../snapshots/pool';
 import { aimCue, type CueSettings } from '../../sim/worksheet/cue';
 import { type SceneModel, WORKSHEET_MODEL } from '../../sim/worksheet/model';
 import {

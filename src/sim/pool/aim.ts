@@ -3,7 +3,7 @@
  * and what it would do there. The ghost ball is the cue ball at the moment of contact.
  */
 import { type Vec2, normalize, sweepCircleSegment, sweepCircles } from '../../physics';
-import type { TableState } from './poolScene';
+import type { TableState } from './types';
 
 export type AimPreview = Readonly<{
   from: Vec2; // the cue ball's centre now

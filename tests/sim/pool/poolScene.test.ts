@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import type { Method } from '../../../src/physics';
+import { type Method, advanceBalls } from '../../../src/physics';
 import '../../matchers';
 import {
   type PoolBall,
@@ -12,10 +12,11 @@ import {
   placementProblem,
   rackBreak,
   stepTable,
-} from '../../../src/sim/pool/poolScene';
-import { POOL_PHYSICS } from '../../../src/sim/pool/model';
-import { buildTable, insideArea } from '../../../src/sim/pool/table';
-import { aimPreview } from '../../../src/sim/pool/aim';
+  POOL_PHYSICS,
+  buildTable,
+  insideArea,
+  aimPreview,
+} from '../../../src/sim/pool';
 
 const R = 0.028575;
 
@@ -94,20 +95,31 @@ describe('ball–ball impulses (equal masses, one isolated pair, no cushions nea
     expect(ke0 - keAfter).toBeCloseTo(((1 - e * e) * 4) / 4, 12);
   });
 
-  it('with e = 1 (checked through the impulse rule) an oblique hit keeps momentum and energy', () => {
-    // The table's e is 0.95; the e = 1 case is the same formula. Check it in closed form:
-    // u = (vA − vB)·n, j = −(1 + e)u/2 with e = 1 swaps the normal components.
-    const vA = { x: 1.5, y: 0.4 };
-    const vB = { x: -0.2, y: 0.1 };
+  it('with e = 1 an oblique hit swaps the normal components (advanceBalls, the table\u2019s step)', () => {
+    // Regression for issue 9: this test used to check its own arithmetic. Now it runs the
+    // product: two balls touching along n = (1, 1)/√2 and approaching, through advanceBalls
+    // (the step stepTable runs) with e = 1. Closed form for equal masses: the normal
+    // components of the velocities swap, the tangential ones stay.
     const n = { x: Math.SQRT1_2, y: Math.SQRT1_2 };
+    const vA = { x: -1.5, y: -0.4 };
+    const vB = { x: 0.2, y: -0.1 };
+    const d = 2 * R * (1 + 1e-12); // a hair apart, so the contact is a true time of impact
+    const r = advanceBalls(
+      [
+        { position: { x: n.x * d, y: n.y * d }, velocity: vA, radius: R },
+        { position: { x: 0, y: 0 }, velocity: vB, radius: R },
+      ],
+      [],
+      1e-3,
+      { method: 'swept', ballRestitution: 1 },
+    );
     const u = (vA.x - vB.x) * n.x + (vA.y - vB.y) * n.y;
-    const j = -u; // (1 + 1)/2 = 1
-    const a1 = { x: vA.x + j * n.x, y: vA.y + j * n.y };
-    const b1 = { x: vB.x - j * n.x, y: vB.y - j * n.y };
-    expect(a1.x + b1.x).toBeCloseTo(vA.x + vB.x, 14);
-    expect(a1.y + b1.y).toBeCloseTo(vA.y + vB.y, 14);
+    expect(r.hits).toHaveLength(1);
+    expect(r.balls[0]!.velocity).toBeVec(vA.x - u * n.x, vA.y - u * n.y, 1e-9);
+    expect(r.balls[1]!.velocity).toBeVec(vB.x + u * n.x, vB.y + u * n.y, 1e-9);
     const ke = (v: { x: number; y: number }) => v.x * v.x + v.y * v.y;
-    expect(ke(a1) + ke(b1)).toBeCloseTo(ke(vA) + ke(vB), 14);
+    const after = ke(r.balls[0]!.velocity) + ke(r.balls[1]!.velocity);
+    expect(after).toBeCloseTo(ke(vA) + ke(vB), 12);
   });
 
   it('an oblique hit on the table conserves momentum in both axes and never adds energy', () => {
@@ -348,12 +360,23 @@ describe('every method runs the break (for the lab and the live method switch)',
     },
   );
 
-  it('switching method mid-break is allowed and takes effect on the next step', () => {
+  it('switching method mid-break takes effect on the next step', () => {
+    // Regression for issue 9: this used to check only that nothing throws. Step the break to the
+    // step where the cue ball first meets the rack, switch to substep-16 there, and compare with
+    // both methods run explicitly from the same state: the switched step is substep's, not swept's.
     let s = rackBreak({ seed: 2, speed: 10 });
-    for (let i = 0; i < 5; i++) s = stepTable(s).state;
-    s = applyPoolAction(s, { type: 'setMethod', method: 'substep', substeps: 16 }).state;
-    expect(s.method).toBe('substep');
-    expect(s.substeps).toBe(16);
-    expect(() => stepTable(s)).not.toThrow();
+    for (let i = 0; i < 200; i++) {
+      const peek = stepTable(s);
+      if (peek.events.some((e) => e.type === 'contact')) break;
+      s = peek.state;
+    }
+    const switched = applyPoolAction(s, { type: 'setMethod', method: 'substep', substeps: 16 });
+    expect(switched.state.method).toBe('substep');
+    expect(switched.state.substeps).toBe(16);
+    const next = stepTable(switched.state).state.balls;
+    const asSubstep = stepTable(s, s.dt, { method: 'substep', substeps: 16 }).state.balls;
+    const asSwept = stepTable(s, s.dt, { method: 'swept' }).state.balls;
+    expect(next).toEqual(asSubstep);
+    expect(next).not.toEqual(asSwept);
   });
 });

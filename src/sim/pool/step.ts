@@ -1,0 +1,237 @@
+/**
+ * One step of the table: the balls move and collide by src/physics's advanceBalls (the same
+ * multi-ball step the lab measures), with the table's cushions as walls (a WallIndex built once
+ * per table) and the playing area's edges as sensors: a centre crossing a pocket mouth drops into
+ * that pocket; one crossing a cushion's nose has tunnelled and escaped (counted, never hidden).
+ * Rolling deceleration is applied after the collisions, once per step.
+ */
+import {
+  type Ball,
+  type BallHit,
+  type Capture,
+  type Segment,
+  type Vec2,
+  type WallIndex,
+  advanceBalls,
+  createWallIndex,
+} from '../../physics';
+import type { SweepCapsule } from '../worksheet/worksheetScene';
+import { checkMethod, integerIn, positive } from './checks';
+import { isSettled } from './diagnostics';
+import { POOL_PHYSICS } from './model';
+import { MAX_SUBSTEPS } from './rack';
+import { returnCueBall } from './actions';
+import type { TableGeometry } from './table';
+import type {
+  PoolBall,
+  PoolContact,
+  PoolEvent,
+  PoolResult,
+  TableState,
+  TableStepOptions,
+} from './types';
+
+/** A table's cushions as a WallIndex and its area's edges as sensors, built once per table. */
+const prepared = new WeakMap<TableGeometry, { walls: WallIndex; sensors: Segment[] }>();
+
+function prepare(table: TableGeometry): { walls: WallIndex; sensors: Segment[] } {
+  let p = prepared.get(table);
+  if (p === undefined) {
+    // The area is counter-clockwise: inside is the left of each edge, which a sensor's
+    // left-to-right crossing leaves.
+    p = {
+      walls: createWallIndex(table.cushions),
+      sensors: table.area.map((e) => ({ a: e.a, b: e.b })),
+    };
+    prepared.set(table, p);
+  }
+  return p;
+}
+
+const speed = (v: Vec2) => Math.hypot(v.x, v.y);
+
+/** A contact event from advanceBalls' hit (ids: the table ids of the balls it was given). */
+function contactOf(hit: BallHit, ids: readonly number[], time0: number): PoolContact {
+  const n = hit.normal;
+  if (hit.kind === 'wall') {
+    const vn = hit.before.x * n.x + hit.before.y * n.y;
+    const vn1 = hit.after.x * n.x + hit.after.y * n.y;
+    return {
+      type: 'contact',
+      kind: 'cushion',
+      time: time0 + hit.time,
+      a: ids[hit.ball]!,
+      b: hit.index,
+      point: hit.point,
+      normal: n,
+      speedIn: -vn,
+      speedOut: vn1,
+      restitution: vn1 / -vn,
+      addsEnergy: speed(hit.after) > speed(hit.before) * (1 + 1e-9) + 1e-12,
+    };
+  }
+  const ob = hit.otherBefore!;
+  const oa = hit.otherAfter!;
+  const u = (hit.before.x - ob.x) * n.x + (hit.before.y - ob.y) * n.y;
+  const u1 = (hit.after.x - oa.x) * n.x + (hit.after.y - oa.y) * n.y;
+  const ke0 = speed(hit.before) ** 2 + speed(ob) ** 2;
+  const ke1 = speed(hit.after) ** 2 + speed(oa) ** 2;
+  return {
+    type: 'contact',
+    kind: 'ball',
+    time: time0 + hit.time,
+    a: ids[hit.ball]!,
+    b: ids[hit.index]!,
+    point: hit.point,
+    normal: n,
+    speedIn: -u,
+    speedOut: u1,
+    restitution: u1 / -u,
+    addsEnergy: ke1 > ke0 * (1 + 1e-9) + 1e-15,
+  };
+}
+
+/**
+ * Rolling deceleration a (constant, opposing the motion): |v| drops by a·dt each step, and a
+ * ball slower than `stopSpeed` stops (so tables settle in finite time).
+ */
+function roll(v: Vec2, dt: number): Vec2 {
+  const s = speed(v);
+  if (s === 0) return v;
+  const next = s - POOL_PHYSICS.rollingDeceleration * dt;
+  if (next < POOL_PHYSICS.stopSpeed) return { x: 0, y: 0 };
+  return { x: (v.x * next) / s, y: (v.y * next) / s };
+}
+
+/**
+ * One step of the table with `options.method` (default: the state's). Pure: the input state is
+ * not changed. RangeError for a negative or non-finite dt or a bad method. A 'swept' step that
+ * reaches POOL_PHYSICS.maxEventsPerStep contacts stops there (the balls wait), emits 'capped'
+ * with the time it could not simulate, and adds that to `lostTime`.
+ */
+export function stepTable(
+  state: TableState,
+  dt: number = state.dt,
+  options: TableStepOptions = { method: state.method, substeps: state.substeps },
+): PoolResult {
+  positive('dt', dt, true);
+  const method = checkMethod(options.method);
+  const substeps = integerIn('substeps', options.substeps ?? state.substeps, 1, MAX_SUBSTEPS);
+  if (dt === 0) return { state, events: [] };
+  const { walls, sensors } = prepare(state.table);
+  const live: PoolBall[] = state.balls.filter((b) => !b.pocketed);
+  const ids = live.map((b) => b.id);
+  const sweeps: SweepCapsule[] = [];
+  for (const b of live) {
+    if (b.velocity.x !== 0 || b.velocity.y !== 0) {
+      sweeps.push({
+        from: b.position,
+        to: { x: b.position.x + b.velocity.x * dt, y: b.position.y + b.velocity.y * dt },
+        radius: b.radius,
+      });
+    }
+  }
+  const result = advanceBalls(live as readonly Ball[], walls, dt, {
+    method,
+    substeps,
+    restitution: POOL_PHYSICS.cushionRestitution,
+    ballRestitution: POOL_PHYSICS.ballRestitution,
+    maxEvents: POOL_PHYSICS.maxEventsPerStep,
+    sensors,
+  });
+  const moved: PoolBall[] = live.map((b, i) => {
+    const out = result.balls[i]!;
+    return {
+      id: b.id,
+      position: out.position,
+      velocity: roll(out.velocity, dt),
+      radius: b.radius,
+      pocketed: false,
+      pocket: null,
+      escaped: false,
+    };
+  });
+  let escapes = state.escapes;
+  let potted = state.potted;
+  let events: PoolEvent[] = result.hits.map((h) => contactOf(h, ids, state.time));
+  if (result.captured.length > 0) {
+    const timed: { time: number; event: PoolEvent }[] = result.hits.map((h, k) => ({
+      time: h.time,
+      event: events[k]!,
+    }));
+    for (const c of result.captured) {
+      const event = capture(state.table, moved, ids, c, state.time);
+      if (event.type === 'pocket') {
+        if (event.id !== 0) potted++;
+      } else escapes++;
+      timed.push({ time: c.time, event });
+    }
+    // In time order; at equal times, as listed (contacts, then drops). Array sort is stable.
+    timed.sort((x, y) => x.time - y.time);
+    events = timed.map((t) => t.event);
+  }
+  let k = 0;
+  const balls = state.balls.map((b) => (b.pocketed ? b : moved[k++]!));
+  if (result.capped) {
+    events.push({
+      type: 'capped',
+      time: state.time + dt - result.timeLeft,
+      timeLeft: result.timeLeft,
+    });
+  }
+  let next: TableState = {
+    ...state,
+    balls,
+    time: state.time + dt,
+    steps: state.steps + 1,
+    escapes,
+    potted,
+    cappedSteps: state.cappedSteps + (result.capped ? 1 : 0),
+    lostTime: (state.lostTime ?? 0) + result.timeLeft,
+    lastSweeps: sweeps,
+  };
+  if (state.phase === 'rolling' && isSettled(next)) {
+    const cue = next.balls.find((b) => b.id === 0);
+    const scratch = cue === undefined || cue.pocketed;
+    events.push({
+      type: 'settled',
+      scratch,
+      pottedThisShot: events.filter((e) => e.type === 'pocket' && e.id !== 0).length,
+    });
+    next = scratch ? returnCueBall(next) : { ...next, phase: 'aiming' };
+  }
+  return { state: next, events };
+}
+
+/** A captured ball: dropped into the pocket whose mouth it crossed, or escaped through a cushion. */
+function capture(
+  table: TableGeometry,
+  moved: PoolBall[],
+  ids: readonly number[],
+  c: Capture,
+  time0: number,
+): PoolEvent {
+  const id = ids[c.ball]!;
+  const b = moved[c.ball]!;
+  const pocketIndex = table.area[c.sensor]?.pocket ?? null;
+  const time = time0 + c.time;
+  if (pocketIndex !== null) {
+    const pocket = table.pockets[pocketIndex];
+    moved[c.ball] = {
+      ...b,
+      position: pocket ? pocket.center : c.position,
+      velocity: { x: 0, y: 0 },
+      pocketed: true,
+      pocket: pocketIndex,
+    };
+    return { type: 'pocket', id, pocket: pocketIndex, time };
+  }
+  moved[c.ball] = {
+    ...b,
+    position: c.position,
+    velocity: { x: 0, y: 0 },
+    pocketed: true,
+    escaped: true,
+  };
+  return { type: 'escape', id, time };
+}
