@@ -12,18 +12,13 @@
  * dragged object never jumps to the pointer.
  */
 
+import type { Vec2 } from '../physics';
+
 export type KeySnapshot = Readonly<{
   down: ReadonlySet<string>;
   pressed: ReadonlySet<string>;
   released: ReadonlySet<string>;
 }>;
-
-/** An empty snapshot, for ticks with no keyboard (tests, AI players). */
-export const NO_KEYS: KeySnapshot = Object.freeze({
-  down: new Set<string>(),
-  pressed: new Set<string>(),
-  released: new Set<string>(),
-});
 
 export type KeyboardOptions = Readonly<{
   /** Codes whose browser default (scrolling, for arrows and Space) is prevented. */
@@ -40,15 +35,83 @@ export type Keyboard = {
 
 type KeyEventLike = Event & { code?: string; repeat?: boolean; target: EventTarget | null };
 
-/** True when the event comes from a text field, where keys belong to typing, not the game. */
-function isTyping(target: EventTarget | null): boolean {
-  const el = target as { tagName?: string; isContentEditable?: boolean } | null;
+type ControlLike = {
+  tagName?: unknown;
+  type?: unknown;
+  isContentEditable?: unknown;
+  getAttribute?: (name: string) => string | null;
+};
+
+/** Input types whose keys are all typing (every key belongs to the field). */
+const TEXT_INPUTS = new Set([
+  'text',
+  'number',
+  'search',
+  'email',
+  'password',
+  'tel',
+  'url',
+  'date',
+  'datetime-local',
+  'month',
+  'time',
+  'week',
+]);
+const RANGE_KEYS = new Set([
+  'ArrowUp',
+  'ArrowDown',
+  'ArrowLeft',
+  'ArrowRight',
+  'Home',
+  'End',
+  'PageUp',
+  'PageDown',
+]);
+const PRESS_KEYS = new Set(['Space', 'Enter', 'NumpadEnter']);
+
+/**
+ * True when the focused element `target` uses the key `code` itself, so the game must leave it
+ * alone (not count it, not prevent its default):
+ * - text fields, textareas, selects and contenteditable: every key (typing, choosing);
+ * - a button (or link, summary, checkbox, radio, colour or file input): Space and Enter press it;
+ * - a range slider and a radio group: the arrow, Home/End and Page keys move it.
+ * Every other key goes to the game, so W, S, P or "." work after any click in a panel (issue 10,
+ * item 2: after ticking a lil-gui checkbox the keyboard used to stop working).
+ */
+export function keyBelongsToControl(target: unknown, code: string): boolean {
+  const el = target as ControlLike | null;
   if (!el || typeof el.tagName !== 'string') return false;
+  if (el.isContentEditable === true) return true;
   const tag = el.tagName.toUpperCase();
-  return tag === 'INPUT' || tag === 'TEXTAREA' || tag === 'SELECT' || el.isContentEditable === true;
+  if (tag === 'TEXTAREA' || tag === 'SELECT') return true;
+  if (tag === 'INPUT') {
+    const type = typeof el.type === 'string' ? el.type.toLowerCase() : 'text';
+    if (TEXT_INPUTS.has(type)) return true;
+    if (type === 'range') return RANGE_KEYS.has(code);
+    if (type === 'radio') return RANGE_KEYS.has(code) || code === 'Space';
+    if (type === 'checkbox') return code === 'Space';
+    return PRESS_KEYS.has(code); // button, submit, reset, color, file, …
+  }
+  const role = el.getAttribute?.('role') ?? null;
+  if (
+    tag === 'BUTTON' ||
+    tag === 'SUMMARY' ||
+    tag === 'A' ||
+    role === 'button' ||
+    role === 'link'
+  ) {
+    return PRESS_KEYS.has(code);
+  }
+  if (role === 'slider' || role === 'spinbutton') return RANGE_KEYS.has(code);
+  if (role === 'textbox' || role === 'combobox' || role === 'listbox') return true;
+  return false;
 }
 
-/** Listens for keys on `target` (usually `window`); `blurTarget` releases all keys on blur. */
+/**
+ * Listens for keys on `target`: pass `document`, so keys from any focused element reach the game
+ * (see keyBelongsToControl for the keys a focused control keeps). `blurTarget` (usually
+ * `window`) releases all keys on blur.
+ */
 export function createKeyboard(
   target: EventTarget,
   options: KeyboardOptions = {},
@@ -61,7 +124,7 @@ export function createKeyboard(
 
   const onDown = (e: Event): void => {
     const ev = e as KeyEventLike;
-    if (!ev.code || isTyping(ev.target)) return;
+    if (!ev.code || keyBelongsToControl(ev.target, ev.code)) return;
     if (prevent.has(ev.code)) ev.preventDefault();
     if (ev.repeat || down.has(ev.code)) return;
     down.add(ev.code);
@@ -103,9 +166,6 @@ export function createKeyboard(
   };
 }
 
-/** A point in CSS pixels relative to the element's top-left corner. */
-export type ScreenPoint = Readonly<{ x: number; y: number }>;
-
 export type PointerInfo = Readonly<{
   id: number;
   pointerType: string;
@@ -117,15 +177,15 @@ export type PointerCancelReason = 'pointercancel' | 'second-button' | 'lost-capt
 
 export type PointerHandlers = Readonly<{
   /** A press; return false to ignore it (no capture, no drag). */
-  down?(p: ScreenPoint, info: PointerInfo): boolean | void;
+  down?(p: Vec2, info: PointerInfo): boolean | void;
   /** Movement of the captured pointer. */
-  move?(p: ScreenPoint, info: PointerInfo): void;
+  move?(p: Vec2, info: PointerInfo): void;
   /** Release of the captured pointer. */
-  up?(p: ScreenPoint, info: PointerInfo): void;
+  up?(p: Vec2, info: PointerInfo): void;
   /** The drag ended without a release: the browser took the pointer, or a second button. */
   cancel?(reason: PointerCancelReason): void;
   /** Movement with no drag (hover), e.g. to highlight a handle. */
-  hover?(p: ScreenPoint): void;
+  hover?(p: Vec2): void;
 }>;
 
 export type PointerControl = {
@@ -151,7 +211,7 @@ export function relativePoint(
   el: Pick<Element, 'getBoundingClientRect' | 'clientLeft' | 'clientTop'>,
   clientX: number,
   clientY: number,
-): ScreenPoint {
+): Vec2 {
   const r = el.getBoundingClientRect();
   return { x: clientX - r.left - el.clientLeft, y: clientY - r.top - el.clientTop };
 }
@@ -162,7 +222,7 @@ export function attachPointer(el: HTMLElement, handlers: PointerHandlers): Point
   let activeId: number | null = null;
   let info: PointerInfo | null = null;
 
-  const at = (e: PointerLike): ScreenPoint => relativePoint(el, e.clientX, e.clientY);
+  const at = (e: PointerLike): Vec2 => relativePoint(el, e.clientX, e.clientY);
 
   const end = (): void => {
     const id = activeId;
@@ -179,7 +239,7 @@ export function attachPointer(el: HTMLElement, handlers: PointerHandlers): Point
   const onDown = (ev: Event): void => {
     const e = ev as unknown as PointerLike;
     if (activeId !== null) {
-      // A second button or second finger while dragging cancels the drag (DESIGN.md: pool cue).
+      // A second button or second finger while dragging cancels the drag (docs/architecture.md: pool cue).
       e.preventDefault();
       cancelWith('second-button');
       return;
@@ -249,20 +309,14 @@ export function attachPointer(el: HTMLElement, handlers: PointerHandlers): Point
 }
 
 /** A grab of an object at `origin` by a pointer at `pointer` (same units, e.g. world). */
-export type Grab = Readonly<{ offset: Readonly<{ x: number; y: number }> }>;
+export type Grab = Readonly<{ offset: Vec2 }>;
 
 /** Starts a grab: remembers where on the object the pointer took hold. */
-export function startGrab(
-  pointer: Readonly<{ x: number; y: number }>,
-  origin: Readonly<{ x: number; y: number }>,
-): Grab {
+export function startGrab(pointer: Vec2, origin: Vec2): Grab {
   return { offset: { x: origin.x - pointer.x, y: origin.y - pointer.y } };
 }
 
 /** Where the grabbed object goes when the pointer is at `pointer`: pointer + grab offset. */
-export function dragTo(
-  grab: Grab,
-  pointer: Readonly<{ x: number; y: number }>,
-): Readonly<{ x: number; y: number }> {
+export function dragTo(grab: Grab, pointer: Vec2): Vec2 {
   return { x: pointer.x + grab.offset.x, y: pointer.y + grab.offset.y };
 }

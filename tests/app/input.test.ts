@@ -1,9 +1,90 @@
 import { describe, expect, it } from 'vitest';
-import { attachPointer, createKeyboard, dragTo, startGrab } from '../../src/app/input';
+import {
+  attachPointer,
+  createKeyboard,
+  dragTo,
+  keyBelongsToControl,
+  startGrab,
+} from '../../src/app/input';
 
 function key(type: 'keydown' | 'keyup', code: string, extra: { repeat?: boolean } = {}) {
   return Object.assign(new Event(type, { cancelable: true }), { code, repeat: false, ...extra });
 }
+
+/** A key event as if it came from (bubbled up from) the focused element `from`. */
+function keyFrom(type: 'keydown' | 'keyup', code: string, from: object) {
+  const ev = key(type, code);
+  Object.defineProperty(ev, 'target', { value: from });
+  return ev;
+}
+const input = (type: string) => ({ tagName: 'INPUT', type });
+const BUTTON = { tagName: 'BUTTON', getAttribute: () => null };
+
+describe('keys at the document, form controls excepted', () => {
+  // Issue 10 item 2: after ticking a lil-gui checkbox (focus stays on the <input>), W moved the
+  // paddle 0.00 and P did not pause, because every key from an INPUT was dropped; and Space
+  // never pressed a focused button, because the game prevented Space's default everywhere.
+  it('game keys still count while a checkbox, a range or a button has focus', () => {
+    const doc = new EventTarget();
+    const kb = createKeyboard(doc, { preventDefault: ['Space', 'ArrowUp'] });
+    doc.dispatchEvent(keyFrom('keydown', 'KeyW', input('checkbox')));
+    doc.dispatchEvent(keyFrom('keydown', 'Period', BUTTON));
+    doc.dispatchEvent(keyFrom('keydown', 'KeyS', input('range')));
+    expect([...kb.sample().pressed].sort()).toEqual(['KeyS', 'KeyW', 'Period']);
+  });
+
+  it('Space and Enter on a focused button are the button’s: not counted, default not prevented', () => {
+    const doc = new EventTarget();
+    const kb = createKeyboard(doc, { preventDefault: ['Space', 'Enter'] });
+    const space = keyFrom('keydown', 'Space', BUTTON);
+    const enter = keyFrom('keydown', 'Enter', { tagName: 'DIV', getAttribute: () => 'button' });
+    doc.dispatchEvent(space);
+    doc.dispatchEvent(enter);
+    expect(space.defaultPrevented).toBe(false);
+    expect(enter.defaultPrevented).toBe(false);
+    expect(kb.sample().pressed.size).toBe(0);
+    // The same Space away from any control is the game's, and its scrolling is prevented.
+    const free = keyFrom('keydown', 'Space', { tagName: 'CANVAS' });
+    doc.dispatchEvent(free);
+    expect(free.defaultPrevented).toBe(true);
+    expect(kb.sample().pressed.has('Space')).toBe(true);
+  });
+
+  it('every key is typing in text fields, textareas, selects and contenteditable', () => {
+    for (const from of [
+      input('text'),
+      input('number'),
+      { tagName: 'TEXTAREA' },
+      { tagName: 'SELECT' },
+      { tagName: 'DIV', isContentEditable: true },
+    ]) {
+      for (const code of ['KeyW', 'KeyP', 'Space', 'ArrowUp', 'Period']) {
+        expect(keyBelongsToControl(from, code), `${JSON.stringify(from)} ${code}`).toBe(true);
+      }
+    }
+  });
+
+  it('a slider keeps its arrows; a checkbox keeps only Space; a non-element target keeps nothing', () => {
+    expect(keyBelongsToControl(input('range'), 'ArrowUp')).toBe(true);
+    expect(keyBelongsToControl(input('range'), 'KeyW')).toBe(false);
+    expect(keyBelongsToControl(input('checkbox'), 'Space')).toBe(true);
+    expect(keyBelongsToControl(input('checkbox'), 'Enter')).toBe(false);
+    expect(keyBelongsToControl(input('checkbox'), 'ArrowUp')).toBe(false);
+    expect(keyBelongsToControl(null, 'Space')).toBe(false);
+    expect(keyBelongsToControl(new EventTarget(), 'Space')).toBe(false);
+  });
+
+  it('a key held when focus moves into a text field is still released there', () => {
+    const doc = new EventTarget();
+    const kb = createKeyboard(doc);
+    doc.dispatchEvent(keyFrom('keydown', 'KeyW', { tagName: 'CANVAS' }));
+    kb.sample();
+    doc.dispatchEvent(keyFrom('keyup', 'KeyW', input('text')));
+    const s = kb.sample();
+    expect(s.released.has('KeyW')).toBe(true);
+    expect(s.down.size).toBe(0);
+  });
+});
 
 describe('createKeyboard', () => {
   it('reports pressed, down and released per sample', () => {

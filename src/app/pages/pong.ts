@@ -35,7 +35,7 @@ import { fmt, fmtVec } from '../../render/overlays/draw';
 import { drawPongDebug } from '../../render/overlays/pongDebug';
 import { drawPongFrame, interpolatePose } from '../../render/pong/pongRender';
 import { type HookPoint, hookForLoop, installRicochet } from '../automation';
-import { createKeyboard } from '../input';
+import { createKeyboard, keyBelongsToControl } from '../input';
 import { createLoop, pauseWhenHidden } from '../loop';
 import { installGlobalErrorHandler, showNotice } from '../notice';
 import { ParamReader } from '../params';
@@ -282,7 +282,11 @@ function toMenu(): void {
 // ---------------------------------------------------------------------------------------------
 // Input → one step of the rules
 
-const keyboard = createKeyboard(window, { preventDefault: ['ArrowUp', 'ArrowDown', 'Space'] });
+const keyboard = createKeyboard(
+  document,
+  { preventDefault: ['ArrowUp', 'ArrowDown', 'Space'] },
+  window,
+);
 
 function keyAxis(down: ReadonlySet<string>, up: string, dn: string): number {
   return (down.has(up) ? 1 : 0) - (down.has(dn) ? 1 : 0);
@@ -530,9 +534,9 @@ el('step').addEventListener('click', () => loop.step(1));
 btnPause.addEventListener('click', togglePause);
 btnDebug.addEventListener('click', toggleDebug);
 
-window.addEventListener('keydown', (e) => {
+document.addEventListener('keydown', (e) => {
   const t = e.target as HTMLElement | null;
-  if (t && (t.tagName === 'INPUT' || t.tagName === 'SELECT' || t.tagName === 'TEXTAREA')) return;
+  if (keyBelongsToControl(t, e.code)) return;
   if (e.repeat) return;
   switch (e.code) {
     case 'KeyP':
