@@ -124,8 +124,11 @@ export function moveBallSwept(
   ball: Ball,
   paddles: PaddlesInMotion,
   dt: number,
+  options: Readonly<{ walls?: boolean }> = {},
 ): BallStep {
   const walls = fieldWalls(config);
+  // walls: false leaves the top and bottom to someone else (the student's boundary, student.ts).
+  const wallNames = options.walls === false ? [] : WALL_NAMES;
   const r = ball.radius;
   let pos = ball.position;
   let vel = ball.velocity;
@@ -138,7 +141,7 @@ export function moveBallSwept(
     const circle = { center: pos, radius: r };
     const motion = { x: vel.x * dt * rem, y: vel.y * dt * rem };
     let best: Candidate | null = null;
-    for (const name of WALL_NAMES) {
+    for (const name of wallNames) {
       const hit = sweepCircleSegment(circle, motion, walls[name]);
       if (hit !== null && (best === null || hit.t < best.hit.t)) {
         best = { hit, kind: 'wall', wall: name, point: hit.point };

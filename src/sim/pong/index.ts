@@ -3,6 +3,7 @@ export * from './config';
 export * from './state';
 export * from './rules';
 export * from './ball';
+export * from './student';
 export * from './ai';
 export * from './match';
 export * from './model';

@@ -5,6 +5,7 @@
 import { cosDet, requireFinite, requireNonNegative, sinDet } from '../../physics';
 import { squeezeRoom } from './config';
 import { moveBall } from './ball';
+import { type StudentPongHooks, moveBallStudent } from './student';
 import { nextInRange } from '../random';
 import {
   type PaddleInput,
@@ -97,14 +98,26 @@ function serve(state: PongState, events: PongEvent[]): PongState {
   };
 }
 
+/** Optional extras for one step; all optional, none changes the default game. */
+export type PongStepOptions = Readonly<{
+  /** A student's boundary code for the top and bottom walls (see student.ts). */
+  student?: StudentPongHooks;
+}>;
+
 /**
  * Advances the match by `dt` seconds. Paddles move in every phase (at most paddleSpeed·dt; see
  * movePaddle). 'countdown' counts down and then serves; 'play'
  * moves the ball (ball.ts) and scores once the whole ball is past a goal line
  * (|x| > width/2 + r); 'win' waits for `input.restart`. Bad dt or input throws a RangeError
- * naming the field.
+ * naming the field. `options.student.boundary` hands the top and bottom walls to a student's
+ * function (student.ts).
  */
-export function stepPong(state: PongState, input: PongInput, dt: number): StepOutput {
+export function stepPong(
+  state: PongState,
+  input: PongInput,
+  dt: number,
+  options: PongStepOptions = {},
+): StepOutput {
   requireNonNegative('dt', dt);
   if (typeof input !== 'object' || input === null) throw new RangeError('input must be an object');
   validatePaddleInput('input.left', input.left);
@@ -135,7 +148,11 @@ export function stepPong(state: PongState, input: PongInput, dt: number): StepOu
     const left = state.countdown - dt;
     next = left <= 0 ? serve(next, events) : { ...next, countdown: left };
   } else if (state.phase === 'play') {
-    const moved = moveBall(c, state.ball, { start: state.paddles, velocity: paddleVelocity }, dt);
+    const paddles = { start: state.paddles, velocity: paddleVelocity };
+    const boundary = options.student?.boundary;
+    const moved = boundary
+      ? moveBallStudent(c, state.ball, paddles, dt, boundary, options.student?.order)
+      : moveBall(c, state.ball, paddles, dt);
     let { rally, hits, lastContact } = state;
     for (const contact of moved.trace.contacts) {
       lastContact = contact;
