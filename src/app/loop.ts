@@ -11,6 +11,12 @@
  * - `pause()` stops simulated time (rendering goes on, so dragging while paused is drawn);
  *   `step(n)` advances exactly n fixed steps while paused; `timeScale` gives slow motion.
  * - `resume()` restarts the frame clock, so the time spent paused is never replayed.
+ * - A frame runs at most `maxStepsPerFrame` steps and stops stepping once `budgetMs` of real time
+ *   went into updates; the time it could not simulate is dropped, so a tiny dt or an expensive
+ *   method makes the scene run slower than real time instead of freezing the page (a frame that
+ *   tries to catch up with everything is how `?dt=0.000001` once ran at 5 fps and took almost a
+ *   second to answer Space). `onBehind(true)` says so; `onBehind(false)` after a second of frames
+ *   that kept up.
  */
 
 /** Milliseconds since an arbitrary origin, like `performance.now()`. */
@@ -38,6 +44,12 @@ export type LoopOptions = Readonly<{
   scheduler?: FrameScheduler;
   /** Called whenever the loop pauses or resumes (to update a pause button, say). */
   onPausedChange?(paused: boolean, reason: PauseReason): void;
+  /** Most fixed steps one frame may run. Default `DEFAULT_MAX_STEPS_PER_FRAME`. */
+  maxStepsPerFrame?: number;
+  /** Real milliseconds of updates after which a frame stops stepping. Default 12. */
+  budgetMs?: number;
+  /** Called when the loop starts dropping time (`true`) and when it keeps up again (`false`). */
+  onBehind?(behind: boolean): void;
 }>;
 
 export type Loop = {
@@ -61,7 +73,17 @@ export type Loop = {
   readonly dt: number;
   /** Multiplies real time: 1 normal, 0.25 and 0.0625 slow motion. Must be finite and > 0. */
   timeScale: number;
+  /** True while frames hit the step cap or the budget (the scene runs slower than real time). */
+  readonly behind: boolean;
 };
+
+/**
+ * 64 steps: at the pages' 1/120 s step a frame normally runs 1–2 steps, and a 0.25 s frame clamp
+ * asks for 30, so the cap only bites when dt is tiny or a step is expensive.
+ */
+export const DEFAULT_MAX_STEPS_PER_FRAME = 64;
+/** Frames in a row that must keep up before `behind` clears (about a second at 60 fps). */
+const CAUGHT_UP_FRAMES = 60;
 
 /** The time scales offered by the pages' slow-motion control. */
 export const TIME_SCALES = [1, 1 / 4, 1 / 16] as const;
@@ -83,6 +105,12 @@ export function createLoop(options: LoopOptions): Loop {
   if (!Number.isFinite(maxFrame) || maxFrame <= 0) {
     throw new RangeError(`loop maxFrame must be > 0, got ${maxFrame}`);
   }
+  const maxSteps = options.maxStepsPerFrame ?? DEFAULT_MAX_STEPS_PER_FRAME;
+  if (!Number.isInteger(maxSteps) || maxSteps < 1) {
+    throw new RangeError(`loop maxStepsPerFrame must be a whole number ≥ 1, got ${maxSteps}`);
+  }
+  const budgetMs = options.budgetMs ?? 12;
+  if (!(budgetMs > 0)) throw new RangeError(`loop budgetMs must be > 0, got ${budgetMs}`);
   const clock = options.clock ?? browserClock;
   const scheduler = options.scheduler ?? browserScheduler;
 
@@ -94,6 +122,13 @@ export function createLoop(options: LoopOptions): Loop {
   let paused = false;
   let pauseReason: PauseReason | null = null;
   let timeScale = 1;
+  let behind = false;
+  let keptUp = 0; // frames in a row that simulated all their time
+  const setBehind = (b: boolean): void => {
+    if (b === behind) return;
+    behind = b;
+    options.onBehind?.(b);
+  };
 
   const schedule = (): void => {
     handle = scheduler.request(onFrame);
@@ -121,6 +156,8 @@ export function createLoop(options: LoopOptions): Loop {
       if (paused) return;
       paused = true;
       pauseReason = reason;
+      keptUp = 0;
+      setBehind(false); // paused, nothing is behind
       options.onPausedChange?.(true, reason);
     },
     resume() {
@@ -149,12 +186,24 @@ export function createLoop(options: LoopOptions): Loop {
       if (elapsed > maxFrame) elapsed = maxFrame;
       if (!paused) {
         accumulator += elapsed * timeScale;
+        let steps = 0;
+        let dropped = false;
         while (accumulator + EPS >= dt) {
+          if (steps >= maxSteps || (steps > 0 && clock.now() - now >= budgetMs)) {
+            dropped = true;
+            accumulator %= dt; // the rest of this frame's time is not simulated
+            break;
+          }
           update(dt);
           ticks++;
+          steps++;
           accumulator -= dt;
         }
         if (accumulator < 0) accumulator = 0;
+        if (dropped) {
+          keptUp = 0;
+          setBehind(true);
+        } else if (behind && ++keptUp >= CAUGHT_UP_FRAMES) setBehind(false);
       }
       render(accumulator / dt);
     },
@@ -173,6 +222,9 @@ export function createLoop(options: LoopOptions): Loop {
     get ticks() {
       return ticks;
     },
+    get behind() {
+      return behind;
+    },
     get dt() {
       return dt;
     },
@@ -185,6 +237,60 @@ export function createLoop(options: LoopOptions): Loop {
     },
   };
   return loop;
+}
+
+export type ChunkOptions = Readonly<{
+  /** Real milliseconds of steps per chunk (default 25), so the page answers between chunks. */
+  budgetMs?: number;
+  clock?: Clock;
+  scheduler?: FrameScheduler;
+  /** Called after each chunk with the steps done so far. */
+  onProgress?(done: number, total: number): void;
+}>;
+
+/**
+ * Pauses `loop` and advances it `n` fixed steps, a budget's worth per frame (a link's `steps=K`
+ * with a large K must not freeze the page while it loads). Resolves with the steps run; `cancel()`
+ * stops early (a user who presses play does not wait for the rest).
+ */
+export function stepInChunks(
+  loop: Loop,
+  n: number,
+  options: ChunkOptions = {},
+): { readonly done: Promise<number>; cancel(): void } {
+  if (!Number.isInteger(n) || n < 0)
+    throw new RangeError(`steps must be a whole number ≥ 0, got ${n}`);
+  const clock = options.clock ?? browserClock;
+  const scheduler = options.scheduler ?? browserScheduler;
+  const budgetMs = options.budgetMs ?? 25;
+  let left = n;
+  let batch = 1; // doubled while a batch takes under half the budget (step() renders once each)
+  let cancelled = false;
+  loop.pause('user');
+  const done = new Promise<number>((resolve) => {
+    const chunk = (): void => {
+      if (cancelled) return resolve(n - left);
+      const start = clock.now();
+      do {
+        const t0 = clock.now();
+        const k = Math.min(batch, left);
+        loop.step(k);
+        left -= k;
+        if (clock.now() - t0 < budgetMs / 2) batch *= 2;
+      } while (left > 0 && clock.now() - start < budgetMs);
+      options.onProgress?.(n - left, n);
+      if (left > 0) scheduler.request(chunk);
+      else resolve(n);
+    };
+    if (n === 0) resolve(0);
+    else chunk();
+  });
+  return {
+    done,
+    cancel() {
+      cancelled = true;
+    },
+  };
 }
 
 /** The parts of `document`/`window` that `pauseWhenHidden` listens to. */

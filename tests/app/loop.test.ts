@@ -1,5 +1,11 @@
 import { describe, expect, it } from 'vitest';
-import { createLoop, pauseWhenHidden, type FrameScheduler } from '../../src/app/loop';
+import {
+  DEFAULT_MAX_STEPS_PER_FRAME,
+  createLoop,
+  pauseWhenHidden,
+  stepInChunks,
+  type FrameScheduler,
+} from '../../src/app/loop';
 
 /** A clock and frame scheduler driven by hand: `advance(ms)` moves time and runs one frame. */
 function fakeTime() {
@@ -258,5 +264,142 @@ describe('pauseWhenHidden', () => {
     doc.hidden = true;
     pauseWhenHidden(loop, doc, { blur: false });
     expect(loop.paused).toBe(true);
+  });
+});
+
+describe('createLoop: a loop that cannot be drowned', () => {
+  // The bug: pool.html?scene=pool&dt=0.000001 ran every step the clamped frame asked for
+  // (0.25 s / 1e-6 s = 250,000 steps a frame), so the page ran at 5 fps and Space took ~1 s.
+  function drowning(options: { dt: number; stepCostMs?: number; maxStepsPerFrame?: number }) {
+    let t = 0;
+    let pending: (() => void) | null = null;
+    const behind: boolean[] = [];
+    let updates = 0;
+    const loop = createLoop({
+      dt: options.dt,
+      clock: { now: () => t },
+      scheduler: {
+        request: (cb) => ((pending = cb), 1),
+        cancel: () => (pending = null),
+      },
+      update: () => {
+        updates++;
+        t += options.stepCostMs ?? 0; // each step costs this much real time
+      },
+      render: () => {},
+      onBehind: (b) => behind.push(b),
+      ...(options.maxStepsPerFrame ? { maxStepsPerFrame: options.maxStepsPerFrame } : {}),
+    });
+    const frame = (ms: number) => {
+      t += ms;
+      const cb = pending;
+      pending = null;
+      cb?.();
+    };
+    return {
+      loop,
+      frame,
+      behind,
+      get updates() {
+        return updates;
+      },
+    };
+  }
+
+  it('runs at most maxStepsPerFrame steps in a frame and says it is behind', () => {
+    const d = drowning({ dt: 1e-6 });
+    d.loop.start();
+    d.frame(0);
+    d.frame(1000 / 60); // asks for 16,667 steps
+    expect(d.updates).toBe(DEFAULT_MAX_STEPS_PER_FRAME);
+    expect(d.loop.behind).toBe(true);
+    expect(d.behind).toEqual([true]);
+    // The dropped time is not owed: the accumulator holds less than one step.
+    expect(d.loop.accumulator).toBeLessThan(1e-6);
+  });
+
+  it('stops stepping when a frame has spent its budget of real time', () => {
+    const d = drowning({ dt: 1 / 120, stepCostMs: 5 }); // 5 ms a step, budget 12 ms
+    d.loop.start();
+    d.frame(0);
+    d.frame(250); // asks for 30 steps
+    expect(d.updates).toBe(3); // 0, 5, 10 ms spent before each: the fourth would start at 15
+    expect(d.loop.behind).toBe(true);
+  });
+
+  it('clears "behind" after a second of frames that kept up, and on pause', () => {
+    const d = drowning({ dt: 1 / 100, maxStepsPerFrame: 2 });
+    d.loop.start();
+    d.frame(0);
+    d.frame(50); // 5 steps asked, 2 run
+    expect(d.behind).toEqual([true]);
+    for (let i = 0; i < 59; i++) d.frame(10); // one step each: keeps up
+    expect(d.loop.behind).toBe(true);
+    d.frame(10);
+    expect(d.loop.behind).toBe(false);
+    expect(d.behind).toEqual([true, false]);
+    d.frame(50);
+    expect(d.loop.behind).toBe(true);
+    d.loop.pause();
+    expect(d.loop.behind).toBe(false);
+  });
+
+  it('rejects a cap that is not a whole number ≥ 1', () => {
+    for (const bad of [0, -1, 1.5, Number.NaN]) {
+      expect(() =>
+        createLoop({ dt: 0.01, update: () => {}, render: () => {}, maxStepsPerFrame: bad }),
+      ).toThrow(RangeError);
+    }
+  });
+});
+
+describe('stepInChunks', () => {
+  it('advances exactly n steps, paused, spread over frames by the budget', async () => {
+    let t = 0;
+    const queue: Array<() => void> = [];
+    const scheduler = { request: (cb: () => void) => (queue.push(cb), queue.length), cancel() {} };
+    const clock = { now: () => t };
+    const loop = createLoop({
+      dt: 0.01,
+      update: () => (t += 1), // 1 ms a step
+      render: () => {},
+      clock,
+      scheduler,
+    });
+    const progress: number[] = [];
+    const run = stepInChunks(loop, 100, {
+      budgetMs: 10,
+      clock,
+      scheduler,
+      onProgress: (done) => progress.push(done),
+    });
+    expect(loop.paused).toBe(true);
+    expect(loop.ticks).toBeGreaterThan(0);
+    expect(loop.ticks).toBeLessThan(100); // the first chunk stopped at its budget
+    while (queue.length > 0) queue.shift()!();
+    await expect(run.done).resolves.toBe(100);
+    expect(loop.ticks).toBe(100);
+    expect(progress.at(-1)).toBe(100);
+    expect(progress.length).toBeGreaterThan(2);
+  });
+
+  it('stops early when cancelled', async () => {
+    let t = 0;
+    const queue: Array<() => void> = [];
+    const scheduler = { request: (cb: () => void) => (queue.push(cb), 1), cancel() {} };
+    const clock = { now: () => t };
+    const loop = createLoop({
+      dt: 0.01,
+      update: () => (t += 1),
+      render: () => {},
+      clock,
+      scheduler,
+    });
+    const run = stepInChunks(loop, 1000, { budgetMs: 5, clock, scheduler });
+    const first = loop.ticks;
+    run.cancel();
+    while (queue.length > 0) queue.shift()!();
+    await expect(run.done).resolves.toBe(first);
+    expect(loop.ticks).toBe(first);
   });
 });

@@ -318,14 +318,21 @@ const onPausedChange = (): void => {
   playCtrl?.updateDisplay();
 };
 
-const loops: Record<PoolScene, Loop> = {
-  worksheet: createLoop({ dt: worksheet.dt, update: updateWorksheet, render, onPausedChange }),
-  pool: createLoop({ dt: table.dt, update: updateTable, render, onPausedChange }),
+const behindEl = byId('behind');
+const onBehind = (behind: boolean): void => {
+  behindEl.hidden = !behind;
 };
-for (const l of Object.values(loops)) {
-  l.timeScale = settings.timeScale;
-  pauseWhenHidden(l, document);
-}
+const loops: Record<PoolScene, Loop> = {
+  worksheet: createLoop({
+    dt: worksheet.dt,
+    update: updateWorksheet,
+    render,
+    onPausedChange,
+    onBehind,
+  }),
+  pool: createLoop({ dt: table.dt, update: updateTable, render, onPausedChange, onBehind }),
+};
+for (const l of Object.values(loops)) l.timeScale = settings.timeScale;
 function activeLoop(): Loop {
   return loops[scene];
 }
@@ -971,3 +978,6 @@ if (parsed.spec.paused) {
 }
 setScene(scene);
 activeLoop().start();
+// Last, once every part exists: a page opened in a background tab pauses at once, and that
+// pause updates the panel (attached before the panel existed, it crashed the page).
+for (const l of Object.values(loops)) pauseWhenHidden(l, document);

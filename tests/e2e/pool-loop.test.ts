@@ -1,0 +1,129 @@
+/**
+ * pool.html under hostile timing: opened in a background tab, and opened with a link whose dt
+ * or method makes every frame ask for far more steps than a frame can run.
+ */
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import {
+  type Browser,
+  type Page,
+  frames,
+  launchBrowser,
+  openPage,
+  pageUrl,
+  waitForHook,
+} from './harness';
+
+let browser: Browser;
+beforeAll(async () => {
+  browser = await launchBrowser();
+});
+afterAll(async () => {
+  await browser?.close();
+});
+
+const url = (search = '') => pageUrl(inject('baseUrl'), `pool.html${search}`);
+
+/** Makes the document report itself hidden from the first script on (a background tab). */
+function hiddenTab(): void {
+  Object.defineProperty(Document.prototype, 'hidden', { configurable: true, get: () => true });
+  Object.defineProperty(Document.prototype, 'visibilityState', {
+    configurable: true,
+    get: () => 'hidden',
+  });
+}
+
+/** Frame intervals (ms) over `ms` of real time. */
+function frameIntervals(page: Page, ms: number): Promise<number[]> {
+  return page.evaluate(
+    (span) =>
+      new Promise<number[]>((done) => {
+        const out: number[] = [];
+        let last = performance.now();
+        const end = last + span;
+        const tick = (): void => {
+          const now = performance.now();
+          out.push(now - last);
+          last = now;
+          if (now < end) requestAnimationFrame(tick);
+          else done(out);
+        };
+        requestAnimationFrame(tick);
+      }),
+    ms,
+  );
+}
+
+describe('pool.html in a background tab', () => {
+  // The bug: pauseWhenHidden paused the loop during start-up, and the pause callback wrote
+  // `controls.playing` before `controls` existed: TypeError, no panel, no loop, no hook.
+  for (const search of ['', '?scene=pool']) {
+    it(`starts paused with its panel and hook (${search || 'worksheet'})`, async () => {
+      const opened = await openPage(browser, url(search), { initScript: hiddenTab });
+      try {
+        const page = opened.page;
+        await waitForHook(page);
+        await frames(page, 2);
+        expect(opened.problems()).toEqual([]);
+        expect(await page.evaluate(() => window.ricochet!.paused)).toBe(true);
+        await expect(page.locator('#gui .lil-gui').count()).resolves.toBeGreaterThan(0);
+        // The panel's play box agrees with the loop.
+        const play = page.locator('#gui input[type=checkbox]').first();
+        await expect(play.isChecked()).resolves.toBe(false);
+      } finally {
+        await opened.close();
+      }
+    });
+  }
+});
+
+describe('pool.html with a link that asks for too many steps', () => {
+  // The bug: ?scene=pool&dt=0.000001 ran at 4.9 fps and ?dt=0.0001&method=substep&substeps=64
+  // at 1.2 fps (Space took 922 ms): each frame ran every step its clamped time asked for.
+  for (const search of [
+    '?scene=pool&dt=0.000001',
+    '?scene=pool&dt=0.0001&method=substep&substeps=64',
+  ]) {
+    it(`stays interactive and says it runs slower: ${search}`, async () => {
+      const opened = await openPage(browser, url(search));
+      try {
+        const page = opened.page;
+        await waitForHook(page);
+        // Break, so every ball moves and each step costs the most.
+        const cue = (await page.evaluate(() => {
+          const s = window.ricochet!.state() as {
+            balls: Array<{ id: number; position: { x: number; y: number } }>;
+          };
+          return s.balls.find((b) => b.id === 0)!.position;
+        })) as { x: number; y: number };
+        const press = await page.evaluate((p) => window.ricochet!.worldToScreen(p), {
+          x: cue.x - 0.1,
+          y: cue.y,
+        });
+        const pulled = await page.evaluate((p) => window.ricochet!.worldToScreen(p), {
+          x: cue.x - 1.2,
+          y: cue.y,
+        });
+        await page.mouse.move(press.x, press.y);
+        await page.mouse.down();
+        await page.mouse.move(pulled.x, pulled.y, { steps: 4 });
+        await page.mouse.up();
+        await page.locator('#behind').waitFor({ state: 'visible', timeout: 10_000 });
+        await expect(page.locator('#behind').textContent()).resolves.toMatch(/can't keep up/i);
+        const gaps = (await frameIntervals(page, 1500)).sort((a, b) => a - b);
+        const p50 = gaps[Math.floor(gaps.length / 2)]!;
+        // 60 fps is 17 ms; the machine is shared, so allow a lot, but not the 200–800 ms of before.
+        expect(p50).toBeLessThan(120);
+        // Space pauses within a few frames.
+        await page.locator('#canvas').focus();
+        const t0 = Date.now();
+        await page.keyboard.press('Space');
+        await page.waitForFunction(() => window.ricochet!.paused, undefined, { timeout: 5000 });
+        expect(Date.now() - t0).toBeLessThan(400);
+        await page.locator('#behind').waitFor({ state: 'hidden', timeout: 5000 });
+        expect(opened.problems()).toEqual([]);
+      } finally {
+        await opened.close();
+      }
+    });
+  }
+});
