@@ -1,0 +1,8 @@
+/**
+ * The few runtime globals that exist alike in browsers, Web Workers and Node, declared for the
+ * layers that are type-checked with neither DOM nor Node types (tsconfig.core.json: physics, sim,
+ * lab, student). Only what those layers use, with the shape all three runtimes share.
+ */
+interface AbortSignal {
+  readonly aborted: boolean;
+}
