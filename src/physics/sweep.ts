@@ -14,47 +14,81 @@
  * A segment grows into a capsule, a box into a rounded box, a circle into a bigger circle.
  */
 import { closestPointOnAabb } from './closest';
+import { ddDiscriminant } from './doubleDouble';
 import type { Aabb, Circle, Segment } from './shapes';
+import { BROAD_PHASE_MARGIN, NEAR_TANGENT_RATIO, TINY_SQUARED_LENGTH } from './tolerance';
+import { requireNonNegative, requireVec } from './validate';
 import { type Vec2, unitOrNull } from './vec2';
 
 /** A time of impact: when (t ∈ [0, 1] of the motion), where (on the shape) and which way (unit, shape → circle). */
 export type Hit = Readonly<{ t: number; point: Vec2; normal: Vec2 }>;
 
 /**
- * The time t ∈ [0, 1] at which a point p moving by m first enters the circle (c, R), for p
- * outside it; Infinity when it does not enter while approaching.
- * Solve |f + t·m|² = R² with f = p − c: (m·m)t² + 2(f·m)t + (f·f − R²) = 0. With the half
- * coefficient h = f·m, the first root is t = (−h − √(h² − (m·m)(f·f − R²))) / (m·m), computed as
- * (f·f − R²) / (−h + √disc) to avoid cancellation (Numerical Recipes §5.6). h ≥ 0 means the
- * distance is not decreasing (moving away), and disc ≤ 0 means a miss or a graze (a tangent touch,
- * not approaching): neither is a hit.
+ * The time t ∈ [0, 1] at which a point p moving by ma first enters the circle about q of radius
+ * R = ra + rb, itself moving by mb (so the relative motion is m = ma − mb); Infinity when it does
+ * not enter while approaching. The caller has found p outside (c > 0 below) by the same
+ * expression, so "inside" is decided one way only.
+ *
+ * Solve |f + t·m|² = R² with f = p − q: (m·m)t² + 2(f·m)t + (f·f − R²) = 0. With h = f·m the
+ * first root is t = (−h − √D) / (m·m), computed as c / (−h + √D) with c = f·f − R² to avoid
+ * cancellation (Numerical Recipes §5.6). The discriminant D = h² − (m·m)c is the difference of two
+ * nearly equal numbers at a graze (the textbook form loses the graze once its depth is below
+ * ε·|f|²/R); by Lagrange's identity it equals |m|²R² − cross(f, m)², whose error is relative to
+ * |m|²R·|f| instead, and when even that is too coarse (|D| < NEAR_TANGENT_RATIO·cross²) it is
+ * recomputed in double-double from the raw inputs (ddDiscriminant). h ≥ 0 means the distance is
+ * not decreasing (moving away): no hit. D < 0 is a miss; D = 0 is a tangent touch, which slides
+ * and is no hit, except for R = 0, where it is the point meeting the point head-on.
  */
 function rayEntersCircle(
   px: number,
   py: number,
-  mx: number,
-  my: number,
-  cx: number,
-  cy: number,
-  radius: number,
+  qx: number,
+  qy: number,
+  max: number,
+  may: number,
+  mbx: number,
+  mby: number,
+  ra: number,
+  rb: number,
 ): number {
-  const fx = px - cx;
-  const fy = py - cy;
+  const mx = max - mbx;
+  const my = may - mby;
+  const fx = px - qx;
+  const fy = py - qy;
   const h = fx * mx + fy * my;
   if (h >= 0) return Infinity;
-  const mm = mx * mx + my * my;
-  const c = fx * fx + fy * fy - radius * radius;
-  const disc = h * h - mm * c;
-  if (disc <= 0) return Infinity;
+  const R = ra + rb;
+  const c = fx * fx + fy * fy - R * R;
+  if (c <= 0) return 0; // touching to within rounding (the caller's own test said not), approaching
+  const cr = fx * my - fy * mx;
+  let disc = (mx * mx + my * my) * (R * R) - cr * cr;
+  if (R === 0 || !(Math.abs(disc) >= NEAR_TANGENT_RATIO * (cr * cr))) {
+    disc = ddDiscriminant(px, py, qx, qy, max, may, mbx, mby, ra, rb);
+  }
+  if (disc < 0 || (disc === 0 && R > 0)) return Infinity;
   const t = c / (-h + Math.sqrt(disc));
-  if (t > 1) return Infinity;
-  return t > 0 ? t : 0;
+  return t > 1 ? Infinity : t;
+}
+
+/**
+ * Bad input to a sweep (a negative or NaN radius, a NaN or infinite coordinate) throws a
+ * RangeError naming the field; the sweeps call this only once a cheap test has failed.
+ */
+function refuse(radii: [string, number][], vectors: [string, unknown][]): never {
+  for (const [field, r] of radii) requireNonNegative(field, r);
+  for (const [field, v] of vectors) requireVec(field, v);
+  const names = vectors.map(([f]) => f).join(', ');
+  throw new RangeError(`the coordinates of ${names} are too large to sweep (their sum overflows)`);
 }
 
 /**
  * The first touch of a circle moving by `motion` with segment s, treated as a capsule (round
  * ends, so a hit near an end gets the normal from that end to the centre). A zero-length segment
  * is a point. Null when nothing is touched in [0, 1] while approaching.
+ *
+ * Radius 0 is a point particle and is handled, not refused: it hits the segment where its path
+ * crosses it, and one moving along the segment's own line hits the near end head-on (normal
+ * −motion/|motion|). A negative or NaN radius, or a non-finite coordinate, is a RangeError.
  */
 export function sweepCircleSegment(c: Circle, motion: Vec2, s: Segment): Hit | null {
   const r = c.radius;
@@ -66,11 +100,23 @@ export function sweepCircleSegment(c: Circle, motion: Vec2, s: Segment): Hit | n
   const ay = s.a.y;
   const bx = s.b.x;
   const by = s.b.y;
+  if (!(r >= 0) || !Number.isFinite(px + py + mx + my + ax + ay + bx + by + r)) {
+    refuse(
+      [['circle.radius', r]],
+      [
+        ['circle.center', c.center],
+        ['motion', motion],
+        ['segment.a', s.a],
+        ['segment.b', s.b],
+      ],
+    );
+  }
 
   // Broad phase: the box around the whole swept circle against the segment's box. Disjoint
   // boxes cannot touch, and most walls are far from a ball, so this skips them in four
   // comparisons. `pad` is r plus a margin for the round-off of the sums, so no touch is lost.
-  const pad = r + 1e-12 * (Math.abs(px) + Math.abs(py) + Math.abs(mx) + Math.abs(my) + r);
+  const pad =
+    r + BROAD_PHASE_MARGIN * (Math.abs(px) + Math.abs(py) + Math.abs(mx) + Math.abs(my) + r);
   if (
     (mx < 0 ? px + mx : px) - pad > (ax > bx ? ax : bx) ||
     (mx < 0 ? px : px + mx) + pad < (ax < bx ? ax : bx) ||
@@ -83,109 +129,129 @@ export function sweepCircleSegment(c: Circle, motion: Vec2, s: Segment): Hit | n
   const dx = bx - ax;
   const dy = by - ay;
   const dd = dx * dx + dy * dy;
-
-  // Starting touched or overlapped: a hit at t = 0 only if approaching. The closest point is
-  // a + u·d with u = clamp(dot(p − a, d) / dot(d, d), 0, 1) (Ericson §5.1.2).
-  let u0 = dd > 0 ? ((px - ax) * dx + (py - ay) * dy) / dd : 0;
-  u0 = u0 < 0 ? 0 : u0 > 1 ? 1 : u0;
-  const qx = ax + u0 * dx;
-  const qy = ay + u0 * dy;
-  const ox = px - qx;
-  const oy = py - qy;
-  const dist = Math.sqrt(ox * ox + oy * oy);
-  if (dist <= r) {
-    const q = { x: qx, y: qy };
-    let n: Vec2 | null;
-    if (dist > 0) {
-      n = unitOrNull(ox, oy);
-    } else if (dx !== 0 || dy !== 0) {
-      // The centre is on the segment itself: take the face normal on the side it came from.
-      n = -dy * mx + dx * my > 0 ? unitOrNull(dy, -dx) : unitOrNull(-dy, dx);
-    } else {
-      n = unitOrNull(-mx, -my);
-    }
-    if (n === null || n.x * mx + n.y * my >= 0) return null;
-    return { t: 0, point: q, normal: n };
+  // û = d/|d|; near subnormal squares take the careful unit vector. s0 = cross(û, p − a) is the
+  // signed distance from the line (positive on the left of a → b), sm its rate along the motion.
+  let ux = 0;
+  let uy = 0;
+  let s0 = 0;
+  let sm = 0;
+  if (dd > 0) {
+    const unit = dd > TINY_SQUARED_LENGTH ? null : unitOrNull(dx, dy)!;
+    const len = Math.sqrt(dd);
+    ux = unit ? unit.x : dx / len;
+    uy = unit ? unit.y : dy / len;
+    s0 = ux * (py - ay) - uy * (px - ax);
+    sm = ux * my - uy * mx;
   }
 
-  if (dd > 0) {
+  // Starting touched or overlapped: a hit at t = 0 only if approaching. The nearest feature is
+  // found by u0 = dot(p − a, d) / dot(d, d) (Ericson §5.1.2): over the interior (0 < u0 < 1) the
+  // distance is |s0|; otherwise it is the distance to the nearer end, tested as |p − e|² − r² ≤ 0,
+  // the very expression rayEntersCircle uses, so each touch is decided by one computation only.
+  const u0 = dd > 0 ? ((px - ax) * dx + (py - ay) * dy) / dd : 0;
+  if (u0 > 0 && u0 < 1) {
+    if (Math.abs(s0) <= r) {
+      // n = ±(−uy, ux): toward the centre's side; a centre on the line takes the side it came from.
+      const side = s0 > 0 ? 1 : s0 < 0 ? -1 : sm > 0 ? -1 : 1;
+      const nx = -side * uy;
+      const ny = side * ux;
+      if (nx * mx + ny * my >= 0) return null;
+      return { t: 0, point: { x: ax + u0 * dx, y: ay + u0 * dy }, normal: { x: nx, y: ny } };
+    }
+  } else {
+    const end = u0 <= 0 ? s.a : s.b;
+    const fx = px - end.x;
+    const fy = py - end.y;
+    if (fx * fx + fy * fy - r * r <= 0) {
+      let n: Vec2 | null;
+      if (fx !== 0 || fy !== 0) n = unitOrNull(fx, fy);
+      else if (dd > 0) {
+        const side = sm > 0 ? -1 : 1;
+        n = { x: -side * uy, y: side * ux };
+      } else n = unitOrNull(-mx, -my);
+      if (n === null || n.x * mx + n.y * my >= 0) return null;
+      return { t: 0, point: end, normal: n };
+    }
+  }
+
+  if (dd > 0 && Math.abs(s0) > r) {
     // interior: the capsule's flat sides are the lines at signed distance ±r from the wall.
-    // s(t) = cross(û, p + t·m − a) is the signed distance (positive on the normal's side), so
     // s0 + t·sm = side·r gives t; the touch is in the interior region when its parameter
     // u = dot(p(t) − a, d) / dot(d, d) is in [0, 1]. Entering through a flat side is then the
     // first touch of the whole (convex) capsule, so the ends need not be tried.
-    // û = d/|d|; below 1e-200 the squares are subnormal, so take the careful unit vector.
-    const len = Math.sqrt(dd);
-    const unit = dd > 1e-200 ? null : unitOrNull(dx, dy)!;
-    const ux = unit ? unit.x : dx / len;
-    const uy = unit ? unit.y : dy / len;
-    const s0 = ux * (py - ay) - uy * (px - ax);
-    const sm = ux * my - uy * mx;
     const side = s0 > 0 ? 1 : -1;
-    if (Math.abs(s0) > r) {
-      if (sm * side < 0) {
-        let t = (side * r - s0) / sm;
-        if (t <= 1) {
-          if (t < 0) t = 0;
-          const hx = px + t * mx;
-          const hy = py + t * my;
-          const u = ((hx - ax) * dx + (hy - ay) * dy) / dd;
-          if (u >= 0 && u <= 1) {
-            return {
-              t,
-              point: { x: ax + u * dx, y: ay + u * dy },
-              normal: { x: -side * uy, y: side * ux },
-            };
-          }
+    if (sm * side < 0) {
+      const t = (side * r - s0) / sm;
+      if (t <= 1) {
+        const hx = px + t * mx;
+        const hy = py + t * my;
+        const u = ((hx - ax) * dx + (hy - ay) * dy) / dd;
+        if (u >= 0 && u <= 1) {
+          return {
+            t,
+            point: { x: ax + u * dx, y: ay + u * dy },
+            normal: { x: -side * uy, y: side * ux },
+          };
         }
-      }
-    } else {
-      // Within r of the line although the closest-point test above found the ball just out of
-      // reach: the two roundings disagree at the boundary. Over the interior that is a touch
-      // now; taking it as one keeps a ball wedged in a corner from slipping through.
-      const u0 = ((px - ax) * dx + (py - ay) * dy) / dd;
-      if (u0 >= 0 && u0 <= 1) {
-        if (sm * side >= 0) return null; // leaving or sliding: the distance cannot shrink
-        return {
-          t: 0,
-          point: { x: ax + u0 * dx, y: ay + u0 * dy },
-          normal: { x: -side * uy, y: side * ux },
-        };
       }
     }
   }
 
   // end a and end b: the capsule's round caps are circles of radius r about each end point.
   // The first entry into the capsule is the earlier entry into either cap (Ericson §5.3.7).
-  const ta = rayEntersCircle(px, py, mx, my, ax, ay, r);
-  const tb = dd > 0 ? rayEntersCircle(px, py, mx, my, bx, by, r) : Infinity;
+  const ta = rayEntersCircle(px, py, ax, ay, mx, my, 0, 0, r, 0);
+  const tb = dd > 0 ? rayEntersCircle(px, py, bx, by, mx, my, 0, 0, r, 0) : Infinity;
   const t = ta <= tb ? ta : tb;
   if (t === Infinity) return null;
   const end = ta <= tb ? s.a : s.b;
-  const n = unitOrNull(px + t * mx - end.x, py + t * my - end.y);
+  const n = r > 0 ? unitOrNull(px + t * mx - end.x, py + t * my - end.y) : unitOrNull(-mx, -my);
   if (n === null) return null;
   return { t, point: end, normal: n };
 }
 
 /**
  * The first touch of a circle moving by `motion` with an axis-aligned box (a rounded box once
- * grown by the radius). Null when nothing is touched in [0, 1] while approaching.
+ * grown by the radius). Null when nothing is touched in [0, 1] while approaching. A box with
+ * min > max on an axis, a negative or NaN radius, or a non-finite coordinate is a RangeError.
  *
  * Derivation: outside the box, the rounded box is the union of the four edges' capsules and the
  * box itself, and a centre reaches the box only through a capsule, so the first touch is the
  * earliest of the four edge sweeps (Ericson §5.5.7 does the same with slabs and corner tests).
+ * The starting test is the edges' own: beside a face the distance is the one coordinate
+ * difference |o| (which is the edge's s0 exactly, as an axis-aligned û is exact), beside a
+ * corner it is |o|² − r² ≤ 0, the edge's end test, so the box and its edges never disagree.
  */
 export function sweepCircleAabb(c: Circle, motion: Vec2, box: Aabb): Hit | null {
   const r = c.radius;
   const p = c.center;
+  if (!(box.min.x <= box.max.x && box.min.y <= box.max.y)) {
+    requireVec('box.min', box.min);
+    requireVec('box.max', box.max);
+    const axis = box.min.x <= box.max.x ? 'y' : 'x';
+    throw new RangeError(
+      `box.min.${axis} must be ≤ box.max.${axis} (got ${box.min[axis]} > ${box.max[axis]})`,
+    );
+  }
+  if (!(r >= 0) || !Number.isFinite(p.x + p.y + motion.x + motion.y + r)) {
+    refuse(
+      [['circle.radius', r]],
+      [
+        ['circle.center', p],
+        ['motion', motion],
+        ['box.min', box.min],
+        ['box.max', box.max],
+      ],
+    );
+  }
   const q = closestPointOnAabb(p, box);
   const ox = p.x - q.x;
   const oy = p.y - q.y;
-  const dist = Math.hypot(ox, oy);
-  if (dist <= r) {
+  const touching =
+    ox === 0 ? Math.abs(oy) <= r : oy === 0 ? Math.abs(ox) <= r : ox * ox + oy * oy - r * r <= 0;
+  if (touching) {
     let n: Vec2;
     let point: Vec2;
-    if (dist > 0) {
+    if (ox !== 0 || oy !== 0) {
       n = unitOrNull(ox, oy)!;
       point = q;
     } else {
@@ -233,29 +299,54 @@ export function sweepCircleAabb(c: Circle, motion: Vec2, box: Aabb): Hit | null 
  * The first touch of circle a moving by motionA with circle b moving by motionB. Work in b's
  * frame: a's centre moves by motionA − motionB as a ray against the circle of radius ra + rb
  * about b's centre. `point` is on b at that moment; `normal` points from b's centre to a's.
- * Null when they do not touch in [0, 1] while approaching.
+ * Null when they do not touch in [0, 1] while approaching. "Touching" is |f|² − R² ≤ 0, the
+ * same expression the ray test uses. Two radius-0 circles are points: they meet only head-on
+ * on one line, with the normal against the relative motion. A negative or NaN radius or a
+ * non-finite coordinate is a RangeError.
  */
 export function sweepCircles(a: Circle, motionA: Vec2, b: Circle, motionB: Vec2): Hit | null {
+  const ra = a.radius;
+  const rb = b.radius;
+  const ax = a.center.x;
+  const ay = a.center.y;
+  const bx = b.center.x;
+  const by = b.center.y;
+  if (
+    !(ra >= 0 && rb >= 0) ||
+    !Number.isFinite(ax + ay + bx + by + motionA.x + motionA.y + motionB.x + motionB.y + ra + rb)
+  ) {
+    refuse(
+      [
+        ['a.radius', ra],
+        ['b.radius', rb],
+      ],
+      [
+        ['a.center', a.center],
+        ['motionA', motionA],
+        ['b.center', b.center],
+        ['motionB', motionB],
+      ],
+    );
+  }
   const mx = motionA.x - motionB.x;
   const my = motionA.y - motionB.y;
-  const R = a.radius + b.radius;
-  const fx = a.center.x - b.center.x;
-  const fy = a.center.y - b.center.y;
-  const dist = Math.hypot(fx, fy);
+  const R = ra + rb;
+  const fx = ax - bx;
+  const fy = ay - by;
   let t: number;
   let n: Vec2 | null;
-  if (dist <= R) {
+  if (fx * fx + fy * fy - R * R <= 0) {
     // Starting touched or overlapped: a hit at t = 0 only if approaching.
-    n = dist > 0 ? unitOrNull(fx, fy) : unitOrNull(-mx, -my);
+    n = fx !== 0 || fy !== 0 ? unitOrNull(fx, fy) : unitOrNull(-mx, -my);
     if (n === null || n.x * mx + n.y * my >= 0) return null;
     t = 0;
   } else {
-    t = rayEntersCircle(a.center.x, a.center.y, mx, my, b.center.x, b.center.y, R);
+    t = rayEntersCircle(ax, ay, bx, by, motionA.x, motionA.y, motionB.x, motionB.y, ra, rb);
     if (t === Infinity) return null;
-    n = unitOrNull(fx + t * mx, fy + t * my);
+    n = R > 0 ? unitOrNull(fx + t * mx, fy + t * my) : unitOrNull(-mx, -my);
     if (n === null) return null;
   }
-  const bx = b.center.x + t * motionB.x;
-  const by = b.center.y + t * motionB.y;
-  return { t, point: { x: bx + n.x * b.radius, y: by + n.y * b.radius }, normal: n };
+  const px = bx + t * motionB.x;
+  const py = by + t * motionB.y;
+  return { t, point: { x: px + n.x * rb, y: py + n.y * rb }, normal: n };
 }

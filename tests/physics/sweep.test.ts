@@ -219,3 +219,80 @@ describe('sweepCircles', () => {
     expect(sweepCircles(ball(-5, 2), vec2(10, 0), ball(0, 0), vec2(0, 0))).toBeNull();
   });
 });
+
+describe('radius 0 and bad shapes (issue 13 item 4)', () => {
+  it('a radius-0 ball moving along a segment’s own line hits its near tip head-on', () => {
+    // Regression: the tangent rule (discriminant 0 → sliding, no hit) also threw away the
+    // point-meets-point case, so the point passed straight through the tip and along the wall.
+    const hit = sweepCircleSegment(ball(-5, 0, 0), vec2(10, 0), floor);
+    expect(hit).not.toBeNull();
+    expect(hit!.t).toBe(0.5); // 5 of the 10 units of travel
+    expect(hit!.point).toBeVec(0, 0);
+    expect(hit!.normal).toBeVec(-1, 0);
+    // From the far side it meets end b; along a diagonal the same (exact: the line y = x).
+    expect(sweepCircleSegment(ball(14, 0, 0), vec2(-8, 0), floor)!.t).toBe(0.5);
+    const diag = sweepCircleSegment(ball(-1, -1, 0), vec2(3, 3), { a: vec2(0, 0), b: vec2(1, 1) });
+    expect(diag!.t).toBeCloseTo(1 / 3, 15);
+    expect(diag!.normal).toBeVec(-Math.SQRT1_2, -Math.SQRT1_2);
+  });
+
+  it('a radius-0 ball crossing a segment hits where its path crosses, and misses beside it', () => {
+    const hit = sweepCircleSegment(ball(3, 2, 0), vec2(0, -4), floor)!;
+    expect(hit.t).toBe(0.5);
+    expect(hit.point).toBeVec(3, 0);
+    expect(hit.normal).toBeVec(0, 1);
+    expect(sweepCircleSegment(ball(11, 2, 0), vec2(0, -4), floor)).toBeNull();
+    // A point sliding along the segment itself, already on it: not approaching, no hit.
+    expect(sweepCircleSegment(ball(3, 0, 0), vec2(2, 0), floor)).toBeNull();
+  });
+
+  it('two radius-0 balls meet only head-on on one line', () => {
+    const hit = sweepCircles(ball(0, 0, 0), vec2(4, 0), ball(3, 0, 0), vec2(-2, 0))!;
+    expect(hit.t).toBe(0.5); // the gap of 3 closes at 6 per unit time
+    expect(hit.normal).toBeVec(-1, 0);
+    expect(hit.point).toBeVec(2, 0);
+    expect(sweepCircles(ball(0, 1e-9, 0), vec2(4, 0), ball(3, 0, 0), vec2(-2, 0))).toBeNull();
+  });
+
+  it('refuses a negative or NaN radius and non-finite coordinates with a RangeError naming the field', () => {
+    expect(() => sweepCircleSegment(ball(0, 5, -1), vec2(0, -1), floor)).toThrow(
+      /circle\.radius must be ≥ 0 \(got -1\)/,
+    );
+    expect(() => sweepCircleSegment(ball(0, 5, NaN), vec2(0, -1), floor)).toThrow(/circle\.radius/);
+    expect(() => sweepCircleSegment(ball(0, 5), vec2(NaN, -1), floor)).toThrow(/motion\.x/);
+    expect(() =>
+      sweepCircleSegment(ball(0, 5), vec2(0, -1), { a: vec2(0, Infinity), b: vec2(1, 0) }),
+    ).toThrow(/segment\.a\.y/);
+    expect(() => sweepCircles(ball(0, 0), vec2(1, 0), ball(3, 0, -2), vec2(0, 0))).toThrow(
+      /b\.radius/,
+    );
+    expect(() => sweepCircles(ball(0, 0), vec2(1, 0), ball(3, NaN), vec2(0, 0))).toThrow(
+      /b\.center\.y/,
+    );
+    const box = { min: vec2(0, 0), max: vec2(2, 4) };
+    expect(() => sweepCircleAabb(ball(-3, 1, -0.5), vec2(4, 0), box)).toThrow(/circle\.radius/);
+    expect(() =>
+      sweepCircleAabb(ball(-3, 1), vec2(4, 0), { min: vec2(0, 5), max: vec2(2, 4) }),
+    ).toThrow(/box\.min\.y must be ≤ box\.max\.y \(got 5 > 4\)/);
+    // Coordinates whose sum overflows cannot be swept: said so, not a silent null.
+    expect(() =>
+      sweepCircleSegment(ball(1e308, 1e308), vec2(1e308, 0), { a: vec2(0, 0), b: vec2(1, 0) }),
+    ).toThrow(/too large/);
+  });
+
+  it('a box and its edges decide "touching" the same way (one test, not two)', () => {
+    // Beside a face the box's test is |o| ≤ r on the one coordinate difference, the edge's s0;
+    // beside a corner |o|² − r² ≤ 0, the edge's end test. A ball exactly r from a face or a
+    // corner is touching for both, so it is hit at t = 0 when approaching and never at t > 0.
+    const box = { min: vec2(0, 0), max: vec2(2, 4) };
+    const face = sweepCircleAabb(ball(-1, 2), vec2(1, 0), box)!;
+    expect(face.t).toBe(0);
+    expect(face.normal).toBeVec(-1, 0);
+    // (3, 4, 5): the corner (2, 4) is exactly 5 from the centre (5, 8).
+    const corner = sweepCircleAabb({ center: vec2(5, 8), radius: 5 }, vec2(-1, -1), box)!;
+    expect(corner.t).toBe(0);
+    expect(corner.normal).toBeVec(0.6, 0.8);
+    expect(sweepCircleAabb({ center: vec2(5, 8), radius: 5 }, vec2(1, 0), box)).toBeNull();
+    expect(sweepCircleAabb(ball(-1, 2), vec2(-1, 0), box)).toBeNull();
+  });
+});
