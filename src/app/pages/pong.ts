@@ -782,7 +782,7 @@ installRicochet(
         if (m !== '1p' && m !== '2p' && m !== 'watch')
           throw new RangeError(`start(mode): '1p', '2p' or 'watch' (got ${String(m)})`);
         if (!DIFFICULTIES.includes(d))
-          throw new RangeError(`start(mode, difficulty): easy, medium or hard`);
+          throw new RangeError(`start(mode, difficulty): one of ${DIFFICULTIES.join(', ')}`);
         startGame(m, d);
       },
       menu: () => toMenu(),

@@ -16,8 +16,9 @@ import {
   sideSign,
 } from './state';
 
-export type Difficulty = 'easy' | 'medium' | 'hard';
-export const DIFFICULTIES: readonly Difficulty[] = ['easy', 'medium', 'hard'];
+/** The computer's ladder, weakest first (docs/pong-ai.md gives the measured win rates). */
+export type Difficulty = 'beginner' | 'easy' | 'medium' | 'tough' | 'hard';
+export const DIFFICULTIES: readonly Difficulty[] = ['beginner', 'easy', 'medium', 'tough', 'hard'];
 
 export type AiProfile = Readonly<{
   label: string;
@@ -32,27 +33,54 @@ export type AiProfile = Readonly<{
   speedFraction: number;
   /** How far off-centre (fraction of the paddle's reach) it tries to meet the ball, to make angles. */
   aimOffset: number;
+  /** Aims away from the opponent's paddle instead of at random (the modelled human players);
+   * the computer's levels aim at random. */
+  aimAway?: boolean;
   /** Whether it drifts back to the middle while the ball is going away. */
   returnToCentre: boolean;
 }>;
 
+/**
+ * The ladder. Hard is the original top level, unchanged (the determinism hashes play hard vs
+ * hard); the others were tuned so each step up is a clear but not a sudden change against the
+ * modelled players of players.ts (issue 10, item 13: a "decent" player used to win every point
+ * against Medium and lose every one against Hard). Tough fills that gap; Beginner is below Easy.
+ */
 export const AI_PROFILES: Readonly<Record<Difficulty, AiProfile>> = {
+  beginner: {
+    label: 'Beginner',
+    reactionTime: 0.45,
+    rethinkInterval: 0.45,
+    errorSpread: 2.6,
+    speedFraction: 0.33,
+    aimOffset: 0,
+    returnToCentre: false,
+  },
   easy: {
     label: 'Easy',
-    reactionTime: 0.4,
-    rethinkInterval: 0.4,
-    errorSpread: 2.2,
-    speedFraction: 0.35,
+    reactionTime: 0.35,
+    rethinkInterval: 0.35,
+    errorSpread: 2.0,
+    speedFraction: 0.39,
     aimOffset: 0,
     returnToCentre: false,
   },
   medium: {
     label: 'Medium',
-    reactionTime: 0.25,
-    rethinkInterval: 0.25,
-    errorSpread: 1.4,
-    speedFraction: 0.45,
-    aimOffset: 0.3,
+    reactionTime: 0.28,
+    rethinkInterval: 0.28,
+    errorSpread: 1.6,
+    speedFraction: 0.43,
+    aimOffset: 0.2,
+    returnToCentre: true,
+  },
+  tough: {
+    label: 'Tough',
+    reactionTime: 0.18,
+    rethinkInterval: 0.18,
+    errorSpread: 1.0,
+    speedFraction: 0.53,
+    aimOffset: 0.45,
     returnToCentre: true,
   },
   hard: {
@@ -84,7 +112,9 @@ export type AiState = Readonly<{
 /** A new computer player for `side`. */
 export function createAi(side: Side, difficulty: Difficulty, seed: number): AiState {
   if (!DIFFICULTIES.includes(difficulty)) {
-    throw new RangeError(`difficulty must be easy, medium or hard (got ${String(difficulty)})`);
+    throw new RangeError(
+      `difficulty must be one of ${DIFFICULTIES.join(', ')} (got ${String(difficulty)})`,
+    );
   }
   return { side, difficulty, rng: seedRandom(seed), targetY: 0, timer: 0, tracking: false };
 }
@@ -139,7 +169,19 @@ export function stepAi(
   state: PongState,
   dt: number,
 ): Readonly<{ ai: AiState; input: PaddleInput }> {
-  const profile = AI_PROFILES[ai.difficulty];
+  return stepAiWith(AI_PROFILES[ai.difficulty], ai, state, dt);
+}
+
+/**
+ * One step of a player that plays by `profile` (the computer's levels, and the modelled human
+ * players the ladder is measured against, see players.ts); `ai.difficulty` is ignored.
+ */
+export function stepAiWith(
+  profile: AiProfile,
+  ai: AiState,
+  state: PongState,
+  dt: number,
+): Readonly<{ ai: AiState; input: PaddleInput }> {
   const toward = -sideSign(ai.side);
   const incoming = state.phase === 'play' && state.ball.velocity.x * toward > 0;
   let { rng, targetY, timer, tracking } = ai;
@@ -161,7 +203,11 @@ export function stepAi(
       const reach = state.config.paddleHeight / 2 + state.ball.radius;
       const far = Math.min(1, distance / state.config.width);
       const error = g.value * profile.errorSpread * (ERROR_FLOOR + (1 - ERROR_FLOOR) * far);
-      targetY = hit.y + error - a.value * profile.aimOffset * reach;
+      // Meeting the ball below the paddle's centre sends it down (paddleReturnVelocity), so to
+      // send it away from an opponent standing high, aim the paddle's centre above the ball.
+      const opponentY = paddleCenterY(state.paddles[ai.side === 'left' ? 1 : 0]);
+      const aim = profile.aimAway ? (opponentY > 0 ? -1 : 1) : a.value;
+      targetY = hit.y + error - aim * profile.aimOffset * reach;
     } else if (profile.returnToCentre || state.phase !== 'play') {
       targetY = 0;
     }

@@ -6,6 +6,7 @@ export * from './ball';
 export * from './student';
 export * from './ai';
 export * from './match';
+export * from './players';
 export * from './model';
 export * from '../random';
 
