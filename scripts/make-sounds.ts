@@ -1,6 +1,10 @@
 /**
- * Generates every sound Ricochet plays and writes them to public/audio/ as 16-bit mono
- * 22050 Hz WAV files:  npx tsx scripts/make-sounds.ts
+ * Generates every sound Ricochet plays and writes them to public/audio/ as mono 22050 Hz MP3s
+ * (LAME via @breezystack/lamejs, constant bit rate):  npm run sounds
+ *
+ * MP3, not WAV: the uncompressed music loop alone was 605 KB, more than a page's whole budget on
+ * a class network (docs/testing.md, "Page weight"). Every browser Ricochet targets decodes MP3,
+ * so no WAV fallback is shipped (tests/e2e/audio.test.ts decodes each file in Chromium).
  *
  * Every sound is made here from fixed numbers — the seven impact effects with jsfxr (a port of
  * DrPetter's sfxr, public domain), the win jingle and the music loop with the small synthesiser
@@ -12,7 +16,7 @@ import { createRequire } from 'node:module';
 import { dirname, join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { MUSIC_NAME, SOUND_NAMES, type SoundName } from '../src/audio/soundBank';
-import { encodeWav16 } from '../src/audio/wav';
+import { Mp3Encoder } from '@breezystack/lamejs';
 import { mulberry32 } from '../src/sim/random';
 
 export const SAMPLE_RATE = 22050;
@@ -541,15 +545,63 @@ export function renderWin(): Float32Array {
 // ---------------------------------------------------------------------------------------------
 // Output
 
-/** Every file this script writes, name → WAV bytes, in a fixed order. */
-export function makeAllSounds(): Map<string, Uint8Array> {
-  const files = new Map<string, Uint8Array>();
+/** Bit rates (kbit/s, MPEG-2 layer III at 22050 Hz): effects are short, the music is long. */
+export const EFFECT_KBPS = 64;
+export const MUSIC_KBPS = 64;
+/** Samples per MPEG-2 layer III frame at 22050 Hz. */
+export const MP3_FRAME_SAMPLES = 576;
+
+/** Float samples (nominally −1..1) to 16-bit PCM, as encodeWav16 scales them (NaN → 0). */
+export function toPcm16(samples: ArrayLike<number>): Int16Array {
+  const out = new Int16Array(samples.length);
+  for (let i = 0; i < samples.length; i++) {
+    const raw = samples[i] ?? 0;
+    const s = Number.isNaN(raw) ? 0 : Math.max(-1, Math.min(1, raw));
+    out[i] = Math.sign(s) * Math.round(Math.abs(s) * 32767);
+  }
+  return out;
+}
+
+/** Encodes mono samples as a constant-bit-rate MP3 (deterministic: LAME uses no randomness). */
+export function encodeMp3(
+  samples: ArrayLike<number>,
+  sampleRate: number,
+  kbps: number,
+): Uint8Array {
+  const encoder = new Mp3Encoder(1, sampleRate, kbps);
+  const pcm = toPcm16(samples);
+  const parts: Uint8Array[] = [];
+  const block = 1152 * 8;
+  for (let i = 0; i < pcm.length; i += block) {
+    parts.push(encoder.encodeBuffer(pcm.subarray(i, Math.min(pcm.length, i + block))));
+  }
+  parts.push(encoder.flush());
+  const out = new Uint8Array(parts.reduce((n, p) => n + p.length, 0));
+  let at = 0;
+  for (const part of parts) {
+    out.set(part, at);
+    at += part.length;
+  }
+  return out;
+}
+
+/** One generated sound: the rendered samples and the file made from them. */
+export type MadeSound = Readonly<{ file: string; samples: Float32Array; bytes: Uint8Array }>;
+
+/** Every sound this script makes, in a fixed order: the effects, then the music loop. */
+export function makeAllSounds(): MadeSound[] {
+  const out: MadeSound[] = [];
   for (const name of SOUND_NAMES) {
     const samples = name === 'win' ? renderWin() : renderEffect(EFFECTS[name]);
-    files.set(`${name}.wav`, encodeWav16(samples, SAMPLE_RATE));
+    out.push({ file: `${name}.mp3`, samples, bytes: encodeMp3(samples, SAMPLE_RATE, EFFECT_KBPS) });
   }
-  files.set(`${MUSIC_NAME}.wav`, encodeWav16(renderMusic(), SAMPLE_RATE));
-  return files;
+  const music = renderMusic();
+  out.push({
+    file: `${MUSIC_NAME}.mp3`,
+    samples: music,
+    bytes: encodeMp3(music, SAMPLE_RATE, MUSIC_KBPS),
+  });
+  return out;
 }
 
 /** The folder the site serves the sounds from. */
@@ -558,10 +610,10 @@ export const AUDIO_DIR = join(dirname(fileURLToPath(import.meta.url)), '..', 'pu
 function main(): void {
   mkdirSync(AUDIO_DIR, { recursive: true });
   let total = 0;
-  for (const [file, bytes] of makeAllSounds()) {
+  for (const { file, samples, bytes } of makeAllSounds()) {
     writeFileSync(join(AUDIO_DIR, file), bytes);
     total += bytes.length;
-    const seconds = (bytes.length - 44) / 2 / SAMPLE_RATE;
+    const seconds = samples.length / SAMPLE_RATE;
     console.log(
       `${file.padEnd(12)} ${(bytes.length / 1024).toFixed(1).padStart(7)} KB  ${seconds.toFixed(2)} s`,
     );

@@ -17,13 +17,21 @@ import {
 export function realHowlerDeps(): HowlerDeps {
   return {
     createHowl: (spec) => new Howl(spec),
-    // Howler creates its AudioContext lazily with the first Howl; null means HTML5 Audio.
-    audioContext: (): AudioContextLike | null =>
-      Howler.usingWebAudio && Howler.ctx ? Howler.ctx : null,
+    // Howler creates its AudioContext with the first Howl, but the bank may create none before
+    // a sound is needed (nothing is downloaded early), so ask for it now: Howler.volume() sets
+    // the context up. Null means HTML5 Audio.
+    audioContext: (): AudioContextLike | null => {
+      if (!Howler.ctx) Howler.volume();
+      return Howler.usingWebAudio && Howler.ctx ? Howler.ctx : null;
+    },
     onUserGesture: (listener) => {
       const events = ['pointerdown', 'keydown', 'touchend'] as const;
       const once = (): void => {
         remove();
+        // Howler resumes a suspended context on a gesture only once a Howl exists; the bank may
+        // have none yet, so resume it here, inside the gesture the browser requires.
+        const ctx = Howler.ctx as (AudioContext & { state: string }) | null | undefined;
+        if (ctx && ctx.state !== 'running') ctx.resume().catch(() => undefined);
         listener();
       };
       const remove = (): void => {

@@ -1,8 +1,17 @@
 import {
+  describeError,
+  type AudioContextLike,
+  type HowlerBankOptions,
+  type HowlerDeps,
+  type HowlHandle,
+  type HowlSpec,
+} from './howlerTypes';
+import {
   clampFinite,
   DEFAULT_SOUND_SETTINGS,
+  MUSIC_LOOP_MS,
   MUSIC_NAME,
-  SOUND_NAMES,
+  SOUND_FORMAT,
   type PlayOptions,
   type SoundBank,
   type SoundName,
@@ -11,73 +20,16 @@ import {
 } from './soundBank';
 import { StatusEmitter } from './statusEmitter';
 
-/** The part of a howler `Howl` this bank uses (a real `Howl` fits; tests pass fakes). */
-export interface HowlHandle {
-  play(id?: number): number;
-  pause(id?: number): unknown;
-  stop(id?: number): unknown;
-  volume(volume: number, id?: number): unknown;
-  rate(rate: number, id?: number): unknown;
-  stereo(pan: number, id?: number): unknown;
-  playing(id?: number): boolean;
-  state(): 'unloaded' | 'loading' | 'loaded';
-  unload(): unknown;
-}
-
-/** What the bank passes when it creates a Howl (a subset of howler's `HowlOptions`). */
-export type HowlSpec = Readonly<{
-  src: string[];
-  format: string[];
-  loop: boolean;
-  preload: boolean;
-  onload: () => void;
-  onloaderror: (id: number, error: unknown) => void;
-  onplayerror: (id: number, error: unknown) => void;
-  onunlock: () => void;
-}>;
-
-/** The part of an `AudioContext` the bank watches to know whether audio is unlocked. */
-export type AudioContextLike = {
-  readonly state: string;
-  addEventListener?(type: 'statechange', listener: () => void): void;
-  removeEventListener?(type: 'statechange', listener: () => void): void;
-};
-
-/** The bank's window on howler and the page; `realHowlerDeps` in createSoundBank.ts wires the real one. */
-export interface HowlerDeps {
-  createHowl(spec: HowlSpec): HowlHandle;
-  /** howler's shared AudioContext (`Howler.ctx`), or null when it uses HTML5 Audio. */
-  audioContext(): AudioContextLike | null;
-  /** Calls `listener` on the first click, tap or key press; returns an unsubscribe function. */
-  onUserGesture(listener: () => void): () => void;
-}
-
-export type HowlerBankOptions = Readonly<{
-  /** URL of the folder holding the WAVs, ending in '/'; relative URLs resolve against the page. */
-  baseUrl?: string;
-}>;
+export type { AudioContextLike, HowlerBankOptions, HowlerDeps, HowlHandle, HowlSpec };
 
 /** The music sits under the effects so hits stay clear. */
 const MUSIC_GAIN = 0.45;
 const LOCKED_REASON = 'sound starts after a click, tap or key press';
-
-/** Turns howler's error (a code, a message or an Error) into a short phrase, no final period. */
-function describeError(error: unknown): string {
-  const phrase = (text: string): string => text.trim().replace(/\.+$/, '') || 'unknown error';
-  if (error instanceof Error) return phrase(error.message);
-  if (typeof error === 'string' && error.length > 0) return phrase(error);
-  if (typeof error === 'number') {
-    // howler passes MediaError codes for HTML5 Audio.
-    const codes: Record<number, string> = {
-      1: 'aborted',
-      2: 'network error',
-      3: 'could not decode',
-      4: 'file missing or format not supported',
-    };
-    return codes[error] ?? `error ${error}`;
-  }
-  return 'unknown error';
-}
+/** A file that has not arrived after this long turns sound off with a notice. */
+export const DEFAULT_LOAD_TIMEOUT_MS = 8000;
+/** An effect loaded on first use still plays if it arrives this soon after it was asked for. */
+export const LATE_PLAY_MS = 250;
+const MUSIC_SPRITE = 'loop';
 
 /** The default folder: `<base>/audio/`, relative to the page so any sub-path works. */
 function defaultBaseUrl(): string {
@@ -85,17 +37,29 @@ function defaultBaseUrl(): string {
   return `${base.endsWith('/') ? base : `${base}/`}audio/`;
 }
 
+/** One file: its Howl, its name for messages, and the cancel for its load timeout. */
+type Track = { howl: HowlHandle; file: string; cancelTimeout: () => void };
+
 /**
- * A `SoundBank` on howler.js: one Howl per WAV in `public/audio/`, plus the music loop.
- * Status: 'off' once anything fails (never thrown; the reason names the file), else 'locked'
- * until the browser unlocks audio (AudioContext running, howler's 'unlock', or — for HTML5
- * Audio — a user gesture after a blocked play), else 'loading' until every file has loaded,
- * else 'ready'. Once unlocked it stays unlocked (howler's idle auto-suspend is not a lock).
+ * A `SoundBank` on howler.js: one Howl per MP3 in `public/audio/`.
+ *
+ * What loads when (a class network is slow): the effects in `options.sounds` at once; any other
+ * effect the first time it is played; the music only once it should play (switched on, not
+ * muted, audio unlocked by a gesture). So nothing is downloaded that the page does not use.
+ *
+ * Status: 'off' once anything fails — a file that errors, one that does not arrive within
+ * `loadTimeoutMs`, one that decodes to no audio (a header-only WAV/MP3 is a failure, not
+ * "ready") — never thrown, and the reason names the file; else 'locked' until the browser unlocks
+ * audio (AudioContext running, howler's 'unlock', or — for HTML5 Audio — a user gesture after a
+ * blocked play); else 'loading' while a file it asked for is on its way; else 'ready'. Once
+ * unlocked it stays unlocked (howler's idle auto-suspend is not a lock).
  */
 export class HowlerSoundBank implements SoundBank {
   private readonly emitter = new StatusEmitter('loading');
-  private readonly effects = new Map<SoundName, HowlHandle>();
-  private music: HowlHandle | null = null;
+  private readonly effects = new Map<SoundName, Track>();
+  /** Effects asked for before they had loaded: when they were asked for, and how. */
+  private readonly pending = new Map<SoundName, { at: number; options: PlayOptions | undefined }>();
+  private music: Track | null = null;
   private musicId: number | undefined;
   private musicWanted: boolean;
   private mutedFlag: boolean;
@@ -104,7 +68,12 @@ export class HowlerSoundBank implements SoundBank {
   private gestureSeen = false;
   private failure: string | undefined;
   private disposed = false;
+  private creatingMusic = false;
   private readonly cleanups: (() => void)[] = [];
+  private readonly baseUrl: string;
+  private readonly loadTimeoutMs: number;
+  private readonly setTimer: (callback: () => void, ms: number) => () => void;
+  private readonly now: () => number;
 
   constructor(
     settings: SoundSettings,
@@ -114,13 +83,20 @@ export class HowlerSoundBank implements SoundBank {
     this.musicWanted = settings.music === true;
     this.mutedFlag = settings.muted === true;
     this.level = clampFinite(settings.volume, 0, 1, DEFAULT_SOUND_SETTINGS.volume);
-    const baseUrl = options.baseUrl ?? defaultBaseUrl();
+    this.baseUrl = options.baseUrl ?? defaultBaseUrl();
+    const timeout = options.loadTimeoutMs ?? DEFAULT_LOAD_TIMEOUT_MS;
+    this.loadTimeoutMs =
+      timeout > 0 && Number.isFinite(timeout) ? timeout : DEFAULT_LOAD_TIMEOUT_MS;
+    this.setTimer =
+      deps.setTimer ??
+      ((callback, ms) => {
+        const handle = setTimeout(callback, ms);
+        return () => clearTimeout(handle);
+      });
+    this.now = deps.now ?? (() => performance.now());
 
     this.guard('sound off: could not start', () => {
-      for (const name of SOUND_NAMES) {
-        this.effects.set(name, this.createHowl(`${baseUrl}${name}.wav`, `${name}.wav`, false));
-      }
-      this.music = this.createHowl(`${baseUrl}${MUSIC_NAME}.wav`, `${MUSIC_NAME}.wav`, true);
+      for (const name of new Set(options.sounds ?? [])) this.effect(name);
       this.watchUnlock();
     });
     this.update();
@@ -128,17 +104,17 @@ export class HowlerSoundBank implements SoundBank {
 
   play(name: SoundName, options?: PlayOptions): void {
     if (this.mutedFlag || this.emitter.status === 'off' || this.emitter.status === 'locked') return;
-    const howl = this.effects.get(name);
-    if (!howl || howl.state() !== 'loaded') return;
-    this.guard(`sound off: ${name}.wav failed to play`, () => {
-      const volume = clampFinite(options?.volume ?? 1, 0, 1, 1) * this.level;
-      const rate = clampFinite(options?.rate ?? 1, 0.5, 2, 1);
-      const pan = clampFinite(options?.pan ?? 0, -1, 1, 0);
-      const id = howl.play();
-      howl.volume(volume, id);
-      if (rate !== 1) howl.rate(rate, id);
-      if (pan !== 0) howl.stereo(pan, id);
-    });
+    let track = this.effects.get(name);
+    if (!track) {
+      track = this.guarded(() => this.effect(name));
+      this.update(); // 'loading' while it is on its way
+      if (!track) return;
+    }
+    if (track.howl.state() !== 'loaded') {
+      if (this.failure === undefined) this.pending.set(name, { at: this.now(), options });
+      return;
+    }
+    this.playNow(name, track.howl, options);
   }
 
   setMusic(on: boolean): void {
@@ -152,6 +128,7 @@ export class HowlerSoundBank implements SoundBank {
 
   setMuted(muted: boolean): void {
     this.mutedFlag = muted === true;
+    if (this.mutedFlag) this.pending.clear();
     this.syncMusic();
   }
 
@@ -162,10 +139,10 @@ export class HowlerSoundBank implements SoundBank {
   setVolume(volume: number): void {
     if (!Number.isFinite(volume)) return;
     this.level = clampFinite(volume, 0, 1, this.level);
-    if (this.music && this.musicId !== undefined) {
-      const music = this.music;
-      const id = this.musicId;
-      this.guard('sound off: music.wav failed to play', () =>
+    const music = this.music?.howl;
+    const id = this.musicId;
+    if (music && id !== undefined) {
+      this.guard(`sound off: ${MUSIC_NAME}.${SOUND_FORMAT} failed to play`, () =>
         music.volume(MUSIC_GAIN * this.level, id),
       );
     }
@@ -197,31 +174,106 @@ export class HowlerSoundBank implements SoundBank {
         // Removing a listener cannot usefully fail; keep disposing the rest.
       }
     }
-    for (const howl of [...this.effects.values(), ...(this.music ? [this.music] : [])]) {
+    for (const track of this.tracks()) {
+      track.cancelTimeout();
       try {
-        howl.unload();
+        track.howl.unload();
       } catch {
         // Already unloaded or half-created: nothing left to release.
       }
     }
     this.effects.clear();
+    this.pending.clear();
     this.music = null;
     this.musicId = undefined;
     this.emitter.set('off', 'sound off: stopped');
     this.emitter.clear();
   }
 
-  private createHowl(url: string, file: string, loop: boolean): HowlHandle {
-    return this.deps.createHowl({
-      src: [url],
-      format: ['wav'],
-      loop,
+  private tracks(): Track[] {
+    return [...this.effects.values(), ...(this.music ? [this.music] : [])];
+  }
+
+  /** The effect's track, creating (and so starting to load) it the first time. */
+  private effect(name: SoundName): Track {
+    const existing = this.effects.get(name);
+    if (existing) return existing;
+    const track = this.createTrack(name, false, () => this.playPending(name));
+    this.effects.set(name, track);
+    return track;
+  }
+
+  private createTrack(stem: string, isMusic: boolean, onLoaded: () => void): Track {
+    const file = `${stem}.${SOUND_FORMAT}`;
+    const track: Track = { howl: null as unknown as HowlHandle, file, cancelTimeout: () => {} };
+    let created = false;
+    let loadedEarly = false;
+    const loaded = (): void => {
+      track.cancelTimeout();
+      const seconds = this.guarded(() => track.howl.duration());
+      if (!(typeof seconds === 'number' && seconds > 0 && Number.isFinite(seconds))) {
+        this.fail(`sound off: ${file} holds no audio (an empty or cut-off file)`);
+        return;
+      }
+      onLoaded();
+      this.update();
+    };
+    const spec: HowlSpec = {
+      src: [`${this.baseUrl}${file}`],
+      format: [SOUND_FORMAT],
+      loop: isMusic,
       preload: true,
-      onload: () => this.update(),
-      onloaderror: (_id, error) =>
-        this.fail(`sound off: ${file} failed to load (${describeError(error)})`),
+      ...(isMusic ? { sprite: { [MUSIC_SPRITE]: [...MUSIC_LOOP_MS, true] } } : {}),
+      onload: () => {
+        // A Howl that loads while it is being created (a cached file) is handled just after.
+        if (created) loaded();
+        else loadedEarly = true;
+      },
+      onloaderror: (_id, error) => {
+        track.cancelTimeout();
+        this.fail(`sound off: ${file} failed to load (${describeError(error)})`);
+      },
       onplayerror: (_id, error) => this.playFailed(file, error),
       onunlock: () => this.markUnlocked(),
+    };
+    // The timeout starts before the Howl exists: a fake or real Howl may load synchronously.
+    let settled = false;
+    const cancel = this.setTimer(() => {
+      if (settled || this.disposed) return;
+      if (created && track.howl.state() === 'loaded') return;
+      this.fail(
+        `sound off: ${file} did not arrive within ${Number((this.loadTimeoutMs / 1000).toFixed(1))} s`,
+      );
+    }, this.loadTimeoutMs);
+    track.cancelTimeout = () => {
+      settled = true;
+      cancel();
+    };
+    track.howl = this.deps.createHowl(spec);
+    created = true;
+    if (loadedEarly) loaded();
+    return track;
+  }
+
+  /** Plays an effect that was asked for while it loaded, unless that was too long ago. */
+  private playPending(name: SoundName): void {
+    const waiting = this.pending.get(name);
+    this.pending.delete(name);
+    const track = this.effects.get(name);
+    if (!waiting || !track || this.now() - waiting.at > LATE_PLAY_MS) return;
+    if (this.mutedFlag || this.failure !== undefined || !this.unlocked) return;
+    this.playNow(name, track.howl, waiting.options);
+  }
+
+  private playNow(name: SoundName, howl: HowlHandle, options: PlayOptions | undefined): void {
+    this.guard(`sound off: ${name}.${SOUND_FORMAT} failed to play`, () => {
+      const volume = clampFinite(options?.volume ?? 1, 0, 1, 1) * this.level;
+      const rate = clampFinite(options?.rate ?? 1, 0.5, 2, 1);
+      const pan = clampFinite(options?.pan ?? 0, -1, 1, 0);
+      const id = howl.play();
+      howl.volume(volume, id);
+      if (rate !== 1) howl.rate(rate, id);
+      if (pan !== 0) howl.stereo(pan, id);
     });
   }
 
@@ -268,7 +320,13 @@ export class HowlerSoundBank implements SoundBank {
   private fail(reason: string): void {
     if (this.failure !== undefined || this.disposed) return;
     this.failure = reason;
-    this.stopMusic();
+    this.pending.clear();
+    for (const track of this.tracks()) track.cancelTimeout();
+    try {
+      this.music?.howl.stop();
+    } catch {
+      // Sound is being turned off anyway.
+    }
     this.update();
   }
 
@@ -281,12 +339,21 @@ export class HowlerSoundBank implements SoundBank {
     }
   }
 
+  /** `action`'s result, or undefined (and sound off) if it throws. */
+  private guarded<T>(action: () => T): T | undefined {
+    try {
+      return action();
+    } catch (error) {
+      this.fail(`sound off: could not start (${describeError(error)})`);
+      return undefined;
+    }
+  }
+
   private computeStatus(): [SoundStatus, string | undefined] {
     if (this.disposed) return ['off', 'sound off: stopped'];
     if (this.failure !== undefined) return ['off', this.failure];
     if (!this.unlocked) return ['locked', LOCKED_REASON];
-    const all = [...this.effects.values(), ...(this.music ? [this.music] : [])];
-    if (all.length === 0 || all.some((howl) => howl.state() !== 'loaded'))
+    if (this.tracks().some((track) => track.howl.state() !== 'loaded'))
       return ['loading', undefined];
     return ['ready', undefined];
   }
@@ -298,26 +365,29 @@ export class HowlerSoundBank implements SoundBank {
     this.syncMusic();
   }
 
-  /** Plays the loop while wanted, unmuted and ready; pauses it otherwise. */
+  /** Plays the loop while wanted, unmuted and unlocked (loading it then); pauses it otherwise. */
   private syncMusic(): void {
-    const music = this.music;
-    if (!music || this.disposed) return;
-    const shouldPlay = this.musicWanted && !this.mutedFlag && this.emitter.status === 'ready';
-    this.guard('sound off: music.wav failed to play', () => {
+    if (this.disposed || this.failure !== undefined) return;
+    const shouldPlay = this.musicWanted && !this.mutedFlag && this.unlocked;
+    if (shouldPlay && !this.music) {
+      if (this.creatingMusic) return;
+      this.creatingMusic = true;
+      this.guard(`sound off: could not start ${MUSIC_NAME}.${SOUND_FORMAT}`, () => {
+        this.music = this.createTrack(MUSIC_NAME, true, () => {});
+      });
+      this.creatingMusic = false;
+      this.update(); // 'loading' while the music is on its way, or playing if it is already here
+      return;
+    }
+    const music = this.music?.howl;
+    if (!music || music.state() !== 'loaded') return;
+    this.guard(`sound off: ${MUSIC_NAME}.${SOUND_FORMAT} failed to play`, () => {
       if (shouldPlay && !music.playing(this.musicId)) {
-        this.musicId = music.play(this.musicId);
+        this.musicId = music.play(this.musicId ?? MUSIC_SPRITE);
         music.volume(MUSIC_GAIN * this.level, this.musicId);
       } else if (!shouldPlay && this.musicId !== undefined && music.playing(this.musicId)) {
         music.pause(this.musicId);
       }
     });
-  }
-
-  private stopMusic(): void {
-    try {
-      this.music?.stop();
-    } catch {
-      // Sound is being turned off anyway.
-    }
   }
 }

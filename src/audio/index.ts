@@ -1,7 +1,7 @@
 /**
  * The audio layer: pages import from here.
  *
- *   const sound = createSoundBank({ muted, volume, music });   // never throws
+ *   const sound = createSoundBank({ muted, volume, music }, { sounds: PONG_SOUNDS }); // never throws
  *   sound.onStatus((status, reason) => ...);                  // show `reason` when 'off'
  *   sound.play('paddle', impactToPlayOptions(speed, maxSpeed)); // from scene events
  *
@@ -9,7 +9,14 @@
  */
 export * from './soundBank';
 export { SilentSoundBank, type RecordedPlay } from './silentSoundBank';
-export { HowlerSoundBank, type HowlerDeps, type HowlHandle } from './howlerSoundBank';
+export {
+  HowlerSoundBank,
+  DEFAULT_LOAD_TIMEOUT_MS,
+  LATE_PLAY_MS,
+  type HowlerBankOptions,
+  type HowlerDeps,
+  type HowlHandle,
+} from './howlerSoundBank';
 export { createSoundBank, audioUnavailableReason } from './createSoundBank';
 export {
   pongEventSound,

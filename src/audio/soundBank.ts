@@ -10,7 +10,7 @@
 /** The one-shot effects. Pong uses paddle/wall/score/win; pool uses cue/ball/cushion/pocket. */
 export type SoundName = 'paddle' | 'wall' | 'score' | 'win' | 'cue' | 'ball' | 'cushion' | 'pocket';
 
-/** Every `SoundName`, in a fixed order (file `public/audio/<name>.wav` for each). */
+/** Every `SoundName`, in a fixed order (file `public/audio/<name>.mp3` for each). */
 export const SOUND_NAMES: readonly SoundName[] = [
   'paddle',
   'wall',
@@ -22,8 +22,30 @@ export const SOUND_NAMES: readonly SoundName[] = [
   'pocket',
 ];
 
-/** The music loop's file name stem (`public/audio/music.wav`). */
+/** The effects each page plays: pass one as `createSoundBank(settings, { sounds })`. */
+export const PONG_SOUNDS: readonly SoundName[] = ['paddle', 'wall', 'score', 'win'];
+export const POOL_SOUNDS: readonly SoundName[] = ['cue', 'ball', 'cushion', 'pocket'];
+
+/** The music loop's file name stem (`public/audio/music.mp3`). */
 export const MUSIC_NAME = 'music';
+
+/** The sound files' format and extension (scripts/make-sounds.ts writes them). */
+export const SOUND_FORMAT = 'mp3';
+/** Every sound is mono at this rate. */
+export const SOUND_SAMPLE_RATE = 22050;
+/**
+ * Silence a decoder puts before an MP3's first sample: LAME's encoder delay (576 samples) plus
+ * the layer III decoder's own delay (529). Chromium's decoder does not trim it (measured in
+ * tests/e2e/audio.test.ts by correlating the decoded music with the generated samples).
+ */
+export const MP3_LEAD_IN_SAMPLES = 576 + 529;
+/** The music loop's length in samples (scripts/make-sounds.ts: 8 bars at 140 bpm). */
+export const MUSIC_LOOP_SAMPLES = 302_400;
+/** The music's loop as a howler sprite [start ms, duration ms]: padding at either end is skipped. */
+export const MUSIC_LOOP_MS: readonly [number, number] = [
+  (MP3_LEAD_IN_SAMPLES / SOUND_SAMPLE_RATE) * 1000,
+  (MUSIC_LOOP_SAMPLES / SOUND_SAMPLE_RATE) * 1000,
+];
 
 /** Per-play adjustments. Out-of-range or non-finite values are clamped or replaced by defaults. */
 export type PlayOptions = Readonly<{

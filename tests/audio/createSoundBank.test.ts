@@ -72,12 +72,15 @@ describe('createSoundBank', () => {
 
   it("builds a howler bank in a browser; a file that fails to load gives 'off' with a reason", () => {
     stubBrowser(true);
-    const bank = createSoundBank({ muted: false, volume: 0.5, music: true }, { baseUrl: 'audio/' });
+    const bank = createSoundBank(
+      { muted: false, volume: 0.5, music: true },
+      { baseUrl: 'audio/', sounds: ['paddle', 'wall'] },
+    );
     expect(bank).toBeInstanceOf(HowlerSoundBank);
-    expect(howler.created[0]?.src).toEqual(['audio/paddle.wav']);
+    expect(howler.created[0]?.src).toEqual(['audio/paddle.mp3']);
     expect(bank.status).toBe('off');
     expect(bank.reason).toBe(
-      'sound off: paddle.wav failed to load (file missing or format not supported)',
+      'sound off: paddle.mp3 failed to load (file missing or format not supported)',
     );
     expect(() => bank.play('paddle', { volume: 1 })).not.toThrow();
     bank.dispose();

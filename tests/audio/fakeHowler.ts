@@ -12,6 +12,8 @@ export class FakeHowl implements HowlHandle {
   private nextId = 1;
   private readonly playingIds = new Set<number>();
   throwOnPlay: Error | undefined;
+  /** What `duration()` reports once loaded; 0 is a file with no audio in it (header only). */
+  seconds = 0.1;
 
   constructor(readonly spec: HowlSpec) {}
 
@@ -29,12 +31,15 @@ export class FakeHowl implements HowlHandle {
     this.spec.onloaderror(0, error);
   }
 
-  play(id?: number): number {
+  play(spriteOrId?: string | number): number {
     if (this.throwOnPlay) throw this.throwOnPlay;
-    const soundId = id ?? this.nextId++;
+    const soundId = typeof spriteOrId === 'number' ? spriteOrId : this.nextId++;
     this.playingIds.add(soundId);
-    this.calls.push(`play${id === undefined ? '' : `:${id}`}`);
+    this.calls.push(`play${spriteOrId === undefined ? '' : `:${spriteOrId}`}`);
     return soundId;
+  }
+  duration(): number {
+    return this.loaded === 'loaded' ? this.seconds : 0;
   }
   pause(id?: number): void {
     if (id !== undefined) this.playingIds.delete(id);
@@ -83,17 +88,48 @@ export class FakeContext implements AudioContextLike {
   }
 }
 
-/** Fake howler dependencies: every Howl created, the context, and a gesture trigger. */
+/**
+ * Fake howler dependencies: every Howl created, the context, a gesture trigger, and a clock that
+ * only moves when the test calls `advance(ms)` (timers fire in time order as it passes them).
+ */
 export function fakeDeps(context: FakeContext | null): HowlerDeps & {
   howls: FakeHowl[];
   howl(file: string): FakeHowl;
+  has(file: string): boolean;
   loadAll(): void;
   gesture(): void;
+  advance(ms: number): void;
+  readonly pendingTimers: number;
 } {
   const howls: FakeHowl[] = [];
   let gestureListeners: (() => void)[] = [];
+  let clock = 0;
+  let timers: { at: number; callback: () => void }[] = [];
   return {
     howls,
+    now: () => clock,
+    setTimer: (callback, ms) => {
+      const timer = { at: clock + ms, callback };
+      timers.push(timer);
+      return () => {
+        timers = timers.filter((t) => t !== timer);
+      };
+    },
+    advance(ms) {
+      const end = clock + ms;
+      for (;;) {
+        const next = timers.filter((t) => t.at <= end).sort((a, b) => a.at - b.at)[0];
+        if (!next) break;
+        timers = timers.filter((t) => t !== next);
+        clock = next.at;
+        next.callback();
+      }
+      clock = end;
+    },
+    get pendingTimers() {
+      return timers.length;
+    },
+    has: (file) => howls.some((h) => h.file === file),
     createHowl: (spec) => {
       const howl = new FakeHowl(spec);
       howls.push(howl);
@@ -112,7 +148,7 @@ export function fakeDeps(context: FakeContext | null): HowlerDeps & {
       return found;
     },
     loadAll() {
-      for (const h of howls) h.finishLoading();
+      for (const h of howls) if (h.loaded !== 'loaded') h.finishLoading();
     },
     gesture() {
       for (const l of [...gestureListeners]) l();

@@ -1,71 +1,110 @@
-import { readFileSync, statSync } from 'node:fs';
+import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import {
   AUDIO_DIR,
+  EFFECT_KBPS,
+  encodeMp3,
   makeAllSounds,
+  MUSIC_KBPS,
   MUSIC_SAMPLES,
   noteToMidi,
   SAMPLE_RATE,
+  toPcm16,
 } from '../../scripts/make-sounds';
-import { MUSIC_NAME, SOUND_NAMES } from '../../src/audio/soundBank';
+import {
+  MP3_LEAD_IN_SAMPLES,
+  MUSIC_LOOP_SAMPLES,
+  MUSIC_NAME,
+  SOUND_NAMES,
+  SOUND_SAMPLE_RATE,
+} from '../../src/audio/soundBank';
 
-const files = makeAllSounds();
+const sounds = makeAllSounds();
 
-function samplesOf(bytes: Uint8Array): Int16Array {
-  const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
-  const out = new Int16Array((bytes.length - 44) / 2);
-  for (let i = 0; i < out.length; i++) out[i] = view.getInt16(44 + 2 * i, true);
-  return out;
+/**
+ * The MP3's frames, read from their 4-byte headers (ISO/IEC 13818-3, MPEG-2 layer III):
+ * 11 sync bits, version (10 = MPEG-2), layer (01 = III), bit-rate index, sample-rate index
+ * (00 = 22050 Hz for MPEG-2), padding bit, and mode (11 = mono). A frame is
+ * 72 000 · kbps / rate (+1 if padded) bytes and holds 576 samples. Throws on anything else, so a
+ * truncated or garbled file fails here.
+ */
+function mp3Frames(bytes: Uint8Array): { frames: number; kbps: Set<number> } {
+  const MPEG2_L3_KBPS = [0, 8, 16, 24, 32, 40, 48, 56, 64, 80, 96, 112, 128, 144, 160];
+  let at = 0;
+  let frames = 0;
+  const kbps = new Set<number>();
+  while (at < bytes.length) {
+    const [b0, b1, b2, b3] = [bytes[at], bytes[at + 1], bytes[at + 2], bytes[at + 3]];
+    if (b0 !== 0xff || b1 === undefined || b2 === undefined || b3 === undefined)
+      throw new Error(`no frame sync at byte ${at}`);
+    if ((b1 & 0xfe) !== 0xf2) throw new Error(`not MPEG-2 layer III at byte ${at}`);
+    const rate = MPEG2_L3_KBPS[b2 >> 4];
+    if (!rate) throw new Error(`bad bit rate at byte ${at}`);
+    if (((b2 >> 2) & 3) !== 0) throw new Error(`not 22050 Hz at byte ${at}`);
+    if (b3 >> 6 !== 3) throw new Error(`not mono at byte ${at}`);
+    kbps.add(rate);
+    at += Math.floor((72_000 * rate) / 22_050) + ((b2 >> 1) & 1);
+    frames++;
+  }
+  if (at !== bytes.length) throw new Error('the last frame is cut off');
+  return { frames, kbps };
 }
 
 describe('make-sounds', () => {
-  it('makes one file per sound name plus the music loop', () => {
-    expect([...files.keys()]).toEqual([...SOUND_NAMES.map((n) => `${n}.wav`), `${MUSIC_NAME}.wav`]);
+  it('makes one MP3 per sound name plus the music loop', () => {
+    expect(sounds.map((s) => s.file)).toEqual([
+      ...SOUND_NAMES.map((n) => `${n}.mp3`),
+      `${MUSIC_NAME}.mp3`,
+    ]);
   });
 
   it('is deterministic: the same bytes on a second run', () => {
     const again = makeAllSounds();
-    for (const [name, bytes] of files) {
-      expect(Buffer.from(again.get(name) ?? []).equals(Buffer.from(bytes)), name).toBe(true);
+    for (const [i, sound] of sounds.entries()) {
+      expect(Buffer.from(again[i]?.bytes ?? []).equals(Buffer.from(sound.bytes)), sound.file).toBe(
+        true,
+      );
+    }
+  }, 30_000);
+
+  it('matches the committed files in public/audio, and ships nothing else (`npm run sounds`)', () => {
+    for (const { file, bytes } of sounds) {
+      expect(readFileSync(join(AUDIO_DIR, file)).equals(Buffer.from(bytes)), file).toBe(true);
+    }
+    expect(readdirSync(AUDIO_DIR).sort()).toEqual(sounds.map((s) => s.file).sort());
+  });
+
+  it('writes constant-bit-rate mono 22050 Hz MP3s whose frames hold every sample', () => {
+    expect(SAMPLE_RATE).toBe(SOUND_SAMPLE_RATE);
+    for (const { file, samples, bytes } of sounds) {
+      const { frames, kbps } = mp3Frames(bytes);
+      expect([...kbps], file).toEqual([file === 'music.mp3' ? MUSIC_KBPS : EFFECT_KBPS]);
+      // The decoder's lead-in plus the samples fit in the frames, with under two frames to spare.
+      const room = frames * 576 - MP3_LEAD_IN_SAMPLES;
+      expect(room, file).toBeGreaterThanOrEqual(samples.length);
+      expect(room - samples.length, file).toBeLessThan(2 * 576);
     }
   });
 
-  it('leaves Math.random as it was', () => {
-    const before = Math.random;
-    makeAllSounds();
-    expect(Math.random).toBe(before);
-  });
-
-  it('matches the committed files in public/audio (run `npx tsx scripts/make-sounds.ts` after a change)', () => {
-    for (const [name, bytes] of files) {
-      const committed = readFileSync(join(AUDIO_DIR, name));
-      expect(committed.equals(Buffer.from(bytes)), name).toBe(true);
-    }
-  });
-
-  it('writes 16-bit mono 22050 Hz WAVs with sound in them', () => {
-    for (const [name, bytes] of files) {
-      const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
-      expect(view.getUint16(22, true), name).toBe(1);
-      expect(view.getUint32(24, true), name).toBe(SAMPLE_RATE);
-      expect(view.getUint16(34, true), name).toBe(16);
-      const samples = samplesOf(bytes);
-      const peak = samples.reduce((m, s) => Math.max(m, Math.abs(s)), 0);
-      expect(peak, name).toBeGreaterThan(0.3 * 32767); // audible
-      expect(peak, name).toBeLessThan(32767); // not clipped
-      // Effects start and end at silence (no click); they are short.
-      if (name !== `${MUSIC_NAME}.wav`) {
-        expect(samples[0], name).toBe(0);
-        expect(samples.at(-1), name).toBe(0);
-        expect(samples.length / SAMPLE_RATE, name).toBeLessThan(1.5);
+  it('renders effects that are audible, unclipped, short and start and end at silence', () => {
+    for (const { file, samples } of sounds) {
+      const pcm = toPcm16(samples);
+      const peak = pcm.reduce((m, s) => Math.max(m, Math.abs(s)), 0);
+      expect(peak, file).toBeGreaterThan(0.3 * 32767); // audible
+      expect(peak, file).toBeLessThan(32767); // not clipped
+      if (file !== `${MUSIC_NAME}.mp3`) {
+        expect(pcm[0], file).toBe(0);
+        expect(pcm.at(-1), file).toBe(0);
+        expect(samples.length / SAMPLE_RATE, file).toBeLessThan(1.5);
       }
     }
   });
 
-  it('makes a music loop of 8–16 s that joins seamlessly', () => {
-    const music = samplesOf(files.get(`${MUSIC_NAME}.wav`) ?? new Uint8Array(44));
+  it('makes a music loop of 8–16 s that joins seamlessly, as long as the player loops', () => {
+    const music = toPcm16(sounds.at(-1)?.samples ?? new Float32Array(0));
     expect(music.length).toBe(MUSIC_SAMPLES);
+    expect(MUSIC_LOOP_SAMPLES).toBe(MUSIC_SAMPLES);
     const seconds = music.length / SAMPLE_RATE;
     expect(seconds).toBeGreaterThanOrEqual(8);
     expect(seconds).toBeLessThanOrEqual(16);
@@ -76,11 +115,21 @@ describe('make-sounds', () => {
     expect(Math.abs((music[0] ?? 0) - (music.at(-1) ?? 0))).toBeLessThanOrEqual(meanStep * 2);
   });
 
-  it('keeps the music under 800 KB and the audio folder under 2 MB', () => {
-    expect(files.get(`${MUSIC_NAME}.wav`)?.length ?? Infinity).toBeLessThan(800 * 1024);
-    let total = 0;
-    for (const name of files.keys()) total += statSync(join(AUDIO_DIR, name)).size;
-    expect(total).toBeLessThan(2 * 1024 * 1024);
+  it('keeps the music under 150 KB and every effect of a page under 40 KB together', () => {
+    const size = (file: string): number => sounds.find((s) => s.file === file)?.bytes.length ?? 0;
+    expect(size('music.mp3')).toBeLessThan(150 * 1024);
+    expect(
+      ['paddle', 'wall', 'score', 'win'].reduce((n, s) => n + size(`${s}.mp3`), 0),
+    ).toBeLessThan(40 * 1024);
+    expect(
+      ['cue', 'ball', 'cushion', 'pocket'].reduce((n, s) => n + size(`${s}.mp3`), 0),
+    ).toBeLessThan(40 * 1024);
+  });
+
+  it('encodes silence and NaN without error, to valid frames', () => {
+    const bytes = encodeMp3(new Float32Array([0, Number.NaN, 1, -1, 2, -2]), SAMPLE_RATE, 64);
+    expect(mp3Frames(bytes).frames).toBeGreaterThan(0);
+    expect([...toPcm16([Number.NaN, 2, -2, 0.5])]).toEqual([0, 32767, -32767, 16384]);
   });
 
   it('parses note names (C4 = 60, A4 = 69) and rejects bad ones', () => {

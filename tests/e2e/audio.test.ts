@@ -1,8 +1,9 @@
 /**
- * The sound layer in real Chromium: the generated WAVs are served, load and decode through
- * howler in `HowlerSoundBank`, from the server root and from a deep sub-path; the bank waits for
- * the browser's audio unlock; a missing file or a browser without audio gives 'off' with a reason
- * and never an error.
+ * The sound layer in real Chromium: the generated MP3s are served, load and decode through
+ * howler in `HowlerSoundBank`, from the server root and from a deep sub-path (so no WAV fallback
+ * is needed); the music loop skips exactly the MP3's lead-in; the bank waits for the browser's
+ * audio unlock; a missing file, a file that is only a header, a request that never answers or a
+ * browser without audio gives 'off' with a reason and never an error.
  *
  * src/audio is bundled on its own (an IIFE exposing `RicochetAudio`) and added to a page of the
  * built site, so this checks the bank itself, independent of any page's wiring. The page context
@@ -11,11 +12,17 @@
 import { resolve } from 'node:path';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { build } from 'vite';
-import { MUSIC_NAME, SOUND_NAMES } from '../../src/audio/soundBank';
+import { renderMusic } from '../../scripts/make-sounds';
+import {
+  MP3_LEAD_IN_SAMPLES,
+  MUSIC_NAME,
+  SOUND_NAMES,
+  SOUND_SAMPLE_RATE,
+} from '../../src/audio/soundBank';
 import { launchBrowser, pageUrl, type Browser, type Page } from './harness';
 
 const root = resolve(import.meta.dirname, '..', '..');
-const WAVS = [...SOUND_NAMES, MUSIC_NAME].map((n) => `${n}.wav`);
+const FILES = [...SOUND_NAMES, MUSIC_NAME].map((n) => `${n}.mp3`);
 
 type BankView = { status: string; reason: string | undefined };
 
@@ -73,7 +80,7 @@ afterAll(async () => {
 type Opened = {
   page: Page;
   errors: string[];
-  wavResponses: Map<string, number>;
+  soundResponses: Map<string, number>;
   close(): Promise<void>;
 };
 
@@ -93,27 +100,37 @@ async function openWithAudio(
   if (afterBundle) await context.addInitScript(afterBundle);
   const page = await context.newPage();
   const errors: string[] = [];
-  const wavResponses = new Map<string, number>();
+  const soundResponses = new Map<string, number>();
   page.on('pageerror', (e) => errors.push(`page error: ${e.message}`));
   page.on('console', (m) => {
     if (m.type() === 'error') errors.push(`console error: ${m.text()}`);
   });
   page.on('response', (r) => {
     const name = new URL(r.url()).pathname.split('/').pop() ?? '';
-    if (name.endsWith('.wav')) wavResponses.set(name, r.status());
+    if (/\.(mp3|wav)$/.test(name)) soundResponses.set(name, r.status());
   });
   await page.goto(url);
-  return { page, errors, wavResponses, close: () => context.close() };
+  return { page, errors, soundResponses, close: () => context.close() };
 }
 
-/** Creates `window.testBank` in the page with the given base URL (undefined = the default). */
-async function createBank(page: Page, baseUrl?: string): Promise<void> {
-  await page.evaluate((base) => {
-    window.testBank = window.RicochetAudio.createSoundBank(
-      { muted: false, volume: 0.5, music: true },
-      base === undefined ? {} : { baseUrl: base },
-    );
-  }, baseUrl);
+/**
+ * Creates `window.testBank` in the page with every effect listed, the given base URL (undefined =
+ * the default) and, if given, a load timeout.
+ */
+async function createBank(page: Page, baseUrl?: string, loadTimeoutMs?: number): Promise<void> {
+  await page.evaluate(
+    ([base, timeout]) => {
+      window.testBank = window.RicochetAudio.createSoundBank(
+        { muted: false, volume: 0.5, music: true },
+        {
+          sounds: window.RicochetAudio.SOUND_NAMES,
+          ...(base === undefined ? {} : { baseUrl: base }),
+          ...(timeout === undefined ? {} : { loadTimeoutMs: timeout }),
+        },
+      );
+    },
+    [baseUrl, loadTimeoutMs] as const,
+  );
 }
 
 async function waitForStatus(page: Page, status: string): Promise<BankView> {
@@ -127,7 +144,7 @@ const bases = [
 ] as const;
 
 describe.each(bases)('served from %s', (_name, base) => {
-  it("loads and decodes every WAV through howler and becomes 'ready' with music playing", async () => {
+  it("loads and decodes every MP3 through howler and becomes 'ready' with music playing", async () => {
     const opened = await openWithAudio(audioBrowser, pageUrl(base(), 'index.html'));
     try {
       await createBank(opened.page); // the default folder: relative to the page
@@ -135,8 +152,8 @@ describe.each(bases)('served from %s', (_name, base) => {
         status: 'ready',
         reason: undefined,
       });
-      expect(Object.fromEntries(opened.wavResponses)).toEqual(
-        Object.fromEntries(WAVS.map((w) => [w, 200])),
+      expect(Object.fromEntries(opened.soundResponses)).toEqual(
+        Object.fromEntries(FILES.map((w) => [w, 200])),
       );
       const audio = await opened.page.evaluate((names) => {
         for (const name of names) {
@@ -154,30 +171,31 @@ describe.each(bases)('served from %s', (_name, base) => {
         const durations = Object.fromEntries(
           howler._howls.map((h) => [h._src.split('/').pop(), Math.round(h.duration() * 100) / 100]),
         );
-        const music = howler._howls.find((h) => h._src.endsWith('music.wav'));
+        const music = howler._howls.find((h) => h._src.endsWith('music.mp3'));
         return {
           webAudio: howler.usingWebAudio,
           context: howler.ctx.state,
           durations,
           musicPlaying: music?.playing() ?? false,
           paddlePlaying:
-            howler._howls.find((h) => h._src.endsWith('paddle.wav'))?.playing() ?? false,
+            howler._howls.find((h) => h._src.endsWith('paddle.mp3'))?.playing() ?? false,
         };
       }, SOUND_NAMES);
       expect(audio.webAudio).toBe(true);
       expect(audio.context).toBe('running');
       expect(audio.musicPlaying).toBe(true);
       expect(audio.paddlePlaying).toBe(true);
-      // Decoded lengths match the generated files (music 302400 samples at 22050 Hz = 13.71 s).
-      expect(audio.durations['music.wav']).toBeCloseTo(13.71, 1);
-      for (const wav of WAVS) expect(audio.durations[wav], wav).toBeGreaterThan(0.02);
+      // Decoded lengths match the generated files (music: 302400 samples at 22050 Hz = 13.71 s,
+      // plus the MP3's lead-in and padding, which the loop sprite skips).
+      expect(audio.durations['music.mp3']).toBeCloseTo(13.77, 1);
+      for (const file of FILES) expect(audio.durations[file], file).toBeGreaterThan(0.02);
       // Switching music off pauses the loop.
       const musicAfterOff = await opened.page.evaluate(() => {
         window.testBank.setMusic(false);
         const howler = (
           window as unknown as { Howler: { _howls: { _src: string; playing(): boolean }[] } }
         ).Howler;
-        return howler._howls.find((h) => h._src.endsWith('music.wav'))?.playing();
+        return howler._howls.find((h) => h._src.endsWith('music.mp3'))?.playing();
       });
       expect(musicAfterOff).toBe(false);
       expect(opened.errors).toEqual([]);
@@ -193,9 +211,85 @@ describe('when something goes wrong', () => {
     try {
       await createBank(opened.page, 'no-such-folder/');
       const view = await waitForStatus(opened.page, 'off');
-      expect(view.reason).toMatch(/^sound off: \w+\.wav failed to load \(.+\)$/);
+      expect(view.reason).toMatch(/^sound off: \w+\.mp3 failed to load \(.+\)$/);
       await opened.page.evaluate(() => window.testBank.play('paddle', { volume: 1 }));
       expect(opened.errors.filter((e) => !/404|Failed to load resource/.test(e))).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+
+  it("a file that is only a header is 'off' (no audio in it), not 'ready'", async () => {
+    const opened = await openWithAudio(audioBrowser, pageUrl(inject('baseUrl'), 'index.html'));
+    try {
+      // A 44-byte WAV header announcing 0 bytes of data, served as win.mp3.
+      const header = Buffer.alloc(44);
+      header.write('RIFF', 0, 'ascii');
+      header.writeUInt32LE(36, 4);
+      header.write('WAVEfmt ', 8, 'ascii');
+      header.writeUInt32LE(16, 16);
+      header.writeUInt16LE(1, 20); // PCM
+      header.writeUInt16LE(1, 22); // mono
+      header.writeUInt32LE(22050, 24);
+      header.writeUInt32LE(44100, 28);
+      header.writeUInt16LE(2, 32);
+      header.writeUInt16LE(16, 34);
+      header.write('data', 36, 'ascii');
+      header.writeUInt32LE(0, 40);
+      await opened.page.route('**/audio/win.mp3', (route) =>
+        route.fulfill({ status: 200, contentType: 'audio/mpeg', body: header }),
+      );
+      await createBank(opened.page);
+      const view = await waitForStatus(opened.page, 'off');
+      expect(view.reason).toMatch(/^sound off: win\.mp3 (holds no audio|failed to load)/);
+      expect(opened.errors).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+
+  it("a request that never answers gives 'off' after the bounded wait", async () => {
+    const opened = await openWithAudio(audioBrowser, pageUrl(inject('baseUrl'), 'index.html'));
+    try {
+      await opened.page.route('**/audio/cushion.mp3', () => {
+        // never answered
+      });
+      await createBank(opened.page, undefined, 1500);
+      const view = await waitForStatus(opened.page, 'off');
+      expect(view.reason).toBe('sound off: cushion.mp3 did not arrive within 1.5 s');
+      await opened.page.evaluate(() => window.testBank.play('ball'));
+      expect(opened.errors).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+
+  it('the music loop starts exactly after the MP3 lead-in (decoded in Chromium)', async () => {
+    const opened = await openWithAudio(audioBrowser, pageUrl(inject('baseUrl'), 'index.html'));
+    try {
+      const reference = Array.from(renderMusic().subarray(0, 16_000));
+      const found = await opened.page.evaluate(
+        async ({ reference, rate }) => {
+          const bytes = await (await fetch('audio/music.mp3')).arrayBuffer();
+          const decoded = await new OfflineAudioContext(1, 1, rate).decodeAudioData(bytes);
+          const data = decoded.getChannelData(0);
+          // The lag at which the decoded audio best matches the generated samples.
+          let best = -Infinity;
+          let lag = -1;
+          for (let k = 0; k < 4000; k++) {
+            let sum = 0;
+            for (let i = 2000; i < 16_000; i++) sum += (data[i + k] ?? 0) * (reference[i] ?? 0);
+            if (sum > best) {
+              best = sum;
+              lag = k;
+            }
+          }
+          return { lag, rate: decoded.sampleRate, length: data.length };
+        },
+        { reference, rate: SOUND_SAMPLE_RATE },
+      );
+      expect(found.rate).toBe(SOUND_SAMPLE_RATE);
+      expect(found.lag).toBe(MP3_LEAD_IN_SAMPLES);
     } finally {
       await opened.close();
     }
@@ -266,7 +360,7 @@ describe('when something goes wrong', () => {
       const view = await waitForStatus(opened.page, 'off');
       expect(view.reason).toBe('sound off: this browser has no Web Audio or HTML5 audio');
       await opened.page.evaluate(() => window.testBank.play('win'));
-      expect(opened.wavResponses.size).toBe(0);
+      expect(opened.soundResponses.size).toBe(0);
       expect(opened.errors).toEqual([]);
     } finally {
       await opened.close();
@@ -274,15 +368,17 @@ describe('when something goes wrong', () => {
   });
 });
 
-describe('pong.html with a sound file that fails to load', () => {
-  it('says sound is off, naming the file, and the game goes on', async () => {
+describe('pong.html with a sound request that never answers', () => {
+  it('says sound is off after 8 s, naming the file, and the game goes on', async () => {
     const context = await audioBrowser.newContext({ viewport: { width: 1280, height: 720 } });
     const errors: string[] = [];
     try {
-      // paddle.wav is "missing" on the server; every other file is served as usual.
-      await context.route('**/audio/paddle.wav', (route) =>
-        route.fulfill({ status: 404, contentType: 'text/plain', body: 'not found' }),
-      );
+      // music.mp3 (Pong plays music by default) hangs: the request is never answered. Every
+      // other file is served as usual.
+      const hung: string[] = [];
+      await context.route('**/audio/music.mp3', (route) => {
+        hung.push(route.request().url()); // never fulfilled, continued or aborted
+      });
       const page = await context.newPage();
       page.on('pageerror', (e) => errors.push(`page error: ${e.message}`));
       page.on('console', (m) => {
@@ -298,12 +394,16 @@ describe('pong.html with a sound file that fails to load', () => {
             window.ricochet as unknown as { sound(): { status: string; reason: string | null } }
           ).sound(),
         );
+      await expect.poll(() => hung.length, { timeout: 10_000 }).toBeGreaterThan(0);
+      const asked = Date.now();
       await expect.poll(async () => (await soundOf()).status, { timeout: 15_000 }).toBe('off');
-      expect((await soundOf()).reason).toMatch(/^sound off: paddle\.wav failed to load/);
+      const waited = Date.now() - asked;
+      expect(waited).toBeLessThan(12_000); // bounded: 8 s, plus the poll's own interval
+      expect((await soundOf()).reason).toBe('sound off: music.mp3 did not arrive within 8 s');
       await expect.poll(() => page.locator('#sound-status').textContent()).toMatch(/sound is off/i);
       await expect
         .poll(() => page.locator('.notice').allTextContents())
-        .toContainEqual(expect.stringMatching(/paddle\.wav failed to load.*game goes on/i));
+        .toContainEqual(expect.stringMatching(/music\.mp3 did not arrive.*game goes on/i));
 
       // The game still starts, serves and moves the ball.
       await page.click('#start-1p');
