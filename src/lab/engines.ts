@@ -17,7 +17,7 @@
 import Matter from 'matter-js';
 import { Box, Circle, Edge, Settings, World, type Body as PlanckBody, type Contact } from 'planck';
 import type { Ball, Vec2 } from '../physics/index';
-import type { Simulation, SimulationOptions } from './methods';
+import type { Simulation, SimulationOptions } from './simulation';
 import type { LabScene, Solid } from './scenes';
 
 const MATTER_SCALE = 20;

@@ -5,47 +5,24 @@
  */
 import {
   advanceBall,
+  advanceBalls,
+  createWallIndex,
   type Ball,
+  type BallsResult,
   type StepOptions,
   type StepResult,
   type Vec2,
+  type WallIndex,
 } from '../physics/index';
 import { pairClearance, wallClearance } from './auto';
 import { createMatterSimulation, createPlanckSimulation } from './engines';
-import { stepBallsDiscrete, stepBallsSwept } from './multiBall';
-import { LAB_MAX_BOUNCES_VALUE } from './plans';
+import { LAB_MAX_BOUNCES, METHOD_NAMES, type MethodName } from './names';
 import type { LabScene } from './scenes';
+import type { Simulation, SimulationOptions } from './simulation';
 
-export type MethodName =
-  | 'discrete'
-  | 'pushout'
-  | 'substep-2'
-  | 'substep-4'
-  | 'substep-8'
-  | 'substep-16'
-  | 'swept'
-  | 'auto'
-  | 'matter-js'
-  | 'matter-js-substep'
-  | 'planck'
-  | 'planck-bullet';
-
-/** A running simulation of one scene by one method. */
-export interface Simulation {
-  /** Advances every ball by dt seconds. */
-  step(dt: number): void;
-  /** The balls now, in scene units (radii, radii per second). */
-  balls(): readonly Ball[];
-  /**
-   * With `recordPaths`, each ball's centre at every contact within the last step (for methods
-   * that bounce several times per step); null when the path of a step is its straight chord.
-   */
-  paths(): readonly (readonly Vec2[])[] | null;
-  /** Counters worth reporting (for auto: how many steps were discrete and swept). */
-  stats(): Readonly<Record<string, number>>;
-  /** Releases engine state and restores any global settings changed for the run. */
-  dispose(): void;
-}
+export type { MethodName } from './names';
+export { METHOD_NAMES } from './names';
+export type { Simulation, SimulationOptions } from './simulation';
 
 export type MethodSpec = Readonly<{
   name: MethodName;
@@ -55,20 +32,11 @@ export type MethodSpec = Readonly<{
   create(scene: LabScene, options?: SimulationOptions): Simulation;
 }>;
 
-export type SimulationOptions = Readonly<{ recordPaths?: boolean }>;
-
 /** A swept step's contact positions: the centre touches at point + r·normal. */
 function contactCentres(result: StepResult): Vec2[] {
   const r = result.ball.radius;
   return result.hits.map((h) => ({ x: h.point.x + h.normal.x * r, y: h.point.y + h.normal.y * r }));
 }
-
-/**
- * The lab's `swept` raises advanceBall's bounce cap from 32 to 256: the cap is a guard against
- * endless loops, and at 2000 radii per step in a 30-radius room a step holds ~70 bounces, so at
- * 32 the ball would stop short and lose time. Every other option is the physics' default.
- */
-export const LAB_MAX_BOUNCES = LAB_MAX_BOUNCES_VALUE;
 
 function ricochetOptions(name: MethodName): StepOptions {
   switch (name) {
@@ -89,26 +57,49 @@ function ricochetOptions(name: MethodName): StepOptions {
   }
 }
 
-/** One swept step of several balls among the scene's walls, with each ball's contact path when recording. */
-function sweptBallsStep(
+/** The lab's multi-ball step: advanceBalls with the scene's restitutions and a cap of LAB_MAX_BOUNCES per ball. */
+function ballsStep(
   scene: LabScene,
+  walls: WallIndex,
   balls: readonly Ball[],
   dt: number,
-  record: boolean,
-): { balls: readonly Ball[]; paths: Vec2[][] | null } {
-  const paths: Vec2[][] | null = record ? balls.map(() => []) : null;
-  const next = stepBallsSwept(
-    balls,
-    scene.walls,
-    dt,
-    scene.wallRestitution,
-    scene.ballRestitution,
-    paths ?? undefined,
-  );
-  return { balls: next, paths };
+  options: StepOptions,
+): BallsResult {
+  return advanceBalls(balls, walls, dt, {
+    method: options.method,
+    substeps: options.substeps,
+    restitution: scene.wallRestitution,
+    ballRestitution: scene.ballRestitution,
+    maxEvents: LAB_MAX_BOUNCES * balls.length,
+  });
 }
 
-/** One of Ricochet's fixed methods on a scene: advanceBall for one ball, the multi-ball step for several. */
+/** Each ball's centre at every contact of a multi-ball step, in time order. */
+function ballPaths(result: BallsResult): Vec2[][] {
+  const paths: Vec2[][] = result.balls.map(() => []);
+  for (const h of result.hits) {
+    paths[h.ball]!.push(h.position);
+    if (h.kind === 'ball') paths[h.index]!.push(h.otherPosition!);
+  }
+  return paths;
+}
+
+/** Counts capped steps and the simulated time they lost (stats `cappedSteps`, `timeLeft`). */
+class CapCounter {
+  cappedSteps = 0;
+  timeLeft = 0;
+  add(r: { capped: boolean; timeLeft: number }): void {
+    if (r.capped) {
+      this.cappedSteps++;
+      this.timeLeft += r.timeLeft;
+    }
+  }
+}
+
+/**
+ * One of Ricochet's fixed methods on a scene: advanceBall for one ball, advanceBalls for
+ * several, both against the scene's walls indexed once (createWallIndex).
+ */
 function createRicochet(
   scene: LabScene,
   name: MethodName,
@@ -117,32 +108,28 @@ function createRicochet(
   const base = ricochetOptions(name);
   const options: StepOptions = { ...base, restitution: scene.wallRestitution };
   let balls: readonly Ball[] = scene.balls;
-  const walls = scene.walls;
+  const walls = createWallIndex(scene.walls);
   const single = balls.length === 1;
   const record = sim.recordPaths === true && options.method === 'swept';
   let paths: Vec2[][] | null = null;
+  const caps = new CapCounter();
   return {
     step(dt) {
       if (single) {
         const result = advanceBall(balls[0]!, walls, dt, options);
         balls = [result.ball];
+        caps.add(result);
         if (record) paths = [contactCentres(result)];
-      } else if (options.method === 'swept') {
-        ({ balls, paths } = sweptBallsStep(scene, balls, dt, record));
       } else {
-        balls = stepBallsDiscrete(
-          balls,
-          walls,
-          dt,
-          options,
-          scene.ballRestitution,
-          options.method === 'pushout',
-        );
+        const result = ballsStep(scene, walls, balls, dt, options);
+        balls = result.balls;
+        caps.add(result);
+        if (record) paths = ballPaths(result);
       }
     },
     balls: () => balls,
     paths: () => paths,
-    stats: () => ({}),
+    stats: () => ({ cappedSteps: caps.cappedSteps, timeLeft: caps.timeLeft }),
     dispose() {},
   };
 }
@@ -173,21 +160,23 @@ function createAuto(scene: LabScene, sim: SimulationOptions = {}): Simulation {
     restitution: scene.wallRestitution,
   };
   let balls: readonly Ball[] = scene.balls;
-  const walls = scene.walls;
+  const walls = createWallIndex(scene.walls);
   const single = balls.length === 1;
   // Remaining clearance to walls and (for several balls) between balls; NaN = measure again.
   let wallBudget = NaN;
   let pairBudget = NaN;
   let discreteSteps = 0;
   let sweptSteps = 0;
+  const caps = new CapCounter();
   return {
     step(dt) {
       if (single) {
         const ball = balls[0]!;
         // The rule of chooseAutoMethod (discrete iff |v|·dt < clearance), with the travel
-        // computed once and the clearance measured only when the budget no longer covers it.
+        // computed once and the clearance measured only when the budget no longer covers it
+        // (looking AUTO_REACH steps ahead, so far walls are never visited).
         const travel = Math.hypot(ball.velocity.x, ball.velocity.y) * dt;
-        if (!(travel < wallBudget)) wallBudget = wallClearance(ball, walls);
+        if (!(travel < wallBudget)) wallBudget = wallClearance(ball, walls, AUTO_REACH * travel);
         if (travel < wallBudget) {
           wallBudget -= travel;
           balls = [freeFlight(ball, dt)];
@@ -196,6 +185,7 @@ function createAuto(scene: LabScene, sim: SimulationOptions = {}): Simulation {
         } else {
           const result = advanceBall(ball, walls, dt, swept);
           balls = [result.ball];
+          caps.add(result);
           if (record) paths = [contactCentres(result)];
           wallBudget = NaN;
           sweptSteps++;
@@ -209,8 +199,11 @@ function createAuto(scene: LabScene, sim: SimulationOptions = {}): Simulation {
       const travel = vmax * dt;
       if (!(travel < wallBudget && 2 * travel < pairBudget)) {
         wallBudget = Infinity;
-        for (const b of balls) wallBudget = Math.min(wallBudget, wallClearance(b, walls));
-        pairBudget = pairClearance(balls);
+        for (const b of balls) {
+          wallBudget = Math.min(wallBudget, wallClearance(b, walls, AUTO_REACH * travel));
+          if (!(travel < wallBudget)) break; // no need to look further: this step is swept
+        }
+        pairBudget = travel < wallBudget ? pairClearance(balls) : NaN;
       }
       if (travel < wallBudget && 2 * travel < pairBudget) {
         wallBudget -= travel;
@@ -219,7 +212,10 @@ function createAuto(scene: LabScene, sim: SimulationOptions = {}): Simulation {
         paths = null;
         discreteSteps++;
       } else {
-        ({ balls, paths } = sweptBallsStep(scene, balls, dt, record));
+        const result = ballsStep(scene, walls, balls, dt, swept);
+        balls = result.balls;
+        caps.add(result);
+        paths = record ? ballPaths(result) : null;
         wallBudget = NaN;
         pairBudget = NaN;
         sweptSteps++;
@@ -227,74 +223,88 @@ function createAuto(scene: LabScene, sim: SimulationOptions = {}): Simulation {
     },
     balls: () => balls,
     paths: () => paths,
-    stats: () => ({ discreteSteps, sweptSteps }),
+    stats: () => ({
+      discreteSteps,
+      sweptSteps,
+      cappedSteps: caps.cappedSteps,
+      timeLeft: caps.timeLeft,
+    }),
     dispose() {},
   };
 }
 
-export const METHOD_SPECS: readonly MethodSpec[] = [
-  {
+/** How many steps of travel auto looks ahead for walls when it measures the clearance. */
+const AUTO_REACH = 16;
+
+const SUBSTEP_SPEC = (n: 2 | 4 | 8 | 16): MethodSpec => ({
+  name: `substep-${n}`,
+  family: 'ricochet',
+  describe: `Discrete done ${n} times per step with dt / ${n}.`,
+  create: (s, o) => createRicochet(s, `substep-${n}`, o),
+});
+
+/** Every method's spec, keyed by name: the compiler checks that each MethodName has one. */
+export const METHOD_SPECS: Readonly<Record<MethodName, MethodSpec>> = {
+  discrete: {
     name: 'discrete',
     family: 'ricochet',
     describe: "The worksheet's way: move, then bounce off walls it overlaps and approaches.",
     create: (s, o) => createRicochet(s, 'discrete', o),
   },
-  {
+  pushout: {
     name: 'pushout',
     family: 'ricochet',
     describe: 'Discrete, and push the ball back out along the normal until it just touches.',
     create: (s, o) => createRicochet(s, 'pushout', o),
   },
-  ...([2, 4, 8, 16] as const).map((n): MethodSpec => ({
-    name: `substep-${n}`,
-    family: 'ricochet',
-    describe: `Discrete done ${n} times per step with dt / ${n}.`,
-    create: (s, o) => createRicochet(s, `substep-${n}`, o),
-  })),
-  {
+  'substep-2': SUBSTEP_SPEC(2),
+  'substep-4': SUBSTEP_SPEC(4),
+  'substep-8': SUBSTEP_SPEC(8),
+  'substep-16': SUBSTEP_SPEC(16),
+  swept: {
     name: 'swept',
     family: 'ricochet',
     describe: 'Continuous: earliest time of impact, move there, bounce, repeat with the time left.',
     create: (s, o) => createRicochet(s, 'swept', o),
   },
-  {
+  auto: {
     name: 'auto',
     family: 'ricochet',
     describe:
       'A plain move while nothing can be touched this step (|v|·dt < clearance), else swept.',
     create: createAuto,
   },
-  {
+  'matter-js': {
     name: 'matter-js',
     family: 'engine',
     describe: 'matter-js 0.20 with its defaults (one update per step).',
     create: (s) => createMatterSimulation(s, 1),
   },
-  {
+  'matter-js-substep': {
     name: 'matter-js-substep',
     family: 'engine',
     describe: 'matter-js with 8 updates of dt / 8 per step.',
     create: (s) => createMatterSimulation(s, 8),
   },
-  {
+  planck: {
     name: 'planck',
     family: 'engine',
     describe: 'planck.js 1.4 (Box2D) with its defaults (8 velocity, 3 position iterations).',
     create: (s, o) => createPlanckSimulation(s, false, o),
   },
-  {
+  'planck-bullet': {
     name: 'planck-bullet',
     family: 'engine',
     describe: 'planck.js with every ball a bullet (continuous collision against moving bodies).',
     create: (s, o) => createPlanckSimulation(s, true, o),
   },
-];
-
-export const METHOD_NAMES: readonly MethodName[] = METHOD_SPECS.map((m) => m.name);
+};
 
 /** The method called `name`; RangeError for an unknown one. */
 export function methodSpec(name: string): MethodSpec {
-  const m = METHOD_SPECS.find((s) => s.name === name);
-  if (!m) throw new RangeError(`unknown method "${name}" (one of ${METHOD_NAMES.join(', ')})`);
+  const m = (METHOD_SPECS as Record<string, MethodSpec | undefined>)[name];
+  if (m === undefined || !Object.hasOwn(METHOD_SPECS, name)) {
+    throw new RangeError(`unknown method "${name}" (one of ${METHOD_NAMES.join(', ')})`);
+  }
   return m;
 }

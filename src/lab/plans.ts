@@ -2,7 +2,7 @@
  * The experiment grids, as plain data (no engines imported, so the lab page can read them
  * without bundling matter-js and planck outside the worker).
  */
-import type { MethodName } from './methods';
+import { LAB_MAX_BOUNCES, METHOD_NAMES, type MethodName } from './names';
 import type { SceneId } from './scenes';
 
 export type GridPlan = Readonly<{
@@ -20,24 +20,14 @@ export type GridPlan = Readonly<{
   durationScale?: number;
 }>;
 
-/** advanceBall's bounce cap as the lab sets it for swept and auto (methods.ts LAB_MAX_BOUNCES). */
-export const LAB_MAX_BOUNCES_VALUE = 256;
+/**
+ * The lab's bounce cap (names.ts LAB_MAX_BOUNCES), under the name summary.ts reads; kept until
+ * that file imports LAB_MAX_BOUNCES itself.
+ */
+export const LAB_MAX_BOUNCES_VALUE = LAB_MAX_BOUNCES;
 
-/** Every method, in the order of the tables and charts (the same as METHOD_SPECS). */
-export const ALL_METHODS: readonly MethodName[] = [
-  'discrete',
-  'pushout',
-  'substep-2',
-  'substep-4',
-  'substep-8',
-  'substep-16',
-  'swept',
-  'auto',
-  'matter-js',
-  'matter-js-substep',
-  'planck',
-  'planck-bullet',
-];
+/** Every method, in the order of the tables and charts (names.ts METHOD_NAMES). */
+export const ALL_METHODS: readonly MethodName[] = METHOD_NAMES;
 
 /** The grids: quick (a few seconds on 2 cores) and full (every speed and step). */
 export const QUICK_PLAN: GridPlan = {

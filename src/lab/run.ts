@@ -6,7 +6,8 @@
  */
 import type { Ball } from '../physics/index';
 import { classifyFailure, MetricsRecorder, type CaseMetrics, type Failure } from './metrics';
-import { methodSpec, type MethodName } from './methods';
+import { methodSpec } from './methods';
+import type { MethodName } from './names';
 import { solveReference, type Reference } from './reference';
 import type { GridPlan } from './plans';
 import { buildScene, type LabScene, type SceneId } from './scenes';
@@ -24,7 +25,17 @@ export type Row = MeasuredMetrics &
     speed: number;
     dt: number;
     nsPerSimSecond: number;
+    /** metrics.ts's worst failure, or `error` when the method threw. */
     failure: Failure | 'error';
+    /**
+     * The same with capped steps as their own kind (classifyRow): `capped` when a step stopped
+     * at the bounce cap and waited (losing `timeLeft` seconds) and nothing geometric failed.
+     * The page's failure map can switch from `failure` to this once it draws `capped`.
+     */
+    outcome: RowFailure;
+    /** Steps that stopped at the bounce cap, and the simulated seconds they lost in all. */
+    cappedSteps: number;
+    timeLeft: number;
     /** Method counters (auto: discreteSteps, sweptSteps). */
     stats: Readonly<Record<string, number>>;
     /** The balls just before the first failing step, so the case can be opened at that moment. */
@@ -41,6 +52,23 @@ export type Row = MeasuredMetrics &
     /** Set when the method threw: the message. */
     error?: string;
   }>;
+
+/** A row's failure kind: metrics.ts's, a capped step, or an error. */
+export type RowFailure = Failure | 'capped' | 'error';
+
+/**
+ * The row's failure: a geometric failure (tunnel, escape, sticking) first, then a capped step,
+ * then metrics.ts's energy / fine. A capped step is its own kind because it is neither exact nor
+ * a geometric failure: the balls stopped for the rest of the step.
+ */
+export function classifyRow(
+  m: Parameters<typeof classifyFailure>[0],
+  cappedSteps: number,
+): RowFailure {
+  const f = classifyFailure(m);
+  if (cappedSteps > 0 && (f === 'energy' || f === 'fine')) return 'capped';
+  return f;
+}
 
 export type Progress = Readonly<{ done: number; total: number; row: Row }>;
 
@@ -249,6 +277,9 @@ function runCase(
       pathLength: m.pathLength,
       steps: m.steps,
       failure: classifyFailure(m),
+      outcome: classifyRow(m, stats.cappedSteps ?? 0),
+      cappedSteps: stats.cappedSteps ?? 0,
+      timeLeft: stats.timeLeft ?? 0,
       stats,
       failureBalls: m.firstFailure?.balls ?? null,
       failureStep: m.firstFailure?.step ?? null,
@@ -271,6 +302,9 @@ function runCase(
       pathLength: 0,
       steps: 0,
       failure: 'error',
+      outcome: 'error',
+      cappedSteps: 0,
+      timeLeft: 0,
       stats: {},
       failureBalls: null,
       failureStep: null,

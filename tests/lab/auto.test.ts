@@ -5,10 +5,11 @@
  */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { chooseAutoMethod, wallClearance } from '../../src/lab/auto';
+import { chooseAutoMethod, pairClearance, wallClearance } from '../../src/lab/auto';
 import { methodSpec } from '../../src/lab/methods';
 import { buildScene } from '../../src/lab/scenes';
-import { advanceBall, type Ball, type Segment } from '../../src/physics/index';
+import { advanceBall, createWallIndex, type Ball, type Segment } from '../../src/physics/index';
+import { mulberry32 } from '../../src/sim/random';
 import { checkProperty } from '../matchers';
 
 const wall: Segment = { a: { x: 10, y: -5 }, b: { x: 10, y: 5 } };
@@ -100,6 +101,55 @@ describe('the auto method', () => {
   it('sweeps every step when every step is long enough to reach a wall', () => {
     const auto = methodSpec('auto').create(buildScene('paper-wall', 60000));
     for (let k = 0; k < 30; k++) auto.step(1 / 60);
-    expect(auto.stats()).toEqual({ discreteSteps: 0, sweptSteps: 30 });
+    expect(auto.stats()).toEqual({ discreteSteps: 0, sweptSteps: 30, cappedSteps: 0, timeLeft: 0 });
+  });
+});
+
+describe('clearances that scale (issue 12: auto re-measured every wall every time)', () => {
+  const ballAt = (x: number, y: number): Ball => ({
+    position: { x, y },
+    velocity: { x: 0, y: 0 },
+    radius: 1,
+  });
+
+  it('with an index and a reach: the nearest gap when a wall is within reach, else the reach', () => {
+    const random = mulberry32(5);
+    const walls: Segment[] = Array.from({ length: 300 }, () => {
+      const x = random() * 200 - 100;
+      const y = random() * 200 - 100;
+      return { a: { x, y }, b: { x: x + random() * 4 - 2, y: y + random() * 4 - 2 } };
+    });
+    const index = createWallIndex(walls);
+    for (let k = 0; k < 200; k++) {
+      const b = ballAt(random() * 200 - 100, random() * 200 - 100);
+      const exact = wallClearance(b, walls);
+      for (const reach of [0.5, 3, 20]) {
+        // A lower bound that is exact whenever the nearest gap is within reach.
+        expect(wallClearance(b, index, reach)).toBe(Math.min(exact, reach));
+      }
+      expect(wallClearance(b, index)).toBe(exact);
+    }
+  });
+
+  it('pairClearance (sweep and prune) equals the all-pairs minimum', () => {
+    const random = mulberry32(8);
+    for (let trial = 0; trial < 50; trial++) {
+      const balls = Array.from({ length: 40 }, () => ({
+        ...ballAt(random() * 60, random() * 60),
+        radius: 0.5 + random(),
+      }));
+      let brute = Infinity;
+      for (let i = 0; i < balls.length; i++)
+        for (let j = i + 1; j < balls.length; j++) {
+          const a = balls[i]!;
+          const b = balls[j]!;
+          const gap =
+            Math.hypot(a.position.x - b.position.x, a.position.y - b.position.y) -
+            a.radius -
+            b.radius;
+          brute = Math.min(brute, gap);
+        }
+      expect(pairClearance(balls)).toBe(brute);
+    }
   });
 });
