@@ -6,68 +6,29 @@
  *   npm run bench -- --quick --out FILE    quick grid (a few seconds) → FILE
  *   --clock cpu                            time with this process's CPU time (process.cpuUsage)
  *                                          instead of performance.now, for a loaded machine
- *   --scenes a,b  --methods a,b            restrict the grid
+ *   --scenes a,b  --methods a,b            restrict the grid (repeats are dropped)
  *   --pool-table                           only the src/sim/pool table section (see below)
+ *   --scaling [--ns 16,100]                only the scaling section (scripts/benchScaling.ts): the
+ *                                          gas family per n and method, a ball among 10 vs 1000
+ *                                          walls, the pool break's worst step; targets checked
+ *   --jobs N                               run independent cases on N worker threads (results the
+ *                                          same as one job but for the timings; wall clock only)
+ * A bad --out is refused before anything runs.
  *
  * After the grid, a second section runs src/sim/pool's real table (pockets, rolling friction,
  * e = 0.95 / 0.8) by each of its methods: cost and escapes only (src/lab/poolTable.ts says why).
  */
-import { mkdirSync, writeFileSync } from 'node:fs';
+import { writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';
-import { dirname } from 'node:path';
 import { performance } from 'node:perf_hooks';
-import { METHOD_NAMES, type MethodName } from '../src/lab/methods';
+import type { MethodName } from '../src/lab/names';
 import { FULL_PLAN, QUICK_PLAN, runGrid, type GridPlan, type Row } from '../src/lab/run';
-import { SCENE_IDS, type SceneId } from '../src/lab/scenes';
+import type { SceneId } from '../src/lab/scenes';
 import { runPoolTable, type PoolTableRow } from '../src/lab/poolTable';
 import { summarise, type Summary } from '../src/lab/summary';
-
-type Args = {
-  poolTable: boolean;
-  quick: boolean;
-  out: string | null;
-  clock: 'wall' | 'cpu';
-  scenes: string[] | null;
-  methods: string[] | null;
-};
-
-function parseArgs(argv: readonly string[]): Args {
-  const args: Args = {
-    poolTable: false,
-    quick: false,
-    out: null,
-    clock: 'wall',
-    scenes: null,
-    methods: null,
-  };
-  for (let i = 0; i < argv.length; i++) {
-    const a = argv[i];
-    const value = () => {
-      const v = argv[++i];
-      if (v === undefined) throw new Error(`${a} needs a value`);
-      return v;
-    };
-    if (a === '--quick') args.quick = true;
-    else if (a === '--pool-table') args.poolTable = true;
-    else if (a === '--out') args.out = value();
-    else if (a === '--clock') {
-      const v = value();
-      if (v !== 'wall' && v !== 'cpu') throw new Error(`--clock must be wall or cpu (got ${v})`);
-      args.clock = v;
-    } else if (a === '--scenes') args.scenes = value().split(',');
-    else if (a === '--methods') args.methods = value().split(',');
-    else throw new Error(`unknown option ${a} (see the comment at the top of scripts/bench.ts)`);
-  }
-  for (const s of args.scenes ?? []) {
-    if (!(SCENE_IDS as readonly string[]).includes(s))
-      throw new Error(`unknown scene ${s} (${SCENE_IDS.join(', ')})`);
-  }
-  for (const m of args.methods ?? []) {
-    if (!(METHOD_NAMES as readonly string[]).includes(m))
-      throw new Error(`unknown method ${m} (${METHOD_NAMES.join(', ')})`);
-  }
-  return args;
-}
+import { checkOut, parseBenchArgs } from './benchArgs';
+import { clockOf, runJobs } from './benchJobs';
+import { printScaling, runScaling, type ScalingReport } from './benchScaling';
 
 function fmt(x: number, digits = 2): string {
   if (!Number.isFinite(x)) return String(x);
@@ -160,31 +121,27 @@ function printPoolTable(rows: readonly PoolTableRow[]): void {
   );
 }
 
-async function main(): Promise<void> {
-  const args = parseArgs(process.argv.slice(2));
-  const base = args.quick ? QUICK_PLAN : FULL_PLAN;
-  const plan: GridPlan = {
-    ...base,
-    scenes: (args.scenes as SceneId[] | null) ?? base.scenes,
-    methods: (args.methods as MethodName[] | null) ?? base.methods,
-  };
-  const now =
-    args.clock === 'cpu'
-      ? () => {
-          const u = process.cpuUsage();
-          return (u.user + u.system) / 1000;
-        }
-      : () => performance.now();
-  const total = args.poolTable
-    ? 0
-    : plan.scenes.length * plan.methods.length * plan.speeds.length * plan.dts.length;
-  console.log(
-    `Ricochet lab bench: ${args.quick ? 'quick' : 'full'} grid, ${total} cases, clock ${args.clock === 'cpu' ? 'process CPU time' : 'performance.now'}`,
-  );
+/** The grid, in this thread or split by scene over worker threads (rows in plan order). */
+async function gridRows(plan: GridPlan, jobs: number, clock: 'wall' | 'cpu'): Promise<Row[]> {
   const started = performance.now();
+  if (jobs > 1 && plan.scenes.length > 1) {
+    const results = await runJobs(
+      plan.scenes.map((scene) => ({
+        kind: 'grid' as const,
+        plan: { ...plan, scenes: [scene] },
+        clock,
+      })),
+      jobs,
+      (done, total) =>
+        process.stderr.write(
+          `  ${done}/${total} scenes, ${((performance.now() - started) / 1000).toFixed(1)} s\n`,
+        ),
+    );
+    return results.flatMap((r) => (r.kind === 'grid' ? r.rows : []));
+  }
   let lastPrint = started;
-  const result = await runGrid(args.poolTable ? { ...plan, scenes: [] } : plan, {
-    now,
+  const result = await runGrid(plan, {
+    now: clockOf(clock),
     onProgress: ({ done, total: all }) => {
       const t = performance.now();
       if (t - lastPrint > 2000 || done === all) {
@@ -193,21 +150,61 @@ async function main(): Promise<void> {
       }
     },
   });
+  return result.rows;
+}
+
+async function main(): Promise<void> {
+  const args = parseBenchArgs(process.argv.slice(2));
+  if (args.jobs > 1 && args.clock === 'cpu') {
+    throw new Error('--clock cpu measures the whole process (every thread): use it with --jobs 1');
+  }
+  const started = performance.now();
+  const date = new Date().toISOString();
+  const out = args.out ?? `bench-results/bench-${date.slice(0, 19).replace(/[:T]/g, '-')}.json`;
+  checkOut(out); // before anything runs
+  const base = args.quick ? QUICK_PLAN : FULL_PLAN;
+  const plan: GridPlan = {
+    ...base,
+    scenes: (args.scenes as SceneId[] | null) ?? base.scenes,
+    methods: (args.methods as MethodName[] | null) ?? base.methods,
+  };
+  const gridRun = !args.poolTable && !args.scaling;
+  const total = gridRun
+    ? plan.scenes.length * plan.methods.length * plan.speeds.length * plan.dts.length
+    : 0;
+  console.log(
+    `Ricochet lab bench: ${args.scaling ? 'scaling' : args.quick ? 'quick' : 'full'}${gridRun ? ` grid, ${total} cases` : ''}, clock ${args.clock === 'cpu' ? 'process CPU time' : 'performance.now'}, ${args.jobs} job(s)`,
+  );
+  const rowsRun = gridRun ? await gridRows(plan, args.jobs, args.clock) : [];
+  const result = { rows: rowsRun };
+  let scaling: ScalingReport | null = null;
+  if (args.scaling) {
+    scaling = await runScaling({
+      clock: args.clock,
+      jobs: args.jobs,
+      methods: args.methods as MethodName[] | null,
+      ns: args.ns,
+      quick: args.quick,
+    });
+    printScaling(scaling);
+  }
+  const now = clockOf(args.clock);
   const machine = {
     cpu: cpus()[0]?.model.trim() ?? 'unknown',
     cores: cpus().length,
     node: process.version,
     date: new Date().toISOString(),
     clock: args.clock === 'cpu' ? 'process.cpuUsage' : 'performance.now',
-    grid: args.quick ? 'quick' : 'full',
+    grid: args.scaling ? 'scaling' : args.quick ? 'quick' : 'full',
+    jobs: args.jobs,
     seconds: Math.round((performance.now() - started) / 100) / 10,
   };
-  if (!args.poolTable) {
+  if (gridRun) {
     printRows(result.rows);
     printSummary(summarise(result.rows));
   }
   const summary = summarise(result.rows);
-  const withTable = args.poolTable || plan.scenes.includes('pool-break');
+  const withTable = args.poolTable || (gridRun && plan.scenes.includes('pool-break'));
   const poolTable = withTable
     ? runPoolTable(
         args.quick ? [3, 12] : [3, 12, 100, 1000],
@@ -218,9 +215,6 @@ async function main(): Promise<void> {
     : [];
   if (withTable) printPoolTable(poolTable);
   machine.seconds = Math.round((performance.now() - started) / 100) / 10;
-  const out =
-    args.out ?? `bench-results/bench-${machine.date.slice(0, 19).replace(/[:T]/g, '-')}.json`;
-  mkdirSync(dirname(out), { recursive: true });
   const rows = result.rows.map((r) => ({
     ...r,
     // JSON has no Infinity or NaN: write them as null.
@@ -230,10 +224,20 @@ async function main(): Promise<void> {
         .map(([k]) => [k, null]),
     ),
   }));
-  writeFileSync(out, `${JSON.stringify({ machine, summary, rows, poolTable }, null, 1)}\n`);
+  const json = { machine, summary, rows, poolTable, scaling: nullNumbers(scaling) };
+  writeFileSync(out, `${JSON.stringify(json, null, 1)}\n`);
   console.log(
     `\n${machine.cpu}, ${machine.cores} cores, node ${machine.node}; ${machine.seconds} s. Wrote ${out}`,
   );
+}
+
+/** JSON has no Infinity or NaN: a deep copy with them written as null. */
+function nullNumbers<T>(value: T): T {
+  return JSON.parse(
+    JSON.stringify(value, (_k, v: unknown) =>
+      typeof v === 'number' && !Number.isFinite(v) ? null : v,
+    ),
+  ) as T;
 }
 
 main().catch((err: unknown) => {

@@ -84,11 +84,16 @@ function ballPaths(result: BallsResult): Vec2[][] {
   return paths;
 }
 
-/** Counts capped steps and the simulated time they lost (stats `cappedSteps`, `timeLeft`). */
+/**
+ * Counts contacts, capped steps and the simulated time those lost (stats `contacts`,
+ * `cappedSteps`, `timeLeft`).
+ */
 class CapCounter {
+  contacts = 0;
   cappedSteps = 0;
   timeLeft = 0;
-  add(r: { capped: boolean; timeLeft: number }): void {
+  add(r: { capped: boolean; timeLeft: number; hits: readonly unknown[] }): void {
+    this.contacts += r.hits.length;
     if (r.capped) {
       this.cappedSteps++;
       this.timeLeft += r.timeLeft;
@@ -129,7 +134,11 @@ function createRicochet(
     },
     balls: () => balls,
     paths: () => paths,
-    stats: () => ({ cappedSteps: caps.cappedSteps, timeLeft: caps.timeLeft }),
+    stats: () => ({
+      contacts: caps.contacts,
+      cappedSteps: caps.cappedSteps,
+      timeLeft: caps.timeLeft,
+    }),
     dispose() {},
   };
 }
@@ -226,6 +235,7 @@ function createAuto(scene: LabScene, sim: SimulationOptions = {}): Simulation {
     stats: () => ({
       discreteSteps,
       sweptSteps,
+      contacts: caps.contacts,
       cappedSteps: caps.cappedSteps,
       timeLeft: caps.timeLeft,
     }),

@@ -31,11 +31,12 @@ export type Row = MeasuredMetrics &
      * The same with capped steps as their own kind (classifyRow): `capped` when a step stopped
      * at the bounce cap and waited (losing `timeLeft` seconds) and nothing geometric failed.
      * The page's failure map can switch from `failure` to this once it draws `capped`.
+     * Optional, like the two below: rows saved before they existed lack them.
      */
-    outcome: RowFailure;
+    outcome?: RowFailure;
     /** Steps that stopped at the bounce cap, and the simulated seconds they lost in all. */
-    cappedSteps: number;
-    timeLeft: number;
+    cappedSteps?: number;
+    timeLeft?: number;
     /** Method counters (auto: discreteSteps, sweptSteps). */
     stats: Readonly<Record<string, number>>;
     /** The balls just before the first failing step, so the case can be opened at that moment. */

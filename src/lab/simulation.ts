@@ -17,8 +17,8 @@ export interface Simulation {
   paths(): readonly (readonly Vec2[])[] | null;
   /**
    * Counters worth reporting (auto: how many steps were discrete and swept; every Ricochet
-   * method: `cappedSteps`, the steps that hit the bounce cap, and `timeLeft`, the simulated
-   * seconds those steps could not simulate).
+   * method: `contacts` resolved, `cappedSteps`, the steps that hit the bounce cap, and
+   * `timeLeft`, the simulated seconds those steps could not simulate).
    */
   stats(): Readonly<Record<string, number>>;
   /** Releases engine state and restores any global settings changed for the run. */

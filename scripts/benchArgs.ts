@@ -1,0 +1,111 @@
+/**
+ * The bench's command line (scripts/bench.ts): parsing, and the checks that must happen before
+ * anything runs. Bugs fixed here (issue 10 item 23): a bad `--out` (a folder, a path under a
+ * file, an unwritable place) was found only after the whole grid had run, and
+ * `--scenes pong,pong --methods swept,swept` ran each case four times.
+ */
+import { closeSync, mkdirSync, openSync, statSync, writeSync } from 'node:fs';
+import { dirname } from 'node:path';
+import { isMethodName } from '../src/lab/names';
+import { SCENE_IDS } from '../src/lab/scenes';
+
+export type BenchArgs = {
+  poolTable: boolean;
+  scaling: boolean;
+  quick: boolean;
+  out: string | null;
+  clock: 'wall' | 'cpu';
+  scenes: string[] | null;
+  methods: string[] | null;
+  ns: number[] | null;
+  jobs: number;
+};
+
+/** A comma list without empty items and without repeats, in first-seen order. */
+function list(v: string): string[] {
+  return [...new Set(v.split(',').filter((s) => s !== ''))];
+}
+
+/** Parses the bench's arguments; an Error with a readable message for anything wrong. */
+export function parseBenchArgs(argv: readonly string[]): BenchArgs {
+  const args: BenchArgs = {
+    poolTable: false,
+    scaling: false,
+    quick: false,
+    out: null,
+    clock: 'wall',
+    scenes: null,
+    methods: null,
+    ns: null,
+    jobs: 1,
+  };
+  for (let i = 0; i < argv.length; i++) {
+    const a = argv[i];
+    const value = () => {
+      const v = argv[++i];
+      if (v === undefined) throw new Error(`${a} needs a value`);
+      return v;
+    };
+    if (a === '--quick') args.quick = true;
+    else if (a === '--pool-table') args.poolTable = true;
+    else if (a === '--scaling') args.scaling = true;
+    else if (a === '--out') args.out = value();
+    else if (a === '--clock') {
+      const v = value();
+      if (v !== 'wall' && v !== 'cpu') throw new Error(`--clock must be wall or cpu (got ${v})`);
+      args.clock = v;
+    } else if (a === '--scenes') args.scenes = list(value());
+    else if (a === '--methods') args.methods = list(value());
+    else if (a === '--ns') {
+      const ns = list(value()).map(Number);
+      for (const n of ns) {
+        if (!Number.isInteger(n) || n < 1 || n > 100000) {
+          throw new Error(`--ns takes whole numbers from 1 to 100000 (got ${ns.join(',')})`);
+        }
+      }
+      args.ns = [...new Set(ns)];
+    } else if (a === '--jobs') {
+      const n = Number(value());
+      if (!Number.isInteger(n) || n < 1 || n > 64) {
+        throw new Error(`--jobs must be a whole number from 1 to 64`);
+      }
+      args.jobs = n;
+    } else throw new Error(`unknown option ${a} (see the comment at the top of scripts/bench.ts)`);
+  }
+  for (const s of args.scenes ?? []) {
+    if (!(SCENE_IDS as readonly string[]).includes(s))
+      throw new Error(`unknown scene ${s} (${SCENE_IDS.join(', ')})`);
+  }
+  for (const m of args.methods ?? []) {
+    if (!isMethodName(m)) throw new Error(`unknown method ${m}`);
+  }
+  return args;
+}
+
+/**
+ * Makes sure `out` can be written, before any case runs: its folder is created, a folder at
+ * `out` itself or a file where a folder should be is refused, and a placeholder is written and
+ * flushed (so a read-only place or a full disk fails now, not after the grid). Throws an Error
+ * naming the path and the reason.
+ */
+export function checkOut(out: string): void {
+  let isDir = false;
+  try {
+    isDir = statSync(out).isDirectory();
+  } catch {
+    // does not exist yet: fine
+  }
+  if (isDir) throw new Error(`--out ${out} is a folder; give a file name`);
+  try {
+    mkdirSync(dirname(out), { recursive: true });
+    const fd = openSync(out, 'w');
+    try {
+      writeSync(fd, '{"pending": "the bench is running"}\n');
+    } finally {
+      closeSync(fd);
+    }
+  } catch (err) {
+    const why = err instanceof Error ? err.message : String(err);
+    throw new Error(`cannot write --out ${out}: ${why}`, { cause: err });
+  }
+}
