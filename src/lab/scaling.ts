@@ -80,7 +80,8 @@ export function planScaling(
   const ns = [...new Set(options.ns ?? SCALING_NS)];
   const methods = [...new Set(options.methods ?? METHOD_NAMES)];
   const out: ScalingCase[] = [];
-  for (const n of ns) for (const method of methods) out.push({ n, method, seed: options.seed ?? 1 });
+  for (const n of ns)
+    for (const method of methods) out.push({ n, method, seed: options.seed ?? 1 });
   return out;
 }
 

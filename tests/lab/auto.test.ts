@@ -100,6 +100,7 @@ describe('the auto method', () => {
 
   it('sweeps every step when every step is long enough to reach a wall', () => {
     const auto = methodSpec('auto').create(buildScene('paper-wall', 60000));
+    for (let k = 0; k < 30; k++) auto.step(1 / 60);
     expect(auto.stats()).toEqual({
       discreteSteps: 0,
       sweptSteps: 30,
@@ -107,7 +108,7 @@ describe('the auto method', () => {
       cappedSteps: 0,
       timeLeft: 0,
     });
-    expect(auto.stats()).toEqual({ discreteSteps: 0, sweptSteps: 30, cappedSteps: 0, timeLeft: 0 });
+    expect(auto.stats().contacts).toBeGreaterThan(30); // 2000 radii per step: many bounces each
   });
 });
 
