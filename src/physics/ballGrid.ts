@@ -20,17 +20,17 @@ export class BallGrid {
   readonly cell: number;
   readonly nx: number;
   readonly ny: number;
-  private readonly head: Int32Array;
-  private next: Int32Array;
-  private entryBall: Int32Array;
-  private entryGen: Int32Array;
-  private used = 0;
-  private readonly gen: Int32Array;
-  private readonly rx0: Int32Array;
-  private readonly rx1: Int32Array;
-  private readonly ry0: Int32Array;
-  private readonly ry1: Int32Array;
-  private readonly mark: Int32Array;
+  // Plain arrays: cheaper to allocate than typed arrays at the sizes of a table's step.
+  private readonly head: number[];
+  private readonly next: number[] = [];
+  private readonly entryBall: number[] = [];
+  private readonly entryGen: number[] = [];
+  private readonly gen: number[];
+  private readonly rx0: number[];
+  private readonly rx1: number[];
+  private readonly ry0: number[];
+  private readonly ry1: number[];
+  private readonly mark: number[];
   private stamp = 0;
 
   /**
@@ -55,17 +55,13 @@ export class BallGrid {
     this.cell = cell;
     this.nx = Math.max(1, Math.min(MAX_CELLS_PER_AXIS, Math.ceil(w / cell)));
     this.ny = Math.max(1, Math.min(MAX_CELLS_PER_AXIS, Math.ceil(h / cell)));
-    this.head = new Int32Array(this.nx * this.ny).fill(-1);
-    const cap = Math.max(16, 4 * count);
-    this.next = new Int32Array(cap);
-    this.entryBall = new Int32Array(cap);
-    this.entryGen = new Int32Array(cap);
-    this.gen = new Int32Array(count);
-    this.rx0 = new Int32Array(count);
-    this.rx1 = new Int32Array(count).fill(-1);
-    this.ry0 = new Int32Array(count);
-    this.ry1 = new Int32Array(count).fill(-1);
-    this.mark = new Int32Array(count);
+    this.head = new Array<number>(this.nx * this.ny).fill(-1);
+    this.gen = new Array<number>(count).fill(0);
+    this.rx0 = new Array<number>(count).fill(0);
+    this.rx1 = new Array<number>(count).fill(-1);
+    this.ry0 = new Array<number>(count).fill(0);
+    this.ry1 = new Array<number>(count).fill(-1);
+    this.mark = new Array<number>(count).fill(0);
   }
 
   private cellX(x: number): number {
@@ -78,21 +74,10 @@ export class BallGrid {
     return j < 0 ? 0 : j >= this.ny ? this.ny - 1 : j;
   }
 
-  private grow(): void {
-    const cap = this.next.length * 2;
-    const grow = (a: Int32Array) => {
-      const b = new Int32Array(cap);
-      b.set(a);
-      return b;
-    };
-    this.next = grow(this.next);
-    this.entryBall = grow(this.entryBall);
-    this.entryGen = grow(this.entryGen);
-  }
-
   /** Lists ball i in every cell of the box [x0, x1] × [y0, y1] (its old cells no longer count). */
   insert(i: number, x0: number, y0: number, x1: number, y1: number): void {
-    const g = ++this.gen[i]!;
+    const g = this.gen[i]! + 1;
+    this.gen[i] = g;
     const cx0 = this.cellX(x0);
     const cx1 = this.cellX(x1);
     const cy0 = this.cellY(y0);
@@ -103,12 +88,11 @@ export class BallGrid {
     this.ry1[i] = cy1;
     for (let cy = cy0; cy <= cy1; cy++) {
       for (let cx = cx0; cx <= cx1; cx++) {
-        if (this.used === this.next.length) this.grow();
-        const e = this.used++;
+        const e = this.next.length;
         const c = cy * this.nx + cx;
-        this.entryBall[e] = i;
-        this.entryGen[e] = g;
-        this.next[e] = this.head[c]!;
+        this.entryBall.push(i);
+        this.entryGen.push(g);
+        this.next.push(this.head[c]!);
         this.head[c] = e;
       }
     }
@@ -116,7 +100,7 @@ export class BallGrid {
 
   /** Takes ball i out of the grid. */
   remove(i: number): void {
-    this.gen[i]!++;
+    this.gen[i] = this.gen[i]! + 1;
     this.rx1[i] = -1;
     this.ry1[i] = -1;
   }

@@ -113,22 +113,16 @@ export function advanceBalls(
 
 function toBodies(balls: readonly Ball[]): Bodies {
   const n = balls.length;
-  const b: Bodies = {
-    n,
-    px: new Float64Array(n),
-    py: new Float64Array(n),
-    vx: new Float64Array(n),
-    vy: new Float64Array(n),
-    r: new Float64Array(n),
-    live: new Uint8Array(n).fill(1),
-  };
-  balls.forEach((ball, i) => {
-    b.px[i] = ball.position.x;
-    b.py[i] = ball.position.y;
-    b.vx[i] = ball.velocity.x;
-    b.vy[i] = ball.velocity.y;
-    b.r[i] = ball.radius;
-  });
+  const b: Bodies = { n, px: [], py: [], vx: [], vy: [], r: [], live: [] };
+  for (let i = 0; i < n; i++) {
+    const ball = balls[i]!;
+    b.px.push(ball.position.x);
+    b.py.push(ball.position.y);
+    b.vx.push(ball.velocity.x);
+    b.vy.push(ball.velocity.y);
+    b.r.push(ball.radius);
+    b.live.push(1);
+  }
   return b;
 }
 
@@ -142,7 +136,7 @@ export function separateCoincident(b: Bodies): void {
   if (b.n < 2) return;
   // Quick exit: with no two equal x coordinates no two centres coincide (a numeric typed-array
   // sort, then neighbours compared), which is every ordinary step.
-  const xs = b.px.slice().sort();
+  const xs = Float64Array.from(b.px).sort();
   let shared = false;
   for (let k = 1; k < xs.length && !shared; k++) shared = xs[k] === xs[k - 1];
   if (!shared) return;

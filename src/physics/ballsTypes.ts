@@ -68,16 +68,17 @@ export type BallsResult = Readonly<{
 
 /**
  * The mutable working copy of the balls for one step: flat arrays, so the inner loops allocate
- * nothing. `live` is 0 for a captured ball.
+ * nothing. `live` is 0 for a captured ball. (Plain arrays: for the few dozen balls of a table,
+ * allocating typed arrays every step cost more than the step's maths.)
  */
 export type Bodies = {
   n: number;
-  px: Float64Array;
-  py: Float64Array;
-  vx: Float64Array;
-  vy: Float64Array;
-  r: Float64Array;
-  live: Uint8Array;
+  px: number[];
+  py: number[];
+  vx: number[];
+  vy: number[];
+  r: number[];
+  live: number[];
 };
 
 /**

@@ -42,8 +42,8 @@ export function discreteBalls(
   const probe: Probe = { px: 0, py: 0, vx: 0, vy: 0, r: 0 };
   const scratch: number[] = [];
   const cands: number[] = [];
-  const x0 = new Float64Array(b.n);
-  const y0 = new Float64Array(b.n);
+  const x0: number[] = new Array<number>(b.n).fill(0);
+  const y0: number[] = new Array<number>(b.n).fill(0);
   for (let k = 0; k < count; k++) {
     const time = (k + 1) * h;
     let rmax = 0;

@@ -45,8 +45,8 @@ export function sweptBalls(
   const hits: BallHit[] = [];
   const captured: Capture[] = [];
   const walls = index.walls;
-  const tl = new Float64Array(n);
-  const count = new Int32Array(n);
+  const tl: number[] = new Array<number>(n).fill(0);
+  const count: number[] = new Array<number>(n).fill(0);
   // The event store: parallel arrays, the queue holds indices into them.
   const evTime: number[] = [];
   const evA: number[] = [];

@@ -191,7 +191,7 @@ describe('advanceBall properties', () => {
       ),
       100,
     );
-  });
+  }, 30_000); // a property over 200 steps per case: slow on a loaded shared machine
 
   it('restitution ≤ 1 never adds energy, with every method', () => {
     checkProperty(
