@@ -41,9 +41,13 @@ export function runJobs(
     const count = Math.min(jobs, tasks.length);
     let alive = count;
     for (let w = 0; w < count; w++) {
-      const worker = new Worker(new URL('./benchWorker.ts', import.meta.url), {
-        execArgv: ['--import', 'tsx'],
-      });
+      // A worker thread does not inherit tsx's loader: register it, then load the worker module.
+      const api = JSON.stringify(import.meta.resolve('tsx/esm/api'));
+      const file = JSON.stringify(new URL('./benchWorker.ts', import.meta.url).href);
+      const worker = new Worker(
+        `import(${api}).then((tsx) => { tsx.register(); return import(${file}); });`,
+        { eval: true },
+      );
       const feed = () => {
         if (next >= tasks.length) {
           void worker.terminate();
