@@ -12,6 +12,9 @@ export default defineConfig({
           include: ['tests/**/*.test.ts'],
           exclude: ['tests/e2e/**', 'tests/soak/**', 'node_modules/**'],
           environment: 'node',
+          // Property and fuzz suites run for seconds; on a loaded 2-core machine the 5 s default
+          // was hit by a test that takes 3 s when quiet. Behaviour, not speed, is asserted here.
+          testTimeout: 30_000,
         },
       },
       {

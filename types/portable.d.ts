@@ -6,3 +6,6 @@
 interface AbortSignal {
   readonly aborted: boolean;
 }
+
+/** Deep copy of plain data (HTML structured clone; browsers, workers and Node ≥ 17). */
+declare function structuredClone<T>(value: T): T;
