@@ -1,5 +1,5 @@
 /**
- * The `window.ricochet` automation hook (DESIGN.md): one object per game page for end-to-end
+ * The `window.ricochet` automation hook (docs/architecture.md): one object per game page for end-to-end
  * tests and for curious students in the browser console.
  *
  *   installRicochet(hookForLoop(loop, { scene: 'pong', state, worldToScreen, screenToWorld }));
@@ -38,7 +38,8 @@ declare global {
 }
 
 export type HookParts = Readonly<{
-  scene: string;
+  /** The scene's name, or a function giving it now (a page with several scenes). */
+  scene: string | (() => string);
   state(): unknown;
   worldToScreen(p: HookPoint): HookPoint;
   screenToWorld(p: HookPoint): HookPoint;
@@ -49,22 +50,30 @@ export type HookParts = Readonly<{
 
 /**
  * Builds a hook whose pause state and stepping are the loop's own (`paused` and `ticks` stay
- * live). The reliability e2e tests rely on `ticks` to see that the loop runs.
+ * live). Pass a function for a page whose active loop changes (pool.html has one per scene):
+ * every member then follows the loop active at the time of the call. The reliability e2e tests
+ * rely on `ticks` to see that the loop runs.
  */
-export function hookForLoop(loop: Loop, parts: HookParts): RicochetHook {
+export function hookForLoop(loop: Loop | (() => Loop), parts: HookParts): RicochetHook {
+  const current = typeof loop === 'function' ? loop : () => loop;
+  const scene = parts.scene;
   const hook: RicochetHook = {
     ...(parts.extra ?? {}),
-    scene: parts.scene,
+    get scene() {
+      return typeof scene === 'function' ? scene() : scene;
+    },
     get paused() {
-      return loop.paused;
+      return current().paused;
     },
     get ticks() {
-      return loop.ticks;
+      return current().ticks;
     },
-    dt: loop.dt,
-    pause: () => loop.pause('user'),
-    resume: () => loop.resume(),
-    step: (n = 1) => loop.step(n),
+    get dt() {
+      return current().dt;
+    },
+    pause: () => current().pause('user'),
+    resume: () => current().resume(),
+    step: (n = 1) => current().step(n),
     state: () => parts.state(),
     worldToScreen: (p) => parts.worldToScreen(p),
     screenToWorld: (p) => parts.screenToWorld(p),

@@ -6,7 +6,13 @@
  *
  * `wall` is the wall with the draggable handles (a = bottom, b = top); `walls` are extra walls
  * (lab cases). `table=minx,miny,maxx,maxy` is optional; without it the view fits the walls.
- * `scene=pool` opens the full table instead (method, substeps, dt and paused apply to it too).
+ * `scene=pool` opens the full table instead (method, substeps, dt and paused apply to it too);
+ * with `balls=…` (see pool/tableLink.ts, written by `encodeTableUrl`) it is that exact table.
+ *
+ * Both scenes take `mark=KIND,x,y` (KIND tunnel, stuck, escaped or energy: a marker such as
+ * "tunnelled here" drawn at world point x,y, with the view framed on it) and `steps=K` (advance K
+ * fixed steps after loading, then stay paused): the lab's links open a case at the step before it
+ * failed, with the failure marked.
  *
  * DOM-free: it runs in node, in a worker and on the page.
  */
@@ -17,15 +23,30 @@ import {
   MAX_EXTRA_WALLS,
   MAX_SUBSTEPS,
   METHODS,
+  MIN_DT,
   SPEED_LIMIT,
   WORLD_LIMIT,
   type FullWorksheetSpec,
   type WorksheetSpec,
   resolveWorksheetSpec,
-} from '../sim/worksheet/worksheetScene';
+} from '../sim/worksheet';
+import { DEFAULT_TABLE_DT } from '../sim/pool/poolScene';
+import type { TableState } from '../sim/pool/poolScene';
 import { ParamReader, parseNumber } from './params';
+import { decodeTable, num, tableParams } from './pool/tableLink';
 
 export type PoolScene = 'worksheet' | 'pool';
+
+/** What a link's marker says went wrong at that point. */
+export const MARK_KINDS = ['tunnel', 'stuck', 'escaped', 'energy'] as const;
+export type MarkKind = (typeof MARK_KINDS)[number];
+export type Mark = Readonly<{ kind: MarkKind; at: Vec2 }>;
+
+/** Most steps a link may ask for (they run in chunks; a bigger K is a typo or an attack). */
+export const MAX_LINK_STEPS = 200_000;
+
+/** What a link may add to either scene. */
+export type LinkExtras = Readonly<{ mark?: Mark; steps?: number; paused?: boolean }>;
 
 /** What the URL asked for, with every problem found, one sentence each. */
 export type ParsedPoolUrl = Readonly<{
@@ -35,11 +56,29 @@ export type ParsedPoolUrl = Readonly<{
   fellBack: boolean; // true when a bad value made us show the default worksheet scene
   /** Which parameters were present (so the table scene can take method/substeps/dt/paused). */
   given: Readonly<{ method: boolean; substeps: boolean; dt: boolean; paused: boolean }>;
+  /** The table's fixed step: `dt` when the link gave a good one, else the table's default. */
+  tableDt: number;
+  /** The exact table from `balls=…`, or null for a fresh rack. */
+  table: TableState | null;
+  mark: Mark | null;
+  /** Fixed steps to run after loading (then paused); 0 for none. */
+  steps: number;
 }>;
 
-/** Shortest decimal text that reads back as the same number ('+' is escaped for URLs). */
-function num(n: number): string {
-  return String(n).replace('+', '%2B');
+function extrasParams(extras: LinkExtras): string[] {
+  const parts: string[] = [];
+  if (extras.paused !== undefined) parts.push(`paused=${extras.paused ? 1 : 0}`);
+  if (extras.steps !== undefined && extras.steps > 0) parts.push(`steps=${extras.steps}`);
+  if (extras.mark) parts.push(`mark=${extras.mark.kind},${pair(extras.mark.at)}`);
+  return parts;
+}
+
+/**
+ * The query string that opens this exact table in pool.html: `'pool.html' + encodeTableUrl(s)`.
+ * Every position and velocity reads back as the same double. `extras` adds paused, steps, mark.
+ */
+export function encodeTableUrl(state: TableState, extras: LinkExtras = {}): string {
+  return `?${['scene=pool', ...tableParams(state), ...extrasParams(extras)].join('&')}`;
 }
 
 function pair(v: Vec2): string {
@@ -55,7 +94,7 @@ function seg(s: Segment): string {
  * Stable signature, used by the lab: `'pool.html' + encodeWorksheetUrl(spec)`. Only the fields
  * given are written (the rest take their defaults when parsed); numbers round-trip exactly.
  */
-export function encodeWorksheetUrl(spec: WorksheetSpec): string {
+export function encodeWorksheetUrl(spec: WorksheetSpec, extras: LinkExtras = {}): string {
   const parts = [`scene=worksheet`, `ball=${pair(spec.ball)}`];
   if (spec.velocity) parts.push(`v=${pair(spec.velocity)}`);
   if (spec.radius !== undefined) parts.push(`r=${num(spec.radius)}`);
@@ -66,6 +105,9 @@ export function encodeWorksheetUrl(spec: WorksheetSpec): string {
   if (spec.dt !== undefined) parts.push(`dt=${num(spec.dt)}`);
   if (spec.paused !== undefined) parts.push(`paused=${spec.paused ? 1 : 0}`);
   if (spec.table) parts.push(`table=${pair(spec.table.min)},${pair(spec.table.max)}`);
+  const { paused: _paused, ...rest } = extras; // the spec's own paused wins
+  void _paused;
+  parts.push(...extrasParams(spec.paused === undefined ? extras : rest));
   return `?${parts.join('&')}`;
 }
 
@@ -139,7 +181,7 @@ export function parseWorksheetUrl(search: string): ParsedPoolUrl {
   }
   const method: Method = p.oneOf('method', METHODS, d.method);
   const substeps = p.number('substeps', d.substeps, { min: 1, max: MAX_SUBSTEPS, integer: true });
-  const dt = p.number('dt', d.dt, { min: 1e-6, max: MAX_DT });
+  const dt = p.number('dt', d.dt, { min: MIN_DT, max: MAX_DT });
   const paused = p.boolean('paused', d.paused);
   const given = {
     method: p.has('method'),
@@ -148,6 +190,56 @@ export function parseWorksheetUrl(search: string): ParsedPoolUrl {
     paused: p.has('paused'),
   };
   const sceneProblems = p.problems.length > before;
+  const dtText = p.raw('dt');
+  const tableDt =
+    dtText !== undefined && typeof parseNumber(dtText, { min: MIN_DT, max: MAX_DT }) === 'number'
+      ? dt
+      : DEFAULT_TABLE_DT;
+  const steps = p.number('steps', 0, { min: 0, max: MAX_LINK_STEPS, integer: true });
+  let mark: Mark | null = null;
+  const markText = p.raw('mark');
+  if (markText !== undefined) {
+    const [kind, x, y, ...more] = markText.split(',');
+    const nx = parseNumber(x ?? '', COORD);
+    const ny = parseNumber(y ?? '', COORD);
+    if (
+      more.length === 0 &&
+      (MARK_KINDS as readonly string[]).includes(kind ?? '') &&
+      typeof nx === 'number' &&
+      typeof ny === 'number'
+    ) {
+      mark = { kind: kind as MarkKind, at: { x: nx, y: ny } };
+    } else {
+      p.reject(
+        'mark',
+        markText,
+        `expected "KIND,x,y" with KIND one of ${MARK_KINDS.join(', ')}`,
+        'no mark',
+      );
+    }
+  }
+  let tableState: TableState | null = null;
+  const ballsText = p.raw('balls');
+  const tally = p.raw('tally');
+  const clock = p.raw('clock');
+  const phase = p.raw('phase');
+  if (scene === 'pool' && ballsText !== undefined) {
+    try {
+      tableState = decodeTable(
+        {
+          balls: ballsText,
+          ...(tally !== undefined ? { tally } : {}),
+          ...(clock !== undefined ? { clock } : {}),
+          ...(phase !== undefined ? { phase } : {}),
+        },
+        { method, substeps, dt: tableDt },
+      );
+    } catch (err) {
+      p.problems.push(
+        `Ignored the table in the link (${(err as Error).message}); showing a fresh rack.`,
+      );
+    }
+  }
   p.reportUnknown();
   const problems = [...p.problems];
 
@@ -179,5 +271,5 @@ export function parseWorksheetUrl(search: string): ParsedPoolUrl {
     }
   }
   if (fellBack) problems.push('Showing the default worksheet scene instead.');
-  return { scene, spec, problems, fellBack, given };
+  return { scene, spec, problems, fellBack, given, tableDt, table: tableState, mark, steps };
 }

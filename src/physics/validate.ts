@@ -48,3 +48,44 @@ export function requireVec(field: string, value: unknown): Vec2 {
   requireFinite(`${field}.y`, v.y);
   return value as Vec2;
 }
+
+/** Returns `value` when it is finite and > 0 (≥ 0 with `allowZero`), else throws RangeError naming `field`. */
+export function requirePositive(field: string, value: unknown, allowZero = false): number {
+  const v = requireFinite(field, value);
+  if (allowZero ? v < 0 : v <= 0) {
+    throw new RangeError(`${field} must be ${allowZero ? '≥ 0' : '> 0'} (got ${v})`);
+  }
+  return v;
+}
+
+/** Returns `value` when it is a whole number in [min, max], else throws RangeError naming `field`. */
+export function requireIntegerIn(field: string, value: unknown, min: number, max: number): number {
+  const v = requireFinite(field, value);
+  if (!Number.isInteger(v) || v < min || v > max) {
+    throw new RangeError(`${field} must be a whole number from ${min} to ${max} (got ${v})`);
+  }
+  return v;
+}
+
+/** A copy `{x, y}` of a vector whose components are finite, else RangeError naming the bad one. */
+export function requirePoint(field: string, value: unknown): Vec2 {
+  const v = requireVec(field, value);
+  return { x: v.x, y: v.y };
+}
+
+/**
+ * A copy of a segment `{a, b}` with finite ends and a ≠ b (a wall needs a direction for its
+ * normal), else RangeError naming `field`.
+ */
+export function requireSegment(field: string, value: unknown): { a: Vec2; b: Vec2 } {
+  if (typeof value !== 'object' || value === null) {
+    throw new RangeError(`${field} must be a segment {a, b} (got ${describe(value)})`);
+  }
+  const s = value as { a?: unknown; b?: unknown };
+  const a = requirePoint(`${field}.a`, s.a);
+  const b = requirePoint(`${field}.b`, s.b);
+  if (a.x === b.x && a.y === b.y) {
+    throw new RangeError(`${field} has a = b, so it has no direction and no normal`);
+  }
+  return { a, b };
+}

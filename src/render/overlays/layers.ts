@@ -302,3 +302,29 @@ export function trailsLayer(
 ): void {
   for (const t of trails) trail(d, t, color, 3);
 }
+
+export type MarkDrawing = Readonly<{ at: Pt; text: string; radius: number }>;
+
+/**
+ * A lab link's failure marker ("tunnelled here", "stuck here"…): a dashed red ring twice the
+ * ball's size at the point, a cross at its centre and the words, so the failure is found at once.
+ */
+export function markLayer(d: Draw, m: MarkDrawing): void {
+  const ringPx = Math.max(18, d.view.toScreenLength(m.radius * 2));
+  const ring = d.view.toWorldLength(ringPx);
+  circle(d, m.at, ring, { stroke: COLORS.danger, width: 4, dash: [7, 5] });
+  const arm = d.view.toWorldLength(7);
+  line(
+    d,
+    { x: m.at.x - arm, y: m.at.y - arm },
+    { x: m.at.x + arm, y: m.at.y + arm },
+    { color: COLORS.danger, width: 3 },
+  );
+  line(
+    d,
+    { x: m.at.x - arm, y: m.at.y + arm },
+    { x: m.at.x + arm, y: m.at.y - arm },
+    { color: COLORS.danger, width: 3 },
+  );
+  label(d, m.at, m.text, { color: COLORS.danger, dx: ringPx + 8, dy: -ringPx * 0.6 });
+}

@@ -19,6 +19,8 @@ import {
 import {
   type Capsule,
   type ContactMark,
+  type MarkDrawing,
+  markLayer,
   capsuleLayer,
   contactsLayer,
   trailsLayer,
@@ -60,6 +62,8 @@ export type TableFrame = Readonly<{
   message: string | null;
   layers: TableLayers;
   font: number;
+  /** A lab link's failure marker, or null. */
+  mark: MarkDrawing | null;
 }>;
 
 function polygon(d: Draw, pts: readonly Pt[], fill: string): void {
@@ -206,6 +210,7 @@ function drawTableLayers(ctx: CanvasRenderingContext2D, f: TableFrame, d: Draw):
     }
   }
 
+  if (f.mark) markLayer(d, f.mark);
   if (f.cue) drawCue(d, f.cue);
   if (f.refused) {
     const cue = f.balls.find((b) => b.id === f.dragId);

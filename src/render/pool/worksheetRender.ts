@@ -3,7 +3,7 @@
  * the white ball (drawn differently while it overlaps the wall), the cue, and the overlays the
  * user switched on. All numbers come from the sim's snapshot.
  */
-import type { WorksheetOverlay } from '../../sim/worksheet/worksheetScene';
+import type { WorksheetOverlay } from '../../sim/worksheet';
 import type { View } from '../canvas';
 import {
   COLORS,
@@ -21,7 +21,9 @@ import {
   type BounceData,
   type Capsule,
   type InsetBox,
+  type MarkDrawing,
   bounceInsetLayer,
+  markLayer,
   type ContactMark,
   bounceLayer,
   capsuleLayer,
@@ -90,6 +92,8 @@ export type WorksheetFrame = Readonly<{
   dragging: 'ball' | 'a' | 'b' | null;
   layers: WorksheetLayers;
   font: number;
+  /** A lab link's failure marker, or null. */
+  mark: MarkDrawing | null;
 }>;
 
 /** The cue stick, aim line and power meter, shared with the table. */
@@ -209,15 +213,24 @@ export function drawWorksheet(ctx: CanvasRenderingContext2D, f: WorksheetFrame):
 
 function drawWorksheetLayers(ctx: CanvasRenderingContext2D, f: WorksheetFrame, d: Draw): void {
   const L = f.layers;
-  // Cloth and rail.
+  // Cloth, and its edge drawn as what it is: not a rail (the ball does not bounce there) but
+  // the line past which a ball goes back home. A wooden rail was drawn here once, and the ball
+  // rolled over it and vanished home, which looked like a tunnelling bug.
   const tl = f.view.worldToScreen({ x: f.table.min.x, y: f.table.max.y });
   const br = f.view.worldToScreen({ x: f.table.max.x, y: f.table.min.y });
   ctx.save();
-  ctx.fillStyle = '#5b3a1e';
-  ctx.fillRect(tl.x - 14, tl.y - 14, br.x - tl.x + 28, br.y - tl.y + 28);
   ctx.fillStyle = '#1f6e43';
   ctx.fillRect(tl.x, tl.y, br.x - tl.x, br.y - tl.y);
+  ctx.setLineDash([10, 8]);
+  ctx.lineWidth = 2;
+  ctx.strokeStyle = 'rgba(255, 255, 255, 0.45)';
+  ctx.strokeRect(tl.x + 1, tl.y + 1, br.x - tl.x - 2, br.y - tl.y - 2);
   ctx.restore();
+  labelScreen(ctx, { x: br.x - 10, y: br.y - 14 }, 'edge: past here the ball goes back', {
+    size: Math.max(12, Math.round(f.font * 0.7)),
+    color: 'rgba(255, 255, 255, 0.7)',
+    align: 'right',
+  });
 
   if (L.trails) trailsLayer(d, f.trails);
   if (L.capsule && f.capsule) capsuleLayer(d, [f.capsule]);
@@ -281,6 +294,7 @@ function drawWorksheetLayers(ctx: CanvasRenderingContext2D, f: WorksheetFrame, d
       },
     );
   }
+  if (f.mark) markLayer(d, f.mark);
   if (f.cue) drawCue(d, f.cue);
   if (f.colliding) {
     labelScreen(ctx, { x: f.size.width / 2, y: 34 }, 'collision detected', {

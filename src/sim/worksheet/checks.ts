@@ -1,51 +1,18 @@
 /**
- * Guards for the scenes' public boundary (builders and actions): a bad number is a RangeError
- * that names the field, never a silent NaN further on.
+ * Kept only while src/sim/pool/poolScene.ts still imports it: the one validation module is
+ * src/physics/validate.ts. These are its functions under their old names; remove once nothing
+ * imports this file.
  */
-import type { Segment, Vec2 } from '../../physics';
+import {
+  requireFinite,
+  requireIntegerIn,
+  requirePoint,
+  requirePositive,
+  requireSegment,
+} from '../../physics/validate';
 
-/** `value` if it is a finite number; RangeError naming `field` otherwise. */
-export function finite(field: string, value: number): number {
-  if (typeof value !== 'number' || !Number.isFinite(value)) {
-    throw new RangeError(`${field} must be a finite number (got ${String(value)})`);
-  }
-  return value;
-}
-
-/** `value` if it is finite and > 0 (or ≥ 0 with allowZero). */
-export function positive(field: string, value: number, allowZero = false): number {
-  finite(field, value);
-  if (allowZero ? value < 0 : value <= 0) {
-    throw new RangeError(`${field} must be ${allowZero ? '≥ 0' : '> 0'} (got ${value})`);
-  }
-  return value;
-}
-
-/** `v` if both components are finite; RangeError naming `field` otherwise. */
-export function finiteVec(field: string, v: Vec2): Vec2 {
-  if (v === null || typeof v !== 'object') throw new RangeError(`${field} must be a point {x, y}`);
-  finite(`${field}.x`, v.x);
-  finite(`${field}.y`, v.y);
-  return { x: v.x, y: v.y };
-}
-
-/** A segment with finite ends and a ≠ b (a wall needs a direction for its normal). */
-export function wallSegment(field: string, s: Segment): Segment {
-  if (s === null || typeof s !== 'object')
-    throw new RangeError(`${field} must be a segment {a, b}`);
-  const a = finiteVec(`${field}.a`, s.a);
-  const b = finiteVec(`${field}.b`, s.b);
-  if (a.x === b.x && a.y === b.y) {
-    throw new RangeError(`${field} has a = b, so it has no direction and no normal`);
-  }
-  return { a, b };
-}
-
-/** An integer in [min, max]. */
-export function integerIn(field: string, value: number, min: number, max: number): number {
-  finite(field, value);
-  if (!Number.isInteger(value) || value < min || value > max) {
-    throw new RangeError(`${field} must be a whole number from ${min} to ${max} (got ${value})`);
-  }
-  return value;
-}
+export const finite = (field: string, value: number): number => requireFinite(field, value);
+export const positive = requirePositive;
+export const finiteVec = requirePoint;
+export const wallSegment = requireSegment;
+export const integerIn = requireIntegerIn;

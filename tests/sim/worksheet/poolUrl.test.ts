@@ -44,7 +44,8 @@ describe('pool URL state', () => {
         pt,
         fc.double({ min: 1e-3, max: 100, noNaN: true }),
         (ball, v, a, b, r) => {
-          fc.pre(a.x !== b.x || a.y !== b.y);
+          // A wall shorter than half the radius is refused (as a handle drag refuses it).
+          fc.pre(Math.hypot(b.x - a.x, b.y - a.y) >= r / 2);
           const spec: WorksheetSpec = { ball, velocity: v, radius: r, wall: { a, b } };
           const parsed = parseWorksheetUrl(encodeWorksheetUrl(spec));
           expect(parsed.problems).toEqual([]);

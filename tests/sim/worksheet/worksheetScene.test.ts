@@ -1,18 +1,18 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { type Method, add, dot, length, project, scale, sub, negate } from '../../../src/physics';
-import { aimCue } from '../../../src/sim/worksheet/cue';
+import { type Method, dot, length, scale, sub } from '../../../src/physics';
 import {
   DEFAULT_WORKSHEET_SPEC,
   type WorksheetState,
+  aimCue,
   applyWorksheetAction,
   bounceConstruction,
   createWorksheet,
   resolveWorksheetSpec,
   stepWorksheet,
   worksheetOverlay,
-  worksheetSnapshot,
-} from '../../../src/sim/worksheet/worksheetScene';
+} from '../../../src/sim/worksheet';
+import { worksheetSnapshot } from '../../../src/app/snapshots/worksheet';
 import { checkProperty } from '../../matchers';
 
 const METHODS: Method[] = ['discrete', 'pushout', 'substep', 'swept'];
@@ -74,11 +74,14 @@ describe('worksheet scene: a shot at the angled wall', () => {
       }
       expect(o.vi).toBeVec(6, 0.5);
       expect(o.negVi).toBeVec(-6, -0.5);
-      const p = project(negate(o.vi), o.bounceNormal);
-      expect(o.projection).toBeVec(p.x, p.y);
-      expect(o.twoP).toBeVec(2 * p.x, 2 * p.y);
-      const vf = add(o.vi, scale(p, 2));
-      expect(o.vf).toBeVec(vf.x, vf.y);
+      // Worked by hand for the default wall a = (3, −3), b = (5, 3): wallVec = (2, 6), so
+      // n = ±(−3, 1)/√10 and vi·n = ∓17.5/√10. P = −(vi·n)n = (17.5/10)(−3, 1) = (−5.25, 1.75),
+      // 2P = (−10.5, 3.5), vf = vi + 2P = (−4.5, 4) (the hit is inside the wall, so the normal
+      // is the wall's). Nothing here calls project() or the construction under test.
+      expect(o.projection).toBeVec(-5.25, 1.75, 1e-9);
+      expect(o.twoP).toBeVec(-10.5, 3.5, 1e-9);
+      const vf = { x: -4.5, y: 4 };
+      expect(o.vf).toBeVec(vf.x, vf.y, 1e-9);
       expect(Math.abs(length(o.vf) - length(o.vi))).toBeLessThan(1e-9);
       // The construction is what the ball really does: advanceBall's velocity after the step.
       expect(state.ball.velocity).toBeVec(vf.x, vf.y, 1e-9);

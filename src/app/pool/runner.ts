@@ -1,0 +1,102 @@
+/**
+ * The two scenes' loops (each scene has its own fixed dt) behind one switch. Callbacks from the
+ * loops go only to listener lists that exist from the start, so a pause during start-up (a page
+ * opened in a background tab) reaches whatever has subscribed by then, and nothing else: the
+ * crash where the pause callback wrote to a panel that did not exist yet cannot happen.
+ */
+import { type Loop, createLoop, pauseWhenHidden } from '../loop';
+import type { PoolScene } from '../poolUrl';
+
+export type Runner = {
+  readonly scene: PoolScene;
+  /** The active scene's loop. */
+  readonly loop: Loop;
+  readonly paused: boolean;
+  setScene(next: PoolScene): void;
+  togglePause(): void;
+  setTimeScale(scale: number): void;
+  /** Starts the active loop and pauses both when the page is hidden. Call once, last. */
+  start(doc: Document): void;
+  /** Called after every frame and step (to draw). */
+  onFrame(fn: () => void): void;
+  /** Called when paused/running changes or the scene switches. */
+  onChange(fn: () => void): void;
+  /** Called when the active loop starts or stops dropping time. */
+  onBehind(fn: (behind: boolean) => void): void;
+};
+
+export function createRunner(
+  scenes: Readonly<Record<PoolScene, Readonly<{ dt: number; update(dt: number): void }>>>,
+  initial: PoolScene,
+  options: Readonly<{ paused: boolean; timeScale: number }>,
+): Runner {
+  const frameFns: Array<() => void> = [];
+  const changeFns: Array<() => void> = [];
+  const behindFns: Array<(b: boolean) => void> = [];
+  let scene = initial;
+  const make = (s: PoolScene): Loop =>
+    createLoop({
+      dt: scenes[s].dt,
+      update: (dt) => scenes[s].update(dt),
+      render: () => {
+        if (s === scene) for (const f of frameFns) f();
+      },
+      onPausedChange: () => {
+        if (s === scene) for (const f of changeFns) f();
+      },
+      onBehind: (b) => {
+        if (s === scene) for (const f of behindFns) f(b);
+      },
+    });
+  const loops: Record<PoolScene, Loop> = { worksheet: make('worksheet'), pool: make('pool') };
+  for (const l of Object.values(loops)) {
+    l.timeScale = options.timeScale;
+    if (options.paused) l.pause('user');
+  }
+  let started = false;
+
+  const runner: Runner = {
+    get scene() {
+      return scene;
+    },
+    get loop() {
+      return loops[scene];
+    },
+    get paused() {
+      return loops[scene].paused;
+    },
+    setScene(next) {
+      if (next !== 'worksheet' && next !== 'pool')
+        throw new RangeError(`unknown scene ${String(next)}`);
+      if (next === scene) return;
+      const was = loops[scene];
+      const wasPaused = was.paused;
+      was.stop();
+      scene = next;
+      const now = loops[scene];
+      if (wasPaused) now.pause('user');
+      else now.resume();
+      for (const b of behindFns) b(false);
+      if (started) now.start();
+      for (const f of changeFns) f();
+    },
+    togglePause() {
+      const l = loops[scene];
+      if (l.paused) l.resume();
+      else l.pause('user');
+    },
+    setTimeScale(s) {
+      for (const l of Object.values(loops)) l.timeScale = s;
+    },
+    start(doc) {
+      if (started) return;
+      started = true;
+      loops[scene].start();
+      for (const l of Object.values(loops)) pauseWhenHidden(l, doc);
+    },
+    onFrame: (fn) => void frameFns.push(fn),
+    onChange: (fn) => void changeFns.push(fn),
+    onBehind: (fn) => void behindFns.push(fn),
+  };
+  return runner;
+}

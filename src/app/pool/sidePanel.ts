@@ -1,0 +1,120 @@
+/**
+ * The side panel beside the canvas: the status line, the live numbers, the contact log, the
+ * model and the help line, all built with text nodes (src/app/dom.ts `el`), so nothing from a
+ * link or a saved setting can become markup. Each part is redrawn only when it changed.
+ */
+import type { SceneModel } from '../../sim/worksheet';
+import { el } from '../dom';
+import type { SceneController, SideRow, Status } from './controller';
+import type { History } from './history';
+
+export type SidePanelElements = Readonly<{
+  status: HTMLElement;
+  numbers: HTMLElement;
+  log: HTMLElement;
+  model: HTMLElement;
+  help: HTMLElement;
+}>;
+
+export type SidePanel = {
+  /** Shows `c`'s numbers, status and log (cheap when nothing changed). */
+  update(c: SceneController): void;
+  /** A new scene: its model, its help, and a full redraw. */
+  show(c: SceneController): void;
+};
+
+function rowsKey(rows: readonly SideRow[]): string {
+  return rows.map((r) => `${r.name}\u0000${r.value}\u0000${r.tone ?? ''}`).join('\u0001');
+}
+
+function modelNodes(model: SceneModel, method: string): Node[] {
+  const list = (title: string, items: readonly string[]): Node[] => [
+    el('h3', { text: title }),
+    el(
+      'ul',
+      {},
+      items.map((i) => el('li', { text: i })),
+    ),
+  ];
+  return [
+    ...list('Shapes', model.shapes),
+    ...list('Method in use', [method]),
+    ...list('Modelled', model.effects),
+    ...list('Deliberately not modelled', model.notModelled),
+    ...list('Units', [model.units]),
+  ];
+}
+
+function helpNodes(parts: SceneController['help']): Node[] {
+  return parts.map((p) =>
+    typeof p === 'string'
+      ? document.createTextNode(p)
+      : 'kbd' in p
+        ? el('kbd', { text: p.kbd })
+        : el('b', { text: p.b }),
+  );
+}
+
+export function createSidePanel(els: SidePanelElements): SidePanel {
+  let lastStatus = '';
+  let lastRows = '';
+  let lastLog: { history: History | null; version: number } = { history: null, version: -1 };
+  let lastMethod = '';
+
+  const setStatus = (s: Status): void => {
+    const key = `${s.kind}|${s.text}`;
+    if (key === lastStatus) return;
+    lastStatus = key;
+    els.status.textContent = s.text;
+    els.status.dataset.kind = s.kind;
+  };
+
+  const panel: SidePanel = {
+    update(c) {
+      setStatus(c.status());
+      const rows = c.sideRows();
+      const key = rowsKey(rows);
+      if (key !== lastRows) {
+        lastRows = key;
+        els.numbers.replaceChildren(
+          ...rows.flatMap((r) => {
+            const cls = r.tone ? `c-${r.tone}` : '';
+            return [
+              el('dt', { className: cls, text: r.name }),
+              el('dd', { className: cls, text: r.value }),
+            ];
+          }),
+        );
+      }
+      const h = c.history;
+      if (lastLog.history !== h || lastLog.version !== h.logVersion) {
+        lastLog = { history: h, version: h.logVersion };
+        els.log.replaceChildren(
+          ...(h.log.length === 0
+            ? [el('li', { className: 'empty', text: 'No contacts yet: shoot the ball.' })]
+            : h.log
+                .slice()
+                .reverse()
+                .map((l) =>
+                  el('li', { ...(l.energy ? { className: 'adds-energy' } : {}), text: l.text }),
+                )),
+        );
+      }
+      const m = c.method();
+      const method = m.method === 'substep' ? `substep × ${m.substeps}` : m.method;
+      if (method !== lastMethod) {
+        lastMethod = method;
+        els.model.replaceChildren(...modelNodes(c.model, method));
+      }
+    },
+    show(c) {
+      lastStatus = '';
+      lastRows = '';
+      lastMethod = '';
+      lastLog = { history: null, version: -1 };
+      els.help.replaceChildren(...helpNodes(c.help));
+      panel.update(c);
+    },
+  };
+  return panel;
+}

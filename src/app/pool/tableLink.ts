@@ -1,0 +1,175 @@
+/**
+ * The full table's whole state in a link, so a reload (or a lab cell) gives the same positions
+ * to the bit: every ball's position and velocity as the shortest decimal that reads back as the
+ * same double (`String(n)`), which balls are in which pocket, and the tallies.
+ *
+ *   ?scene=pool&method=swept&substeps=4&dt=0.008333333333333333&paused=1
+ *    &balls=0:-0.635,0;1:0.635,0.01:0.3,-0.2;5:p3;7:e&tally=1,1,1,0,0&clock=1.25,150&phase=rolling
+ *
+ * `balls`: one item per ball, `id:x,y` at rest or `id:x,y:vx,vy` moving, `id:pN` potted in
+ * pocket N, `id:e` escaped through a cushion. `tally` = shots, potted, racks, escapes, capped
+ * steps; `clock` = time (s), steps. The table geometry is the standard one (not in the link).
+ * DOM-free.
+ */
+import { METHODS, type Method, type Vec2 } from '../../physics';
+import {
+  type PoolBall,
+  type PoolPhase,
+  type TableState,
+  MAX_TABLE_SPEED,
+  maxOverlap,
+  rackBreak,
+} from '../../sim/pool/poolScene';
+import { insideArea } from '../../sim/pool/table';
+import { parseNumber } from '../params';
+
+/** Shortest decimal text that reads back as the same number ('+' is escaped for URLs). */
+export function num(n: number): string {
+  return String(n).replace('+', '%2B');
+}
+
+const PHASES: readonly PoolPhase[] = ['aiming', 'rolling', 'ballInHand'];
+
+function ballItem(b: PoolBall): string {
+  if (b.escaped) return `${b.id}:e`;
+  if (b.pocketed) return `${b.id}:p${b.pocket ?? 0}`;
+  const at = `${b.id}:${num(b.position.x)},${num(b.position.y)}`;
+  const v = b.velocity;
+  return v.x === 0 && v.y === 0 ? at : `${at}:${num(v.x)},${num(v.y)}`;
+}
+
+/** The query parts (no '?') that hold `state`; `encodeTableUrl` adds the scene and options. */
+export function tableParams(state: TableState): string[] {
+  return [
+    `method=${state.method}`,
+    `substeps=${state.substeps}`,
+    `dt=${num(state.dt)}`,
+    `balls=${state.balls.map(ballItem).join(';')}`,
+    `tally=${[state.shots, state.potted, state.racks, state.escapes, state.cappedSteps].join(',')}`,
+    `clock=${num(state.time)},${state.steps}`,
+    `phase=${state.phase}`,
+  ];
+}
+
+/** What a link's table parameters say, before they are checked against the table. */
+export type TableLinkText = Readonly<{
+  balls: string;
+  tally?: string;
+  clock?: string;
+  phase?: string;
+}>;
+
+const ANY = {} as const;
+
+function pairOf(text: string, field: string): Vec2 {
+  const parts = text.split(',');
+  const x = parts.length === 2 ? parseNumber(parts[0] ?? '', ANY) : null;
+  const y = parts.length === 2 ? parseNumber(parts[1] ?? '', ANY) : null;
+  if (typeof x !== 'number' || typeof y !== 'number') {
+    throw new RangeError(`${field}: expected two numbers "x,y", got "${text.slice(0, 40)}"`);
+  }
+  return { x, y };
+}
+
+function wholeNumbers(text: string, field: string, count: number): number[] {
+  const parts = text.split(',');
+  const out = parts.map((p) => parseNumber(p, { min: 0, integer: true }));
+  if (parts.length !== count || out.some((n) => typeof n !== 'number')) {
+    throw new RangeError(`${field}: expected ${count} whole numbers ≥ 0`);
+  }
+  return out as number[];
+}
+
+/**
+ * The table state a link describes, on the standard table with `method`, `substeps` and `dt`.
+ * RangeError naming what is wrong: a missing or repeated ball, a number that is not one, a ball
+ * off the cloth, balls overlapping by more than half a radius, a speed over the table's limit.
+ */
+export function decodeTable(
+  link: TableLinkText,
+  options: Readonly<{ method: Method; substeps: number; dt: number }>,
+): TableState {
+  if (!(METHODS as readonly string[]).includes(options.method)) {
+    throw new RangeError(`unknown method ${options.method}`);
+  }
+  const base = rackBreak(options);
+  const byId = new Map<number, PoolBall>();
+  const items = link.balls.split(';');
+  for (const item of items) {
+    const [idText, at, vel, ...rest] = item.split(':');
+    const id = parseNumber(idText ?? '', { min: 0, max: 15, integer: true });
+    const template = typeof id === 'number' ? base.balls.find((b) => b.id === id) : undefined;
+    if (typeof id !== 'number' || !template || rest.length > 0 || at === undefined) {
+      throw new RangeError(`balls: bad item "${item.slice(0, 40)}" (expected id:x,y[:vx,vy])`);
+    }
+    if (byId.has(id)) throw new RangeError(`balls: ball ${id} is listed twice`);
+    let ball: PoolBall;
+    if (at === 'e' && vel === undefined) {
+      ball = { ...template, pocketed: true, escaped: true, pocket: null, velocity: { x: 0, y: 0 } };
+    } else if (/^p\d+$/.test(at) && vel === undefined) {
+      const pocket = Number(at.slice(1));
+      if (pocket >= base.table.pockets.length) {
+        throw new RangeError(
+          `balls: ball ${id} is in pocket ${pocket}; the table has ${base.table.pockets.length}`,
+        );
+      }
+      ball = { ...template, pocketed: true, pocket, velocity: { x: 0, y: 0 } };
+    } else {
+      const position = pairOf(at, `balls: ball ${id}`);
+      const velocity =
+        vel === undefined ? { x: 0, y: 0 } : pairOf(vel, `balls: ball ${id} velocity`);
+      if (!insideArea(base.table, position)) {
+        throw new RangeError(
+          `balls: ball ${id} at (${position.x}, ${position.y}) is off the cloth`,
+        );
+      }
+      if (Math.hypot(velocity.x, velocity.y) > MAX_TABLE_SPEED) {
+        throw new RangeError(`balls: ball ${id} is faster than ${MAX_TABLE_SPEED} m/s`);
+      }
+      ball = { ...template, position, velocity };
+    }
+    byId.set(id, ball);
+  }
+  for (const b of base.balls) {
+    if (!byId.has(b.id)) throw new RangeError(`balls: ball ${b.id} is missing`);
+  }
+  const balls = base.balls.map((b) => byId.get(b.id) as PoolBall);
+  const [shots, potted, racks, escapes, cappedSteps] = link.tally
+    ? wholeNumbers(link.tally, 'tally', 5)
+    : [0, 0, 1, 0, 0];
+  let time = 0;
+  let steps = 0;
+  if (link.clock) {
+    const [t, s] = link.clock.split(',');
+    const tn = parseNumber(t ?? '', { min: 0 });
+    const sn = parseNumber(s ?? '', { min: 0, integer: true });
+    if (typeof tn !== 'number' || typeof sn !== 'number' || link.clock.split(',').length !== 2) {
+      throw new RangeError('clock: expected "time,steps", both ≥ 0');
+    }
+    time = tn;
+    steps = sn;
+  }
+  const moving = balls.some((b) => !b.pocketed && (b.velocity.x !== 0 || b.velocity.y !== 0));
+  const phase = (link.phase ?? (moving ? 'rolling' : 'aiming')) as PoolPhase;
+  if (!PHASES.includes(phase)) throw new RangeError(`phase must be one of ${PHASES.join(', ')}`);
+  if (moving && phase !== 'rolling') throw new RangeError(`phase is ${phase} but balls are moving`);
+  const state: TableState = {
+    ...base,
+    balls,
+    time,
+    steps,
+    shots: shots ?? 0,
+    potted: potted ?? 0,
+    racks: racks ?? 1,
+    escapes: escapes ?? 0,
+    cappedSteps: cappedSteps ?? 0,
+    phase,
+  };
+  const r = base.table.dimensions.ballRadius;
+  if (maxOverlap(state) > r / 2) {
+    throw new RangeError(
+      'balls: two balls (or a ball and a cushion) overlap by more than half a radius',
+    );
+  }
+  return state;
+}
