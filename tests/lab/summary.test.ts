@@ -22,6 +22,7 @@ function row(over: Partial<Row>): Row {
     pathLength: 60,
     steps: 120,
     failure: 'fine',
+    outcome: 'fine',
     stats: {},
     failureBalls: null,
     failureStep: null,
