@@ -1,5 +1,6 @@
 import { resolve } from 'node:path';
 import { defineConfig } from 'vite';
+import { findingsPlugin } from './scripts/vite-findings';
 
 const root = import.meta.dirname;
 
@@ -7,6 +8,7 @@ const root = import.meta.dirname;
 // any sub-path of a static host (for example https://school.example/some/class/ricochet/).
 export default defineConfig({
   base: './',
+  plugins: [findingsPlugin(root)],
   build: {
     target: 'es2022',
     rollupOptions: {
@@ -15,6 +17,7 @@ export default defineConfig({
         pong: resolve(root, 'pong.html'),
         pool: resolve(root, 'pool.html'),
         lab: resolve(root, 'lab.html'),
+        findings: resolve(root, 'findings.html'),
       },
     },
   },

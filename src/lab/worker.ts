@@ -3,6 +3,7 @@
  * after every case. A 'cancel' message aborts at the next case (runGrid yields between cases so
  * the message gets in).
  */
+import './workerGuard'; // first: disables eval, Function and the network before any other code
 import { runGrid, type GridPlan, type Row } from './run';
 
 export type WorkerRequest = { type: 'run'; plan: GridPlan } | { type: 'cancel' };

@@ -1,12 +1,16 @@
 /**
- * lab.html in real Chromium: the quick experiment runs in the Web Worker to completion, the
- * chart draws its points and the maps their cells, Cancel stops a long run part-way, and a map
- * cell links to pool.html with a case that parses and opens paused on that exact ball.
+ * lab.html in real Chromium: an experiment runs on the worker pool to completion, the chart
+ * draws its points (inside the plot, each with a tooltip saying its speed, step and failure),
+ * the maps their cells, the goals in plain words; a map cell opens that case in pool.html at the
+ * step before it failed, with the failure marked; Cancel stops a long run part-way; the page
+ * explains its methods (glossary with pseudo-code) and links a findings page that is part of the
+ * build; at 390×844 nothing is wider than the screen; an uncaught error shows a notice.
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { parseWorksheetUrl } from '../../src/app/poolUrl';
+import { ALL_METHODS } from '../../src/lab/plans';
 import { buildScene } from '../../src/lab/scenes';
-import { launchBrowser, openPage, pageUrl, waitForHook, type Browser } from './harness';
+import { launchBrowser, openPage, pageUrl, waitForHook, type Browser, type Page } from './harness';
 
 let browser: Browser;
 beforeAll(async () => {
@@ -16,15 +20,59 @@ afterAll(async () => {
   await browser?.close();
 });
 
+const lab = (query = ''): string => pageUrl(inject('baseUrl'), `lab.html${query}`);
+
+/** Clicks Run and waits for the run to end; returns the final state. */
+async function runToEnd(page: Page, timeout = 150_000): Promise<string | undefined> {
+  await page.click('#run');
+  await page.waitForFunction(() => document.body.dataset.labState === 'running');
+  await page.waitForFunction(
+    () => !['running', 'idle'].includes(document.body.dataset.labState ?? ''),
+    null,
+    { timeout },
+  );
+  return page.evaluate(() => document.body.dataset.labState);
+}
+
+/** Pixels of the canvas within 12 of an RGB colour. */
+function colourPixels(page: Page, id: string, rgb: [number, number, number]): Promise<number> {
+  return page.evaluate(
+    ({ id, rgb }) => {
+      const c = document.getElementById(id) as HTMLCanvasElement;
+      const data = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+      let n = 0;
+      for (let i = 0; i < data.length; i += 4) {
+        if (
+          Math.abs(data[i]! - rgb[0]) < 12 &&
+          Math.abs(data[i + 1]! - rgb[1]) < 12 &&
+          Math.abs(data[i + 2]! - rgb[2]) < 12
+        )
+          n++;
+      }
+      return n;
+    },
+    { id, rgb },
+  );
+}
+
 describe('lab.html', () => {
-  it('runs the quick experiment in the worker and draws the chart and the maps', async () => {
-    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'lab.html'));
+  it('runs an experiment on the workers and draws a chart, maps and goals a student can read', async () => {
+    const opened = await openPage(browser, lab('?scene=paper-wall&grid=scene'));
     const { page } = opened;
     try {
-      // Before a run the chart says so instead of showing an empty grid; after it, it does not.
+      // Before a run the chart says so instead of showing an empty grid.
       expect(await page.isVisible('#chart-empty')).toBe(true);
+      // Each grid says how many cases it has and how long it should take.
+      expect(await page.textContent('#grid option[value="scene"]')).toMatch(
+        /\(24 cases, (\d+ s|about \d+ min)\)/,
+      );
       await page.click('#run');
-      await page.waitForFunction(() => document.body.dataset.labState === 'running');
+      // While running, the time left comes from the measured rate.
+      await page.waitForFunction(
+        () => / left$/.test(document.getElementById('progress-text')!.textContent ?? ''),
+        null,
+        { timeout: 60_000 },
+      );
       await page.waitForFunction(() => document.body.dataset.labState !== 'running', null, {
         timeout: 150_000,
       });
@@ -33,28 +81,41 @@ describe('lab.html', () => {
         const p = document.getElementById('progress') as HTMLProgressElement;
         return { value: p.value, max: p.max };
       });
-      expect(bar.max).toBe(7 * 12 * 2); // quick grid: 7 scenes × 12 methods × 2 speeds × 1 dt
+      expect(bar.max).toBe(12 * 2); // 12 methods × 2 speeds × 1 dt
       expect(bar.value).toBe(bar.max);
+      expect(await page.textContent('#grid option[value="scene"]')).toMatch(/here last time\)/);
       expect(await page.isVisible('#chart-empty')).toBe(false);
 
-      // The chart: the swept series' colour (#06d6a0) is on the canvas.
-      await page.selectOption('#scene', 'paper-wall');
-      await page.waitForTimeout(300);
-      const sweptPixels = await page.evaluate(() => {
-        const c = document.getElementById('chart') as HTMLCanvasElement;
-        const data = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
-        let n = 0;
-        for (let i = 0; i < data.length; i += 4) {
-          if (
-            Math.abs(data[i]! - 6) < 12 &&
-            Math.abs(data[i + 1]! - 214) < 12 &&
-            Math.abs(data[i + 2]! - 160) < 12
-          )
-            n++;
-        }
-        return n;
-      });
-      expect(sweptPixels).toBeGreaterThan(20);
+      // The chart: the swept series' colour (#06d6a0) is on the canvas (polled: it redraws).
+      await page.waitForFunction(() => window.ricochetLab!.chart.pointCount > 0);
+      await expect
+        .poll(() => colourPixels(page, 'chart', [6, 214, 160]), { timeout: 10_000 })
+        .toBeGreaterThan(20);
+
+      // No point is clipped or drawn outside the plot (the legend is outside the canvas).
+      const layout = await page.evaluate(() => window.ricochetLab!.chart.layout());
+      expect(layout.points.length).toBeGreaterThan(0);
+      for (const p of layout.points) {
+        expect(p.x - layout.radius, p.method).toBeGreaterThanOrEqual(layout.area.left);
+        expect(p.x + layout.radius, p.method).toBeLessThanOrEqual(layout.area.right);
+        expect(p.y - layout.radius, p.method).toBeGreaterThanOrEqual(layout.area.top);
+        expect(p.y + layout.radius, p.method).toBeLessThanOrEqual(layout.area.bottom);
+      }
+      await page.locator('#chart').scrollIntoViewIfNeeded();
+      const legend = await page.locator('#chart-legend').boundingBox();
+      const canvas = await page.locator('#chart').boundingBox();
+      expect(legend!.y + legend!.height).toBeLessThanOrEqual(canvas!.y + 1);
+
+      // Hovering a point shows its speed, step and failure.
+      const first = layout.points[0]!;
+      await page.mouse.move(canvas!.x + first.x, canvas!.y + first.y);
+      await page.waitForSelector('#chart-tip:not([hidden])');
+      const tip = await page.textContent('#chart-tip');
+      expect(tip).toMatch(/speed [\d.e+]+ r\/s/);
+      expect(tip).toMatch(/step 1\/60 s \([\d.e+]+ radii per step\)/);
+      expect(tip).toMatch(/failure: (none|went through a wall|left the table|stuck|gained)/);
+      // The same points as a table, for keyboard and screen-reader users.
+      expect(await page.locator('#chart-table tbody tr').count()).toBe(layout.points.length);
 
       // The maps: one per method, two cells each; discrete tunnels at speed, swept never fails.
       expect(await page.locator('table.map').count()).toBe(12);
@@ -66,15 +127,27 @@ describe('lab.html', () => {
       expect(await failures('discrete')).toContain('tunnel');
       expect(await failures('swept')).toEqual(['fine', 'fine']);
 
-      // A cell's link opens that case, paused, in the pool debugger.
+      // The goals in plain words: "Met" / "Not met here", each miss explained, no "✗ fails".
+      const goals = await page.locator('#targets li.target').allTextContents();
+      expect(goals.length).toBeGreaterThanOrEqual(4);
+      const text = goals.join('\n');
+      expect(text).not.toMatch(/✗|fails/);
+      for (const g of goals) expect(g).toMatch(/^(Met|Not met here)/);
+      const misses = page.locator('#targets li.target[data-holds="false"]');
+      for (let i = 0; i < (await misses.count()); i++) {
+        expect(await misses.nth(i).locator('.target-why').count()).toBe(1);
+      }
+
+      // A cell's link opens that case, paused, with the failure marked on the wall it crossed.
       const href = await page
         .locator('table.map[data-method="discrete"] a.cell[data-failure="tunnel"]')
         .first()
         .getAttribute('href');
       expect(href).toMatch(/^\.\/pool\.html\?scene=worksheet&/);
+      expect(href).toMatch(/&mark=tunnel,-?[\d.e-]+,-?[\d.e-]+$/);
       const target = new URL(href!, page.url());
       const parsed = parseWorksheetUrl(target.search);
-      expect(parsed.problems).toEqual([]);
+      expect(parsed.problems.filter((p) => !/"mark"/.test(p))).toEqual([]);
       expect(parsed.spec.method).toBe('discrete');
       expect(parsed.spec.paused).toBe(true);
       expect(parsed.spec.walls.length + 1).toBe(buildScene('paper-wall', 0).walls.length);
@@ -94,7 +167,7 @@ describe('lab.html', () => {
   });
 
   it('cancels a long run part-way and keeps the cases done so far', async () => {
-    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'lab.html'));
+    const opened = await openPage(browser, lab());
     const { page } = opened;
     try {
       await page.selectOption('#grid', 'full');
@@ -114,16 +187,121 @@ describe('lab.html', () => {
       });
       expect(bar.value).toBeGreaterThanOrEqual(5);
       expect(bar.value).toBeLessThan(bar.max);
-      // Nothing more arrives after the cancel.
-      await page.waitForTimeout(1000);
-      const later = await page.evaluate(
-        () => (document.getElementById('progress') as HTMLProgressElement).value,
-      );
-      expect(later).toBe(bar.value);
+      // Nothing more can arrive: no worker holds a job (late messages are dropped).
+      expect(await page.evaluate(() => window.ricochetLab!.busyWorkers())).toBe(0);
       expect(await page.textContent('#progress-text')).toMatch(/Cancelled/);
       expect(await page.isEnabled('#run')).toBe(true);
       expect(await page.locator('table.map a.cell').count()).toBeGreaterThan(0);
       expect(opened.problems()).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+
+  it('explains every method with pseudo-code, and links findings rendered into the build', async () => {
+    const opened = await openPage(browser, lab());
+    const { page } = opened;
+    try {
+      const covered = await page
+        .locator('#glossary .glossary-entry')
+        .evaluateAll((els) => els.flatMap((e) => (e as HTMLElement).dataset.methods!.split(' ')));
+      expect(covered.slice().sort()).toEqual([...ALL_METHODS].sort());
+      const codes = await page.locator('#glossary pre.pseudo').allTextContents();
+      expect(codes.length).toBe(await page.locator('#glossary .glossary-entry').count());
+      for (const c of codes) expect(c.split('\n').length).toBeGreaterThanOrEqual(3);
+      // The plain-language findings are on the page, and the full findings are a built page.
+      expect(await page.textContent('main')).toMatch(/What we found, in plain words/);
+      const link = page.locator('a[href="./findings.html"]').first();
+      await link.click();
+      await page.waitForURL(/findings\.html$/);
+      expect(await page.locator('h1').textContent()).toMatch(/findings/i);
+      expect(await page.locator('#what-we-found-in-plain-words').count()).toBe(1);
+      // docs/lab.md rendered: its headings and tables, no Markdown left over.
+      expect(await page.locator('#where-each-method-fails').count()).toBe(1);
+      expect(await page.locator('.prose table').count()).toBeGreaterThan(2);
+      const html = await page.content();
+      expect(html).not.toMatch(/<!--\s*markdown:|^\| ?method ?\|/m);
+      expect(opened.problems()).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+
+  it('fits a 390×844 phone: nothing is wider than the screen, before or after a run', async () => {
+    const opened = await openPage(browser, lab('?scene=pong&grid=scene'), {
+      viewport: { width: 390, height: 844 },
+    });
+    const { page } = opened;
+    const tooWide = () =>
+      page.evaluate(() => {
+        const w = document.documentElement.clientWidth;
+        const out: string[] = [];
+        if (document.documentElement.scrollWidth > w)
+          out.push(`page ${document.documentElement.scrollWidth}`);
+        for (const e of document.querySelectorAll<HTMLElement>('main > *, main > * > *')) {
+          const r = e.getBoundingClientRect();
+          if (r.right > w + 0.5 || r.left < -0.5)
+            out.push(`${e.tagName}.${e.className} ${Math.round(r.left)}–${Math.round(r.right)}`);
+        }
+        return out;
+      });
+    try {
+      expect(await tooWide()).toEqual([]);
+      expect(await runToEnd(page)).toBe('done');
+      await page.waitForSelector('table.map a.cell');
+      expect(await tooWide()).toEqual([]);
+      expect(opened.problems()).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+
+  it('shows a notice for an uncaught error and an unhandled rejection', async () => {
+    const opened = await openPage(browser, lab());
+    const { page } = opened;
+    try {
+      await page.evaluate(() => {
+        setTimeout(() => {
+          throw new Error('deliberate lab error');
+        });
+        void Promise.reject(new Error('deliberate lab rejection'));
+      });
+      await page.waitForFunction(
+        () => document.querySelectorAll('.notice[data-kind="error"]').length >= 2,
+      );
+      const notices = (await page.locator('.notice[data-kind="error"]').allTextContents()).join(
+        '\n',
+      );
+      expect(notices).toMatch(/deliberate lab error/);
+      expect(notices).toMatch(/deliberate lab rejection/);
+    } finally {
+      await opened.close();
+    }
+  });
+
+  it('charts cost against n, log–log, one line per method, from scaling rows', async () => {
+    const opened = await openPage(browser, lab());
+    const { page } = opened;
+    try {
+      expect(await page.isVisible('#scaling')).toBe(false);
+      await page.evaluate(() =>
+        window.ricochetLab!.showScaling([
+          { method: 'swept', n: 16, costPerSimSecond: 1e5 },
+          { method: 'swept', n: 100, costPerSimSecond: 1e6 },
+          { method: 'swept', n: 1000, costPerSimSecond: 1e7 },
+          { method: 'discrete', n: 16, costPerSimSecond: 1e5 },
+          { method: 'discrete', n: 1000, costPerSimSecond: 1e9 },
+        ]),
+      );
+      expect(await page.isVisible('#scaling')).toBe(true);
+      await expect
+        .poll(() => colourPixels(page, 'scaling-chart', [6, 214, 160]), { timeout: 10_000 })
+        .toBeGreaterThan(20);
+      // cost ∝ n for swept (slope 1: 1e5 → 1e7 over 16 → 1000 is log(100)/log(62.5) = 1.1),
+      // ∝ n^2.2 for discrete: the caption states both.
+      const caption = await page.textContent('#scaling-caption');
+      expect(caption).toMatch(/swept 1\.1/);
+      expect(caption).toMatch(/discrete 2\.2/);
     } finally {
       await opened.close();
     }

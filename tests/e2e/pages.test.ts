@@ -8,7 +8,7 @@ import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { frames, launchBrowser, openPage, pageUrl, type Browser } from './harness';
 
-export const PAGES = ['index.html', 'pong.html', 'pool.html', 'lab.html'] as const;
+export const PAGES = ['index.html', 'pong.html', 'pool.html', 'lab.html', 'findings.html'] as const;
 
 let browser: Browser;
 beforeAll(async () => {
@@ -69,6 +69,59 @@ describe('Content-Security-Policy', () => {
       });
       expect(ran).toBe(false);
       expect(opened.consoleErrors.join('\n')).toMatch(/Content Security Policy/);
+    } finally {
+      await opened.close();
+    }
+  });
+});
+
+describe('index.html', () => {
+  it('shows a notice for an uncaught error and an unhandled rejection', async () => {
+    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
+    try {
+      await opened.page.evaluate(() => {
+        setTimeout(() => {
+          throw new Error('deliberate index error');
+        });
+        void Promise.reject(new Error('deliberate index rejection'));
+      });
+      await opened.page.waitForFunction(
+        () => document.querySelectorAll('.notice[data-kind="error"]').length >= 2,
+      );
+      const text = (await opened.page.locator('.notice[data-kind="error"]').allTextContents()).join(
+        '\n',
+      );
+      expect(text).toMatch(/deliberate index error/);
+      expect(text).toMatch(/deliberate index rejection/);
+    } finally {
+      await opened.close();
+    }
+  });
+
+  it('says the same worksheet parts on each card as in the worksheet list', async () => {
+    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
+    try {
+      // The parts the list sends to each page, e.g. "Part 1" and "Part 2" → pong.html.
+      const parts = await opened.page.evaluate(() => {
+        const out: Record<string, number[]> = {};
+        for (const li of document.querySelectorAll('.mapping li')) {
+          const part = /Part (\d)/.exec(li.textContent ?? '');
+          if (!part) continue;
+          for (const a of li.querySelectorAll('a')) {
+            const page = a.getAttribute('href')!;
+            (out[page] ??= []).push(Number(part[1]));
+          }
+        }
+        return out;
+      });
+      for (const [href, nums] of Object.entries(parts)) {
+        const tag = await opened.page.textContent(`.card-link[href="${href}"] .card-tag`);
+        const lo = Math.min(...nums);
+        const hi = Math.max(...nums);
+        const want = lo === hi ? `Part ${lo}` : `Parts ${lo}–${hi}`;
+        expect(tag, href).toMatch(new RegExp(`${want}(\\b|$)`));
+      }
+      expect(parts['./pong.html']).toEqual(expect.arrayContaining([1, 2]));
     } finally {
       await opened.close();
     }

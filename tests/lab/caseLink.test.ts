@@ -1,15 +1,22 @@
-/** A map cell's link must open the exact case in the pool debugger: it parses back unchanged. */
+/**
+ * A map cell's link must open the exact case in the pool debugger, at the step before it failed,
+ * with the handles and the mark on the wall it failed at: it parses back unchanged.
+ */
 import { describe, expect, it } from 'vitest';
 import { encodeWorksheetUrl, parseWorksheetUrl } from '../../src/app/poolUrl';
-import { debuggerCase, debuggerMethod } from '../../src/lab/caseLink';
+import { debuggerCase, debuggerMethod, failingStep, markParam } from '../../src/lab/caseLink';
 import type { Row } from '../../src/lab/run';
 import { buildScene } from '../../src/lab/scenes';
 
-/** The query the lab page links to (as lab.ts builds it). */
-function caseQuery(row: Pick<Row, 'scene' | 'method' | 'speed' | 'dt' | 'failureBalls'>): string {
+type CaseRow = Parameters<typeof debuggerCase>[0];
+
+/** The worksheet part of the query the lab page links to (as src/app/lab/maps.ts builds it). */
+function caseQuery(row: CaseRow): string {
   const c = debuggerCase(row);
   return c.scene === 'pool' ? c.query : encodeWorksheetUrl(c.spec);
 }
+
+const TOP_WALL = { a: { x: 20, y: 12 }, b: { x: -20, y: 12 } }; // pong's top wall (CCW table)
 
 describe('debuggerCase', () => {
   it('opens the ball just before the failure with every wall, the method and dt, paused', () => {
@@ -36,6 +43,65 @@ describe('debuggerCase', () => {
     expect(1 + s.walls.length).toBe(buildScene('pong', 3000).walls.length);
   });
 
+  it('puts the handles and a tunnel mark where a discrete step crosses the wall', () => {
+    // 10.5 radii up, 600 r/s up, dt 1/60: the step moves 10 radii, to y = 20.5, past the top
+    // wall at y = 12 without ever overlapping it at a step's end, so discrete tunnels at (0, 12).
+    const ball = { position: { x: 0, y: 10.5 }, velocity: { x: 0, y: 600 }, radius: 1 };
+    const c = debuggerCase({
+      scene: 'pong',
+      method: 'discrete',
+      speed: 600,
+      dt: 1 / 60,
+      failureBalls: [ball],
+      failure: 'tunnel',
+      failureStep: 7,
+    });
+    if (c.scene !== 'worksheet') throw new Error('expected a worksheet case');
+    expect(c.spec.wall).toEqual(TOP_WALL);
+    expect(c.mark?.kind).toBe('tunnel');
+    expect(c.mark?.at.x).toBeCloseTo(0, 12);
+    expect(c.mark?.at.y).toBeCloseTo(12, 12);
+    // The view holds the ball after the failing step (so one Step shows it past the wall).
+    expect(c.spec.table!.max.y).toBeGreaterThanOrEqual(20.5);
+    expect(markParam(c.mark!)).toMatch(/^mark=tunnel,/);
+  });
+
+  it('marks where the ball should have bounced for the exact methods and the engines', () => {
+    // matter-js opens as swept; the exact contact of this step is with the top wall at y = 12 − r.
+    const ball = { position: { x: 3, y: 10.5 }, velocity: { x: 0, y: 600 }, radius: 1 };
+    const f = failingStep(buildScene('pong', 600), ball, 'matter-js', 1 / 60, 'tunnel');
+    expect(f.kind).toBe('tunnel');
+    expect(f.at.x).toBeCloseTo(3, 12);
+    expect(f.at.y).toBeCloseTo(12, 12); // the contact point on the wall
+    expect(buildScene('pong', 600).walls[f.wall]).toEqual(TOP_WALL);
+  });
+
+  it('names sticking "stuck" and escapes "escaped", and marks nothing on a fine case', () => {
+    const ball = { position: { x: 0, y: 10.9 }, velocity: { x: 0, y: 1 }, radius: 1 };
+    const stuck = debuggerCase({
+      scene: 'pong',
+      method: 'swept',
+      speed: 30,
+      dt: 1 / 60,
+      failureBalls: [ball],
+      failure: 'sticking',
+      failureStep: 3,
+    });
+    expect(stuck.mark?.kind).toBe('stuck');
+    const fine = debuggerCase({
+      scene: 'pong',
+      method: 'swept',
+      speed: 30,
+      dt: 1 / 60,
+      failureBalls: null,
+      failure: 'fine',
+      failureStep: null,
+    });
+    expect(fine.mark).toBeNull();
+    const escapeMark = failingStep(buildScene('pong', 30), ball, 'swept', 1 / 60, 'escape');
+    expect(escapeMark.kind).toBe('escaped');
+  });
+
   it('opens a case that never failed at its start, and the engines as swept', () => {
     const url = caseQuery({
       scene: 'paper-wall',
@@ -49,18 +115,33 @@ describe('debuggerCase', () => {
     expect(s.method).toBe('swept');
   });
 
-  it('opens the pool break on the full table', () => {
-    const url = caseQuery({
+  it('opens the pool break on the full table, keeping dt and paused, at the step before it failed', () => {
+    const ball = { position: { x: 4, y: -2 }, velocity: { x: 30, y: 0 }, radius: 1 };
+    const row: CaseRow = {
       scene: 'pool-break',
       method: 'discrete',
       speed: 600,
       dt: 0.01,
-      failureBalls: null,
-    });
-    const parsed = parseWorksheetUrl(url);
+      failureBalls: [ball],
+      failure: 'escape',
+      failureStep: 41,
+    } satisfies Partial<Row>;
+    const c = debuggerCase(row);
+    if (c.scene !== 'pool') throw new Error('expected the full table');
+    expect(c.steps).toBe(41);
+    expect(c.dt).toBe(0.01);
+    expect(c.paused).toBe(true);
+    expect(c.mark).toEqual({ kind: 'escaped', at: { x: 4, y: -2 } });
+    const q = new URLSearchParams(c.query);
+    expect(q.get('scene')).toBe('pool');
+    expect(q.get('dt')).toBe('0.01');
+    expect(q.get('paused')).toBe('1');
+    expect(q.get('steps')).toBe('41');
+    expect(q.get('mark')).toBe('escaped,4,-2');
+    const parsed = parseWorksheetUrl(c.query);
     expect(parsed.scene).toBe('pool');
-    expect(parsed.problems).toEqual([]);
     expect(parsed.spec.method).toBe('discrete');
+    expect(parsed.spec.dt).toBe(0.01);
   });
 
   it('maps lab methods onto the debugger methods', () => {

@@ -63,4 +63,30 @@ describe('summarise', () => {
     expect(pos.detail).toMatch(/1 other \(swept pong 600 r\/s/);
     expect(targets.find((t) => t.name.includes('tunnels'))!.holds).toBe(false);
   });
+
+  it('says every target in plain words, and explains each miss', () => {
+    const rows = [
+      row({ speed: 600, positionError: 50, pathLength: 1e4, sensitivity: 1e13 }), // chaotic: a miss
+      row({ method: 'discrete', nsPerSimSecond: 10, failure: 'tunnel', tunnels: 3 }),
+      row({ method: 'swept', speed: 30, nsPerSimSecond: 300 }),
+    ];
+    const targets = summarise(rows).targets;
+    expect(targets.length).toBeGreaterThan(3);
+    for (const t of targets) {
+      expect(t.goal.length).toBeGreaterThan(20);
+      expect(t.finding).toMatch(/^(Met|Not met)/);
+      // No developer shorthand on the page: no "✗", no "fails", no "1e-6", no "geometric mean".
+      for (const text of [t.goal, t.finding, t.why ?? '']) {
+        expect(text).not.toMatch(/✗|\bfails?\b|1e-\d|geometric/);
+      }
+      if (!t.holds) expect(t.why, t.name).toBeTruthy();
+    }
+    const pos = targets.find((t) => t.name.includes('position error'))!;
+    expect(pos.why).toMatch(/chaotic/);
+    // swept 300 against discrete 10 on pong: 30 times as long, over the goal of 2.
+    const cost = targets.find((t) => t.name.includes('2× discrete on pong'))!;
+    expect(cost.holds).toBe(false);
+    expect(cost.finding).toMatch(/30 times as long as discrete/);
+    expect(cost.why).toMatch(/less work/);
+  });
 });

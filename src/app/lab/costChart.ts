@@ -1,0 +1,324 @@
+/**
+ * The cost-against-error chart (Chart.js, log–log): one series per method, the Pareto front as a
+ * dashed line, a legend of buttons outside the canvas (so no point ever sits under it, and it
+ * wraps on a phone), an HTML tooltip that says each point's speed, step and failure, and the same
+ * points as a table for keyboard and screen-reader users. The axes are fitted to the data with a
+ * margin, so no point is clipped at an edge.
+ */
+import {
+  Chart,
+  LinearScale,
+  LineController,
+  LineElement,
+  LogarithmicScale,
+  PointElement,
+  ScatterController,
+  Tooltip,
+  type ChartDataset,
+  type TooltipModel,
+} from 'chart.js';
+import { ALL_METHODS } from '../../lab/plans';
+import type { Row } from '../../lab/run';
+import { dtLabel, FAILURE_STYLE, fmt, METHOD_STYLE } from './format';
+import { el } from './html';
+
+Chart.register(
+  ScatterController,
+  LineController,
+  LinearScale,
+  LogarithmicScale,
+  PointElement,
+  LineElement,
+  Tooltip,
+);
+Chart.defaults.color = '#e8eef7';
+Chart.defaults.font.size = 16;
+Chart.defaults.borderColor = '#2c3d5e';
+
+/** Errors of 0 cannot sit on a log axis: they are drawn at this floor. */
+export const ERROR_FLOOR = 1e-16;
+
+export type ChartPoint = { x: number; y: number; row: Row };
+
+/** Log-axis labels at powers of ten only, as 1e-12 … 1e6; other ticks stay unlabelled. */
+function powerOfTen(value: number | string): string {
+  const l = Math.log10(Number(value));
+  return Math.abs(l - Math.round(l)) < 1e-9 ? `1e${Math.round(l)}` : '';
+}
+
+/**
+ * Log-axis bounds that hold every value with at least half a decade to spare on each side, at
+ * powers of ten (so the end ticks are labelled).
+ */
+export function logBounds(values: readonly number[]): { min: number; max: number } | null {
+  const v = values.filter((x) => x > 0 && Number.isFinite(x));
+  if (v.length === 0) return null;
+  const lo = Math.log10(Math.min(...v));
+  const hi = Math.log10(Math.max(...v));
+  return { min: 10 ** Math.floor(lo - 0.5), max: 10 ** Math.ceil(hi + 0.5) };
+}
+
+/** The cases no other case beats on both cost and error, sorted by error. */
+export function paretoFront<T extends { x: number; y: number }>(points: readonly T[]): T[] {
+  const sorted = points.slice().sort((a, b) => a.x - b.x || a.y - b.y);
+  const front: T[] = [];
+  let best = Infinity;
+  for (const p of sorted) {
+    if (p.y < best) {
+      front.push(p);
+      best = p.y;
+    }
+  }
+  return front;
+}
+
+/** The lines a point's tooltip shows (also the points table's cells). */
+export function describePoint(row: Row): { title: string; lines: string[] } {
+  const f = FAILURE_STYLE[row.failure];
+  return {
+    title: row.method,
+    lines: [
+      `speed ${fmt(row.speed)} r/s`,
+      `step ${dtLabel(row.dt)} (${fmt(row.speed * row.dt)} radii per step)`,
+      `failure: ${row.failure === 'fine' ? 'none' : f.plain}`,
+      `cost ${fmt(row.nsPerSimSecond)} ns per simulated second`,
+      `error ${fmt(row.positionError)} radii`,
+    ],
+  };
+}
+
+const POINT_RADIUS = 7;
+
+const SHAPE_TEXT: Record<string, string> = {
+  circle: '●',
+  rect: '■',
+  triangle: '▲',
+  star: '★',
+  rectRot: '◆',
+  cross: '✚',
+  crossRot: '✖',
+  rectRounded: '▣',
+};
+
+export class CostChart {
+  private readonly chart: Chart<'scatter' | 'line', ChartPoint[]>;
+  private readonly hidden = new Set<string>();
+  private points: ChartPoint[] = [];
+
+  constructor(
+    private readonly canvas: HTMLCanvasElement,
+    private readonly legend: HTMLElement,
+    private readonly tip: HTMLElement,
+    private readonly table: HTMLTableSectionElement,
+    private readonly empty: HTMLElement,
+  ) {
+    this.chart = new Chart(canvas, {
+      type: 'scatter',
+      data: { datasets: [] },
+      options: {
+        responsive: true,
+        maintainAspectRatio: false,
+        animation: false,
+        layout: { padding: { top: 12, right: 16 } },
+        scales: {
+          x: {
+            type: 'logarithmic',
+            title: { display: true, text: 'max position error / radius (1e-16 = exact)' },
+            ticks: { callback: powerOfTen, autoSkip: true, maxRotation: 0 },
+          },
+          y: {
+            type: 'logarithmic',
+            title: { display: true, text: 'ns per simulated second' },
+            ticks: { callback: powerOfTen },
+          },
+        },
+        plugins: {
+          // The legend is the list of buttons above the canvas (src/app/lab/costChart.ts drawLegend).
+          legend: { display: false },
+          tooltip: {
+            enabled: false,
+            external: (ctx) => this.showTip(ctx.tooltip),
+          },
+        },
+      },
+    });
+  }
+
+  /** Draws the points of `rows` (one scene's cases). */
+  draw(rows: readonly Row[]): void {
+    const all: ChartPoint[] = [];
+    const datasets: ChartDataset<'scatter' | 'line', ChartPoint[]>[] = [];
+    for (const m of ALL_METHODS) {
+      const pts: ChartPoint[] = [];
+      for (const r of rows) {
+        if (r.method !== m) continue;
+        if (!(r.nsPerSimSecond > 0) || !Number.isFinite(r.positionError)) continue;
+        pts.push({ x: Math.max(ERROR_FLOOR, r.positionError), y: r.nsPerSimSecond, row: r });
+      }
+      if (pts.length === 0) continue;
+      all.push(...pts);
+      const st = METHOD_STYLE[m];
+      datasets.push({
+        type: 'scatter',
+        label: m,
+        data: pts,
+        hidden: this.hidden.has(m),
+        backgroundColor: st.color,
+        borderColor: st.color,
+        pointStyle: st.point,
+        pointRadius: POINT_RADIUS,
+        pointHoverRadius: 10,
+      });
+    }
+    if (all.length > 1) {
+      datasets.push({
+        type: 'line',
+        label: 'Pareto front',
+        data: paretoFront(all),
+        hidden: this.hidden.has('Pareto front'),
+        borderColor: '#ffd166',
+        backgroundColor: 'rgba(255, 209, 102, 0)',
+        borderDash: [8, 6],
+        borderWidth: 3,
+        // A ring around each front case, so a front of one point still shows.
+        pointRadius: 13,
+        pointHoverRadius: 15,
+        pointBorderWidth: 3,
+        pointStyle: 'circle',
+      });
+    }
+    this.points = all;
+    const xb = logBounds(all.map((p) => p.x));
+    const yb = logBounds(all.map((p) => p.y));
+    const scales = this.chart.options.scales!;
+    Object.assign(scales.x!, xb ?? { min: undefined, max: undefined });
+    Object.assign(scales.y!, yb ?? { min: undefined, max: undefined });
+    this.chart.data.datasets = datasets;
+    this.chart.update();
+    this.empty.hidden = all.length > 0;
+    this.tip.hidden = true;
+    this.drawLegend(datasets);
+    this.drawTable(all);
+  }
+
+  /** Every drawn point's centre in canvas CSS pixels and the plot area (for tests). */
+  layout(): {
+    area: { left: number; right: number; top: number; bottom: number };
+    points: { x: number; y: number; method: string }[];
+    radius: number;
+  } {
+    const a = this.chart.chartArea;
+    const points: { x: number; y: number; method: string }[] = [];
+    this.chart.data.datasets.forEach((ds, i) => {
+      if (ds.type === 'line' || !this.chart.isDatasetVisible(i)) return;
+      for (const e of this.chart.getDatasetMeta(i).data) {
+        points.push({ x: e.x, y: e.y, method: ds.label ?? '' });
+      }
+    });
+    return {
+      area: { left: a.left, right: a.right, top: a.top, bottom: a.bottom },
+      points,
+      radius: POINT_RADIUS,
+    };
+  }
+
+  /** Shows the tooltip of the `index`-th drawn point (as a hover would; for keyboard and tests). */
+  hoverPoint(index: number): boolean {
+    let k = index;
+    for (let i = 0; i < this.chart.data.datasets.length; i++) {
+      const ds = this.chart.data.datasets[i]!;
+      if (ds.type === 'line' || !this.chart.isDatasetVisible(i)) continue;
+      const n = this.chart.getDatasetMeta(i).data.length;
+      if (k < n) {
+        const e = this.chart.getDatasetMeta(i).data[k]!;
+        this.chart.tooltip?.setActiveElements([{ datasetIndex: i, index: k }], { x: e.x, y: e.y });
+        this.chart.update();
+        return true;
+      }
+      k -= n;
+    }
+    return false;
+  }
+
+  private showTip(tooltip: TooltipModel<'scatter' | 'line'>): void {
+    const dp = tooltip.dataPoints?.[0];
+    const row = (dp?.raw as ChartPoint | undefined)?.row;
+    if (tooltip.opacity === 0 || !row) {
+      this.tip.hidden = true;
+      return;
+    }
+    const d = describePoint(row);
+    this.tip.replaceChildren(
+      el('strong', {
+        text: dp?.dataset.label === 'Pareto front' ? `${d.title} (on the front)` : d.title,
+      }),
+      ...d.lines.map((line) => el('span', { text: line })),
+    );
+    this.tip.dataset.failure = row.failure;
+    this.tip.hidden = false;
+    // Keep the box inside the chart: flip it to the left of the point near the right edge.
+    const box = this.canvas.parentElement!.getBoundingClientRect();
+    const w = this.tip.offsetWidth;
+    const h = this.tip.offsetHeight;
+    const left =
+      tooltip.caretX + 16 + w > box.width ? tooltip.caretX - 16 - w : tooltip.caretX + 16;
+    const top = Math.min(Math.max(0, tooltip.caretY - h / 2), Math.max(0, box.height - h));
+    this.tip.style.left = `${Math.max(0, left)}px`;
+    this.tip.style.top = `${top}px`;
+  }
+
+  private drawLegend(datasets: ChartDataset<'scatter' | 'line', ChartPoint[]>[]): void {
+    this.legend.replaceChildren();
+    datasets.forEach((ds, i) => {
+      const label = ds.label ?? '';
+      const isFront = ds.type === 'line';
+      const st = isFront
+        ? { color: '#ffd166', point: 'circle' }
+        : METHOD_STYLE[label as keyof typeof METHOD_STYLE];
+      const shown = !this.hidden.has(label);
+      const swatch = el('span', {
+        className: 'swatch',
+        text: isFront ? '◌' : (SHAPE_TEXT[String(st.point)] ?? '●'),
+        attrs: { 'aria-hidden': 'true' },
+      });
+      swatch.style.color = st.color;
+      const button = el('button', { attrs: { type: 'button', 'aria-pressed': String(shown) } }, [
+        swatch,
+        isFront ? 'Pareto front' : label,
+      ]);
+      button.title = shown ? `Hide ${label}` : `Show ${label}`;
+      button.addEventListener('click', () => {
+        if (this.hidden.has(label)) this.hidden.delete(label);
+        else this.hidden.add(label);
+        this.chart.setDatasetVisibility(i, !this.hidden.has(label));
+        this.chart.update();
+        button.setAttribute('aria-pressed', String(!this.hidden.has(label)));
+        button.title = this.hidden.has(label) ? `Show ${label}` : `Hide ${label}`;
+      });
+      this.legend.append(el('li', {}, [button]));
+    });
+  }
+
+  private drawTable(points: readonly ChartPoint[]): void {
+    this.table.replaceChildren();
+    for (const p of points.slice().sort((a, b) => a.y - b.y)) {
+      const r = p.row;
+      const tr = this.table.insertRow();
+      for (const text of [
+        r.method,
+        `${fmt(r.speed)} r/s`,
+        dtLabel(r.dt),
+        fmt(r.speed * r.dt),
+        r.failure === 'fine' ? 'none' : FAILURE_STYLE[r.failure].plain,
+        fmt(r.nsPerSimSecond),
+        fmt(r.positionError),
+      ]) {
+        tr.insertCell().textContent = text;
+      }
+    }
+  }
+
+  get pointCount(): number {
+    return this.points.length;
+  }
+}

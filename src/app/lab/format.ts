@@ -1,0 +1,87 @@
+/**
+ * How the lab page names, formats and colours things: numbers, time steps, each method's colour
+ * and point shape, and each failure's colour, letter and plain-language name. DOM-free.
+ */
+import type { PointStyle } from 'chart.js';
+import type { MethodName } from '../../lab/methods';
+import type { Failure } from '../../lab/metrics';
+
+/** Colours and point shapes per method: shape and colour both differ, for colour-blind readers. */
+export const METHOD_STYLE: Record<MethodName, { color: string; point: PointStyle }> = {
+  discrete: { color: '#ef476f', point: 'circle' },
+  pushout: { color: '#f78c6b', point: 'rect' },
+  'substep-2': { color: '#d0bfff', point: 'triangle' },
+  'substep-4': { color: '#b197fc', point: 'triangle' },
+  'substep-8': { color: '#9775fa', point: 'triangle' },
+  'substep-16': { color: '#7950f2', point: 'triangle' },
+  swept: { color: '#06d6a0', point: 'star' },
+  auto: { color: '#4cc9f0', point: 'rectRot' },
+  'matter-js': { color: '#f1f3f5', point: 'cross' },
+  'matter-js-substep': { color: '#adb5bd', point: 'crossRot' },
+  planck: { color: '#ff922b', point: 'rectRounded' },
+  'planck-bullet': { color: '#ffc078', point: 'rectRounded' },
+};
+
+export type FailureKind = Failure | 'error';
+
+/** Okabe–Ito colours (safe for colour-blind readers) plus a letter, so no cell relies on colour. */
+export const FAILURE_STYLE: Record<
+  FailureKind,
+  { color: string; mark: string; label: string; plain: string }
+> = {
+  tunnel: {
+    color: '#D55E00',
+    mark: 'T',
+    label: 'tunnel (crossed a wall)',
+    plain: 'went through a wall',
+  },
+  escape: {
+    color: '#E69F00',
+    mark: 'O',
+    label: 'escape (left the table)',
+    plain: 'left the table',
+  },
+  sticking: {
+    color: '#CC79A7',
+    mark: 'S',
+    label: 'sticking (same wall again)',
+    plain: 'stuck to a wall',
+  },
+  energy: {
+    color: '#F0E442',
+    mark: 'E',
+    label: 'energy error (> 1e-6)',
+    plain: 'gained or lost energy',
+  },
+  fine: { color: '#009E73', mark: '✓', label: 'fine', plain: 'no failure' },
+  error: {
+    color: '#6c757d',
+    mark: '!',
+    label: 'method threw',
+    plain: 'the method stopped with an error',
+  },
+};
+
+/** Three significant figures; exponents for very large or small numbers. */
+export function fmt(x: number): string {
+  if (!Number.isFinite(x)) return String(x);
+  if (x === 0) return '0';
+  const a = Math.abs(x);
+  return a >= 1e4 || a < 1e-2 ? x.toExponential(1) : String(Number(x.toPrecision(3)));
+}
+
+/** A time step as "1/60 s" when it is one over a whole number, else in seconds. */
+export function dtLabel(dt: number): string {
+  const inv = 1 / dt;
+  return Math.abs(inv - Math.round(inv)) < 1e-9 ? `1/${Math.round(inv)} s` : `${fmt(dt)} s`;
+}
+
+/** A duration in words: "8 s", "about 1 min", "about 12 min", "about 2 h". */
+export function durationLabel(seconds: number): string {
+  if (!Number.isFinite(seconds) || seconds < 0) return 'unknown';
+  if (seconds < 1) return 'under a second';
+  if (seconds < 55) return `${Math.round(seconds)} s`;
+  const min = seconds / 60;
+  if (min < 90) return `about ${Math.max(1, Math.round(min))} min`;
+  return `about ${Math.round(min / 6) / 10} h`;
+}

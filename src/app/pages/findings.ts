@@ -1,0 +1,4 @@
+/** findings.html: a static page rendered at build time (scripts/vite-findings.ts); this only shows errors. */
+import { installGlobalErrorHandler } from '../notice';
+
+installGlobalErrorHandler();
