@@ -3,8 +3,10 @@ export * from './config';
 export * from './state';
 export * from './rules';
 export * from './ball';
+export * from './student';
 export * from './ai';
 export * from './match';
+export * from './players';
 export * from './model';
 export * from '../random';
 
