@@ -6,6 +6,7 @@
 import { readdir } from 'node:fs/promises';
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import type {} from '../../src/app/lab/hook'; // window.ricochetLab
 import type { Row } from '../../src/lab/run';
 import { launchBrowser, openPage, pageUrl, type Browser, type Page } from './harness';
 

@@ -7,6 +7,7 @@
  * build; at 390×844 nothing is wider than the screen; an uncaught error shows a notice.
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import type {} from '../../src/app/lab/hook'; // window.ricochetLab
 import { parseWorksheetUrl } from '../../src/app/poolUrl';
 import { ALL_METHODS } from '../../src/lab/plans';
 import { buildScene } from '../../src/lab/scenes';

@@ -20,7 +20,7 @@ import {
 import { ALL_METHODS } from '../../lab/plans';
 import type { Row } from '../../lab/run';
 import { dtLabel, FAILURE_STYLE, fmt, METHOD_STYLE } from './format';
-import { el } from './html';
+import { el } from '../dom';
 
 Chart.register(
   ScatterController,

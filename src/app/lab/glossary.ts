@@ -5,7 +5,7 @@
  * r = radius, n = the wall's unit normal, e = restitution, 1 for a perfect bounce).
  */
 import type { MethodName } from '../../lab/methods';
-import { el } from './html';
+import { el } from '../dom';
 
 export type GlossaryEntry = Readonly<{
   title: string;

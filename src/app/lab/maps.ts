@@ -8,7 +8,7 @@ import { ALL_METHODS } from '../../lab/plans';
 import type { Row } from '../../lab/run';
 import { encodeWorksheetUrl } from '../poolUrl';
 import { dtLabel, FAILURE_STYLE, fmt } from './format';
-import { el } from './html';
+import { el } from '../dom';
 
 /** The pool.html link that opens `row`'s case (relative, so it works from any sub-path). */
 export function caseHref(row: Row): string {

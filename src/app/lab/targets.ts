@@ -5,7 +5,7 @@
  */
 import type { Row } from '../../lab/run';
 import { summarise } from '../../lab/summary';
-import { el } from './html';
+import { el } from '../dom';
 
 export function drawTargets(list: HTMLElement, rows: readonly Row[]): void {
   const s = summarise(rows);

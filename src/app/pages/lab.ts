@@ -11,7 +11,8 @@ import { SCENE_IDS, buildScene, type SceneId } from '../../lab/scenes';
 import type { Row } from '../../lab/run';
 import { CostChart } from '../lab/costChart';
 import { glossaryElement } from '../lab/glossary';
-import { byId, el } from '../lab/html';
+import type { LabHook } from '../lab/hook';
+import { byId, el } from '../dom';
 import { workerCount } from '../lab/jobs';
 import { drawMaps, failureLegend } from '../lab/maps';
 import { GRID_KINDS, planFor, RunPanel } from '../lab/runPanel';
@@ -123,30 +124,18 @@ cancelButton.addEventListener('click', () => {
 
 sceneSelect.addEventListener('change', redraw);
 
-declare global {
-  interface Window {
-    /** The lab page's hook for tests and the console. */
-    ricochetLab?: {
-      rows(): Row[];
-      workers: number;
-      busyWorkers(): number;
-      chart: CostChart;
-      showScaling(rows: readonly ScalingRow[]): void;
-    };
-  }
-}
-
 function showScaling(r: readonly ScalingRow[]): void {
   byId('scaling').hidden = r.length === 0;
   scaling.draw(r);
 }
 
-window.ricochetLab = {
+const hook: LabHook = {
   rows: () => [...rows.values()],
   workers: cores,
   busyWorkers: () => pool.busy,
   chart,
   showScaling,
 };
+window.ricochetLab = hook;
 setState('idle');
 redraw();
