@@ -218,7 +218,7 @@ export function summarise(rows: readonly Row[]): Summary {
       goal: 'The exact methods keep the energy: with perfect bounces it changes by less than a billionth per bounce.',
       finding:
         energyBad.length === 0
-          ? `Met in all ${cases(exact.length)}; the largest change was ${fmt(Math.max(...exact.map((r) => r.energyDrift)))} of the starting energy.`
+          ? `Met in all ${cases(exact.length)};${Math.max(...exact.map((r) => r.energyDrift)) === 0 ? ' the energy did not change at all.' : ` the largest change was ${fmt(Math.max(...exact.map((r) => r.energyDrift)))} of the starting energy.`}`
           : `Met in ${exact.length - energyBad.length} of the ${cases(exact.length)}.`,
       ...(energyBad.length > 0
         ? {

@@ -42,9 +42,10 @@ export const GLOSSARY: readonly GlossaryEntry[] = [
     code: [
       'position += v * dt',
       'for each wall:',
-      '  if distance(position, wall) <= r and v · n < 0:',
+      '  if distance(position, wall) <= r',
+      '     and v · n < 0:',
       '    v = v - (1 + e)(v · n) n',
-      '    position = closest point on wall + r n',
+      '    position = closest point + r n',
     ],
   },
   {
