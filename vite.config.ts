@@ -1,5 +1,6 @@
 import { resolve } from 'node:path';
 import { defineConfig } from 'vite';
+import { VitePWA } from 'vite-plugin-pwa';
 
 const root = import.meta.dirname;
 
@@ -7,6 +8,38 @@ const root = import.meta.dirname;
 // any sub-path of a static host (for example https://school.example/some/class/ricochet/).
 export default defineConfig({
   base: './',
+  plugins: [
+    // Works offline in class: a service worker (Workbox, generated at build time) caches the
+    // whole site on the first visit; src/app/offline.ts registers it, says "available offline"
+    // and offers the update when a new build is deployed. Service workers need a secure
+    // origin (https, or localhost); on plain http from another address the site simply runs
+    // online. See docs/architecture.md ("Offline").
+    VitePWA({
+      registerType: 'prompt',
+      injectRegister: false, // src/app/offline.ts registers it (no inline script: the CSP)
+      manifest: {
+        name: 'Ricochet — collision maths you can play with',
+        short_name: 'Ricochet',
+        description: 'Pong, a pool table and a lab for 2D collision maths.',
+        start_url: './',
+        scope: './',
+        display: 'standalone',
+        background_color: '#0f172a',
+        theme_color: '#0f172a',
+        icons: [{ src: 'favicon.svg', sizes: 'any', type: 'image/svg+xml', purpose: 'any' }],
+      },
+      workbox: {
+        // Every page, script, style, icon and sound (the music too: 108 KB).
+        globPatterns: ['**/*.{html,js,css,svg,mp3,webmanifest}'],
+        // A page opened with parameters (pool.html?scene=pool&…) is the same cached page.
+        ignoreURLParametersMatching: [/.*/],
+        // No single-page fallback: a missing page is a 404 (tests/e2e/pages.test.ts).
+        navigateFallback: null,
+        cleanupOutdatedCaches: true,
+        maximumFileSizeToCacheInBytes: 4 * 1024 * 1024,
+      },
+    }),
+  ],
   build: {
     target: 'es2022',
     rollupOptions: {

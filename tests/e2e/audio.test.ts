@@ -94,7 +94,7 @@ async function openWithAudio(
   extraInit?: () => void,
   afterBundle?: () => void,
 ): Promise<Opened> {
-  const context = await browser.newContext({ bypassCSP: true });
+  const context = await browser.newContext({ bypassCSP: true, serviceWorkers: 'block' });
   if (extraInit) await context.addInitScript(extraInit);
   await context.addInitScript({ content: bundle });
   if (afterBundle) await context.addInitScript(afterBundle);
@@ -370,7 +370,10 @@ describe('when something goes wrong', () => {
 
 describe('pong.html with a sound request that never answers', () => {
   it('says sound is off after 8 s, naming the file, and the game goes on', async () => {
-    const context = await audioBrowser.newContext({ viewport: { width: 1280, height: 720 } });
+    const context = await audioBrowser.newContext({
+      viewport: { width: 1280, height: 720 },
+      serviceWorkers: 'block',
+    });
     const errors: string[] = [];
     try {
       // music.mp3 (Pong plays music by default) hangs: the request is never answered. Every

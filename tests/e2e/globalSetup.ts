@@ -18,6 +18,7 @@ import { tmpdir } from 'node:os';
 import { extname, join, normalize, resolve, sep } from 'node:path';
 import { build, preview } from 'vite';
 import type { TestProject } from 'vitest/node';
+import { findChromium } from './harness';
 
 declare module 'vitest' {
   export interface ProvidedContext {
@@ -108,6 +109,10 @@ function listen(server: Server): Promise<number> {
 }
 
 export default async function setup(project: TestProject): Promise<() => Promise<void>> {
+  // Fail at once, before the build, if there is no browser to drive (the message names the
+  // paths tried and CHROMIUM_PATH).
+  const browserPath = findChromium();
+  console.log(`browser tests drive ${browserPath}`);
   const prebuilt = process.env.RICOCHET_E2E_PREBUILT;
   let outDir: string;
   let madeDir: string | null = null;

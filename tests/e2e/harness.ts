@@ -1,5 +1,10 @@
 /**
- * Browser-test harness: Debian's Chromium driven by playwright-core.
+ * Browser-test harness: Chromium (or Chrome) driven by playwright-core.
+ *
+ * Which browser: `CHROMIUM_PATH` if set (it must exist), else the first of the usual install
+ * locations that exists (`chromiumCandidates()`: Debian/Ubuntu's /usr/bin/chromium first, then
+ * Chrome and Chromium on Linux, macOS and Windows). If none is found the run stops with a message
+ * naming every path it tried.
  *
  * Usage in a test file under tests/e2e/ (the `browser` Vitest project builds and serves the site
  * once, see globalSetup.ts):
@@ -24,16 +29,74 @@
  *   errors, uncaught page errors, failed requests (network failures and HTTP status >= 400) and
  *   any request to another origin (these are blocked, the site must not need the network).
  *   Options: `viewport`, `deviceScaleFactor`, `initScript` (runs before any page script),
- *   `reducedMotion`, `waitUntil`, `bypassCSP`, `fakeClock`.
+ *   `reducedMotion`, `waitUntil`, `bypassCSP`, `fakeClock`, `serviceWorkers` (blocked unless 'allow').
  * - `problems()` returns human-readable lines; `expect(opened.problems()).toEqual([])` prints them.
  */
+import { existsSync } from 'node:fs';
+import { join } from 'node:path';
 import { chromium, type Browser, type BrowserContext, type Page } from 'playwright-core';
 
 export type { Browser, BrowserContext, Page };
 
-export const CHROMIUM = '/usr/bin/chromium';
+/** Where Chrome or Chromium usually lives on this platform, most likely first. */
+export function chromiumCandidates(
+  platform: NodeJS.Platform = process.platform,
+  env: NodeJS.ProcessEnv = process.env,
+): string[] {
+  if (platform === 'darwin') {
+    const apps = ['/Applications', join(env.HOME ?? '~', 'Applications')];
+    return apps.flatMap((dir) => [
+      `${dir}/Chromium.app/Contents/MacOS/Chromium`,
+      `${dir}/Google Chrome.app/Contents/MacOS/Google Chrome`,
+      `${dir}/Google Chrome for Testing.app/Contents/MacOS/Google Chrome for Testing`,
+    ]);
+  }
+  if (platform === 'win32') {
+    const roots = [env.PROGRAMFILES, env['PROGRAMFILES(X86)'], env.LOCALAPPDATA].filter(
+      (r): r is string => typeof r === 'string' && r.length > 0,
+    );
+    return roots.flatMap((r) => [
+      `${r}\\Google\\Chrome\\Application\\chrome.exe`,
+      `${r}\\Chromium\\Application\\chrome.exe`,
+    ]);
+  }
+  return [
+    '/usr/bin/chromium',
+    '/usr/bin/chromium-browser',
+    '/snap/bin/chromium',
+    '/usr/bin/google-chrome',
+    '/usr/bin/google-chrome-stable',
+    '/opt/google/chrome/chrome',
+  ];
+}
 
-/** The flags COMMON.md asks for: headless, no sandbox (root), no background network. */
+/**
+ * The browser the tests drive: `CHROMIUM_PATH`, or the first usual location that exists.
+ * Throws an Error naming what it tried and how to fix it.
+ */
+export function findChromium(
+  env: NodeJS.ProcessEnv = process.env,
+  platform: NodeJS.Platform = process.platform,
+  exists: (path: string) => boolean = existsSync,
+): string {
+  const chosen = env.CHROMIUM_PATH?.trim();
+  if (chosen) {
+    if (exists(chosen)) return chosen;
+    throw new Error(
+      `CHROMIUM_PATH is set to ${chosen}, but there is no file there. Point it at a Chrome or ` +
+        'Chromium executable, or unset it to search the usual places.',
+    );
+  }
+  const tried = chromiumCandidates(platform, env);
+  const found = tried.find((path) => exists(path));
+  if (found) return found;
+  throw new Error(
+    `No Chrome or Chromium found for the browser tests. Tried:\n  ${tried.join('\n  ')}\n` +
+      'Install one (Debian/Ubuntu: apt-get install chromium) or set CHROMIUM_PATH to its executable.',
+  );
+}
+
+/** The flags docs/architecture.md ("Browser tests") asks for: headless, no sandbox (root), no background network. */
 export const CHROMIUM_ARGS = [
   '--headless',
   '--no-sandbox',
@@ -50,7 +113,7 @@ export const AUDIO_ARGS = ['--autoplay-policy=no-user-gesture-required', '--mute
 /** Starts Chromium with a fresh profile. Close it in afterAll. */
 export async function launchBrowser(options: { audio?: boolean } = {}): Promise<Browser> {
   return chromium.launch({
-    executablePath: CHROMIUM,
+    executablePath: findChromium(),
     headless: true,
     args: [...CHROMIUM_ARGS, ...(options.audio ? AUDIO_ARGS : [])],
   });
@@ -75,6 +138,11 @@ export type OpenOptions = Readonly<{
    * requestAnimationFrame); drive it with `page.clock.pauseAt / runFor`.
    */
   fakeClock?: boolean;
+  /**
+   * Service workers are blocked by default, so the offline cache (src/app/offline.ts) does not
+   * download the whole site in every test's fresh context; tests/e2e/offline.test.ts allows them.
+   */
+  serviceWorkers?: 'allow' | 'block';
 }>;
 
 export type OpenedPage = {
@@ -101,6 +169,7 @@ export async function openPage(
     deviceScaleFactor: options.deviceScaleFactor ?? 1,
     reducedMotion: options.reducedMotion ?? 'no-preference',
     bypassCSP: options.bypassCSP ?? false,
+    serviceWorkers: options.serviceWorkers ?? 'block',
   });
   if (options.initScript) await context.addInitScript(options.initScript);
   if (options.fakeClock) await context.clock.install();

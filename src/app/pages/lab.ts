@@ -27,6 +27,8 @@ import { summarise } from '../../lab/summary';
 import type { WorkerReply, WorkerRequest } from '../../lab/worker';
 import { showNotice } from '../notice';
 import { encodeWorksheetUrl } from '../poolUrl';
+import { offerOffline } from '../offline';
+offerOffline();
 
 Chart.register(
   ScatterController,

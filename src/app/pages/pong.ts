@@ -41,6 +41,8 @@ import { installGlobalErrorHandler, showNotice } from '../notice';
 import { ParamReader } from '../params';
 import { prefersReducedMotion } from '../reducedMotion';
 import { loadSettings, saveSettings, settingsKey } from '../storage';
+import { offerOffline } from '../offline';
+offerOffline();
 
 installGlobalErrorHandler();
 

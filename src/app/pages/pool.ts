@@ -56,6 +56,8 @@ import { installGlobalErrorHandler, showNotice } from '../notice';
 import { encodeWorksheetUrl, parseWorksheetUrl, type PoolScene } from '../poolUrl';
 import { prefersReducedMotion } from '../reducedMotion';
 import { loadSettings, saveSettings, settingsKey } from '../storage';
+import { offerOffline } from '../offline';
+offerOffline();
 
 installGlobalErrorHandler();
 
