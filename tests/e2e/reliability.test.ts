@@ -28,7 +28,7 @@ import {
   type Page,
 } from './harness';
 
-/** Pages that run a game loop and expose window.ricochet (DESIGN.md: every game page). */
+/** Pages that run a game loop and expose window.ricochet (docs/architecture.md: every game page). */
 export const GAME_PAGES = ['pong.html', 'pool.html'] as const;
 
 let browser: Browser;
