@@ -1,11 +1,9 @@
 /**
  * The layer rules (.dependency-cruiser.cjs, run by `npm run lint`) checked through
  * dependency-cruiser's own API: a fixture tree with one deliberately wrong import of each kind
- * must be refused rule by rule, an allowed import must pass, and the real src/ must be clean
- * (apart from the violations recorded in .dependency-cruiser-known-violations.json, which the
- * owners are removing; a new one fails here and in lint).
+ * must be refused rule by rule, an allowed import must pass, and the real src/ and scripts/ must
+ * be clean.
  */
-import { existsSync, readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { join, resolve } from 'node:path';
 import { cruise, type ICruiseResult, type IViolation } from 'dependency-cruiser';
@@ -68,18 +66,7 @@ describe('layer rules (dependency-cruiser)', () => {
     for (const rule of config.forbidden) expect(rule.severity, rule.name).toBe('error');
   });
 
-  it('the real tree breaks no rule beyond the known, recorded violations', async () => {
-    const knownFile = join(root, '.dependency-cruiser-known-violations.json');
-    const known = existsSync(knownFile)
-      ? lines(JSON.parse(readFileSync(knownFile, 'utf8')) as IViolation[])
-      : [];
-    const found = lines(await violationsIn(root, ['src', 'scripts']));
-    const fresh = found.filter((line) => !known.includes(line));
-    expect(fresh).toEqual([]);
-    const fixed = known.filter((line) => !found.includes(line));
-    if (fixed.length > 0)
-      console.warn(
-        `fixed since recorded (remove from .dependency-cruiser-known-violations.json):\n${fixed.join('\n')}`,
-      );
+  it('the real tree breaks no rule', async () => {
+    expect(lines(await violationsIn(root, ['src', 'scripts']))).toEqual([]);
   }, 120_000);
 });
