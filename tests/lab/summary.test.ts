@@ -23,6 +23,8 @@ function row(over: Partial<Row>): Row {
     steps: 120,
     failure: 'fine',
     outcome: 'fine',
+    cappedSteps: 0,
+    timeLeft: 0,
     stats: {},
     failureBalls: null,
     failureStep: null,

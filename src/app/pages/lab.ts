@@ -21,6 +21,9 @@ import { drawTargets } from '../lab/targets';
 import { WorkerPool } from '../lab/workerPool';
 import { installGlobalErrorHandler, showNotice } from '../notice';
 import { ParamReader } from '../params';
+import { offerOffline } from '../offline';
+
+offerOffline();
 
 installGlobalErrorHandler();
 
