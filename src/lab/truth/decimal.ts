@@ -10,7 +10,7 @@ import Decimal from 'decimal.js';
  * whose errors grow by 1e30 over the run (a chaotic break) stays within 1e-20 of the real
  * answer. The truth's tests re-solve cases at 80 digits to show the digits are enough.
  */
-export const TRUTH_DIGITS = 50;
+export const TRUTH_DIGITS = 40;
 
 /** A Decimal constructor at `digits` significant digits, rounding half to even. */
 export function decimalAt(digits: number): typeof Decimal {
@@ -54,11 +54,12 @@ export function toPlain(v: DVec): { x: number; y: number } {
 /**
  * The exact value of the double x as a Decimal. `new Decimal(x)` would take x's shortest decimal
  * form (0.1 for the double 0.1000000000000000055…), which is off by up to half an ulp: enough
- * to turn a graze into a miss. toPrecision(60) is the exact binary value to 60 digits.
+ * to turn a graze into a miss. toPrecision(p) is the exact binary value to p digits; 20 digits
+ * beyond D's precision make it exact for every purpose here.
  */
 export function exactly(D: typeof Decimal, x: number): Decimal {
   if (!Number.isFinite(x)) throw new RangeError(`the truth needs finite numbers (got ${x})`);
-  return new D(x.toPrecision(60));
+  return new D(x.toPrecision(D.precision + 20 > 100 ? 100 : D.precision + 20));
 }
 
 /** The exact vector of two doubles. */
@@ -70,10 +71,13 @@ export function exactVec(D: typeof Decimal, v: Readonly<{ x: number; y: number }
 export function exactWall(
   D: typeof Decimal,
   w: Readonly<{ a: Readonly<{ x: number; y: number }>; b: Readonly<{ x: number; y: number }> }>,
-): { a: DVec; b: DVec; d: DVec; dd: Decimal; len: Decimal } {
+): { a: DVec; b: DVec; d: DVec; dd: Decimal; len: Decimal; left: DVec } {
   const a = exactVec(D, w.a);
   const b = exactVec(D, w.b);
   const d = dsub(b, a);
   const dd = ddot(d, d);
-  return { a, b, d, dd, len: dd.sqrt() };
+  const len = dd.sqrt();
+  // The unit normal on the left of a → b, (−d.y, d.x) / |d| (zero for a point wall).
+  const left = len.isZero() ? d : { x: d.y.neg().div(len), y: d.x.div(len) };
+  return { a, b, d, dd, len, left };
 }
