@@ -1,14 +1,24 @@
 /**
- * The exact reference: the event-driven solution of a scene over its whole horizon, with no time
- * step. Times of impact come in closed form from sweepCircleSegment / sweepCircles (a quadratic
- * or linear equation per wall or pair, Ericson §5.3.7, §5.5.7), each solved for the motion over
- * all the time left, so the only error is floating-point round-off at the contacts themselves.
+ * The lab's references: what every method's run is measured against.
+ *
+ * - truthReference (what the lab's tables and charts use): src/lab/truth, an event-driven
+ *   solution in 40-digit decimal arithmetic that imports nothing from src/physics, checked by a
+ *   second solve at 24 digits; it is trusted on [0, validUntil] (the whole run unless the case
+ *   is chaotic enough to exhaust 40 digits), and sample() gives NaN positions after that, which
+ *   the metrics skip. Solved once per scene, speed and duration, and cached.
+ * - solveReference (the fast double-precision check): the same event-driven idea built from
+ *   sweepCircleSegment / sweepCircles and the swept method's event loop (lab/multiBall.ts), in
+ *   doubles. It shares its code with `swept`, so it cannot judge swept; it earns its place as
+ *   the cheap solve behind the sensitivity measure (a 1e-12 r nudge, solved twice), and its own
+ *   distance from the truth is the round-off floor of an exact-event method in doubles.
+ *
  * Between contacts a ball moves in a straight line, so the state at any time t is the last
  * contact's state drifted by (t − t_contact)·v.
  */
 import type { Ball } from '../physics/index';
 import { advanceEvents, type ContactEvent } from './multiBall';
 import type { LabScene } from './scenes';
+import { solveCheckedTruth, truthAt } from './truth/index';
 
 export type Reference = Readonly<{
   /** Contacts resolved, over every ball. */
@@ -23,6 +33,10 @@ export type Reference = Readonly<{
   energyAt(t: number): number;
   /** The most contacts the exact solution has within one step of length dt. */
   maxContactsPerStep(dt: number): number;
+  /** Where the reference is trusted: [0, validUntil] (the truth's precision horizon). */
+  validUntil?: number;
+  /** The fast double-precision reference of the same scene, for the truth (sensitivity uses it). */
+  fast?: Reference;
 }>;
 
 export function kineticEnergy(balls: readonly Ball[]): number {
@@ -90,4 +104,73 @@ export function solveReference(scene: LabScene): Reference {
       return worst;
     },
   };
+}
+
+/**
+ * The truth's contacts are capped so the full bench stays a few minutes: past TRUTH_MAX_EVENTS
+ * contacts (only wedge-5 at 60000 r/s has more, 55k in 2 s) the truth, and so every error
+ * against it, covers the first TRUTH_MAX_EVENTS contacts only (validUntil says until when).
+ */
+export const TRUTH_MAX_EVENTS = 20_000;
+
+const truthCache = new Map<string, Reference>();
+
+/**
+ * The truth (src/lab/truth) as a Reference, cached by scene, speed and duration (the cases of a
+ * grid come grouped, and the lab page re-runs grids). `fast` is solveReference's, for the
+ * sensitivity measure, which compares two double-precision solves.
+ */
+export function truthReference(scene: LabScene): Reference {
+  const key = `${scene.id}|${scene.duration}|${JSON.stringify(scene.balls)}`;
+  const hit = truthCache.get(key);
+  if (hit) return hit;
+  const truth = solveCheckedTruth(scene, TRUTH_MAX_EVENTS);
+  const fast = solveReference(scene);
+  const times = truth.events.map((e) => e.time);
+  let path = 0;
+  for (const tr of truth.tracks) {
+    for (let k = 0; k < tr.tHi.length; k++) {
+      const until = k + 1 < tr.tHi.length ? tr.tHi[k + 1]! : Math.min(truth.until, scene.duration);
+      path += Math.hypot(tr.vx[k]!, tr.vy[k]!) * (until - tr.tHi[k]!);
+    }
+  }
+  const lastAt = (t: number): number => {
+    let lo = 0;
+    let hi = times.length;
+    while (lo < hi) {
+      const mid = (lo + hi) >> 1;
+      if (times[mid]! <= t) lo = mid + 1;
+      else hi = mid;
+    }
+    return lo; // events at or before t; energies[lo] is the energy after them
+  };
+  const nan = { x: NaN, y: NaN };
+  const ref: Reference = {
+    bounces: truth.complete ? truth.events.length : fast.bounces,
+    pathLength: truth.complete ? path / scene.radius : fast.pathLength,
+    energy0: truth.energies[0]!,
+    sample: (t) =>
+      t <= truth.validUntil
+        ? truthAt(truth, t)
+        : scene.balls.map((b) => ({ position: nan, velocity: nan, radius: b.radius })),
+    energyAt: (t) => truth.energies[lastAt(t)]!,
+    maxContactsPerStep(dt) {
+      if (!truth.complete) return fast.maxContactsPerStep(dt);
+      let worst = 0;
+      let run = 0;
+      let step = -1;
+      for (const t of times) {
+        const s = Math.floor(t / dt);
+        run = s === step ? run + 1 : 1;
+        step = s;
+        if (run > worst) worst = run;
+      }
+      return worst;
+    },
+    validUntil: truth.validUntil,
+    fast,
+  };
+  if (truthCache.size >= 8) truthCache.delete(truthCache.keys().next().value!);
+  truthCache.set(key, ref);
+  return ref;
 }

@@ -7,7 +7,7 @@
 import type { Ball } from '../physics/index';
 import { classifyFailure, MetricsRecorder, type CaseMetrics, type Failure } from './metrics';
 import { methodSpec, type MethodName } from './methods';
-import { solveReference, type Reference } from './reference';
+import { solveReference, truthReference, type Reference } from './reference';
 import type { GridPlan } from './plans';
 import { buildScene, type LabScene, type SceneId } from './scenes';
 
@@ -156,7 +156,7 @@ export async function runGrid(plan: GridPlan, options: RunOptions): Promise<Grid
       let ref: Reference | Error;
       let nudged: Reference | null = null;
       try {
-        ref = solveReference(scene);
+        ref = truthReference(scene); // the independent truth (lab/truth), cached
         nudged = solveReference(nudge(scene, PERTURBATION));
       } catch (err) {
         ref = err instanceof Error ? err : new Error(String(err));
@@ -252,7 +252,7 @@ function runCase(
       stats,
       failureBalls: m.firstFailure?.balls ?? null,
       failureStep: m.firstFailure?.step ?? null,
-      sensitivity: sensitivityOf(scene, ref, nudged, dt),
+      sensitivity: sensitivityOf(scene, ref.fast ?? ref, nudged, dt),
       maxContactsPerStep: ref.maxContactsPerStep(dt),
     };
   } catch (err) {

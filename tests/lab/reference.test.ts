@@ -4,7 +4,9 @@
  */
 import { describe, expect, it } from 'vitest';
 import '../matchers';
-import { solveReference } from '../../src/lab/reference';
+import { solveReference, truthReference } from '../../src/lab/reference';
+import { measureCase } from '../../src/lab/run';
+import { buildScene } from '../../src/lab/scenes';
 import type { LabScene } from '../../src/lab/scenes';
 import type { Ball, Segment } from '../../src/physics/index';
 
@@ -97,5 +99,74 @@ describe('solveReference', () => {
     expect(a!.position).toBeVec(-1 - 2 * 1, 0); // at x = −1 at t = 2, then back at 2 for 1 s
     expect(b!.position).toBeVec(1 + 2 * 1, 0);
     expect(a!.velocity).toBeVec(-2, 0);
+  });
+});
+
+describe('truthReference (what the lab measures against)', () => {
+  const L = 5;
+  const walls: Segment[] = [
+    { a: { x: -L, y: -50 }, b: { x: -L, y: 50 } },
+    { a: { x: L, y: 50 }, b: { x: L, y: -50 } },
+  ];
+
+  it('puts the triangle-wave ball where the closed form says, trusted for the whole run', () => {
+    const x0 = 1.25;
+    const v = 37.5;
+    const s = scene(
+      walls,
+      [{ position: { x: x0, y: 2 }, velocity: { x: v, y: 0 }, radius: 1 }],
+      10,
+    );
+    const ref = truthReference(s);
+    expect(ref.validUntil).toBe(10);
+    expect(ref.bounces).toBe(Math.floor((x0 + v * 10 + (L - 1)) / (2 * (L - 1))));
+    for (const t of [0, 0.01, 0.37, 2.5, 7.77, 10]) {
+      const [b] = ref.sample(t);
+      const want = triangleWave(x0, v, t, L, 1);
+      expect(Math.abs(b!.position.x - want.x)).toBeLessThan(1e-12);
+      expect(b!.velocity.x).toBe(want.vx);
+    }
+    expect(ref.pathLength).toBeCloseTo(375, 9);
+    expect(ref.energyAt(5)).toBe(ref.energy0);
+    expect(ref.maxContactsPerStep(100)).toBe(ref.bounces);
+    // The fast double reference rides along for the sensitivity measure.
+    expect(ref.fast?.bounces).toBe(ref.bounces);
+  });
+
+  it('is solved once per scene, speed and duration (cached), and tells speeds apart', () => {
+    const a = truthReference(buildScene('paper-wall', 600));
+    expect(truthReference(buildScene('paper-wall', 600))).toBe(a);
+    expect(truthReference(buildScene('paper-wall', 601))).not.toBe(a);
+  });
+
+  it('in a chaotic case it stops vouching at validUntil: positions after it are NaN, which the metrics skip', () => {
+    const built = buildScene('pool-break', 3000);
+    const ref = truthReference({ ...built, duration: 1 });
+    expect(ref.validUntil).toBeGreaterThan(0.05);
+    expect(ref.validUntil).toBeLessThan(1);
+    expect(Number.isNaN(ref.sample(0.99)[0]!.position.x)).toBe(true);
+    expect(Number.isFinite(ref.sample(ref.validUntil! / 2)[3]!.position.x)).toBe(true);
+    // The double-precision reference parts from the truth within the trusted span already.
+    const fast = ref.fast!;
+    let drift = 0;
+    for (let k = 0; k <= 100; k++) {
+      const t = (ref.validUntil! * k) / 100;
+      const a = ref.sample(t);
+      const b = fast.sample(t);
+      for (let i = 0; i < a.length; i++) {
+        drift = Math.max(
+          drift,
+          Math.hypot(a[i]!.position.x - b[i]!.position.x, a[i]!.position.y - b[i]!.position.y),
+        );
+      }
+    }
+    expect(drift).toBeGreaterThan(1e-6);
+  });
+
+  it('measures swept against the truth: at low speed swept is within round-off of it', () => {
+    const s = buildScene('bounce-house', 30);
+    const { metrics } = measureCase('swept', s, truthReference(s), 1 / 60);
+    expect(metrics.positionError).toBeLessThan(1e-12);
+    expect(metrics.positionError).toBeGreaterThan(0); // doubles are not 40 digits
   });
 });
