@@ -8,10 +8,13 @@ import {
   type Method,
   type Segment,
   advanceBall,
+  circleHitsSegment,
   distanceToSegment,
   length,
   vec2,
 } from '../../src/physics';
+import { DEFAULT_PONG_CONFIG, IDLE_INPUT, NO_BUGS, PONG_DT, stepPong } from '../../src/sim/pong';
+import { playing } from '../sim/pong/helpers';
 import '../matchers';
 
 const ball = (x: number, y: number, vx: number, vy: number, radius = 1): Ball => ({
@@ -54,19 +57,27 @@ function tunnels(stepLength: number, phase: number, method: Method, substeps = 4
 describe('tunnelling: where one long step jumps a wall', () => {
   const phases = Array.from({ length: 41 }, (_, i) => i / 40);
 
-  /** True when some step of a ball fired at the paper wall ends overlapping it. */
-  function detected(stepLength: number, phase: number): boolean {
-    const x0 = -3 * stepLength - 1 - phase * stepLength;
-    return Array.from({ length: 8 }, (_, k) => x0 + (k + 1) * stepLength).some(
-      (x) => Math.abs(x) <= 1,
-    );
-  }
-
   it('overlap detection misses the wall entirely only once a step exceeds 2r + thickness', () => {
-    for (const L of [0.5, 1, 1.5, 1.99]) {
-      for (const p of phases) expect(detected(L, p)).toBe(true);
+    // The product's own pieces: free flight by advanceBall (no walls) and the worksheet's
+    // IsCollidingWith (circleHitsSegment). Expected, by hand: from x0 = −3L − 1 − pL the centre
+    // is at (k − 3 − p)L − 1 after k steps, inside the band |x| ≤ 1 when 0 ≤ (k − 3 − p)L ≤ 2;
+    // the least such multiple of L is 0 for p ∈ {0, 1} and (1 − p)L otherwise, so some step
+    // overlaps iff p ∈ {0, 1} or (1 − p)L ≤ 2, i.e. (40 − i)·L ≤ 80 for p = i / 40.
+    const overlapsSomewhere = (L: number, i: number) => {
+      const x0 = -3 * L - 1 - (i / 40) * L;
+      const states = run(ball(x0, 0, L, 0), [], 1, 8, 'discrete');
+      return states
+        .slice(1)
+        .some((s) => circleHitsSegment({ center: s.position, radius: 1 }, paper));
+    };
+    for (const L of [0.5, 1, 1.5, 1.99, 2.2, 3, 10]) {
+      for (let i = 0; i <= 40; i++) {
+        expect(overlapsSomewhere(L, i)).toBe(i === 0 || i === 40 || (40 - i) * L <= 80);
+      }
     }
-    for (const L of [2.2, 3, 10]) expect(phases.some((p) => !detected(L, p))).toBe(true);
+    // So every alignment is caught while L ≤ 2, and some alignment is missed beyond.
+    for (const L of [2.2, 3, 10])
+      expect(phases.some((_, i) => !overlapsSomewhere(L, i))).toBe(true);
   });
 
   it('discrete never tunnels a paper wall while a step is shorter than r', () => {
@@ -99,28 +110,36 @@ describe('tunnelling: where one long step jumps a wall', () => {
 });
 
 describe('sticking: a bounce without an approach check', () => {
-  /** The worksheet's bug: bounce (e = 0.5) whenever overlapping, approaching or not. */
-  function naiveStep(b: Ball, wall: Segment, dt: number): Ball {
-    const position = vec2(b.position.x + b.velocity.x * dt, b.position.y + b.velocity.y * dt);
-    const overlapping = distanceToSegment(position, wall) <= b.radius;
-    const velocity = overlapping ? vec2(b.velocity.x, -0.5 * b.velocity.y) : b.velocity;
-    return { position, velocity, radius: b.radius };
-  }
   const floor: Segment = { a: vec2(-100, 0), b: vec2(100, 0) };
 
-  it('without the check the ball jitters inside the wall, flipping every step', () => {
-    // Enters 0.5 deep in one step and leaves at half the speed, so it is still inside after the
-    // next step and flips back in: stuck for good, shaking (with e = 1 and a constant speed a
-    // flat wall lets go after one step; a slower exit, a speed-up or a moving paddle sticks).
-    let b = ball(0, 1.1, 0, -12);
-    let flips = 0;
-    for (let i = 0; i < 20; i++) {
-      const next = naiveStep(b, floor, 0.05);
-      if (Math.sign(next.velocity.y) !== Math.sign(b.velocity.y)) flips++;
-      b = next;
+  it('without the check the ball jitters inside the wall, flipping every step (Pong’s bug switch)', () => {
+    // The product's naive path: Pong's discrete step with noApproachCheck and
+    // noPositionCorrection. Expected, by hand: the ball starts 0.1 inside the top wall leaving at
+    // vy = −2, so each step moves it 2·dt, still inside (2·dt < 0.1), and is flipped: y
+    // alternates between y0 − 2dt and y0 while x advances 5·dt a step. With the check it keeps
+    // vy = −2 and is out after 0.1 / (2·dt) steps.
+    const bugs = { ...NO_BUGS, noApproachCheck: true, noPositionCorrection: true };
+    const C = DEFAULT_PONG_CONFIG;
+    const y0 = C.height / 2 - C.ballRadius + 0.1;
+    const dt = PONG_DT;
+    expect(2 * dt).toBeLessThan(0.1);
+    let s = playing({ x: -4, y: y0 }, { x: 5, y: -2 }, { bugs });
+    for (let k = 1; k <= 30; k++) {
+      s = stepPong(s, IDLE_INPUT, dt).state;
+      expect(s.ball.position.y).toBeCloseTo(k % 2 ? y0 - 2 * dt : y0, 9);
+      expect(s.ball.velocity.y).toBeCloseTo(k % 2 ? 2 : -2, 9);
+      expect(s.ball.position.x).toBeCloseTo(-4 + 5 * dt * k, 12);
     }
-    expect(flips).toBeGreaterThan(10);
-    expect(b.position.y).toBeLessThan(1); // still stuck in the wall
+    let f = playing(
+      { x: -4, y: y0 },
+      { x: 5, y: -2 },
+      { bugs: { ...bugs, noApproachCheck: false } },
+    );
+    for (let k = 1; k <= 30; k++) {
+      f = stepPong(f, IDLE_INPUT, dt).state;
+      expect(f.ball.velocity.y).toBeCloseTo(-2, 12);
+      expect(f.ball.position.y).toBeCloseTo(y0 - 2 * dt * k, 12);
+    }
   });
 
   it('with the approach check (every method) it bounces once and leaves', () => {
