@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import {
+  advanceBall,
   dot,
   sub,
   sweepCircleAabb,
@@ -234,6 +235,19 @@ describe('radius 0 and bad shapes (issue 13 item 4)', () => {
     const diag = sweepCircleSegment(ball(-1, -1, 0), vec2(3, 3), { a: vec2(0, 0), b: vec2(1, 1) });
     expect(diag!.t).toBeCloseTo(1 / 3, 15);
     expect(diag!.normal).toBeVec(-Math.SQRT1_2, -Math.SQRT1_2);
+  });
+
+  it('advanceBall (swept) with radius 0 along the wall’s line bounces straight back off the tip', () => {
+    // 5 units to the tip at 10 per second, then 0.5 s back: at x = −5 + 5 − 5 = −5 after 1 s.
+    const step = advanceBall(
+      { position: vec2(-5, 0), velocity: vec2(10, 0), radius: 0 },
+      [floor],
+      1,
+      { method: 'swept' },
+    );
+    expect(step.hits).toHaveLength(1);
+    expect(step.ball.velocity).toBeVec(-10, 0);
+    expect(step.ball.position).toBeVec(-5, 0);
   });
 
   it('a radius-0 ball crossing a segment hits where its path crosses, and misses beside it', () => {
