@@ -28,6 +28,7 @@ startPoolPage(
     side: {
       status: byId('status'),
       numbers: byId('numbers'),
+      note: byId('numbers-note'),
       log: byId('log'),
       model: byId('model'),
       help: byId('help'),

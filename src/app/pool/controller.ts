@@ -68,6 +68,8 @@ export interface SceneController {
   draw(inputs: DrawInputs): void;
   status(): Status;
   sideRows(): readonly SideRow[];
+  /** A sentence under the numbers explaining them, or null. */
+  readonly sideNote: string | null;
   /** Text for the canvas's aria-label and for the help line. */
   readonly ariaLabel: string;
   readonly help: readonly (string | { kbd: string } | { b: string })[];

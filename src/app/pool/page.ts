@@ -24,6 +24,7 @@ import { createRunner } from './runner';
 import { createTableController } from './tableController';
 import { createWorksheetController } from './worksheetController';
 import { copyLink, linkWriter } from './links';
+import { num } from './tableLink';
 
 export type PoolPageElements = Readonly<{
   canvas: HTMLCanvasElement;
@@ -45,8 +46,9 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
   }
   const settings = openPoolSettings();
   if (settings.notice) showNotice(settings.notice, { kind: 'warning' });
-  const s = settings.value;
-  const sound = createSoundBank({ muted: s.muted, volume: 0.8, music: false });
+  // `settings.value` is replaced on every update: always read it afresh.
+  const cfg = () => settings.value;
+  const sound = createSoundBank({ muted: cfg().muted, volume: 0.8, music: false });
   const notify = (text: string): void => void showNotice(text, { kind: 'info', timeoutMs: 2500 });
   const limits = { trailPoints: prefersReducedMotion() ? 40 : 240, logLines: 40, marks: 30 };
   const deps = {
@@ -57,7 +59,7 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
 
   // 2. The scenes.
   const worksheet = createWorksheetController(createWorksheet(link.spec), deps, {
-    maxSpeed: s.worksheetMaxSpeed,
+    maxSpeed: cfg().worksheetMaxSpeed,
   });
   const table = createTableController(
     link.table ??
@@ -77,7 +79,7 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
       pool: { dt: table.dt, update: (dt) => table.step(dt) },
     },
     link.scene,
-    { paused: link.spec.paused || link.steps > 0, timeScale: s.timeScale },
+    { paused: link.spec.paused || link.steps > 0, timeScale: cfg().timeScale },
   );
   const active = (): SceneController => controllers[runner.scene];
 
@@ -90,7 +92,7 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
   const markFor = (c: SceneController) => (link.mark && c.scene === link.scene ? link.mark : null);
   const fontSize = (): number => {
     const base = crisp.size.width >= 1400 ? 22 : crisp.size.width >= 900 ? 18 : 15;
-    return s.projector ? Math.round(base * 1.3) : base;
+    return cfg().projector ? Math.round(base * 1.3) : base;
   };
   const view = (): View => {
     const c = active();
@@ -101,7 +103,7 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
     if (framing === 'mark' && m) world = frameAround(ball ? [m.at, ball] : [m.at], 6 * r, 8 * r);
     else if (framing === 'contact') {
       const p = c.lastContact();
-      if (p) world = frameAround([p], 0, 10 * r);
+      if (p) world = frameAround([p], 0, 4 * r);
     }
     return fitView(world, crisp.size, { yUp: true, margin: c.scene === 'worksheet' ? 24 : 12 });
   };
@@ -120,7 +122,11 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
     };
   };
   const side = createSidePanel(els.side);
-  const links = linkWriter(() => active().url(runner.paused));
+  const links = linkWriter(() => {
+    const c = active();
+    const m = markFor(c);
+    return c.url(runner.paused) + (m ? `&mark=${m.kind},${num(m.at.x)},${num(m.at.y)}` : '');
+  });
   const draw = (): void => {
     const c = active();
     const v = view();
@@ -130,7 +136,7 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
       view: v,
       size: crisp.size,
       font: fontSize(),
-      layers: { ...s.layers, aim: s.aim },
+      layers: { ...cfg().layers, aim: cfg().aim },
       cue: cueDrawing(v),
       hover,
       dragging: gesture?.kind === 'drag' ? gesture.target : null,
@@ -138,7 +144,7 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
     });
     if (c.scene === 'worksheet') {
       inset.clear('#0a111c');
-      worksheet.drawInset(inset.ctx, inset.size, { ...s.layers, aim: s.aim });
+      worksheet.drawInset(inset.ctx, inset.size, { ...cfg().layers, aim: cfg().aim });
     }
     side.update(c);
     links.write(false);
@@ -149,7 +155,7 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
     method: () => active().method(),
     framing: () => framing,
     hasMark: () => markFor(active()) !== null,
-    settings: s,
+    settings: cfg(),
     setPlaying: (on) => (on ? runner.loop.resume() : runner.loop.pause('user')),
     step: () => runner.loop.step(1),
     setTimeScale: (v) => {
@@ -181,7 +187,7 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
     },
     setLayer: (key, on) => {
       if (key === 'aim') settings.update({ aim: on });
-      else settings.update({ layers: { ...s.layers, [key]: on } });
+      else settings.update({ layers: { ...cfg().layers, [key]: on } });
       draw();
     },
   });
@@ -202,6 +208,7 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
     for (const [name, tab] of Object.entries(els.tabs))
       tab.setAttribute('aria-pressed', String(name === c.scene));
     els.insetStage.hidden = !ws;
+    els.stage.dataset.scene = c.scene;
     if (ws) inset.resize();
     els.canvas.setAttribute('aria-label', c.ariaLabel);
     if (framing === 'mark' && !markFor(c)) framing = 'scene';
@@ -308,12 +315,12 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
     }
   });
   els.projector.addEventListener('click', () => {
-    settings.update({ projector: !s.projector });
+    settings.update({ projector: !cfg().projector });
     applyProjector();
   });
   const applyProjector = (): void => {
-    doc.body.classList.toggle('projector', s.projector);
-    els.projector.setAttribute('aria-pressed', String(s.projector));
+    doc.body.classList.toggle('projector', cfg().projector);
+    els.projector.setAttribute('aria-pressed', String(cfg().projector));
     crisp.resize();
     inset.resize();
     draw();

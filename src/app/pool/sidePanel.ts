@@ -11,6 +11,7 @@ import type { History } from './history';
 export type SidePanelElements = Readonly<{
   status: HTMLElement;
   numbers: HTMLElement;
+  note: HTMLElement;
   log: HTMLElement;
   model: HTMLElement;
   help: HTMLElement;
@@ -113,6 +114,8 @@ export function createSidePanel(els: SidePanelElements): SidePanel {
       lastMethod = '';
       lastLog = { history: null, version: -1 };
       els.help.replaceChildren(...helpNodes(c.help));
+      els.note.textContent = c.sideNote ?? '';
+      els.note.hidden = c.sideNote === null;
       panel.update(c);
     },
   };

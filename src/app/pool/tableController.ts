@@ -203,6 +203,7 @@ export function createTableController(initial: TableState, deps: ControllerDeps)
         { name: 'time', value: `${fmt(state.time, 2)} s · dt ${fmt(state.dt, 4)}` },
       ];
     },
+    sideNote: null,
     ariaLabel:
       'Pool table. Drag a ball to move it; press elsewhere and pull back from the cue ball to shoot.',
     help: [

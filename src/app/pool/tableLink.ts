@@ -6,8 +6,8 @@
  *   ?scene=pool&method=swept&substeps=4&dt=0.008333333333333333&paused=1
  *    &balls=0:-0.635,0;1:0.635,0.01:0.3,-0.2;5:p3;7:e&tally=1,1,1,0,0&clock=1.25,150&phase=rolling
  *
- * `balls`: one item per ball, `id:x,y` at rest or `id:x,y:vx,vy` moving, `id:pN` potted in
- * pocket N, `id:e` escaped through a cushion. `tally` = shots, potted, racks, escapes, capped
+ * `balls`: one item per ball, `id:x,y` at rest or `id:x,y:vx,vy` moving, with `:pN` after it
+ * when it is in pocket N, or `:e` when it escaped through a cushion. `tally` = shots, potted, racks, escapes, capped
  * steps; `clock` = time (s), steps. The table geometry is the standard one (not in the link).
  * DOM-free.
  */
@@ -25,17 +25,20 @@ import { parseNumber } from '../params';
 
 /** Shortest decimal text that reads back as the same number ('+' is escaped for URLs). */
 export function num(n: number): string {
+  if (Object.is(n, -0)) return '-0'; // String(-0) is "0": keep the sign, to the bit
   return String(n).replace('+', '%2B');
 }
 
 const PHASES: readonly PoolPhase[] = ['aiming', 'rolling', 'ballInHand'];
 
 function ballItem(b: PoolBall): string {
-  if (b.escaped) return `${b.id}:e`;
-  if (b.pocketed) return `${b.id}:p${b.pocket ?? 0}`;
   const at = `${b.id}:${num(b.position.x)},${num(b.position.y)}`;
   const v = b.velocity;
-  return v.x === 0 && v.y === 0 ? at : `${at}:${num(v.x)},${num(v.y)}`;
+  const moving = v.x === 0 && v.y === 0 ? at : `${at}:${num(v.x)},${num(v.y)}`;
+  // A potted ball keeps where it dropped (the snapshot shows it), so a reload is the same.
+  if (b.escaped) return `${moving}:e`;
+  if (b.pocketed) return `${moving}:p${b.pocket ?? 0}`;
+  return moving;
 }
 
 /** The query parts (no '?') that hold `state`; `encodeTableUrl` adds the scene and options. */
@@ -96,35 +99,45 @@ export function decodeTable(
   const byId = new Map<number, PoolBall>();
   const items = link.balls.split(';');
   for (const item of items) {
-    const [idText, at, vel, ...rest] = item.split(':');
-    const id = parseNumber(idText ?? '', { min: 0, max: 15, integer: true });
+    const parts = item.split(':');
+    const id = parseNumber(parts[0] ?? '', { min: 0, max: 15, integer: true });
     const template = typeof id === 'number' ? base.balls.find((b) => b.id === id) : undefined;
-    if (typeof id !== 'number' || !template || rest.length > 0 || at === undefined) {
-      throw new RangeError(`balls: bad item "${item.slice(0, 40)}" (expected id:x,y[:vx,vy])`);
+    const tail = parts[parts.length - 1] ?? '';
+    const flag = /^(p\d+|e)$/.test(tail) ? tail : null;
+    const nums = parts.slice(1, flag ? -1 : undefined);
+    if (typeof id !== 'number' || !template || nums.length < 1 || nums.length > 2) {
+      throw new RangeError(
+        `balls: bad item "${item.slice(0, 40)}" (expected id:x,y[:vx,vy][:pN|:e])`,
+      );
     }
     if (byId.has(id)) throw new RangeError(`balls: ball ${id} is listed twice`);
+    const position = pairOf(nums[0] ?? '', `balls: ball ${id}`);
+    const velocity =
+      nums[1] === undefined ? { x: 0, y: 0 } : pairOf(nums[1], `balls: ball ${id} velocity`);
+    if (Math.hypot(velocity.x, velocity.y) > MAX_TABLE_SPEED) {
+      throw new RangeError(`balls: ball ${id} is faster than ${MAX_TABLE_SPEED} m/s`);
+    }
+    if (Math.abs(position.x) > 10 || Math.abs(position.y) > 10) {
+      throw new RangeError(
+        `balls: ball ${id} at (${position.x}, ${position.y}) is far off the table`,
+      );
+    }
     let ball: PoolBall;
-    if (at === 'e' && vel === undefined) {
-      ball = { ...template, pocketed: true, escaped: true, pocket: null, velocity: { x: 0, y: 0 } };
-    } else if (/^p\d+$/.test(at) && vel === undefined) {
-      const pocket = Number(at.slice(1));
+    if (flag === 'e') {
+      ball = { ...template, position, velocity, pocketed: true, escaped: true, pocket: null };
+    } else if (flag) {
+      const pocket = Number(flag.slice(1));
       if (pocket >= base.table.pockets.length) {
         throw new RangeError(
           `balls: ball ${id} is in pocket ${pocket}; the table has ${base.table.pockets.length}`,
         );
       }
-      ball = { ...template, pocketed: true, pocket, velocity: { x: 0, y: 0 } };
+      ball = { ...template, position, velocity, pocketed: true, pocket };
     } else {
-      const position = pairOf(at, `balls: ball ${id}`);
-      const velocity =
-        vel === undefined ? { x: 0, y: 0 } : pairOf(vel, `balls: ball ${id} velocity`);
       if (!insideArea(base.table, position)) {
         throw new RangeError(
           `balls: ball ${id} at (${position.x}, ${position.y}) is off the cloth`,
         );
-      }
-      if (Math.hypot(velocity.x, velocity.y) > MAX_TABLE_SPEED) {
-        throw new RangeError(`balls: ball ${id} is faster than ${MAX_TABLE_SPEED} m/s`);
       }
       ball = { ...template, position, velocity };
     }

@@ -205,12 +205,12 @@ export function createWorksheetController(
         { name: 'wall centre', value: fmtVec(o.wallCentre) },
         { name: 'normalVec n', value: o.normal ? fmtVec(o.normal, 3) : '—', tone: 'normal' },
         {
-          name: 'distance to the wall (segment)',
+          name: 'distance to segment',
           value: `${fmt(o.distance)} ${o.distance <= o.radius ? '≤' : '>'} r ${fmt(o.radius)}`,
           ...(colliding ? { tone: 'hit' as const } : {}),
         },
         {
-          name: 'n·(p − centre) (IsCollidingWith)',
+          name: 'n·(p − centre)',
           value: nd === null ? '—' : `${fmt(nd)} ${lineHit ? '≤' : '>'} r`,
           ...(lineHit ? { tone: 'hit' as const } : {}),
         },
@@ -221,6 +221,10 @@ export function createWorksheetController(
         },
       ];
     },
+    sideNote:
+      'IsCollidingWith tests n·(p − centre): the distance from the wall’s infinite line. The ' +
+      'physics tests the distance to the segment. Beside the wall they agree; past an end, ' +
+      'n·(p − centre) stays small while the ball misses the wall.',
     ariaLabel:
       'Worksheet scene: a ball and an angled wall. Drag the ball or the wall ends; press elsewhere and pull back to shoot.',
     help: [

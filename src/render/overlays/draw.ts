@@ -22,7 +22,22 @@ export type Draw = Readonly<{
   placed?: LabelBox[];
   /** When given, labels are queued here and drawn by flushLabels at the end, above everything. */
   deferred?: (() => void)[];
+  /**
+   * Names only, no numbers ("vi", not "vi (5.90, 1.11)"): for a small canvas (a phone, a
+   * projector's corner), where the numbers crowd the ball; the side panel lists them.
+   */
+  terse?: boolean;
 }>;
+
+/**
+ * A label's name without its numbers: "vi (5.90, 1.11)" → "vi", "normalVec n = (−0.95, 0.32)" →
+ * "normalVec n", "wallVec = b − a = (2.00, 6.00)" → "wallVec = b − a", "distance 1.86 > r 0.50"
+ * → "distance". A label that starts with a number is kept whole.
+ */
+export function terseLabel(text: string): string {
+  const cut = text.replace(/ (= )?\(?[-−]?\d.*$/u, '');
+  return cut.length > 0 ? cut : text;
+}
 
 /** The overlay palette (the shared theme plus two for the construction). */
 export const COLORS = {
@@ -126,7 +141,8 @@ export type LabelOptions = Readonly<{
 }>;
 
 /** Text at a world point, with a dark halo, moved off any label already placed this frame. */
-export function label(d: Draw, at: Pt, text: string, options: LabelOptions = {}): void {
+export function label(d: Draw, at: Pt, full: string, options: LabelOptions = {}): void {
+  const text = d.terse ? terseLabel(full) : full;
   const p = d.view.worldToScreen(at);
   const size = options.size ?? d.font;
   let spot = { x: p.x + (options.dx ?? 0), y: p.y + (options.dy ?? 0) };

@@ -8,6 +8,7 @@ import type { View } from '../canvas';
 import {
   COLORS,
   type Draw,
+  type LabelBox,
   type Pt,
   arrow,
   circle,
@@ -206,9 +207,34 @@ export function drawBounceInset(
 
 /** Draws one frame of the worksheet scene. */
 export function drawWorksheet(ctx: CanvasRenderingContext2D, f: WorksheetFrame): void {
-  const d: Draw = { ctx, view: f.view, font: f.font, placed: [], deferred: [] };
+  // Labels keep off the ball and the handles as well as off one another: "distance" used to sit
+  // on the ball and "vf" under it (issue 10, item 7).
+  const d: Draw = {
+    ctx,
+    view: f.view,
+    font: f.font,
+    placed: worksheetObstacles(f),
+    deferred: [],
+    terse: f.size.width < TERSE_BELOW_PX,
+  };
   drawWorksheetLayers(ctx, f, d);
   flushLabels(d); // labels last, above everything, none covering another
+}
+
+/** Canvases narrower than this show label names without their numbers (see `terseLabel`). */
+export const TERSE_BELOW_PX = 700;
+
+/** Screen boxes (CSS px) labels must not cover: the ball and the two wall handles. */
+export function worksheetObstacles(f: Pick<WorksheetFrame, 'view' | 'ball' | 'wall'>): LabelBox[] {
+  const box = (p: Pt, r: number): LabelBox => {
+    const s = f.view.worldToScreen(p);
+    return { x: s.x - r, y: s.y - r, w: 2 * r, h: 2 * r };
+  };
+  return [
+    box(f.ball.position, f.view.toScreenLength(f.ball.radius) + 4),
+    box(f.wall.a, 16),
+    box(f.wall.b, 16),
+  ];
 }
 
 function drawWorksheetLayers(ctx: CanvasRenderingContext2D, f: WorksheetFrame, d: Draw): void {
@@ -226,11 +252,12 @@ function drawWorksheetLayers(ctx: CanvasRenderingContext2D, f: WorksheetFrame, d
   ctx.strokeStyle = 'rgba(255, 255, 255, 0.45)';
   ctx.strokeRect(tl.x + 1, tl.y + 1, br.x - tl.x - 2, br.y - tl.y - 2);
   ctx.restore();
-  labelScreen(ctx, { x: br.x - 10, y: br.y - 14 }, 'edge: past here the ball goes back', {
-    size: Math.max(12, Math.round(f.font * 0.7)),
-    color: 'rgba(255, 255, 255, 0.7)',
-    align: 'right',
-  });
+  if (f.size.width >= 560)
+    labelScreen(ctx, { x: br.x - 10, y: br.y - 14 }, 'edge: past here the ball goes back', {
+      size: Math.max(12, Math.round(f.font * 0.7)),
+      color: 'rgba(255, 255, 255, 0.7)',
+      align: 'right',
+    });
 
   if (L.trails) trailsLayer(d, f.trails);
   if (L.capsule && f.capsule) capsuleLayer(d, [f.capsule]);

@@ -8,7 +8,7 @@ import {
   scale,
   sub,
 } from '../../physics';
-import { type WorksheetHooks, normalDistance, resolveHooks } from './hooks';
+import { type WorksheetHooks, normalDistance, resolveHooks, usesStudentStep } from './hooks';
 import { type WorksheetState, allWalls } from './state';
 
 export type WorksheetOverlay = Readonly<{
@@ -63,11 +63,12 @@ export function worksheetOverlay(state: WorksheetState, hooks?: WorksheetHooks):
 }
 
 /**
- * Indexes of the walls the ball touches or overlaps now: distance to the segment ≤ radius, or the
- * student's IsCollidingWith when given.
+ * Indexes of the walls the ball touches or overlaps now: distance to the segment ≤ radius, or —
+ * when the step runs the student's detection or response — the test that step uses
+ * (the student's IsCollidingWith, or the worksheet's).
  */
 export function collidingWalls(state: WorksheetState, hooks?: WorksheetHooks): readonly number[] {
-  const test = hooks?.isCollidingWith ? resolveHooks(hooks).isCollidingWith : null;
+  const test = usesStudentStep(hooks) ? resolveHooks(hooks).isCollidingWith : null;
   const c = { center: state.ball.position, radius: state.ball.radius };
   const out: number[] = [];
   allWalls(state).forEach((w, i) => {

@@ -49,13 +49,11 @@ describe('pool URL state', () => {
           const spec: WorksheetSpec = { ball, velocity: v, radius: r, wall: { a, b } };
           const parsed = parseWorksheetUrl(encodeWorksheetUrl(spec));
           expect(parsed.problems).toEqual([]);
-          expect(parsed.spec.ball).toEqual({ x: ball.x + 0, y: ball.y + 0 });
-          expect(parsed.spec.velocity).toEqual({ x: v.x + 0, y: v.y + 0 });
+          // To the bit, including the sign of zero (−0 is written "-0").
+          expect(parsed.spec.ball).toEqual(ball);
+          expect(parsed.spec.velocity).toEqual(v);
           expect(parsed.spec.radius).toBe(r);
-          expect(parsed.spec.wall).toEqual({
-            a: { x: a.x + 0, y: a.y + 0 },
-            b: { x: b.x + 0, y: b.y + 0 },
-          });
+          expect(parsed.spec.wall).toEqual({ a, b });
         },
       ),
       200,
