@@ -7,6 +7,9 @@ import { byId } from '../dom';
 import { installGlobalErrorHandler } from '../notice';
 import { parseWorksheetUrl } from '../poolUrl';
 import { startPoolPage } from '../pool/page';
+import { offerOffline } from '../offline';
+
+offerOffline();
 
 installGlobalErrorHandler();
 
