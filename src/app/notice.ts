@@ -24,18 +24,25 @@ function region(doc: Document): HTMLElement {
   el.className = 'notices';
   el.setAttribute('role', 'status');
   el.setAttribute('aria-live', 'polite');
+  // Never push the page down more than a few lines (issue 10, item 19): the region scrolls.
+  el.style.maxHeight = 'min(9.5em, 30vh)';
+  el.style.overflowY = 'auto';
   const host = doc.getElementById('notices') ?? doc.body;
   host.prepend(el);
   return el;
 }
 
+/** Longest notice text shown; longer ones are cut with an ellipsis (a 100 KB message would fill the screen). */
+export const MAX_NOTICE_CHARS = 400;
+
 /** Shows `message`; returns a function that removes it. */
 export function showNotice(
-  message: string,
+  raw: string,
   options: NoticeOptions = {},
   doc: Document = document,
 ): () => void {
   const kind = options.kind ?? 'info';
+  const message = raw.length > MAX_NOTICE_CHARS ? `${raw.slice(0, MAX_NOTICE_CHARS)}…` : raw;
   const box = region(doc);
   for (const child of Array.from(box.children)) {
     if (child instanceof HTMLElement && child.dataset.message === message) {
@@ -60,15 +67,6 @@ export function showNotice(
   box.append(item);
   if (options.timeoutMs !== undefined) setTimeout(remove, options.timeoutMs);
   return remove;
-}
-
-/** The texts of the notices on screen now (for tests and the automation hook). */
-export function currentNotices(doc: Document = document): string[] {
-  const box = doc.getElementById(REGION_ID);
-  if (!box) return [];
-  return Array.from(box.querySelectorAll<HTMLElement>('.notice')).map(
-    (n) => n.dataset.message ?? '',
-  );
 }
 
 function describeError(err: unknown): string {

@@ -17,7 +17,15 @@ export type NumberRule = Readonly<{
   integer?: boolean;
 }>;
 
-export type Vector = Readonly<{ x: number; y: number }>;
+import type { Vec2 } from '../physics';
+
+/** Longest parameter name or value quoted in a notice (a 100 KB name must not make a 100 KB notice). */
+const SHOWN = 40;
+
+/** `text` cut to `max` characters with an ellipsis. */
+export function shorten(text: string, max = SHOWN): string {
+  return text.length > max ? `${text.slice(0, max)}…` : text;
+}
 
 function formatNumber(n: number): string {
   return Number.isInteger(n) ? String(n) : String(Number(n.toPrecision(6)));
@@ -36,7 +44,7 @@ function describeRule(rule: NumberRule): string {
 
 function showValue(v: unknown): string {
   if (typeof v === 'object' && v !== null) {
-    if ('x' in v && 'y' in v) return `${(v as Vector).x},${(v as Vector).y}`;
+    if ('x' in v && 'y' in v) return `${(v as Vec2).x},${(v as Vec2).y}`;
     if (Array.isArray(v)) return v.join(',');
   }
   return String(v);
@@ -108,7 +116,7 @@ export class ParamReader {
   }
 
   /** A vector written "x,y", each part a finite number within the rule, or `fallback`. */
-  vector(name: string, fallback: Vector, rule: NumberRule = {}): Vector {
+  vector(name: string, fallback: Vec2, rule: NumberRule = {}): Vec2 {
     const text = this.raw(name);
     if (text === undefined) return fallback;
     const parts = text.split(',');
@@ -151,18 +159,35 @@ export class ParamReader {
     return out;
   }
 
-  /** Records a problem for each parameter present that no reader method asked for. */
+  /**
+   * Records one problem naming the parameters present that no reader method asked for: up to
+   * three names (each shortened), then "and N more" (issue 10, item 19: 500 unknown parameters
+   * made 500 notices).
+   */
   reportUnknown(): void {
-    for (const name of new Set(this.params.keys())) {
-      if (!this.read.has(name)) this.problems.push(`Ignored unknown parameter "${name}".`);
-    }
+    const unknown = [...new Set(this.params.keys())].filter((name) => !this.read.has(name));
+    if (unknown.length === 0) return;
+    const shown = unknown.slice(0, 3).map((n) => JSON.stringify(shorten(n, 24)));
+    const more = unknown.length - shown.length;
+    const list = more > 0 ? `${shown.join(', ')} and ${more} more` : shown.join(' and ');
+    this.problems.push(`Ignored unknown parameter${unknown.length > 1 ? 's' : ''} ${list}.`);
+  }
+
+  /**
+   * All problems as one notice text (or null when there are none): the first three, then how
+   * many more, so a broken link gives one short notice.
+   */
+  summary(): string | null {
+    if (this.problems.length === 0) return null;
+    const first = this.problems.slice(0, 3).join(' ');
+    const more = this.problems.length - 3;
+    return more > 0 ? `${first} (and ${more} more problems with this address)` : first;
   }
 
   /** Records a custom problem (for cross-field checks) and returns `fallback`. */
   reject<T>(name: string, text: string, why: string, fallback: T): T {
-    const shown = text.length > 40 ? `${text.slice(0, 40)}…` : text;
     this.problems.push(
-      `Ignored bad parameter ${name}=${JSON.stringify(shown)} (${why}); using ${showValue(fallback)}.`,
+      `Ignored bad parameter ${shorten(name, 24)}=${JSON.stringify(shorten(text))} (${why}); using ${shorten(showValue(fallback))}.`,
     );
     return fallback;
   }

@@ -99,3 +99,32 @@ describe('ParamReader', () => {
     expect(p.problems).toHaveLength(2);
   });
 });
+
+describe('ParamReader notices stay short (issue 10, item 19)', () => {
+  it('two unknown names are listed; more become "and N more"; long names are cut', () => {
+    const two = new ParamReader('?a=1&b=2');
+    two.reportUnknown();
+    expect(two.problems).toEqual(['Ignored unknown parameters "a" and "b".']);
+    const many = new ParamReader(`?${'n'.repeat(60)}=1&b&c&d&e`);
+    many.reportUnknown();
+    expect(many.problems).toEqual([
+      `Ignored unknown parameters "${'n'.repeat(24)}…", "b", "c" and 2 more.`,
+    ]);
+  });
+
+  it('summary() joins at most three problems and counts the rest', () => {
+    const p = new ParamReader('?w=x&h=y&r=z&s=q');
+    for (const name of ['w', 'h', 'r', 's']) p.number(name, 1);
+    expect(p.problems).toHaveLength(4);
+    expect(p.summary()).toMatch(
+      /^Ignored bad parameter w="x".*\(and 1 more problems with this address\)$/,
+    );
+    expect(new ParamReader('').summary()).toBeNull();
+  });
+
+  it('a huge bad value is quoted shortened', () => {
+    const p = new ParamReader(`?w=${'9'.repeat(5000)}x`);
+    p.number('w', 1);
+    expect(p.problems[0]!.length).toBeLessThan(160);
+  });
+});

@@ -1,543 +1,305 @@
 /**
- * pong.html: wiring only. The rules live in src/sim/pong, the drawing in src/render/pong and
- * src/render/overlays/pongDebug.ts, the sound in src/audio. This file connects the fixed-step
- * loop, the keyboard and pointers, the menu and win screens, the debugger (lil-gui), saved
- * settings, announcements and `window.ricochet`.
+ * pong.html: wiring only. The parts, each an object with a lifetime, are built in an order where
+ * nothing calls a part that does not exist yet: settings and the address, the session (the game,
+ * src/app/pong/session.ts), the screens, the sound, the announcer, the canvas; then the loop,
+ * whose callbacks use only those; then what needs the loop (the debug panel, the keys, the
+ * buttons, `window.ricochet`). Rules are in src/sim/pong, drawing in src/render/pong.
  */
-import GUI from 'lil-gui';
-import {
-  type AiState,
-  BUG_INFO,
-  BUG_NAMES,
-  type BugName,
-  DIFFICULTIES,
-  type Difficulty,
-  NO_BUGS,
-  type PaddleInput,
-  type PongBugs,
-  type PongEvent,
-  type PongState,
-  PONG_DT,
-  type Side,
-  type StepTrace,
-  bugDemo,
-  createAi,
-  createPongConfig,
-  createPongState,
-  describePongModel,
-  stepAi,
-  stepPong,
-  withBallSpeed,
-} from '../../sim/pong';
-import { createSoundBank, playCues, pongEventSound } from '../../audio';
-import { createCrispCanvas, fitView, type View } from '../../render/canvas';
-import { fmt, fmtVec } from '../../render/overlays/draw';
+import { type BugName, DIFFICULTIES, type Difficulty, NO_BUGS, PONG_DT } from '../../sim/pong';
+import { createCrispCanvas } from '../../render/canvas';
 import { drawPongDebug } from '../../render/overlays/pongDebug';
 import { drawPongFrame, interpolatePose } from '../../render/pong/pongRender';
-import { type HookPoint, hookForLoop, installRicochet } from '../automation';
+import { type PongView, pongView } from '../../render/pong/pongView';
+import { hookForLoop, installRicochet } from '../automation';
+import { byId, el } from '../dom';
 import { createKeyboard, keyBelongsToControl } from '../input';
 import { createLoop, pauseWhenHidden } from '../loop';
 import { installGlobalErrorHandler, showNotice } from '../notice';
-import { ParamReader } from '../params';
-import { prefersReducedMotion } from '../reducedMotion';
-import { loadSettings, saveSettings, settingsKey } from '../storage';
+import { watchReducedMotion } from '../reducedMotion';
+import { pageStorage, settingsKey } from '../storage';
+import { createAnnouncer, startSentence } from '../pong/announcer';
+import { createDebugPanel } from '../pong/debugPanel';
+import { attachPaddleDrags } from '../pong/drags';
+import { TARGETS, effectiveSettings, openPongSettings, readPongParams } from '../pong/pageConfig';
+import { createScreens, screenModel } from '../pong/screens';
+import { createPongSession, type Mode } from '../pong/session';
+import { pongSnapshot } from '../pong/snapshot';
+import { createSoundControls } from '../pong/soundControls';
 
 installGlobalErrorHandler();
 
-// ---------------------------------------------------------------------------------------------
-// Elements
-
-function el<T extends HTMLElement>(id: string): T {
-  const found = document.getElementById(id);
-  if (!found) throw new Error(`pong.html is missing #${id}`);
-  return found as T;
-}
-const canvas = el<HTMLCanvasElement>('canvas');
-const stage = el<HTMLDivElement>('stage');
-const menuEl = el<HTMLElement>('menu');
-const winEl = el<HTMLElement>('win');
-const pausedEl = el<HTMLElement>('paused');
-const sideEl = el<HTMLElement>('side');
-const numbersEl = el<HTMLElement>('numbers');
-const bugListEl = el<HTMLElement>('bug-list');
-const modelEl = el<HTMLElement>('model');
-const announceEl = el<HTMLElement>('announce');
-const soundStatusEl = el<HTMLElement>('sound-status');
-const btnPause = el<HTMLButtonElement>('btn-pause');
-const btnDebug = el<HTMLButtonElement>('btn-debug');
-const btnMute = el<HTMLButtonElement>('btn-mute');
-const btnMusic = el<HTMLButtonElement>('btn-music');
-const volumeEl = el<HTMLInputElement>('volume');
-const targetEl = el<HTMLSelectElement>('target');
-
-// ---------------------------------------------------------------------------------------------
-// Settings (versioned and validated; corrupt data → defaults with a notice) and URL parameters
-
-type Settings = {
-  muted: boolean;
-  volume: number;
-  music: boolean;
-  difficulty: Difficulty;
-  target: number;
-  debug: boolean;
-};
-const SETTINGS_VERSION = 1;
-const SETTINGS_KEY = settingsKey('pong');
-const DEFAULT_SETTINGS: Settings = {
-  muted: false,
-  volume: 0.8,
-  music: true,
-  difficulty: 'medium',
-  target: 11,
-  debug: false,
-};
-const TARGETS = [3, 5, 7, 11, 21];
-
-function validateSettings(raw: unknown): Settings | undefined {
-  if (typeof raw !== 'object' || raw === null) return undefined;
-  const r = raw as Record<string, unknown>;
-  if (
-    typeof r.muted !== 'boolean' ||
-    typeof r.music !== 'boolean' ||
-    typeof r.debug !== 'boolean'
-  ) {
-    return undefined;
+// Settings (saved choices) and the address (this visit only; never saved).
+const settings = openPongSettings(pageStorage());
+if (settings.notice) showNotice(settings.notice, { kind: 'warning' });
+const params = readPongParams(location.search, settings.value);
+if (params.notice) showNotice(params.notice, { kind: 'warning' });
+const visit = effectiveSettings(settings.value, params);
+let debugOpen = visit.debug;
+const save = (patch: Parameters<typeof settings.update>[0]): void => {
+  const before = settings.notice;
+  settings.update(patch);
+  if (settings.notice && settings.notice !== before) {
+    showNotice(settings.notice, { kind: 'warning' });
   }
-  if (typeof r.volume !== 'number' || !(r.volume >= 0 && r.volume <= 1)) return undefined;
-  if (!DIFFICULTIES.includes(r.difficulty as Difficulty)) return undefined;
-  if (typeof r.target !== 'number' || !TARGETS.includes(r.target)) return undefined;
-  return {
-    muted: r.muted,
-    volume: r.volume,
-    music: r.music,
-    difficulty: r.difficulty as Difficulty,
-    target: r.target,
-    debug: r.debug,
-  };
-}
-
-const loaded = loadSettings(SETTINGS_KEY, SETTINGS_VERSION, validateSettings, DEFAULT_SETTINGS);
-if (loaded.notice) showNotice(loaded.notice, { kind: 'warning' });
-const settings: Settings = { ...loaded.value };
-const save = (): void => {
-  const result = saveSettings(SETTINGS_KEY, SETTINGS_VERSION, settings);
-  if (result.notice) showNotice(result.notice, { kind: 'warning' });
 };
 
-const params = new ParamReader(location.search);
-const urlSeed = params.has('seed')
-  ? params.number('seed', 1, { min: 0, max: 2 ** 31, integer: true })
-  : null;
-settings.debug = params.boolean('debug', settings.debug);
-const urlTarget = params.number('target', settings.target, { min: 1, max: 99, integer: true });
-/** The score to play to this visit: the URL's, else the saved one (only menu choices are saved). */
-let matchTarget = urlTarget;
-settings.difficulty = params.oneOf('difficulty', DIFFICULTIES, settings.difficulty);
-params.reportUnknown();
-for (const problem of params.problems) showNotice(problem, { kind: 'warning' });
-
-// ---------------------------------------------------------------------------------------------
-// Sound: events → sounds; a sound that fails never stops the game, and the page says so
-
-const sound = createSoundBank({
-  muted: settings.muted,
-  volume: settings.volume,
-  music: settings.music,
-});
-let soundOffShown = false;
-function showSoundStatus(): void {
-  const status = sound.status;
-  soundStatusEl.dataset.status = status;
-  soundStatusEl.textContent =
-    status === 'off'
-      ? 'Sound is off'
-      : status === 'locked'
-        ? 'Sound starts after a click or key'
-        : status === 'loading'
-          ? 'Loading sound…'
-          : '';
-  soundStatusEl.title = sound.reason ?? '';
-  if (status === 'off' && !soundOffShown) {
-    soundOffShown = true;
-    const reason = sound.reason ?? 'sound off';
-    showNotice(
-      `${reason.charAt(0).toUpperCase()}${reason.slice(1)}. The game goes on without sound.`,
-      {
-        kind: 'warning',
-      },
-    );
-  }
-}
-sound.onStatus(showSoundStatus);
-showSoundStatus();
-
-function syncSoundButtons(): void {
-  btnMute.setAttribute('aria-pressed', String(sound.muted));
-  btnMute.firstChild!.textContent = sound.muted ? 'Unmute ' : 'Mute ';
-  btnMusic.setAttribute('aria-pressed', String(sound.musicOn));
-  volumeEl.value = String(sound.volume);
-}
-syncSoundButtons();
-function toggleMute(): void {
-  sound.setMuted(!sound.muted);
-  settings.muted = sound.muted;
-  save();
-  syncSoundButtons();
-  announce(sound.muted ? 'Sound muted' : 'Sound on');
-}
-btnMute.addEventListener('click', toggleMute);
-btnMusic.addEventListener('click', () => {
-  sound.setMusic(!sound.musicOn);
-  settings.music = sound.musicOn;
-  save();
-  syncSoundButtons();
-});
-volumeEl.addEventListener('input', () => {
-  sound.setVolume(Number(volumeEl.value));
-  settings.volume = sound.volume;
-  save();
+// Touch devices get touch hints, not key hints (issue 10, item 9).
+const touch = matchMedia('(pointer: coarse)').matches && !matchMedia('(pointer: fine)').matches;
+document.documentElement.dataset.input = touch ? 'touch' : 'keys';
+let reducedMotion = false;
+watchReducedMotion((reduce) => {
+  reducedMotion = reduce;
 });
 
-// ---------------------------------------------------------------------------------------------
-// The match
-
-/** demo: the menu's attract mode; watch: computer vs computer on screen (for a class). */
-type Mode = 'demo' | 'watch' | '1p' | '2p';
-type Screen = 'menu' | 'game';
-
-let mode: Mode = 'demo';
-let screen: Screen = 'menu';
-let bugs: PongBugs = { ...NO_BUGS };
-let seedCounter = urlSeed ?? Math.floor(Date.now() % 1_000_000);
-let game: PongState = createPongState({ seed: seedCounter, config: { targetScore: urlTarget } });
-let prev: PongState = game;
-let ai: { left: AiState | null; right: AiState | null } = {
-  left: createAi('left', 'medium', seedCounter + 1),
-  right: createAi('right', 'hard', seedCounter + 2),
-};
-let traces: StepTrace[] = [];
-let restartRequested = false;
-let demoWatch: string | null = null;
-const reducedMotion = prefersReducedMotion();
-const TRACE_KEEP = reducedMotion ? 6 : 30;
-
-/** Pointer drags: which paddle each pointer moves, and the target y (world). */
-const drags = new Map<number, { side: Side; y: number }>();
-
-function playerName(side: Side): string {
-  if (mode === '1p') return side === 'left' ? 'You' : 'The computer';
-  return side === 'left' ? 'Left' : 'Right';
-}
-
-function announce(text: string): void {
-  // Re-set the text so the same words are announced again.
-  announceEl.textContent = '';
-  requestAnimationFrame(() => {
-    announceEl.textContent = text;
-  });
-}
-
-function startGame(next: Mode, difficulty: Difficulty = settings.difficulty): void {
-  mode = next;
-  screen = next === 'demo' ? 'menu' : 'game';
-  seedCounter++;
-  game = createPongState({
-    seed: seedCounter,
-    config: { targetScore: next === 'demo' ? 11 : matchTarget, bugs },
-  });
-  prev = game;
-  traces = [];
-  demoWatch = null;
-  ai =
-    next === 'demo' || next === 'watch'
-      ? {
-          left: createAi('left', 'medium', seedCounter + 1),
-          right: createAi('right', 'hard', seedCounter + 2),
-        }
-      : next === '1p'
-        ? { left: null, right: createAi('right', difficulty, seedCounter + 1) }
-        : { left: null, right: null };
-  drags.clear();
-  if (loop.paused) loop.resume();
-  if (next !== 'demo') {
-    announce(
-      next === '1p'
-        ? `Game on against the ${difficulty} computer, first to ${matchTarget}. Move with W and S or the arrow keys.`
-        : next === 'watch'
-          ? `Computer against computer, first to ${matchTarget}.`
-          : `Two-player game, first to ${matchTarget}. Left: W and S. Right: arrow keys.`,
-    );
-    canvas.focus({ preventScroll: true });
-  }
-  syncScreens();
-  renderSide();
-}
-
-function toMenu(): void {
-  startGame('demo');
-  const first = document.getElementById('start-1p');
-  first?.focus();
-}
-
-// ---------------------------------------------------------------------------------------------
-// Input → one step of the rules
+const session = createPongSession({
+  seed: params.seed ?? Math.floor(Date.now() % 1_000_000),
+  target: visit.target,
+  difficulty: visit.difficulty,
+  traceKeep: 30,
+});
+const screens = createScreens();
+const announcer = createAnnouncer(byId('announce'));
+const sound = createSoundControls(settings.value, (choice) => save(choice));
+const canvas = byId<HTMLCanvasElement>('canvas');
+const crisp = createCrispCanvas(canvas, { container: byId('stage') });
+const view = (): PongView => pongView(session.game.config, crisp.size);
+let pauseNote: string | null = null;
+const frameListeners = new Set<(paused: boolean) => void>();
 
 const keyboard = createKeyboard(
   document,
   { preventDefault: ['ArrowUp', 'ArrowDown', 'Space'] },
   window,
 );
-
-function keyAxis(down: ReadonlySet<string>, up: string, dn: string): number {
-  return (down.has(up) ? 1 : 0) - (down.has(dn) ? 1 : 0);
-}
-
-function humanInput(side: Side, down: ReadonlySet<string>): PaddleInput {
-  for (const drag of drags.values()) if (drag.side === side) return { axis: 0, target: drag.y };
-  let axis: number;
-  if (mode === '1p') {
-    axis = Math.max(
-      -1,
-      Math.min(1, keyAxis(down, 'KeyW', 'KeyS') + keyAxis(down, 'ArrowUp', 'ArrowDown')),
-    );
-  } else {
-    axis = side === 'left' ? keyAxis(down, 'KeyW', 'KeyS') : keyAxis(down, 'ArrowUp', 'ArrowDown');
-  }
-  return { axis, target: null };
-}
-
-function handleEvents(events: readonly PongEvent[]): void {
-  if (mode !== 'demo') {
-    const field = { width: game.config.width, maxSpeed: game.config.maxSpeed };
-    playCues(
-      sound,
-      events.map((e) => pongEventSound(e, field)),
-    );
-  }
-  for (const e of events) {
-    if (mode === 'demo') continue;
-    if (e.type === 'score' && game.phase !== 'win') {
-      const who = playerName(e.side);
-      announce(
-        `${who} ${mode === '1p' ? (e.side === 'left' ? 'score' : 'scores') : 'scores'}. ${e.score[0]} – ${e.score[1]}.`,
-      );
-    } else if (e.type === 'win') {
-      const who = playerName(e.side);
-      announce(
-        `${who} ${mode === '1p' && e.side === 'left' ? 'win' : 'wins'} ${e.score[0]} – ${e.score[1]}! Press Enter to play again.`,
-      );
-    }
-  }
-}
-
-function update(dt: number): void {
-  const keys = keyboard.sample();
-  let left: PaddleInput;
-  let right: PaddleInput;
-  let nextAi = ai;
-  if (ai.left) {
-    const a = stepAi(ai.left, game, dt);
-    left = a.input;
-    nextAi = { ...nextAi, left: a.ai };
-  } else {
-    left = humanInput('left', keys.down);
-  }
-  if (ai.right) {
-    const a = stepAi(ai.right, game, dt);
-    right = a.input;
-    nextAi = { ...nextAi, right: a.ai };
-  } else {
-    right = humanInput('right', keys.down);
-  }
-  ai = nextAi;
-  const restart = game.phase === 'win' && (restartRequested || mode === 'demo');
-  restartRequested = false;
-  const out = stepPong(game, { left, right, restart }, dt);
-  prev = game;
-  game = out.state;
-  if (game.trace) {
-    traces.push(game.trace);
-    if (traces.length > TRACE_KEEP) traces.splice(0, traces.length - TRACE_KEEP);
-  }
-  if (out.events.some((e) => e.type === 'score' || e.type === 'serve')) traces = [];
-  if (restart) announce(`New game: first to ${game.config.targetScore}.`);
-  handleEvents(out.events);
-}
-
-// ---------------------------------------------------------------------------------------------
-// Drawing
-
-const crisp = createCrispCanvas(canvas, { container: stage });
-function currentView(): View {
-  const { width, height } = game.config;
-  const m = 0.35;
-  return fitView(
-    {
-      min: { x: -width / 2 - m, y: -height / 2 - m },
-      max: { x: width / 2 + m, y: height / 2 + m },
-    },
-    crisp.size,
-    { margin: 12, yUp: true },
-  );
-}
-
-function countdownText(): { center: string | null; sub: string | null } {
-  if (screen === 'menu') return { center: null, sub: null };
-  if (game.phase === 'countdown') {
-    const third = game.config.countdown / 3;
-    const n = Math.max(1, Math.ceil(game.countdown / Math.max(third, 1e-9)));
-    return {
-      center: String(Math.min(3, n)),
-      sub: `${playerName(game.server)} ${mode === '1p' && game.server === 'left' ? 'serve' : 'serves'}`,
-    };
-  }
-  return { center: null, sub: null };
-}
-
-let lastSide = 0;
-function render(alpha: number): void {
-  crisp.clear('#0a111c');
-  const view = currentView();
-  const pose = interpolatePose(prev, game, alpha);
-  const text = countdownText();
-  drawPongFrame(crisp.ctx, view, game, pose, {
-    centerText: text.center,
-    subText: text.sub,
-    hideBall: game.phase === 'win',
-    dimScores: settings.debug,
-  });
-  if (settings.debug) {
-    drawPongDebug(
-      {
-        ctx: crisp.ctx,
-        view,
-        font: Math.round(Math.max(15, Math.min(24, crisp.size.height / 36))),
-      },
-      { state: game, ball: pose.ball, paddles: pose.paddles, traces },
-    );
-    const now = performance.now();
-    if (now - lastSide > 100 || loop.paused) {
-      lastSide = now;
-      renderNumbers();
-    }
-  }
-  syncScreens();
-}
+const drags = attachPaddleDrags(canvas, {
+  screen: () => session.screen,
+  mode: () => session.mode,
+  toWorld: (p) => view().screenToWorld(p),
+  onPress: () => canvas.focus({ preventScroll: true }),
+});
 
 const loop = createLoop({
   dt: PONG_DT,
-  update,
-  render,
-  onPausedChange: () => syncScreens(),
+  update(dt) {
+    const keys = keyboard.sample();
+    const out = session.tick(
+      { down: keys.down, drags: drags.current(), stillDemo: reducedMotion },
+      dt,
+    );
+    if (session.mode !== 'demo') sound.play(out.events, session.game);
+    for (const text of out.announcements) announcer.say(text);
+  },
+  render(alpha) {
+    crisp.clear('#0a111c');
+    const v = view();
+    const { game, prev } = session;
+    const pose = interpolatePose(prev, game, alpha);
+    const counting = session.screen === 'game' && game.phase === 'countdown';
+    const third = game.config.countdown / 3;
+    drawPongFrame(crisp.ctx, v, game, pose, {
+      centerText: counting
+        ? String(Math.min(3, Math.max(1, Math.ceil(game.countdown / Math.max(third, 1e-9)))))
+        : null,
+      subText: counting
+        ? `${session.playerName(game.server)} ${session.mode === '1p' && game.server === 'left' ? 'serve' : 'serves'}`
+        : null,
+      hideBall: game.phase === 'win',
+      dimScores: debugOpen,
+    });
+    if (debugOpen) {
+      const font = Math.round(
+        Math.max(15, Math.min(24, Math.min(crisp.size.height, crisp.size.width) / 36)),
+      );
+      drawPongDebug(
+        { ctx: crisp.ctx, view: v, font },
+        { state: game, ball: pose.ball, paddles: pose.paddles, traces: session.traces },
+      );
+    }
+    for (const f of frameListeners) f(loop.paused);
+    syncScreens();
+  },
+  onPausedChange(paused) {
+    if (!paused) {
+      pauseNote = null;
+      // Resuming after a "Show me" demo brings the game under way back as it was.
+      if (session.endDemo()) syncDebug();
+    }
+    syncScreens();
+  },
 });
 
-// ---------------------------------------------------------------------------------------------
-// Screens (menu, win, pause) and the header buttons
-
 function syncScreens(): void {
-  const inGame = screen === 'game';
-  menuEl.hidden = inGame;
-  const won = inGame && game.phase === 'win';
-  winEl.hidden = !won;
-  if (won && game.winner) {
-    const title = el<HTMLElement>('win-title');
-    const text =
-      mode === '1p'
-        ? game.winner === 'left'
-          ? 'You win!'
-          : 'The computer wins'
-        : `${playerName(game.winner)} player wins!`;
-    if (title.textContent !== text) title.textContent = text;
-    const score = `${game.score[0]} – ${game.score[1]}`;
-    const scoreEl = el<HTMLElement>('win-score');
-    if (scoreEl.textContent !== score) scoreEl.textContent = score;
-  }
-  const paused = loop.paused && inGame && !won;
-  pausedEl.hidden = !paused;
-  if (paused) {
-    const why = el<HTMLElement>('paused-why');
-    const reason =
-      loop.pauseReason === 'hidden' || loop.pauseReason === 'blur'
-        ? 'Paused while the page was in the background. '
-        : loop.pauseReason === 'step'
-          ? 'Stepping one fixed step (1/120 s) at a time. '
-          : '';
-    const text = `${reason}P or Esc plays on; . steps.`;
-    if (why.textContent !== text) why.textContent = text;
-  }
-  btnPause.firstChild!.textContent = loop.paused ? 'Resume ' : 'Pause ';
-  btnPause.setAttribute('aria-pressed', String(loop.paused));
-  btnDebug.setAttribute('aria-pressed', String(settings.debug));
-  sideEl.hidden = !settings.debug;
+  screens.sync(
+    screenModel({
+      screen: session.screen,
+      mode: session.mode,
+      game: session.game,
+      playerName: session.playerName,
+      paused: loop.paused,
+      pauseReason: loop.pauseReason,
+      pauseNote,
+      debug: debugOpen,
+      touch,
+    }),
+  );
 }
 
+// The debugger panel (it needs the loop for stepping and slow motion).
+const panel = createDebugPanel(
+  {
+    guiHost: byId('gui'),
+    bugList: byId('bug-list'),
+    model: byId('model'),
+    numbers: byId('numbers'),
+  },
+  {
+    setBugs: (b) => {
+      session.setBugs(b);
+      syncDebug();
+    },
+    showDemo: (name: BugName) => {
+      const text = session.showDemo(name);
+      loop.pause('step');
+      syncDebug();
+      syncScreens();
+      announcer.say(text);
+    },
+    fastBall: () => session.fastBall(),
+    allOff: () => {
+      session.setBugs(NO_BUGS);
+      syncDebug();
+    },
+    step: () => loop.step(1),
+    setTimeScale: (v) => {
+      loop.timeScale = v;
+    },
+  },
+);
+function syncDebug(): void {
+  if (debugOpen) panel.sync(session.game, session.bugs, session.demo?.watch ?? null, loop.paused);
+}
+let lastNumbers = 0;
+frameListeners.add((paused) => {
+  const now = performance.now();
+  if (debugOpen && (now - lastNumbers > 100 || paused)) {
+    lastNumbers = now;
+    panel.numbers(session.game, session.bugs, paused);
+  }
+});
+
+// Starting, pausing, the debugger, the menu's choices.
+function start(mode: Mode, level: Difficulty = session.difficulty): void {
+  const text = session.start(mode, level);
+  drags.clear();
+  pauseNote = null;
+  if (loop.paused) loop.resume();
+  if (text !== null && mode !== 'demo') {
+    announcer.say(touch ? startSentence(mode, level, session.target, true) : text);
+    canvas.focus({ preventScroll: true });
+  }
+  syncScreens();
+  syncDebug();
+}
+function toMenu(): void {
+  start('demo');
+  byId('start-1p').focus();
+}
 function togglePause(): void {
-  if (screen !== 'game' || game.phase === 'win') return;
+  if (session.screen !== 'game' || session.game.phase === 'win') return;
   if (loop.paused) {
     loop.resume();
-    announce('Playing');
+    announcer.say('Playing');
   } else {
     loop.pause('user');
-    announce('Paused');
+    announcer.say('Paused');
   }
 }
-
 function toggleDebug(): void {
-  settings.debug = !settings.debug;
-  save();
+  debugOpen = !debugOpen;
+  save({ debug: debugOpen });
+  // Opening the debugger mid-rally pauses it, so no point is lost while the panel opens
+  // (issue 10, item 1: at projector widths the field used to vanish while the game ran on).
+  if (debugOpen && session.screen === 'game' && session.game.phase === 'play' && !loop.paused) {
+    loop.pause('user');
+    pauseNote = 'Paused while the debugger opened.';
+    announcer.say('Debugger open; paused. P plays on.');
+  }
   syncScreens();
-  renderSide();
+  syncDebug();
 }
-
-function chooseDifficulty(d: Difficulty): void {
-  settings.difficulty = d;
-  save();
+function chooseDifficulty(level: Difficulty): void {
+  session.setDifficulty(level);
+  save({ difficulty: level });
+  markDifficulty(level);
+}
+function markDifficulty(level: Difficulty): void {
   for (const b of document.querySelectorAll<HTMLButtonElement>('[data-difficulty]')) {
-    b.setAttribute('aria-pressed', String(b.dataset.difficulty === d));
+    b.setAttribute('aria-pressed', String(b.dataset.difficulty === level));
   }
 }
 for (const b of document.querySelectorAll<HTMLButtonElement>('[data-difficulty]')) {
-  b.addEventListener('click', () => chooseDifficulty(b.dataset.difficulty as Difficulty));
+  const level = b.dataset.difficulty as Difficulty;
+  if (DIFFICULTIES.includes(level)) b.addEventListener('click', () => chooseDifficulty(level));
 }
-chooseDifficulty(settings.difficulty);
-if (!TARGETS.includes(urlTarget)) {
-  const opt = document.createElement('option');
-  opt.value = String(urlTarget);
-  opt.textContent = String(urlTarget);
-  targetEl.append(opt);
+markDifficulty(session.difficulty); // shown, not saved: opening the page writes nothing
+
+const targetEl = byId<HTMLSelectElement>('target');
+if (!TARGETS.includes(session.target)) {
+  targetEl.append(
+    el('option', { text: String(session.target), attrs: { value: String(session.target) } }),
+  );
 }
-targetEl.value = String(urlTarget);
+targetEl.value = String(session.target);
 targetEl.addEventListener('change', () => {
   const n = Number(targetEl.value);
-  matchTarget = n;
-  if (TARGETS.includes(n)) {
-    settings.target = n;
-    save();
-  }
+  session.setTarget(n);
+  if (TARGETS.includes(n)) save({ target: n });
 });
 
-el('start-1p').addEventListener('click', () => startGame('1p'));
-el('start-2p').addEventListener('click', () => startGame('2p'));
-el('start-watch').addEventListener('click', () => startGame('watch'));
-el('again').addEventListener('click', () => {
-  restartRequested = true;
+byId('start-1p').addEventListener('click', () => start('1p'));
+byId('start-2p').addEventListener('click', () => start('2p'));
+byId('start-watch').addEventListener('click', () => start('watch'));
+byId('again').addEventListener('click', () => {
+  session.requestRestart();
   if (loop.paused) loop.resume();
   canvas.focus({ preventScroll: true });
 });
-el('to-menu').addEventListener('click', toMenu);
-el('paused-menu').addEventListener('click', toMenu);
-el('resume').addEventListener('click', () => {
+byId('to-menu').addEventListener('click', toMenu);
+byId('paused-menu').addEventListener('click', toMenu);
+byId('resume').addEventListener('click', () => {
   loop.resume();
   canvas.focus({ preventScroll: true });
 });
-el('step').addEventListener('click', () => loop.step(1));
-btnPause.addEventListener('click', togglePause);
-btnDebug.addEventListener('click', toggleDebug);
+byId('step').addEventListener('click', () => loop.step(1));
+byId('btn-pause').addEventListener('click', togglePause);
+byId('btn-debug').addEventListener('click', toggleDebug);
 
+// Projector mode: full screen and larger type; without the Fullscreen API, larger type only.
+const btnProjector = byId<HTMLButtonElement>('btn-projector');
+function setProjector(on: boolean): void {
+  document.documentElement.classList.toggle('projector', on);
+  btnProjector.setAttribute('aria-pressed', String(on));
+}
+btnProjector.addEventListener('click', () => {
+  const on = !document.documentElement.classList.contains('projector');
+  setProjector(on);
+  if (on && !document.fullscreenElement) {
+    document.documentElement.requestFullscreen?.().catch(() => {
+      // Refused (an iframe, a phone browser): the larger type still helps the back row.
+    });
+  } else if (!on && document.fullscreenElement) {
+    void document.exitFullscreen?.();
+  }
+});
+document.addEventListener('fullscreenchange', () => {
+  if (!document.fullscreenElement && document.documentElement.classList.contains('projector')) {
+    setProjector(false);
+  }
+});
+
+// Keys at the document: a focused control keeps the keys it uses (src/app/input.ts).
 document.addEventListener('keydown', (e) => {
-  const t = e.target as HTMLElement | null;
-  if (keyBelongsToControl(t, e.code)) return;
-  if (e.repeat) return;
+  if (e.repeat || keyBelongsToControl(e.target, e.code)) return;
   switch (e.code) {
     case 'KeyP':
     case 'Escape':
@@ -547,257 +309,64 @@ document.addEventListener('keydown', (e) => {
       toggleDebug();
       break;
     case 'KeyM':
-      toggleMute();
+      announcer.say(sound.toggleMute() ? 'Sound muted' : 'Sound on');
       break;
     case 'Period':
-      if (screen === 'game') loop.step(1);
+      if (session.screen === 'game') loop.step(1);
       break;
     case 'Enter':
     case 'Space':
-      if (screen === 'game' && game.phase === 'win' && t?.tagName !== 'BUTTON') {
+      if (session.screen === 'game' && session.game.phase === 'win') {
         e.preventDefault();
-        restartRequested = true;
+        session.requestRestart();
       }
       break;
   }
 });
-
-// Touch and mouse: drag on the field moves a paddle (in 2 players, the half you press on).
-canvas.addEventListener('pointerdown', (e) => {
-  if (screen !== 'game') return;
-  const rect = canvas.getBoundingClientRect();
-  const local = { x: e.clientX - rect.left, y: e.clientY - rect.top };
-  const side: Side = mode === '2p' && local.x > rect.width / 2 ? 'right' : 'left';
-  if (mode === '1p' && side !== 'left') return;
-  e.preventDefault();
-  try {
-    canvas.setPointerCapture(e.pointerId);
-  } catch {
-    // Synthetic pointers may not be capturable; dragging still works over the canvas.
-  }
-  drags.set(e.pointerId, { side, y: currentView().screenToWorld(local).y });
-  canvas.focus({ preventScroll: true });
+byId('btn-mute').addEventListener('click', () => {
+  // soundControls toggled it; keep the announcement in one place.
+  announcer.say(sound.bank.muted ? 'Sound muted' : 'Sound on');
 });
-canvas.addEventListener('pointermove', (e) => {
-  const drag = drags.get(e.pointerId);
-  if (!drag) return;
-  const rect = canvas.getBoundingClientRect();
-  drag.y = currentView().screenToWorld({ x: e.clientX - rect.left, y: e.clientY - rect.top }).y;
-});
-const endDrag = (e: PointerEvent): void => {
-  drags.delete(e.pointerId);
-};
-canvas.addEventListener('pointerup', endDrag);
-canvas.addEventListener('pointercancel', endDrag);
-canvas.addEventListener('lostpointercapture', endDrag);
-canvas.addEventListener('contextmenu', (e) => e.preventDefault());
 
-// ---------------------------------------------------------------------------------------------
-// The debugger: classic-bugs panel (lil-gui), live numbers, the model
-
-const gui = new GUI({ container: el('gui'), title: 'Classic bugs (worksheet Part 2, Q3)' });
-const bugModel: Record<BugName, boolean> = { ...NO_BUGS };
-function setBugs(next: PongBugs): void {
-  bugs = { ...next };
-  Object.assign(bugModel, bugs);
-  game = { ...game, config: createPongConfig({ ...game.config, bugs }) };
-  for (const c of gui.controllersRecursive()) c.updateDisplay();
-  renderSide();
-}
-for (const name of BUG_NAMES) {
-  gui
-    .add(bugModel, name)
-    .name(BUG_INFO[name].label)
-    .onChange(() => setBugs({ ...bugModel }));
-}
-const actions = {
-  showCheckBeforeMove: () => showDemo('checkBeforeMove'),
-  showNoApproachCheck: () => showDemo('noApproachCheck'),
-  showNoPositionCorrection: () => showDemo('noPositionCorrection'),
-  showDiscreteStep: () => showDemo('discreteStep'),
-  fastBall: () => {
-    game = withBallSpeed(game, 150);
-    prev = game;
-  },
-  allOff: () => {
-    demoWatch = null;
-    setBugs(NO_BUGS);
-  },
-  slowMotion: 1,
-  step: () => loop.step(1),
-};
-const show = gui.addFolder('Show me (loads a moment and pauses)');
-show.add(actions, 'showCheckBeforeMove').name('Check, then move');
-show.add(actions, 'showNoApproachCheck').name('No approach check');
-show.add(actions, 'showNoPositionCorrection').name('No position correction');
-show.add(actions, 'showDiscreteStep').name('Discrete step, fast ball');
-const tools = gui.addFolder('Tools');
-tools.add(actions, 'fastBall').name('Fast ball (150 units/s)');
-tools
-  .add(actions, 'slowMotion', { '1×': 1, '¼×': 0.25, '1/16×': 0.0625 })
-  .name('Speed')
-  .onChange((v: number) => {
-    loop.timeScale = v;
-  });
-tools.add(actions, 'step').name('Step one (.)');
-tools.add(actions, 'allOff').name('All bugs off');
-
-function showDemo(name: BugName): void {
-  const demo = bugDemo(name, game.config);
-  if (screen !== 'game' || mode !== '2p') {
-    mode = '2p';
-    screen = 'game';
-    ai = { left: null, right: null };
-  }
-  setBugs(demo.bugs);
-  game = demo.state;
-  prev = game;
-  traces = [];
-  demoWatch = demo.watch;
-  loop.pause('step');
-  syncScreens();
-  renderSide();
-  announce(`${BUG_INFO[name].label}: ${demo.watch}`);
-}
-
-function renderSide(): void {
-  if (!settings.debug) return;
-  bugListEl.replaceChildren(
-    ...BUG_NAMES.map((name) => {
-      const li = document.createElement('li');
-      li.className = bugs[name] ? 'on' : '';
-      const strong = document.createElement('strong');
-      strong.textContent = `${BUG_INFO[name].label}${bugs[name] ? ' (on)' : ''}: `;
-      li.append(strong, BUG_INFO[name].why);
-      return li;
-    }),
-  );
-  if (demoWatch) {
-    const p = document.createElement('p');
-    p.textContent = demoWatch;
-    bugListEl.append(p);
-  }
-  const model = describePongModel(game.config);
-  const section = (title: string, items: readonly string[]): HTMLElement[] => {
-    const h = document.createElement('strong');
-    h.textContent = title;
-    const ul = document.createElement('ul');
-    for (const item of items) {
-      const li = document.createElement('li');
-      li.textContent = item;
-      ul.append(li);
-    }
-    return [h, ul];
-  };
-  modelEl.replaceChildren(
-    ...section('Shapes', model.shapes),
-    ...section('Method', [model.method]),
-    ...section('Effects', model.effects),
-    ...section('Not modelled', model.notModelled),
-    ...section('Units', [model.units]),
-  );
-  renderNumbers();
-}
-
-function renderNumbers(): void {
-  const b = game.ball;
-  const c = game.lastContact;
-  const speed = Math.hypot(b.velocity.x, b.velocity.y);
-  const stepLength = speed * PONG_DT;
-  const gap = game.config.paddleWidth + 2 * b.radius;
-  const rows: [string, string][] = [
-    [
-      'method',
-      `${game.trace?.method ?? (Object.values(bugs).some(Boolean) ? 'discrete' : 'swept')}, ${game.phase}${loop.paused ? ' (paused)' : ''}`,
-    ],
-    ['ball p', fmtVec(b.position)],
-    ['ball v', fmtVec(b.velocity)],
-    ['|v|', `${fmt(speed)} (cap ${fmt(game.config.maxSpeed, 0)})`],
-    ['step |v|·dt', `${fmt(stepLength, 3)} vs w + 2r ${fmt(gap)}`],
-    ['last hit', c ? `${c.kind} ${c.target}${c.face ? ` (${c.face})` : ''}` : '—'],
-    ['contact', c ? fmtVec(c.point) : '—'],
-    ['normal n', c ? fmtVec(c.normal) : '—'],
-    ['speed in', c ? `−v·n = ${fmt(c.speed)}` : '—'],
-    ['v before', c ? fmtVec(c.velocityBefore) : '—'],
-    ['v after', c ? fmtVec(c.velocityAfter) : '—'],
-    ['rally', `${game.rally} hits · ${game.trace?.contacts.length ?? 0} contacts this step`],
-  ];
-  const frag = document.createDocumentFragment();
-  for (const [k, v] of rows) {
-    const dt = document.createElement('dt');
-    dt.textContent = k;
-    const dd = document.createElement('dd');
-    dd.textContent = v;
-    frag.append(dt, dd);
-  }
-  numbersEl.replaceChildren(frag);
-}
-
-// ---------------------------------------------------------------------------------------------
-// window.ricochet and start-up
-
-function pageToWorld(p: HookPoint): HookPoint {
-  const rect = canvas.getBoundingClientRect();
-  return currentView().screenToWorld({ x: p.x - rect.left, y: p.y - rect.top });
-}
-function worldToPage(p: HookPoint): HookPoint {
-  const rect = canvas.getBoundingClientRect();
-  const s = currentView().worldToScreen(p);
-  return { x: s.x + rect.left, y: s.y + rect.top };
-}
-
-function snapshot(): unknown {
-  return {
-    scene: 'pong',
-    mode,
-    phase: screen === 'menu' ? 'menu' : game.phase,
-    paused: loop.paused,
-    ball: game.ball,
-    paddles: game.paddles,
-    score: game.score,
-    server: game.server,
-    winner: game.winner,
-    countdown: game.countdown,
-    rally: game.rally,
-    hits: game.hits,
-    time: game.time,
-    steps: game.steps,
-    targetScore: game.config.targetScore,
-    field: { width: game.config.width, height: game.config.height },
-    bugs,
-    lastContact: game.lastContact,
-  };
-}
-
+// window.ricochet (docs/architecture.md): state, stepping and page↔world points for tests.
 installRicochet(
   hookForLoop(loop, {
     scene: 'pong',
-    state: snapshot,
-    worldToScreen: worldToPage,
-    screenToWorld: pageToWorld,
-    settingsKey: SETTINGS_KEY,
+    state: () => pongSnapshot(session, loop.paused),
+    worldToScreen: (p) => {
+      const r = canvas.getBoundingClientRect();
+      const s = view().worldToScreen(p);
+      return { x: s.x + r.left, y: s.y + r.top };
+    },
+    screenToWorld: (p) => {
+      const r = canvas.getBoundingClientRect();
+      return view().screenToWorld({ x: p.x - r.left, y: p.y - r.top });
+    },
+    settingsKey: settingsKey('pong'),
     extra: {
       /** Starts a game: `start('1p', 'hard')` or `start('2p')`. */
-      start: (m: '1p' | '2p' | 'watch' = '1p', d: Difficulty = settings.difficulty) => {
+      start: (m: '1p' | '2p' | 'watch' = '1p', d: Difficulty = session.difficulty) => {
         if (m !== '1p' && m !== '2p' && m !== 'watch')
           throw new RangeError(`start(mode): '1p', '2p' or 'watch' (got ${String(m)})`);
         if (!DIFFICULTIES.includes(d))
           throw new RangeError(`start(mode, difficulty): one of ${DIFFICULTIES.join(', ')}`);
-        startGame(m, d);
+        start(m, d);
       },
       menu: () => toMenu(),
       /** The sound bank's status (kept out of state(), which must not change while paused). */
       sound: () => ({
-        status: sound.status,
-        reason: sound.reason ?? null,
-        muted: sound.muted,
-        volume: sound.volume,
-        music: sound.musicOn,
+        status: sound.bank.status,
+        reason: sound.bank.reason ?? null,
+        muted: sound.bank.muted,
+        volume: sound.bank.volume,
+        music: sound.bank.musicOn,
       }),
+      /** Whether the field is turned a quarter turn (a tall screen). */
+      view: () => ({ rotated: view().rotated, scale: view().scale }),
     },
   }),
 );
 
+start('demo');
 pauseWhenHidden(loop, document);
-startGame('demo');
 loop.start();

@@ -77,46 +77,67 @@ export function drawPongFrame(
   ctx.fillStyle = PONG_COLORS.field;
   ctx.fillRect(field.x, field.y, field.w, field.h);
 
+  // Everything below is placed through the view, so a turned view (pongView.ts) works too.
+  const line = (a: Vec2, b: Vec2): void => {
+    const p = view.worldToScreen(a);
+    const q = view.worldToScreen(b);
+    ctx.moveTo(p.x, p.y);
+    ctx.lineTo(q.x, q.y);
+  };
+  const short = Math.min(field.w, field.h);
+  const turned = (() => {
+    const a = view.worldToScreen({ x: 0, y: 0 });
+    const b = view.worldToScreen({ x: 0, y: 1 });
+    return Math.abs(b.x - a.x) > Math.abs(b.y - a.y);
+  })();
+
   // Goal lines (faint) and the dashed centre line.
   ctx.strokeStyle = PONG_COLORS.fieldLine;
   ctx.lineWidth = 2;
   ctx.setLineDash([]);
   ctx.beginPath();
-  ctx.moveTo(field.x, field.y);
-  ctx.lineTo(field.x, field.y + field.h);
-  ctx.moveTo(field.x + field.w, field.y);
-  ctx.lineTo(field.x + field.w, field.y + field.h);
+  line({ x: -width / 2, y: -height / 2 }, { x: -width / 2, y: height / 2 });
+  line({ x: width / 2, y: -height / 2 }, { x: width / 2, y: height / 2 });
   ctx.stroke();
-  const dash = Math.max(8, field.h / 30);
+  const dash = Math.max(8, view.toScreenLength(height) / 30);
   ctx.setLineDash([dash, dash]);
   ctx.lineWidth = Math.max(3, view.toScreenLength(0.08));
   ctx.beginPath();
-  ctx.moveTo(field.x + field.w / 2, field.y);
-  ctx.lineTo(field.x + field.w / 2, field.y + field.h);
+  line({ x: 0, y: -height / 2 }, { x: 0, y: height / 2 });
   ctx.stroke();
   ctx.setLineDash([]);
 
-  // Scores: big, in each player's colour, readable from the back of a room.
-  const scoreSize = Math.round(Math.max(40, Math.min(140, field.h * 0.2)));
-  const scoreY = field.y + scoreSize * 0.62 + 8;
+  // Scores: big, in each player's colour, readable from the back of a room; inside the field by
+  // the top wall (turned: by the left edge of the screen).
+  const scoreSize = Math.round(Math.max(40, Math.min(140, short * 0.2)));
+  const inset = scoreSize * 0.62 + 8;
   ctx.globalAlpha = options.dimScores ? 0.3 : 1;
-  labelScreen(ctx, { x: field.x + field.w * 0.3, y: scoreY }, String(state.score[0]), {
+  const scoreAt = (x: number): Vec2 => {
+    const p = view.worldToScreen({ x, y: height / 2 });
+    return turned ? { x: p.x + inset, y: p.y } : { x: p.x, y: p.y + inset };
+  };
+  labelScreen(ctx, scoreAt(-width * 0.2), String(state.score[0]), {
     size: scoreSize,
     align: 'center',
     color: PONG_COLORS.left,
   });
-  labelScreen(ctx, { x: field.x + field.w * 0.7, y: scoreY }, String(state.score[1]), {
+  labelScreen(ctx, scoreAt(width * 0.2), String(state.score[1]), {
     size: scoreSize,
     align: 'center',
     color: PONG_COLORS.right,
   });
   ctx.globalAlpha = 1;
 
-  // Walls: thick bright bars along the top and bottom boundaries.
-  const wallPx = Math.max(4, view.toScreenLength(0.1));
+  // Walls: thick bright bars along the top and bottom boundaries, outside the field.
+  const wall = view.toWorldLength(Math.max(4, view.toScreenLength(0.1)));
   ctx.fillStyle = PONG_COLORS.wall;
-  ctx.fillRect(field.x, field.y - wallPx, field.w, wallPx);
-  ctx.fillRect(field.x, field.y + field.h, field.w, wallPx);
+  for (const [y0, y1] of [
+    [height / 2, height / 2 + wall],
+    [-height / 2 - wall, -height / 2],
+  ] as const) {
+    const r = rectOf(view, { min: { x: -width / 2, y: y0 }, max: { x: width / 2, y: y1 } });
+    ctx.fillRect(r.x, r.y, r.w, r.h);
+  }
 
   // Paddles.
   const colours = [PONG_COLORS.left, PONG_COLORS.right];
@@ -138,7 +159,7 @@ export function drawPongFrame(
   }
 
   if (options.centerText !== null) {
-    const size = Math.round(Math.max(48, Math.min(180, field.h * 0.28)));
+    const size = Math.round(Math.max(48, Math.min(180, short * 0.28)));
     labelScreen(ctx, { x: field.x + field.w / 2, y: field.y + field.h / 2 }, options.centerText, {
       size,
       align: 'center',
@@ -146,10 +167,10 @@ export function drawPongFrame(
     });
   }
   if (options.subText !== null) {
-    const size = Math.round(Math.max(20, Math.min(44, field.h * 0.065)));
+    const size = Math.round(Math.max(20, Math.min(44, short * 0.065)));
     labelScreen(
       ctx,
-      { x: field.x + field.w / 2, y: field.y + field.h / 2 + field.h * 0.2 },
+      { x: field.x + field.w / 2, y: field.y + field.h / 2 + short * 0.2 },
       options.subText,
       { size, align: 'center', color: PONG_COLORS.muted },
     );
