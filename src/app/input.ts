@@ -68,6 +68,7 @@ const RANGE_KEYS = new Set([
   'PageDown',
 ]);
 const PRESS_KEYS = new Set(['Space', 'Enter', 'NumpadEnter']);
+const CAPTURE = { capture: true } as const;
 
 /**
  * True when the focused element `target` uses the key `code` itself, so the game must leave it
@@ -133,7 +134,8 @@ export function createKeyboard(
   const onUp = (e: Event): void => {
     const ev = e as KeyEventLike;
     if (!ev.code) return;
-    if (prevent.has(ev.code)) ev.preventDefault();
+    // A button presses on Space's keyup: preventing that default swallowed the press.
+    if (prevent.has(ev.code) && !keyBelongsToControl(ev.target, ev.code)) ev.preventDefault();
     if (!down.delete(ev.code)) return;
     released.add(ev.code);
   };
@@ -142,8 +144,11 @@ export function createKeyboard(
     down.clear();
   };
 
-  target.addEventListener('keydown', onDown);
-  target.addEventListener('keyup', onUp);
+  // Capture phase: lil-gui stops every key event inside its controllers from bubbling (so a
+  // bubbling listener never heard W after a checkbox click); capturing at the document sees them
+  // first, and keyBelongsToControl still leaves a control the keys it uses.
+  target.addEventListener('keydown', onDown, CAPTURE);
+  target.addEventListener('keyup', onUp, CAPTURE);
   blurTarget?.addEventListener('blur', releaseAll);
 
   return {
@@ -159,8 +164,8 @@ export function createKeyboard(
     },
     releaseAll,
     dispose() {
-      target.removeEventListener('keydown', onDown);
-      target.removeEventListener('keyup', onUp);
+      target.removeEventListener('keydown', onDown, CAPTURE);
+      target.removeEventListener('keyup', onUp, CAPTURE);
       blurTarget?.removeEventListener('blur', releaseAll);
     },
   };

@@ -37,10 +37,13 @@ describe('keys at the document, form controls excepted', () => {
     const doc = new EventTarget();
     const kb = createKeyboard(doc, { preventDefault: ['Space', 'Enter'] });
     const space = keyFrom('keydown', 'Space', BUTTON);
+    const spaceUp = keyFrom('keyup', 'Space', BUTTON); // a button presses on Space's keyup
     const enter = keyFrom('keydown', 'Enter', { tagName: 'DIV', getAttribute: () => 'button' });
     doc.dispatchEvent(space);
     doc.dispatchEvent(enter);
+    doc.dispatchEvent(spaceUp);
     expect(space.defaultPrevented).toBe(false);
+    expect(spaceUp.defaultPrevented).toBe(false);
     expect(enter.defaultPrevented).toBe(false);
     expect(kb.sample().pressed.size).toBe(0);
     // The same Space away from any control is the game's, and its scrolling is prevented.

@@ -4,7 +4,16 @@
  * sounds load (every audio request answered 200, no console errors). Mute survives a reload.
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { type Browser, type Page, launchBrowser, openPage, pageUrl, waitForHook } from './harness';
+import {
+  type Browser,
+  type Page,
+  frames,
+  launchBrowser,
+  openPage,
+  pageUrl,
+  waitForHook,
+} from './harness';
+import { POOL_SOUNDS, PONG_SOUNDS, SOUND_FORMAT } from '../../src/audio/soundBank';
 
 type Snap = {
   mode: string;
@@ -57,7 +66,7 @@ describe('pong.html', () => {
       expect(await page.evaluate(() => window.ricochet!.paused)).toBe(true);
       await expect.poll(() => page.locator('#paused').isVisible()).toBe(true);
       const frozen = (await snap(page)).steps;
-      await page.waitForTimeout(300);
+      await frames(page, 20); // 20 rendered frames: a running loop would have stepped
       expect((await snap(page)).steps).toBe(frozen);
       await page.evaluate(() => window.ricochet!.step(1));
       expect((await snap(page)).steps).toBe(frozen + 1);
@@ -108,15 +117,18 @@ describe('pong.html', () => {
       await page.keyboard.press('KeyP');
       expect(await page.evaluate(() => window.ricochet!.paused)).toBe(false);
       const t0 = (await snap(page)).steps;
-      await page.waitForTimeout(300);
-      expect((await snap(page)).steps).toBeGreaterThan(t0);
+      // Poll for the condition (issue 9, item 6: this waited a fixed 300 ms).
+      await expect
+        .poll(async () => (await snap(page)).steps, { timeout: 10_000 })
+        .toBeGreaterThan(t0);
 
-      // Sounds: every WAV the bank asked for came back 200, and the bank is not off.
-      await expect.poll(() => audio.length, { timeout: 10_000 }).toBeGreaterThanOrEqual(5);
-      const names = audio.map((r) => r.url.split('/').pop());
-      for (const wav of ['paddle.wav', 'wall.wav', 'score.wav', 'win.wav', 'music.wav']) {
-        expect(names).toContain(wav);
-      }
+      // Sounds: Pong's own effects (and no pool sounds) came back 200, and the bank is not off.
+      await expect
+        .poll(() => audio.length, { timeout: 10_000 })
+        .toBeGreaterThanOrEqual(PONG_SOUNDS.length);
+      const names = audio.map((r) => r.url.split('/').pop()?.split('?')[0]);
+      for (const n of PONG_SOUNDS) expect(names).toContain(`${n}.${SOUND_FORMAT}`);
+      for (const n of POOL_SOUNDS) expect(names).not.toContain(`${n}.${SOUND_FORMAT}`);
       expect(audio.filter((r) => r.status !== 200 && r.status !== 206)).toEqual([]);
       await expect
         .poll(async () => (await soundOf(page)).status, { timeout: 10_000 })

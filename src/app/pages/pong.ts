@@ -65,6 +65,7 @@ const crisp = createCrispCanvas(canvas, { container: byId('stage') });
 const view = (): PongView => pongView(session.game.config, crisp.size);
 let pauseNote: string | null = null;
 const frameListeners = new Set<(paused: boolean) => void>();
+let hideBehind: (() => void) | null = null;
 
 const keyboard = createKeyboard(
   document,
@@ -117,6 +118,14 @@ const loop = createLoop({
     }
     for (const f of frameListeners) f(loop.paused);
     syncScreens();
+  },
+  onBehind(behind) {
+    // The loop caps the steps per frame; say so rather than let the game crawl unexplained.
+    if (behind) hideBehind ??= showNotice("Can't keep up: running slower.", { kind: 'warning' });
+    else {
+      hideBehind?.();
+      hideBehind = null;
+    }
   },
   onPausedChange(paused) {
     if (!paused) {
@@ -298,31 +307,36 @@ document.addEventListener('fullscreenchange', () => {
 });
 
 // Keys at the document: a focused control keeps the keys it uses (src/app/input.ts).
-document.addEventListener('keydown', (e) => {
-  if (e.repeat || keyBelongsToControl(e.target, e.code)) return;
-  switch (e.code) {
-    case 'KeyP':
-    case 'Escape':
-      togglePause();
-      break;
-    case 'KeyD':
-      toggleDebug();
-      break;
-    case 'KeyM':
-      announcer.say(sound.toggleMute() ? 'Sound muted' : 'Sound on');
-      break;
-    case 'Period':
-      if (session.screen === 'game') loop.step(1);
-      break;
-    case 'Enter':
-    case 'Space':
-      if (session.screen === 'game' && session.game.phase === 'win') {
-        e.preventDefault();
-        session.requestRestart();
-      }
-      break;
-  }
-});
+// Capture phase, as createKeyboard does: lil-gui stops key events from bubbling out of its panel.
+document.addEventListener(
+  'keydown',
+  (e) => {
+    if (e.repeat || keyBelongsToControl(e.target, e.code)) return;
+    switch (e.code) {
+      case 'KeyP':
+      case 'Escape':
+        togglePause();
+        break;
+      case 'KeyD':
+        toggleDebug();
+        break;
+      case 'KeyM':
+        announcer.say(sound.toggleMute() ? 'Sound muted' : 'Sound on');
+        break;
+      case 'Period':
+        if (session.screen === 'game') loop.step(1);
+        break;
+      case 'Enter':
+      case 'Space':
+        if (session.screen === 'game' && session.game.phase === 'win') {
+          e.preventDefault();
+          session.requestRestart();
+        }
+        break;
+    }
+  },
+  true,
+);
 byId('btn-mute').addEventListener('click', () => {
   // soundControls toggled it; keep the announcement in one place.
   announcer.say(sound.bank.muted ? 'Sound muted' : 'Sound on');

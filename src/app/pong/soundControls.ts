@@ -3,7 +3,13 @@
  * volume controls, the status line and the one-time "sound is off" notice. A sound that fails
  * never stops the game; the page says so.
  */
-import { type SoundBank, createSoundBank, playCues, pongEventSound } from '../../audio';
+import {
+  PONG_SOUNDS,
+  type SoundBank,
+  createSoundBank,
+  playCues,
+  pongEventSound,
+} from '../../audio';
 import type { PongEvent, PongState } from '../../sim/pong';
 import { byId } from '../dom';
 import { showNotice } from '../notice';
@@ -26,7 +32,7 @@ export function createSoundControls(
   const btnMute = byId<HTMLButtonElement>('btn-mute', doc);
   const btnMusic = byId<HTMLButtonElement>('btn-music', doc);
   const volumeEl = byId<HTMLInputElement>('volume', doc);
-  const bank = createSoundBank(initial);
+  const bank = createSoundBank(initial, { sounds: PONG_SOUNDS }); // only Pong's effects load
 
   let offShown = false;
   const showStatus = (): void => {

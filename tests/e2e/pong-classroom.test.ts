@@ -1,0 +1,354 @@
+/**
+ * pong.html as a class uses it (issue 10): a projector at 1024×768 with the debugger, keys after
+ * panel clicks, "Show me" inside a 1-player game, phones upright and on their side, tab order,
+ * contrast, reduced motion. Each check failed on main before this work (the item is named).
+ */
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import {
+  type Browser,
+  type Page,
+  frames,
+  launchBrowser,
+  openPage,
+  pageUrl,
+  waitForHook,
+} from './harness';
+
+type Snap = {
+  mode: string;
+  phase: string;
+  paused: boolean;
+  score: [number, number];
+  steps: number;
+  bugs: Record<string, boolean>;
+  demo: string | null;
+  paddles: [{ min: { y: number }; max: { y: number } }, unknown];
+};
+const snap = (page: Page): Promise<Snap> => page.evaluate(() => window.ricochet!.state() as never);
+const url = (q = ''): string => pageUrl(inject('baseUrl'), `pong.html${q}`);
+
+/** Steps (paused) until the rally is in play, then resumes. */
+async function untilPlay(page: Page): Promise<void> {
+  await page.evaluate(() => {
+    const r = window.ricochet!;
+    for (let i = 0; i < 400 && (r.state() as Snap).phase !== 'play'; i++) r.step(1);
+    r.resume();
+  });
+}
+
+function rect(page: Page, selector: string) {
+  return page.locator(selector).evaluate((e) => {
+    const r = e.getBoundingClientRect();
+    return { top: r.top, bottom: r.bottom, left: r.left, right: r.right, h: r.height, w: r.width };
+  });
+}
+
+/** The field as drawn: its goal-to-goal and wall-to-wall extent in page pixels. */
+async function fieldBox(page: Page) {
+  return page.evaluate(() => {
+    const r = window.ricochet!;
+    const s = r.state() as { field: { width: number; height: number } };
+    const a = r.worldToScreen({ x: -s.field.width / 2, y: -s.field.height / 2 });
+    const b = r.worldToScreen({ x: s.field.width / 2, y: s.field.height / 2 });
+    return {
+      top: Math.min(a.y, b.y),
+      bottom: Math.max(a.y, b.y),
+      left: Math.min(a.x, b.x),
+      right: Math.max(a.x, b.x),
+    };
+  });
+}
+
+function luminance(rgb: string): number {
+  const [r, g, b] = (rgb.match(/\d+(\.\d+)?/g) ?? []).slice(0, 3).map((v) => {
+    const c = Number(v) / 255;
+    return c <= 0.03928 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4;
+  }) as [number, number, number];
+  return 0.2126 * r + 0.7152 * g + 0.0722 * b;
+}
+const contrast = (a: string, b: string): number => {
+  const [hi, lo] = [luminance(a), luminance(b)].sort((x, y) => y - x) as [number, number];
+  return (hi + 0.05) / (lo + 0.05);
+};
+
+let browser: Browser;
+beforeAll(async () => {
+  browser = await launchBrowser();
+});
+afterAll(async () => {
+  await browser?.close();
+});
+
+describe('pong.html in a classroom', () => {
+  it('item 1: at 1024×768, D mid-rally keeps the field in view, pauses, and the debugger scrolls on its own', async () => {
+    const opened = await openPage(browser, url(), { viewport: { width: 1024, height: 768 } });
+    const { page } = opened;
+    try {
+      await waitForHook(page);
+      await page.click('#start-1p');
+      await untilPlay(page);
+      await page.keyboard.press('KeyD');
+      await expect.poll(() => page.locator('#side').isVisible()).toBe(true);
+      // The game does not run on unseen: opening the debugger paused it, and says so.
+      expect((await snap(page)).paused).toBe(true);
+      await expect.poll(() => page.locator('#paused-why').textContent()).toMatch(/debugger/);
+      const steps = (await snap(page)).steps;
+      await frames(page, 10);
+      expect((await snap(page)).steps).toBe(steps);
+      // The field: inside the viewport, at least half the stage's height or width.
+      const stage = await rect(page, '#stage');
+      const field = await fieldBox(page);
+      expect(field.top).toBeGreaterThanOrEqual(stage.top - 1);
+      expect(field.bottom).toBeLessThanOrEqual(Math.min(stage.bottom, 768) + 1);
+      expect(
+        Math.max((field.bottom - field.top) / stage.h, (field.right - field.left) / stage.w),
+      ).toBeGreaterThan(0.5);
+      // The page itself does not scroll; the debugger scrolls inside its own panel.
+      expect(
+        await page.evaluate(() => document.scrollingElement!.scrollHeight),
+      ).toBeLessThanOrEqual(768);
+      const side = await page.locator('#side').evaluate((e) => ({
+        overflow: getComputedStyle(e).overflowY,
+        scrolls: e.scrollHeight > e.clientHeight,
+        bottom: e.getBoundingClientRect().bottom,
+      }));
+      expect(side.overflow).toBe('auto');
+      expect(side.scrolls).toBe(true);
+      expect(side.bottom).toBeLessThanOrEqual(768 + 1);
+      // Projector mode: larger type (full screen when the browser allows it).
+      const before = await page.evaluate(() => getComputedStyle(document.documentElement).fontSize);
+      await page.click('#btn-projector');
+      await expect
+        .poll(() => page.evaluate(() => document.documentElement.classList.contains('projector')))
+        .toBe(true);
+      const after = await page.evaluate(() => getComputedStyle(document.documentElement).fontSize);
+      expect(parseFloat(after)).toBeGreaterThan(parseFloat(before));
+      expect(opened.problems()).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+
+  it('item 2: keys work after lil-gui clicks; Space presses a focused button', async () => {
+    const opened = await openPage(browser, url());
+    const { page } = opened;
+    try {
+      await waitForHook(page);
+      await page.click('#start-1p');
+      await page.click('#btn-debug');
+      // (Opening the debugger pauses a rally in play; start from a running game.)
+      await page.evaluate(() => window.ricochet!.resume());
+      // Tick "Check, then move" (focus stays on the checkbox), then P must still pause.
+      await page.locator('#gui .lil-controller.lil-boolean input').first().click();
+      await expect.poll(async () => (await snap(page)).bugs.checkBeforeMove).toBe(true);
+      const wasPaused = (await snap(page)).paused;
+      await page.keyboard.press('KeyP');
+      await expect.poll(async () => (await snap(page)).paused).toBe(!wasPaused);
+      // Holding W still moves the paddle (it used to move 0.00).
+      const y0 = await page.evaluate(() => {
+        const p = (window.ricochet!.state() as Snap).paddles[0];
+        return (p.min.y + p.max.y) / 2;
+      });
+      await page.keyboard.down('KeyW');
+      await page.evaluate(() => window.ricochet!.step(30));
+      await page.keyboard.up('KeyW');
+      const y1 = await page.evaluate(() => {
+        const p = (window.ricochet!.state() as Snap).paddles[0];
+        return (p.min.y + p.max.y) / 2;
+      });
+      expect(y1 - y0).toBeGreaterThan(2);
+      // After a "Show me" click, "." steps (the demo says "Step:").
+      await page
+        .locator('#gui .lil-controller.lil-function button', { hasText: 'Discrete step' })
+        .click();
+      await expect.poll(async () => (await snap(page)).demo).toBe('discreteStep');
+      const s0 = (await snap(page)).steps;
+      await page.keyboard.press('Period');
+      await expect.poll(async () => (await snap(page)).steps).toBe(s0 + 1);
+      // Space on the focused Resume button presses it (it used to be swallowed by the game).
+      await page.focus('#resume');
+      await page.keyboard.press('Space');
+      await expect.poll(async () => (await snap(page)).paused).toBe(false);
+      expect(opened.problems()).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+
+  it('item 12: a "Show me" demo inside a 1-player game gives the game back on Resume', async () => {
+    const opened = await openPage(browser, url('?seed=3'));
+    const { page } = opened;
+    try {
+      await waitForHook(page);
+      await page.click('#start-1p');
+      await page.evaluate(() => {
+        const r = window.ricochet!;
+        for (let i = 0; i < 800; i++) {
+          const s = r.state() as Snap;
+          if (s.score[0] + s.score[1] > 0) break;
+          r.step(10);
+        }
+      });
+      const before = await snap(page);
+      expect(before.score[0] + before.score[1]).toBe(1);
+      await page.click('#btn-debug');
+      await page
+        .locator('#gui .lil-controller.lil-function button', { hasText: 'No position correction' })
+        .click();
+      await expect.poll(async () => (await snap(page)).demo).toBe('noPositionCorrection');
+      const during = await snap(page);
+      expect(during.mode).toBe('1p');
+      expect(during.bugs.noPositionCorrection).toBe(true);
+      await page.click('#resume');
+      await expect.poll(async () => (await snap(page)).paused).toBe(false);
+      const after = await snap(page);
+      expect(after.mode).toBe('1p');
+      expect(after.demo).toBeNull();
+      expect(after.score).toEqual(before.score);
+      expect(Object.values(after.bugs).some(Boolean)).toBe(false);
+      expect(opened.problems()).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+
+  it('item 9: a phone upright and on its side: the field fills the screen, the menu fits, touch hints only', async () => {
+    const context = await browser.newContext({
+      viewport: { width: 390, height: 844 },
+      hasTouch: true,
+      isMobile: true,
+      deviceScaleFactor: 2,
+    });
+    const page = await context.newPage();
+    const errors: string[] = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    try {
+      await page.goto(url());
+      await waitForHook(page);
+      // The menu is whole: inside the screen and nothing hidden in a scroll.
+      const menu = await page.locator('#menu').evaluate((e) => ({
+        top: e.getBoundingClientRect().top,
+        bottom: e.getBoundingClientRect().bottom,
+        clipped: e.scrollHeight > e.clientHeight + 1,
+      }));
+      expect(menu.top).toBeGreaterThanOrEqual(0);
+      expect(menu.bottom).toBeLessThanOrEqual(844);
+      expect(menu.clipped).toBe(false);
+      // Touch hints, not key hints or "one keyboard".
+      expect(await page.locator('#start-2p').innerText()).not.toMatch(/keyboard/);
+      expect(await page.locator('.pong-keys.keys-only').isVisible()).toBe(false);
+      expect(await page.locator('.pong-keys.touch-only').isVisible()).toBe(true);
+      // The field: turned upright, and most of the stage (it used to be a fifth of the screen).
+      await page.tap('#start-1p');
+      const stage = await rect(page, '#stage');
+      const field = await fieldBox(page);
+      expect(
+        await page.evaluate(
+          () => (window.ricochet as unknown as { view(): { rotated: boolean } }).view().rotated,
+        ),
+      ).toBe(true);
+      expect((field.bottom - field.top) / stage.h).toBeGreaterThan(0.6);
+      expect(field.bottom - field.top).toBeGreaterThan(844 / 2);
+      expect(await page.locator('#announce').textContent({ timeout: 5000 })).not.toMatch(/W and S/);
+      // On its side (844×390): the menu still fits.
+      await page.setViewportSize({ width: 844, height: 390 });
+      await page.evaluate(() => (window.ricochet as unknown as { menu(): void }).menu());
+      await expect
+        .poll(() =>
+          page
+            .locator('#menu')
+            .evaluate(
+              (e) =>
+                e.scrollHeight <= e.clientHeight + 1 && e.getBoundingClientRect().bottom <= 390,
+            ),
+        )
+        .toBe(true);
+      expect(errors).toEqual([]);
+    } finally {
+      await context.close();
+    }
+  });
+
+  it('item 15: Tab reaches the menu first, red text reads on panels, reduced motion stills the attract game', async () => {
+    const opened = await openPage(browser, url(), { reducedMotion: 'reduce' });
+    const { page } = opened;
+    try {
+      await waitForHook(page);
+      await page.keyboard.press('Tab');
+      expect(await page.evaluate(() => document.activeElement?.id)).toBe('start-1p');
+      // The attract game behind the menu holds still.
+      const steps = (await snap(page)).steps;
+      await frames(page, 20);
+      expect((await snap(page)).steps).toBe(steps);
+      // Red on the debugger's panels: at least 4.5:1.
+      await page.evaluate(() =>
+        (window.ricochet as unknown as { start(m: string): void }).start('2p'),
+      );
+      await page.click('#btn-debug');
+      await page.locator('#gui .lil-controller.lil-boolean input').first().click();
+      const colours = await page
+        .locator('#bug-list li.on strong')
+        .first()
+        .evaluate((e) => ({
+          fg: getComputedStyle(e).color,
+          bg: getComputedStyle(e.closest('.panel')!).backgroundColor,
+        }));
+      expect(contrast(colours.fg, colours.bg)).toBeGreaterThanOrEqual(4.5);
+      expect(opened.problems()).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+
+  it('items 18 and 19: newer settings kept, URL parameters not saved, target saved, one short notice', async () => {
+    const newer = '{"version":2,"value":{"brandNew":true}}';
+    const opened = await openPage(browser, url(), {
+      initScript: `localStorage.setItem('ricochet:pong:settings', ${JSON.stringify(newer)})`,
+    });
+    const { page } = opened;
+    try {
+      await waitForHook(page);
+      await expect
+        .poll(() => page.locator('.notice').first().textContent())
+        .toMatch(/newer version/);
+      await page.click('[data-difficulty="hard"]');
+      await page.keyboard.press('KeyM');
+      expect(await page.evaluate(() => localStorage.getItem('ricochet:pong:settings'))).toBe(newer);
+    } finally {
+      await opened.close();
+    }
+
+    const second = await openPage(browser, url('?debug=1&difficulty=easy&target=21'));
+    try {
+      const p = second.page;
+      await waitForHook(p);
+      expect(await p.locator('#side').isVisible()).toBe(true);
+      expect(await p.locator('[data-difficulty="easy"]').getAttribute('aria-pressed')).toBe('true');
+      await p.selectOption('#target', '7'); // a menu choice: saved
+      await p.goto(url()); // a plain visit in the same browser
+      await waitForHook(p);
+      expect(await p.locator('#side').isVisible()).toBe(false);
+      expect(await p.locator('[data-difficulty="medium"]').getAttribute('aria-pressed')).toBe(
+        'true',
+      );
+      expect(await p.locator('#target').inputValue()).toBe('7');
+      await p.click('#start-1p');
+      expect(((await snap(p)) as unknown as { targetScore: number }).targetScore).toBe(7);
+      // 500 unknown parameters and a 5000-character name: one notice, short, and the field stays up.
+      const junk = Array.from({ length: 500 }, (_, i) => `j${i}=1`).join('&');
+      await p.goto(url(`?${'x'.repeat(5000)}=1&${junk}`));
+      await waitForHook(p);
+      // (A loaded machine may add "can't keep up"; the address's problems are one notice.)
+      const notices = (await p.locator('.notice').allTextContents()).filter((n) =>
+        /parameter/.test(n),
+      );
+      expect(notices).toHaveLength(1);
+      expect(notices[0]!.length).toBeLessThan(300);
+      expect((await rect(p, '#canvas')).top).toBeLessThan(300);
+      // Navigating away mid-load aborts the sound requests still on their way; nothing else.
+      expect(second.problems().filter((p) => !/ERR_ABORTED/.test(p))).toEqual([]);
+    } finally {
+      await second.close();
+    }
+  });
+});
