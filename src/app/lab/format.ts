@@ -4,7 +4,7 @@
  */
 import type { PointStyle } from 'chart.js';
 import type { MethodName } from '../../lab/methods';
-import type { Failure } from '../../lab/metrics';
+import type { RowFailure } from '../../lab/run';
 
 /** Colours and point shapes per method: shape and colour both differ, for colour-blind readers. */
 export const METHOD_STYLE: Record<MethodName, { color: string; point: PointStyle }> = {
@@ -22,7 +22,7 @@ export const METHOD_STYLE: Record<MethodName, { color: string; point: PointStyle
   'planck-bullet': { color: '#ffc078', point: 'rectRounded' },
 };
 
-export type FailureKind = Failure | 'error';
+export type FailureKind = RowFailure;
 
 /** Okabe–Ito colours (safe for colour-blind readers) plus a letter, so no cell relies on colour. */
 export const FAILURE_STYLE: Record<
@@ -52,6 +52,12 @@ export const FAILURE_STYLE: Record<
     mark: 'E',
     label: 'energy error (> 1e-6)',
     plain: 'gained or lost energy',
+  },
+  capped: {
+    color: '#56B4E9',
+    mark: 'C',
+    label: 'capped (a step hit the bounce cap)',
+    plain: 'ran out of bounces within a step',
   },
   fine: { color: '#009E73', mark: '✓', label: 'fine', plain: 'no failure' },
   error: {

@@ -54,13 +54,13 @@ export function drawMaps(box: HTMLElement, rows: readonly Row[]): void {
           td.textContent = '·';
           continue;
         }
-        const f = FAILURE_STYLE[row.failure];
+        const f = FAILURE_STYLE[row.outcome];
         const a = el('a', { className: 'cell', text: f.mark });
         a.style.background = f.color;
         a.href = caseHref(row);
         a.target = '_blank';
         a.rel = 'noopener';
-        a.dataset.failure = row.failure;
+        a.dataset.failure = row.outcome;
         const opens =
           row.failure === 'fine' || row.failure === 'error' || !row.failureBalls
             ? 'Opens this case in the pool debugger, paused at the start.'
