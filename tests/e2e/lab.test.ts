@@ -287,11 +287,11 @@ describe('lab.html', () => {
       expect(await page.isVisible('#scaling')).toBe(false);
       await page.evaluate(() =>
         window.ricochetLab!.showScaling([
-          { method: 'swept', n: 16, costPerSimSecond: 1e5 },
-          { method: 'swept', n: 100, costPerSimSecond: 1e6 },
-          { method: 'swept', n: 1000, costPerSimSecond: 1e7 },
-          { method: 'discrete', n: 16, costPerSimSecond: 1e5 },
-          { method: 'discrete', n: 1000, costPerSimSecond: 1e9 },
+          { method: 'swept', n: 16, nsPerSimSecond: 1e5 },
+          { method: 'swept', n: 100, nsPerSimSecond: 1e6 },
+          { method: 'swept', n: 1000, nsPerSimSecond: 1e7 },
+          { method: 'discrete', n: 16, nsPerSimSecond: 1e5 },
+          { method: 'discrete', n: 1000, nsPerSimSecond: 1e9 },
         ]),
       );
       expect(await page.isVisible('#scaling')).toBe(true);

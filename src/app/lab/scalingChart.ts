@@ -1,8 +1,8 @@
 /**
  * Cost against the number of balls, log–log, one line per method: how the gas scenes scale.
- * It takes rows of `{ method, n, costPerSimSecond }` (the scaling experiment's rows carry more
+ * It takes rows of `{ method, n, nsPerSimSecond }` (src/lab/scaling.ts rows carry more
  * fields; only these three are read). A slope of 1 on this chart is cost ∝ n, a slope of 2 is
- * cost ∝ n²: the guide lines show both, through the first point of the cheapest method.
+ * cost ∝ n²: the caption states each method's slope from its first to its last point.
  */
 import {
   Chart,
@@ -28,7 +28,7 @@ Chart.register(
   Tooltip,
 );
 
-export type ScalingRow = Readonly<{ method: string; n: number; costPerSimSecond: number }>;
+export type ScalingRow = Readonly<{ method: string; n: number; nsPerSimSecond: number }>;
 
 export type Series = { method: string; points: { x: number; y: number }[] };
 
@@ -36,10 +36,10 @@ export type Series = { method: string; points: { x: number; y: number }[] };
 export function scalingSeries(rows: readonly ScalingRow[]): Series[] {
   const by = new Map<string, { x: number; y: number }[]>();
   for (const r of rows) {
-    if (!(r.n > 0) || !(r.costPerSimSecond > 0) || !Number.isFinite(r.costPerSimSecond)) continue;
+    if (!(r.n > 0) || !(r.nsPerSimSecond > 0) || !Number.isFinite(r.nsPerSimSecond)) continue;
     let pts = by.get(r.method);
     if (!pts) by.set(r.method, (pts = []));
-    pts.push({ x: r.n, y: r.costPerSimSecond });
+    pts.push({ x: r.n, y: r.nsPerSimSecond });
   }
   return [...by.entries()].map(([method, points]) => ({
     method,
