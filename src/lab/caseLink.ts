@@ -141,28 +141,23 @@ export function debuggerCase(row: CaseRow): DebuggerCase {
     row.failure === undefined || row.failure === 'error' ? 'fine' : row.failure;
   const scene = buildScene(row.scene, row.speed);
   if (row.scene === 'pool-break') {
-    // The debugger's worksheet holds one ball: the break opens on the full table instead, and
-    // advances to the step before the failure. (The lab's break is a closed, frictionless table;
-    // the pool page's has pockets and rolling, so the mark shows where the lab's case failed.)
-    const steps = row.failureBalls && row.failureStep != null ? row.failureStep : 0;
-    let mark: CaseMark | null = null;
-    if (row.failureBalls && MARK_OF[failure]) {
-      const first = row.failureBalls[0]!;
-      mark = { kind: MARK_OF[failure]!, at: first.position };
-    }
+    // The debugger's worksheet holds one ball, so the break opens on the pool page's full table
+    // with the case's method, dt, paused. That table is not the lab's: it has pockets, rolling
+    // and e = 0.95 / 0.8 on a fixed standard geometry, and its link (encodeTableUrl) carries
+    // balls on that geometry only. The lab's break (closed, frictionless, e = 1, its own jaws)
+    // cannot be written into it, so no `steps` and no `mark` are sent: on that table they would
+    // point at a moment and a place that never happen there.
     const parts = [`scene=pool`, `method=${method}`];
     if (substeps !== undefined) parts.push(`substeps=${substeps}`);
     parts.push(`dt=${row.dt}`, 'paused=1');
-    if (steps > 0) parts.push(`steps=${steps}`);
-    if (mark) parts.push(markParam(mark));
     return {
       scene: 'pool',
       method,
       ...(substeps !== undefined ? { substeps } : {}),
       dt: row.dt,
       paused: true,
-      steps,
-      mark,
+      steps: 0,
+      mark: null,
       query: `?${parts.join('&')}`,
     };
   }

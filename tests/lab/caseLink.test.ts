@@ -5,7 +5,6 @@
 import { describe, expect, it } from 'vitest';
 import { encodeWorksheetUrl, parseWorksheetUrl } from '../../src/app/poolUrl';
 import { debuggerCase, debuggerMethod, failingStep, markParam } from '../../src/lab/caseLink';
-import type { Row } from '../../src/lab/run';
 import { buildScene } from '../../src/lab/scenes';
 
 type CaseRow = Parameters<typeof debuggerCase>[0];
@@ -115,33 +114,30 @@ describe('debuggerCase', () => {
     expect(s.method).toBe('swept');
   });
 
-  it('opens the pool break on the full table, keeping dt and paused, at the step before it failed', () => {
+  it('opens the pool break on the full table, keeping the method, dt and paused', () => {
     const ball = { position: { x: 4, y: -2 }, velocity: { x: 30, y: 0 }, radius: 1 };
-    const row: CaseRow = {
+    const c = debuggerCase({
       scene: 'pool-break',
-      method: 'discrete',
+      method: 'substep-4',
       speed: 600,
       dt: 0.01,
       failureBalls: [ball],
       failure: 'escape',
       failureStep: 41,
-    } satisfies Partial<Row>;
-    const c = debuggerCase(row);
+    });
     if (c.scene !== 'pool') throw new Error('expected the full table');
-    expect(c.steps).toBe(41);
     expect(c.dt).toBe(0.01);
     expect(c.paused).toBe(true);
-    expect(c.mark).toEqual({ kind: 'escaped', at: { x: 4, y: -2 } });
+    // The pool page's table is not the lab's break: no step count or mark that would not happen there.
+    expect(c.steps).toBe(0);
+    expect(c.mark).toBeNull();
     const q = new URLSearchParams(c.query);
-    expect(q.get('scene')).toBe('pool');
-    expect(q.get('dt')).toBe('0.01');
-    expect(q.get('paused')).toBe('1');
-    expect(q.get('steps')).toBe('41');
-    expect(q.get('mark')).toBe('escaped,4,-2');
+    expect([...q.keys()]).toEqual(['scene', 'method', 'substeps', 'dt', 'paused']);
     const parsed = parseWorksheetUrl(c.query);
     expect(parsed.scene).toBe('pool');
-    expect(parsed.spec.method).toBe('discrete');
-    expect(parsed.spec.dt).toBe(0.01);
+    expect(parsed.problems).toEqual([]);
+    expect(parsed.spec.method).toBe('substep');
+    expect(parsed.spec.substeps).toBe(4);
   });
 
   it('maps lab methods onto the debugger methods', () => {

@@ -62,9 +62,11 @@ export function drawMaps(box: HTMLElement, rows: readonly Row[]): void {
         a.rel = 'noopener';
         a.dataset.failure = row.outcome;
         const opens =
-          row.failure === 'fine' || row.failure === 'error' || !row.failureBalls
-            ? 'Opens this case in the pool debugger, paused at the start.'
-            : 'Opens this case in the pool debugger, paused at the step before it failed.';
+          row.scene === 'pool-break'
+            ? "Opens the pool page's own table (pockets, friction) with this method and step, paused: the lab's frictionless break cannot be written into its link."
+            : row.failure === 'fine' || row.failure === 'error' || !row.failureBalls
+              ? 'Opens this case in the pool debugger, paused at the start.'
+              : 'Opens this case in the pool debugger, paused at the step before it failed.';
         a.title =
           `${m}, ${fmt(speed)} r/s, dt ${dtLabel(dt)} (${fmt(row.speed * row.dt)} radii per step): ${f.label}. ` +
           `${row.tunnels} tunnels, ${row.escapes} escapes, ${row.sticks} sticks, energy ${fmt(row.energyDrift)}, ` +
