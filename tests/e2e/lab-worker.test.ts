@@ -145,5 +145,5 @@ describe("the lab's worker", () => {
     const two = await rowsWith(2);
     expect(one.size).toBe(24);
     expect(two).toEqual(one);
-  });
+  }, 240_000); // two runs of 24 cases; the shared machine ran at load 20–27 here
 });
