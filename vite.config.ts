@@ -1,6 +1,7 @@
 import { resolve } from 'node:path';
 import { defineConfig } from 'vite';
 import { VitePWA } from 'vite-plugin-pwa';
+import { findingsPlugin } from './scripts/vite-findings';
 
 const root = import.meta.dirname;
 
@@ -9,6 +10,8 @@ const root = import.meta.dirname;
 export default defineConfig({
   base: './',
   plugins: [
+    // findings.html: docs/lab.md rendered into the build (scripts/vite-findings.ts).
+    findingsPlugin(root),
     // Works offline in class: a service worker (Workbox, generated at build time) caches the
     // whole site on the first visit; src/app/offline.ts registers it, says "available offline"
     // and offers the update when a new build is deployed. Service workers need a secure
@@ -48,6 +51,7 @@ export default defineConfig({
         pong: resolve(root, 'pong.html'),
         pool: resolve(root, 'pool.html'),
         lab: resolve(root, 'lab.html'),
+        findings: resolve(root, 'findings.html'),
       },
     },
   },
