@@ -293,5 +293,5 @@ export function casesFor(exercise: Exercise): readonly Case[] {
 
 /** A deep copy of a case's arguments, so a student's function may change what it is given. */
 export function freshArgs(c: Case): unknown[] {
-  return structuredClone(c.args as unknown[]);
+  return JSON.parse(JSON.stringify(c.args)) as unknown[];
 }

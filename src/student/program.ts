@@ -7,6 +7,9 @@
  */
 import { transform } from 'sucrase';
 import { EXERCISE_INFO, type Exercise } from './exercises';
+import { BOOT_GLOBAL, type LineRange, RUNTIME_GLOBAL } from './lines';
+
+export { type LineRange, mapLine, locateInStack } from './lines';
 
 /** Longest source accepted (characters). A longer one is refused with a message, not run. */
 export const MAX_SOURCE = 100_000;
@@ -81,14 +84,7 @@ function refuseModules(exercise: Exercise, source: string): Compiled | null {
   return null;
 }
 
-/** Where one exercise's code sits in the worker script: student line 1 is script line `start`. */
-export type LineRange = Readonly<{ exercise: Exercise; start: number; lines: number }>;
-
 export type WorkerScript = Readonly<{ source: string; ranges: readonly LineRange[] }>;
-
-/** The global names the boot code hands over by (then deletes). */
-export const RUNTIME_GLOBAL = '__ricochetStudentRuntime';
-export const BOOT_GLOBAL = '__ricochetStudentBoot';
 
 /**
  * The worker script: load the runtime (`runtimeUrl`, absolute, same origin), let it guard the
@@ -134,37 +130,4 @@ export function buildWorkerScript(
   }
   out.push(`}, ${JSON.stringify(ranges)});`);
   return { source: out.join('\n'), ranges };
-}
-
-/** The exercise and student line of a line of the worker script, or null outside student code. */
-export function mapLine(
-  ranges: readonly LineRange[],
-  scriptLine: number,
-): { exercise: Exercise; line: number } | null {
-  for (const r of ranges) {
-    if (scriptLine >= r.start && scriptLine < r.start + r.lines) {
-      return { exercise: r.exercise, line: scriptLine - r.start + 1 };
-    }
-  }
-  return null;
-}
-
-/**
- * The student line an exception was thrown at, from its stack (V8: `at f (blob:…:12:9)`,
- * Firefox: `f@blob:…:12:9`): the first frame in `scriptUrl` that lies in student code.
- */
-export function locateInStack(
-  stack: string,
-  scriptUrl: string,
-  ranges: readonly LineRange[],
-): { exercise: Exercise; line: number; column: number } | null {
-  for (const text of stack.split('\n')) {
-    const i = text.indexOf(scriptUrl);
-    if (i < 0) continue;
-    const m = /:(\d+):(\d+)\)?\s*$/.exec(text.slice(i + scriptUrl.length));
-    if (!m) continue;
-    const hit = mapLine(ranges, Number(m[1]));
-    if (hit) return { ...hit, column: Number(m[2]) };
-  }
-  return null;
 }

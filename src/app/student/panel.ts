@@ -1,0 +1,398 @@
+/**
+ * The "Your code" panel: one tab per exercise with its own editor, Run, Reset to starter,
+ * Download/Load .ts, Share link, a printable Report, and "Play with my code". Code is saved per
+ * exercise (store.ts); code from a link is shown and only runs when the student presses Run.
+ * The checks run in the code worker (runner.ts); this file only wires the page's side.
+ */
+import type { ExerciseReport } from '../../student/check';
+import { EXERCISE_INFO, type Exercise } from '../../student/exercises';
+import type { Fault } from '../../student/protocol';
+import { STARTERS } from '../../student/starters';
+import { el } from '../dom';
+import type { SafeStorage } from '../storage';
+import { type CodeEditor, createEditor } from './editor';
+import { renderCases, renderReport, summaryLine } from './results';
+import { CodeRunner } from './runner';
+import { loadCode, readShared, saveCode, shareHash } from './store';
+import './student.css';
+
+export type Report = {
+  passed: number;
+  failed: number;
+  error: string | null;
+  cases: { name: string; ok: boolean; expected: unknown; got: unknown }[];
+};
+
+/** What the page plays with: the exercises in use and the worker that runs them. */
+export type StudentFunctions = Readonly<{ exercises: readonly Exercise[]; runner: CodeRunner }>;
+
+export type StudentHost = Readonly<{
+  scene: 'pong' | 'worksheet';
+  exercises: readonly Exercise[];
+  onUse(fns: StudentFunctions | null): void;
+  pause(reason: string): void;
+  storage: SafeStorage;
+  /** The address hash to read shared code from (default location.hash). */
+  hash?: string;
+}>;
+
+export type StudentCodeHandle = Readonly<{
+  set(exercise: Exercise, source: string): Promise<Report>;
+  use(on: boolean): Promise<void>;
+  run(): Promise<void>;
+  /** The exercises in use in the scene, or null when the built-in code runs. */
+  inUse(): readonly Exercise[] | null;
+  /** Called by the page when the student's code failed during play. */
+  fault(f: Fault): void;
+  readonly runner: CodeRunner;
+  dispose(): void;
+}>;
+
+function toReport(r: ExerciseReport | undefined, error: string | null): Report {
+  if (!r) return { passed: 0, failed: 0, error, cases: [] };
+  return {
+    passed: r.passed,
+    failed: r.failed,
+    error: error ?? r.error,
+    cases: r.cases.map((c) => ({ name: c.name, ok: c.ok, expected: c.expected, got: c.got })),
+  };
+}
+
+/** Prints only the report: a copy of it at the top of the body, removed after printing. */
+function printReport(reportHost: HTMLElement): void {
+  const copy = el('div', { className: 'code-print-copy' });
+  copy.append(...Array.from(reportHost.querySelectorAll('.code-report'), (n) => n.cloneNode(true)));
+  document.body.append(copy);
+  document.body.classList.add('code-printing');
+  const done = () => {
+    document.body.classList.remove('code-printing');
+    copy.remove();
+  };
+  window.addEventListener('afterprint', done, { once: true });
+  window.print();
+  setTimeout(done, 0);
+}
+
+export function mountPanel(container: HTMLElement, host: StudentHost): StudentCodeHandle {
+  const status = el('p', { className: 'code-status', attrs: { 'aria-live': 'polite' } });
+  const notice = el('div', { className: 'code-notice', attrs: { 'aria-live': 'polite' } });
+  const summary = el('ul', { className: 'code-summary' });
+  const resultsHost = el('div', { className: 'code-results-host' });
+  const reportHost = el('div', { className: 'code-report-host', attrs: { hidden: '' } });
+  const editorsHost = el('div', { className: 'code-editors' });
+  const tabs = el('div', {
+    className: 'code-tabs',
+    attrs: { role: 'tablist', 'aria-label': 'Exercises' },
+  });
+  const useBox = el('input', {
+    attrs: { type: 'checkbox', id: `code-use-${host.scene}` },
+  }) as HTMLInputElement;
+  const fileInput = el('input', {
+    attrs: { type: 'file', accept: '.ts,.js,.txt,text/plain', hidden: '' },
+  }) as HTMLInputElement;
+
+  const editors = new Map<Exercise, CodeEditor>();
+  const boxes = new Map<Exercise, HTMLElement>();
+  const tabButtons = new Map<Exercise, HTMLButtonElement>();
+  const reports = new Map<Exercise, ExerciseReport>();
+  const fromLink = new Set<Exercise>();
+  let current: Exercise = host.exercises[0]!;
+  let using: readonly Exercise[] | null = null;
+  const runner = new CodeRunner({
+    onRestart: (why) => say(`${why} was stopped after 1 s; the code worker was restarted.`),
+  });
+
+  const say = (text: string) => (status.textContent = text);
+  const warn = (text: string, actions: HTMLElement[] = []) => {
+    notice.replaceChildren(
+      el('p', { className: 'code-warning', text, attrs: { role: 'alert' } }),
+      ...actions,
+    );
+  };
+
+  // Saved code, then code from a link (shown, not run, not saved until Run).
+  const shared = readShared(host.hash ?? globalThis.location?.hash ?? '');
+  const notes: string[] = [];
+  for (const ex of host.exercises) {
+    const saved = loadCode(host.storage, ex);
+    let doc = saved.source ?? STARTERS[ex];
+    if (saved.notice) notes.push(`${EXERCISE_INFO[ex].title}: ${saved.notice}`);
+    if (shared.kind === 'ok' && shared.sources[ex] !== undefined) {
+      doc = shared.sources[ex];
+      fromLink.add(ex);
+    }
+    const box = el('div', {
+      className: 'code-editor',
+      attrs: { role: 'tabpanel', id: `code-tab-${host.scene}-${ex}` },
+    });
+    editorsHost.append(box);
+    boxes.set(ex, box);
+    editors.set(
+      ex,
+      createEditor(box, doc, `Your code: ${EXERCISE_INFO[ex].fn}`, (text) => {
+        if (!fromLink.has(ex)) saveCode(host.storage, ex, text);
+      }),
+    );
+    if (saved.unreadable !== undefined) {
+      const raw = saved.unreadable;
+      const show = el('button', {
+        className: 'button',
+        text: `Show saved text (${EXERCISE_INFO[ex].title})`,
+      });
+      show.addEventListener('click', () => {
+        select(ex);
+        editors.get(ex)!.setText(raw);
+      });
+      notice.append(show);
+    }
+    const b = el('button', {
+      className: 'code-tab',
+      text: EXERCISE_INFO[ex].title,
+      attrs: { role: 'tab', 'aria-controls': `code-tab-${host.scene}-${ex}`, type: 'button' },
+    }) as HTMLButtonElement;
+    b.addEventListener('click', () => select(ex));
+    tabs.append(b);
+    tabButtons.set(ex, b);
+  }
+  if (notes.length > 0)
+    notice.prepend(el('p', { className: 'code-warning', text: notes.join(' ') }));
+  if (shared.kind === 'ok') {
+    warn(
+      'This code came from a link. Read it first: it runs only when you press Run (your own saved code is kept until then).',
+    );
+  } else if (shared.kind === 'bad') warn(shared.message);
+
+  function select(ex: Exercise): void {
+    current = ex;
+    for (const [id, box] of boxes) box.hidden = id !== ex;
+    for (const [id, b] of tabButtons) b.setAttribute('aria-selected', String(id === ex));
+    showResults();
+  }
+
+  function showResults(): void {
+    const r = reports.get(current);
+    resultsHost.replaceChildren(
+      r
+        ? renderCases(r)
+        : el('p', {
+            className: 'code-hint',
+            text: `${EXERCISE_INFO[current].question}. Press Run to check your ${EXERCISE_INFO[current].fn}.`,
+          }),
+    );
+    summary.replaceChildren(
+      ...host.exercises.map((ex) => {
+        const rep = reports.get(ex);
+        const b = tabButtons.get(ex)!;
+        b.dataset.state = rep ? (rep.failed === 0 ? 'pass' : 'fail') : 'none';
+        return el('li', {
+          className: rep ? (rep.failed === 0 ? 'pass' : 'fail') : '',
+          text: rep ? summaryLine(rep) : `${EXERCISE_INFO[ex].title}: not run`,
+        });
+      }),
+    );
+  }
+
+  function sources(): Partial<Record<Exercise, string>> {
+    const out: Partial<Record<Exercise, string>> = {};
+    for (const [ex, ed] of editors) out[ex] = ed.text();
+    return out;
+  }
+
+  let runs = 0;
+  async function run(): Promise<void> {
+    const mine = ++runs;
+    for (const ex of fromLink) saveCode(host.storage, ex, editors.get(ex)!.text());
+    fromLink.clear();
+    say('Checking…');
+    const t0 = performance.now();
+    const problems = await runner.load(sources());
+    if (mine !== runs) return;
+    const ok = host.exercises.filter((ex) => problems[ex] === undefined);
+    let checked: Awaited<ReturnType<CodeRunner['check']>> | null = null;
+    let failure: string | null = null;
+    if (ok.length > 0) {
+      try {
+        checked = await runner.check(ok);
+      } catch (err) {
+        failure = err instanceof Error ? err.message : String(err);
+      }
+    }
+    if (mine !== runs) return;
+    for (const ex of host.exercises) {
+      const why = problems[ex];
+      const rep = checked?.reports.find((r) => r.exercise === ex);
+      if (why !== undefined)
+        reports.set(ex, { exercise: ex, passed: 0, failed: 0, error: why, cases: [] });
+      else if (rep) reports.set(ex, rep);
+      else if (failure)
+        reports.set(ex, { exercise: ex, passed: 0, failed: 0, error: failure, cases: [] });
+    }
+    const ms = performance.now() - t0;
+    say(
+      failure ??
+        `Checked in ${Math.round(ms)} ms${checked ? ` (${checked.ms.toFixed(1)} ms in the worker)` : ''}.`,
+    );
+    showResults();
+    if (using) await use(true);
+  }
+
+  async function use(on: boolean): Promise<void> {
+    if (!on) {
+      using = null;
+      useBox.checked = false;
+      host.onUse(null);
+      say('The built-in code runs the scene.');
+      return;
+    }
+    if (!runner.ready) await run();
+    const inUse = host.exercises.filter(
+      (ex) => runner.problems[ex] === undefined && reports.has(ex),
+    );
+    if (inUse.length === 0) {
+      useBox.checked = false;
+      say('None of your functions could be loaded, so the built-in code runs the scene.');
+      return;
+    }
+    using = inUse;
+    useBox.checked = true;
+    host.onUse({ exercises: inUse, runner });
+    say(`Playing with your ${inUse.map((ex) => EXERCISE_INFO[ex].fn).join(', ')}.`);
+  }
+
+  function fault(f: Fault): void {
+    const where = f.line !== null ? ` (line ${f.line})` : '';
+    const text = `${f.call}${where}: ${f.message}${f.input ? ` — called with ${f.input.length > 200 ? `${f.input.slice(0, 200)}…` : f.input}` : ''}`;
+    host.pause(text);
+    const builtIn = el('button', { className: 'button primary', text: 'Use the built-in code' });
+    builtIn.addEventListener('click', () => void use(false));
+    warn(`Your code stopped the game. ${text}`, [builtIn]);
+    select(f.exercise);
+  }
+
+  const button = (text: string, onClick: () => void, primary = false) => {
+    const b = el('button', {
+      className: primary ? 'button primary' : 'button',
+      text,
+      attrs: { type: 'button' },
+    });
+    b.addEventListener('click', onClick);
+    return b;
+  };
+
+  const reset = button('Reset to starter', () => {
+    editors.get(current)!.setText(STARTERS[current]);
+    say(`${EXERCISE_INFO[current].title}: back to the starter (Ctrl+Z brings your code back).`);
+  });
+  const download = button('Download .ts', () => {
+    const blob = new Blob([editors.get(current)!.text()], { type: 'text/plain' });
+    const a = el('a', {
+      attrs: { href: URL.createObjectURL(blob), download: `${EXERCISE_INFO[current].fn}.ts` },
+    });
+    a.click();
+    setTimeout(() => URL.revokeObjectURL(a.getAttribute('href')!), 1000);
+  });
+  const load = button('Load .ts', () => fileInput.click());
+  fileInput.addEventListener('change', () => {
+    const file = fileInput.files?.[0];
+    fileInput.value = '';
+    if (!file) return;
+    if (file.size > 1_000_000)
+      return say(
+        `${file.name} is too big (${Math.round(file.size / 1000)} KB) to be code for one function.`,
+      );
+    file.text().then(
+      (text) => {
+        editors.get(current)!.setText(text);
+        say(`Loaded ${file.name} into ${EXERCISE_INFO[current].title}. Press Run to check it.`);
+      },
+      () => say(`${file.name} could not be read.`),
+    );
+  });
+  const share = button('Share link', () => {
+    const url = `${location.href.split('#')[0]}${shareHash(sources())}`;
+    const field = el('input', {
+      className: 'code-share',
+      attrs: { type: 'text', readonly: '', value: url, 'aria-label': 'Share link' },
+    }) as HTMLInputElement;
+    notice.replaceChildren(
+      el('p', {
+        text: 'Copy this link: it holds your code (whoever opens it sees the code before it runs).',
+      }),
+      field,
+    );
+    field.select();
+    navigator.clipboard?.writeText(url).then(
+      () => say('Link copied.'),
+      () => say('Select the link and copy it.'),
+    );
+  });
+  const report = button('Report', () => {
+    const open = reportHost.hidden;
+    reportHost.hidden = !open;
+    if (open) {
+      const printBtn = button('Print', () => printReport(reportHost), true);
+      reportHost.replaceChildren(
+        printBtn,
+        renderReport(
+          host.scene,
+          host.exercises.map((ex) => ({
+            exercise: ex,
+            source: editors.get(ex)!.text(),
+            report: reports.get(ex) ?? null,
+          })),
+        ),
+      );
+    }
+  });
+  const runBtn = button('Run', () => void run(), true);
+  useBox.addEventListener('change', () => void use(useBox.checked));
+
+  container.classList.add('code-panel');
+  container.replaceChildren(
+    el('h2', { text: 'Your code' }),
+    el('p', {
+      className: 'code-intro',
+      text: 'Write the worksheet’s functions here, check them case by case, then play the scene with them. Plain { x, y } objects work; so does Vector2 (Vector2.Perpendicular, .normalized, Vector2.Dot, .magnitude, Vector2.Project, .plus, .minus, .times).',
+    }),
+    tabs,
+    editorsHost,
+    el('div', { className: 'toolbar code-toolbar' }, [
+      runBtn,
+      reset,
+      download,
+      load,
+      share,
+      report,
+      el('label', { className: 'code-use' }, [useBox, ' Play with my code']),
+      fileInput,
+    ]),
+    status,
+    notice,
+    summary,
+    resultsHost,
+    reportHost,
+  );
+  select(current);
+
+  return {
+    async set(exercise, source) {
+      if (!host.exercises.includes(exercise)) {
+        return toReport(
+          undefined,
+          `${exercise} is not an exercise of this scene (${host.exercises.join(', ')}).`,
+        );
+      }
+      select(exercise);
+      editors.get(exercise)!.setText(String(source));
+      await run();
+      const r = reports.get(exercise);
+      return toReport(r, r?.error ?? null);
+    },
+    use,
+    run,
+    inUse: () => using,
+    fault,
+    runner,
+    dispose: () => runner.stop(),
+  };
+}

@@ -1,0 +1,260 @@
+/**
+ * A case drawn as a small picture: the wall, the ball, the input, the right answer (green) and
+ * the student's answer (orange) beside it, with their numbers. `sceneOf` turns a case result into
+ * plain shapes in world units (y up); `drawCase` fits them into a canvas.
+ */
+import type { Vec2 } from '../../physics';
+import type { CaseResult } from '../../student/check';
+import type { Exercise, StudentBall, StudentBounds, StudentWall } from '../../student/exercises';
+import { fmtVec } from '../../student/hints';
+import type { BallMotion } from '../../student/reference';
+
+export const COLORS = {
+  wall: '#e8eef7',
+  input: '#a9b6c9',
+  expected: '#06d6a0',
+  got: '#ff9f1c',
+  ball: '#4cc9f0',
+  bg: '#0f1724',
+};
+
+type Shape =
+  | { kind: 'segment'; a: Vec2; b: Vec2; color: string; width: number; dash?: boolean }
+  | { kind: 'arrow'; from: Vec2; v: Vec2; color: string; label: string }
+  | { kind: 'circle'; c: Vec2; r: number; color: string; dash?: boolean };
+
+const add = (a: Vec2, b: Vec2): Vec2 => ({ x: a.x + b.x, y: a.y + b.y });
+const mid = (w: StudentWall): Vec2 => ({ x: (w.a.x + w.b.x) / 2, y: (w.a.y + w.b.y) / 2 });
+const isVec = (v: unknown): v is Vec2 =>
+  typeof v === 'object' && v !== null && typeof (v as Vec2).x === 'number';
+
+function wallShape(w: StudentWall): Shape {
+  return { kind: 'segment', a: w.a, b: w.b, color: COLORS.wall, width: 3 };
+}
+
+/** The shapes of one case (world units, y up). */
+export function sceneOf(exercise: Exercise, r: CaseResult): Shape[] {
+  const out: Shape[] = [];
+  const got = r.got;
+  const lab = (who: string, v: Vec2) => `${who} ${fmtVec(v)}`;
+  switch (exercise) {
+    case 'wallVector': {
+      const w = r.args[0] as StudentWall;
+      out.push(wallShape(w));
+      out.push({
+        kind: 'arrow',
+        from: w.a,
+        v: r.expected as Vec2,
+        color: COLORS.expected,
+        label: lab('right', r.expected as Vec2),
+      });
+      if (isVec(got))
+        out.push({ kind: 'arrow', from: w.a, v: got, color: COLORS.got, label: lab('yours', got) });
+      break;
+    }
+    case 'normalVector': {
+      const w = r.args[0] as StudentWall;
+      const m = mid(w);
+      const len = Math.hypot(w.b.x - w.a.x, w.b.y - w.a.y) / 2;
+      out.push(wallShape(w));
+      const e = r.expected as Vec2;
+      out.push({
+        kind: 'arrow',
+        from: m,
+        v: { x: e.x * len, y: e.y * len },
+        color: COLORS.expected,
+        label: lab('right', e),
+      });
+      if (isVec(got)) {
+        out.push({
+          kind: 'arrow',
+          from: m,
+          v: { x: got.x * len, y: got.y * len },
+          color: COLORS.got,
+          label: lab('yours', got),
+        });
+      }
+      break;
+    }
+    case 'response': {
+      const vi = r.args[0] as Vec2;
+      const w = r.args[1] as StudentWall;
+      const m = mid(w);
+      const s =
+        Math.hypot(w.b.x - w.a.x, w.b.y - w.a.y) / 2 / Math.max(1e-9, Math.hypot(vi.x, vi.y), 1);
+      const sc = (v: Vec2): Vec2 => ({ x: v.x * s, y: v.y * s });
+      out.push(wallShape(w));
+      out.push({
+        kind: 'arrow',
+        from: add(m, sc({ x: -vi.x, y: -vi.y })),
+        v: sc(vi),
+        color: COLORS.input,
+        label: lab('vi', vi),
+      });
+      out.push({
+        kind: 'arrow',
+        from: m,
+        v: sc(r.expected as Vec2),
+        color: COLORS.expected,
+        label: lab('right vf', r.expected as Vec2),
+      });
+      if (isVec(got))
+        out.push({
+          kind: 'arrow',
+          from: m,
+          v: sc(got),
+          color: COLORS.got,
+          label: lab('your vf', got),
+        });
+      break;
+    }
+    case 'isColliding': {
+      const b = r.args[0] as StudentBall;
+      const w = r.args[1] as StudentWall;
+      out.push(wallShape(w));
+      out.push({ kind: 'circle', c: b.position, r: b.radius, color: COLORS.ball });
+      break;
+    }
+    case 'boundary':
+    case 'updateOrder': {
+      const b = r.args[0] as StudentBall;
+      const bounds = r.args[1] as StudentBounds;
+      const y = b.position.y > 0 ? bounds.max.y : bounds.min.y;
+      const x0 = b.position.x - 2;
+      const x1 = b.position.x + 2;
+      out.push({ kind: 'segment', a: { x: x0, y }, b: { x: x1, y }, color: COLORS.wall, width: 3 });
+      for (const xe of [bounds.min.x, bounds.max.x]) {
+        if (xe > x0 - 1 && xe < x1 + 1) {
+          out.push({
+            kind: 'segment',
+            a: { x: xe, y: y - 1.5 * Math.sign(y) },
+            b: { x: xe, y },
+            color: COLORS.input,
+            width: 1,
+            dash: true,
+          });
+        }
+      }
+      const k = 0.6 / Math.max(1, Math.hypot(b.velocity.x, b.velocity.y));
+      const arrow = (m: BallMotion, color: string, who: string): void => {
+        out.push({ kind: 'circle', c: m.position, r: b.radius, color });
+        out.push({
+          kind: 'arrow',
+          from: m.position,
+          v: { x: m.velocity.x * k, y: m.velocity.y * k },
+          color,
+          label: `${who} ${fmtVec(m.position)} v ${fmtVec(m.velocity)}`,
+        });
+      };
+      out.push({ kind: 'circle', c: b.position, r: b.radius, color: COLORS.input, dash: true });
+      arrow(r.expected as BallMotion, COLORS.expected, 'right');
+      if (got && typeof got === 'object' && 'position' in got) arrow(got, COLORS.got, 'yours');
+      break;
+    }
+  }
+  return out;
+}
+
+function bounds(shapes: Shape[]): { min: Vec2; max: Vec2 } {
+  let minX = Infinity;
+  let minY = Infinity;
+  let maxX = -Infinity;
+  let maxY = -Infinity;
+  const see = (p: Vec2, pad = 0) => {
+    minX = Math.min(minX, p.x - pad);
+    minY = Math.min(minY, p.y - pad);
+    maxX = Math.max(maxX, p.x + pad);
+    maxY = Math.max(maxY, p.y + pad);
+  };
+  for (const s of shapes) {
+    if (s.kind === 'segment') {
+      see(s.a);
+      see(s.b);
+    } else if (s.kind === 'arrow') {
+      see(s.from);
+      see(add(s.from, s.v));
+    } else see(s.c, s.r);
+  }
+  return { min: { x: minX, y: minY }, max: { x: maxX, y: maxY } };
+}
+
+/** Draws a case into `canvas` (CSS size w × h, crisp on any pixel ratio). */
+export function drawCase(
+  canvas: HTMLCanvasElement,
+  exercise: Exercise,
+  r: CaseResult,
+  w = 280,
+  h = 170,
+): void {
+  const dpr = Math.min(3, globalThis.devicePixelRatio || 1);
+  canvas.width = Math.round(w * dpr);
+  canvas.height = Math.round(h * dpr);
+  canvas.style.width = `${w}px`;
+  canvas.style.height = `${h}px`;
+  const ctx = canvas.getContext('2d');
+  if (!ctx) return;
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.fillStyle = COLORS.bg;
+  ctx.fillRect(0, 0, w, h);
+  const shapes = sceneOf(exercise, r);
+  const labelRows =
+    exercise === 'isColliding' ? 2 : shapes.filter((s) => s.kind === 'arrow').length;
+  const top = 6 + labelRows * 16;
+  const box = bounds(shapes);
+  const sx = (w - 24) / Math.max(1e-9, box.max.x - box.min.x);
+  const sy = (h - top - 12) / Math.max(1e-9, box.max.y - box.min.y);
+  const s = Math.min(sx, sy, 80);
+  const cx = (box.min.x + box.max.x) / 2;
+  const cy = (box.min.y + box.max.y) / 2;
+  const px = (p: Vec2) => ({ x: w / 2 + (p.x - cx) * s, y: top + (h - top) / 2 - (p.y - cy) * s });
+  let row = 0;
+  ctx.lineCap = 'round';
+  for (const sh of shapes) {
+    ctx.setLineDash(sh.kind !== 'arrow' && sh.dash ? [4, 4] : []);
+    if (sh.kind === 'segment') {
+      const a = px(sh.a);
+      const b = px(sh.b);
+      ctx.strokeStyle = sh.color;
+      ctx.lineWidth = sh.width;
+      ctx.beginPath();
+      ctx.moveTo(a.x, a.y);
+      ctx.lineTo(b.x, b.y);
+      ctx.stroke();
+    } else if (sh.kind === 'circle') {
+      const c = px(sh.c);
+      ctx.strokeStyle = sh.color;
+      ctx.lineWidth = 2;
+      ctx.beginPath();
+      ctx.arc(c.x, c.y, Math.max(2, sh.r * s), 0, Math.PI * 2);
+      ctx.stroke();
+    } else {
+      const a = px(sh.from);
+      const b = px(add(sh.from, sh.v));
+      ctx.strokeStyle = ctx.fillStyle = sh.color;
+      ctx.lineWidth = 3;
+      ctx.beginPath();
+      ctx.moveTo(a.x, a.y);
+      ctx.lineTo(b.x, b.y);
+      ctx.stroke();
+      const ang = Math.atan2(b.y - a.y, b.x - a.x);
+      if (Math.hypot(b.x - a.x, b.y - a.y) > 4) {
+        ctx.beginPath();
+        ctx.moveTo(b.x, b.y);
+        ctx.lineTo(b.x - 10 * Math.cos(ang - 0.45), b.y - 10 * Math.sin(ang - 0.45));
+        ctx.lineTo(b.x - 10 * Math.cos(ang + 0.45), b.y - 10 * Math.sin(ang + 0.45));
+        ctx.closePath();
+        ctx.fill();
+      }
+      ctx.font = '13px system-ui, sans-serif';
+      ctx.fillText(sh.label, 8, 18 + row * 16);
+      row++;
+    }
+  }
+  if (exercise === 'isColliding') {
+    ctx.font = '13px system-ui, sans-serif';
+    ctx.fillStyle = COLORS.expected;
+    ctx.fillText(`right: ${r.expected ? 'colliding' : 'not colliding'}`, 8, 18);
+    ctx.fillStyle = COLORS.got;
+    ctx.fillText(`yours: ${r.got === null ? '—' : r.got ? 'colliding' : 'not colliding'}`, 8, 34);
+  }
+}

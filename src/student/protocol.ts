@@ -1,0 +1,60 @@
+/**
+ * The messages between the page and the code worker (types only). The page asks, the worker
+ * answers with the same `id`; before each case the worker says which case it starts, so an
+ * endless loop can be named by its case when the page stops the worker after 1 s.
+ */
+import type { PongInput, PongState, PongEvent } from '../sim/pong';
+import type { ExerciseReport } from './check';
+import type { Exercise } from './exercises';
+import type { UpdateOrder } from './reference';
+
+/** The most steps one batch may ask for (a frame of the page's loop never needs more). */
+export const MAX_BATCH = 64;
+
+/** A problem in the student's code while the scene plays: the scene pauses and shows it. */
+export type Fault = Readonly<{
+  exercise: Exercise;
+  /** `handleBoundaryCollision(ball, bounds)`. */
+  call: string;
+  message: string;
+  /** The arguments it was called with, as JSON text. */
+  input: string;
+  line: number | null;
+}>;
+
+export type PongBatch = Readonly<{
+  type: 'pong';
+  id: number;
+  state: PongState;
+  input: PongInput;
+  dt: number;
+  steps: number;
+  /** Which of the student's exercises to play with. */
+  use: readonly Exercise[];
+}>;
+
+export type ToWorker =
+  Readonly<{ type: 'check'; id: number; exercises: readonly Exercise[] }> | PongBatch;
+
+/** Per exercise: its function loaded, or why not (an exception at the top of the code). */
+export type LoadState = Readonly<Partial<Record<Exercise, string | null>>>;
+
+export type FromWorker =
+  | Readonly<{ type: 'ready'; loaded: LoadState }>
+  | Readonly<{ type: 'case'; id: number; exercise: Exercise; name: string }>
+  | Readonly<{
+      type: 'checked';
+      id: number;
+      reports: readonly ExerciseReport[];
+      order: UpdateOrder | null;
+      ms: number;
+    }>
+  | Readonly<{
+      type: 'pong';
+      id: number;
+      state: PongState;
+      events: readonly PongEvent[];
+      stepsDone: number;
+      fault: Fault | null;
+      ms: number;
+    }>;
