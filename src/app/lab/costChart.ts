@@ -74,13 +74,13 @@ export function paretoFront<T extends { x: number; y: number }>(points: readonly
 
 /** The lines a point's tooltip shows (also the points table's cells). */
 export function describePoint(row: Row): { title: string; lines: string[] } {
-  const f = FAILURE_STYLE[row.outcome];
+  const f = FAILURE_STYLE[row.outcome ?? row.failure];
   return {
     title: row.method,
     lines: [
       `speed ${fmt(row.speed)} r/s`,
       `step ${dtLabel(row.dt)} (${fmt(row.speed * row.dt)} radii per step)`,
-      `failure: ${row.outcome === 'fine' ? 'none' : f.plain}`,
+      `failure: ${(row.outcome ?? row.failure) === 'fine' ? 'none' : f.plain}`,
       `cost ${fmt(row.nsPerSimSecond)} ns per simulated second`,
       `error ${fmt(row.positionError)} radii`,
     ],
@@ -254,7 +254,7 @@ export class CostChart {
       }),
       ...d.lines.map((line) => el('span', { text: line })),
     );
-    this.tip.dataset.failure = row.outcome;
+    this.tip.dataset.failure = row.outcome ?? row.failure;
     this.tip.hidden = false;
     // Keep the box inside the chart: flip it to the left of the point near the right edge.
     const box = this.canvas.parentElement!.getBoundingClientRect();
@@ -309,7 +309,7 @@ export class CostChart {
         `${fmt(r.speed)} r/s`,
         dtLabel(r.dt),
         fmt(r.speed * r.dt),
-        r.outcome === 'fine' ? 'none' : FAILURE_STYLE[r.outcome].plain,
+        (r.outcome ?? r.failure) === 'fine' ? 'none' : FAILURE_STYLE[r.outcome ?? r.failure].plain,
         fmt(r.nsPerSimSecond),
         fmt(r.positionError),
       ]) {

@@ -54,13 +54,13 @@ export function drawMaps(box: HTMLElement, rows: readonly Row[]): void {
           td.textContent = '·';
           continue;
         }
-        const f = FAILURE_STYLE[row.outcome];
+        const f = FAILURE_STYLE[row.outcome ?? row.failure];
         const a = el('a', { className: 'cell', text: f.mark });
         a.style.background = f.color;
         a.href = caseHref(row);
         a.target = '_blank';
         a.rel = 'noopener';
-        a.dataset.failure = row.outcome;
+        a.dataset.failure = row.outcome ?? row.failure;
         const opens =
           row.scene === 'pool-break'
             ? "Opens the pool page's own table (pockets, friction) with this method and step, paused: the lab's frictionless break cannot be written into its link."
