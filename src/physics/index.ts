@@ -56,7 +56,13 @@ export {
   DEFAULT_MAX_BOUNCES,
   advanceBall,
 } from './advance';
-export { requireFinite, requireNonNegative, requireInteger, requireVec } from './validate';
+export {
+  requireFinite,
+  requireNonNegative,
+  requireInteger,
+  requirePositive,
+  requireVec,
+} from './validate';
 export { sinDet, cosDet, atan2Det } from './trig';
 export { type WallIndex, createWallIndex, isWallIndex, queryWalls } from './wallIndex';
 export { chain, capHidden } from './joints';

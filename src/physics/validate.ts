@@ -29,6 +29,13 @@ export function requireNonNegative(field: string, value: unknown): number {
   return v;
 }
 
+/** Returns `value` when it is a finite number > 0, else throws RangeError naming `field`. */
+export function requirePositive(field: string, value: unknown): number {
+  const v = requireFinite(field, value);
+  if (!(v > 0)) throw new RangeError(`${field} must be > 0 (got ${v})`);
+  return v;
+}
+
 /** Returns `value` when it is an integer ≥ min, else throws RangeError naming `field`. */
 export function requireInteger(field: string, value: unknown, min: number): number {
   const v = requireFinite(field, value);

@@ -2,7 +2,7 @@
  * Pong's tunable numbers and the "classic bugs" switches, validated in one place. World units,
  * y up (like Unity), the field centred on the origin; time in seconds.
  */
-import { requireFinite, requireInteger } from '../../physics';
+import { requireFinite, requireInteger, requireNonNegative, requirePositive } from '../../physics';
 
 /**
  * The worksheet's classic collision bugs (Part 2, Q3 and around it), each a real alternative
@@ -124,13 +124,6 @@ export function squeezeRoom(config: PongConfig): number {
   return 2.1 * config.ballRadius;
 }
 
-/** Throws RangeError naming `field` unless `value` is finite and > 0. */
-function requirePositive(field: string, value: unknown): number {
-  const v = requireFinite(field, value);
-  if (!(v > 0)) throw new RangeError(`${field} must be > 0 (got ${v})`);
-  return v;
-}
-
 /**
  * Builds a validated config from defaults and `input`. A non-finite, negative or inconsistent
  * value throws a RangeError whose message starts with the field's name (`config.ballRadius`).
@@ -149,10 +142,7 @@ export function createPongConfig(input: PongConfigInput = {}): PongConfig {
   requirePositive('config.paddleInset', c.paddleInset);
   requirePositive('config.paddleSpeed', c.paddleSpeed);
   requirePositive('config.serveSpeed', c.serveSpeed);
-  requireFinite('config.speedUpPerHit', c.speedUpPerHit);
-  if (c.speedUpPerHit < 0) {
-    throw new RangeError(`config.speedUpPerHit must be ≥ 0 (got ${c.speedUpPerHit})`);
-  }
+  requireNonNegative('config.speedUpPerHit', c.speedUpPerHit);
   requirePositive('config.maxSpeed', c.maxSpeed);
   if (c.maxSpeed < c.serveSpeed) {
     throw new RangeError(
@@ -168,8 +158,7 @@ export function createPongConfig(input: PongConfigInput = {}): PongConfig {
     throw new RangeError(`config.serveAngle must be in [0, π/2) (got ${c.serveAngle})`);
   }
   requireInteger('config.targetScore', c.targetScore, 1);
-  requireFinite('config.countdown', c.countdown);
-  if (c.countdown < 0) throw new RangeError(`config.countdown must be ≥ 0 (got ${c.countdown})`);
+  requireNonNegative('config.countdown', c.countdown);
   requireInteger('config.maxBounces', c.maxBounces, 1);
   for (const name of BUG_NAMES) {
     if (typeof c.bugs[name] !== 'boolean') {
