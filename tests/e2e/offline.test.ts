@@ -32,6 +32,9 @@ const RUNS: Record<string, (page: Page) => Promise<void>> = {
   'lab.html': async (page) => {
     await expect.poll(() => page.locator('canvas').count()).toBeGreaterThan(0);
   },
+  'findings.html': async (page) => {
+    await expect.poll(() => page.locator('h1, h2').count()).toBeGreaterThan(0);
+  },
   'index.html': async (page) => {
     await expect.poll(() => page.locator('a[href*="pong.html"]').count()).toBeGreaterThan(0);
   },

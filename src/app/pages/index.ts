@@ -3,5 +3,7 @@
  * (rather than failing silently), like the other pages.
  */
 import { installGlobalErrorHandler } from '../notice';
+import { offerOffline } from '../offline';
+offerOffline();
 
 installGlobalErrorHandler();
