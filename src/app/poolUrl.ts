@@ -30,8 +30,8 @@ import {
   type WorksheetSpec,
   resolveWorksheetSpec,
 } from '../sim/worksheet';
-import { DEFAULT_TABLE_DT } from '../sim/pool/poolScene';
-import type { TableState } from '../sim/pool/poolScene';
+import { DEFAULT_TABLE_DT } from '../sim/pool';
+import type { TableState } from '../sim/pool';
 import { ParamReader, parseNumber } from './params';
 import { decodeTable, num, tableParams } from './pool/tableLink';
 

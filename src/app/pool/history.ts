@@ -4,7 +4,7 @@
  * positions, the side panel and the renderer read it; unit tests drive it directly.
  */
 import type { Vec2 } from '../../physics';
-import type { PoolEvent } from '../../sim/pool/poolScene';
+import type { PoolEvent } from '../../sim/pool';
 import type { WorksheetEvent } from '../../sim/worksheet';
 import { fmt, fmtVec } from '../../render/overlays/draw';
 

@@ -5,7 +5,7 @@
  */
 import type { Vec2 } from '../../physics';
 import { aimCue, createWorksheet } from '../../sim/worksheet';
-import { rackBreak } from '../../sim/pool/poolScene';
+import { rackBreak } from '../../sim/pool';
 import { createSoundBank, playCues } from '../../audio';
 import { type View, createCrispCanvas, fitView } from '../../render/canvas';
 import type { CueDrawing } from '../../render/pool/worksheetRender';

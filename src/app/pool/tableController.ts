@@ -1,7 +1,7 @@
 /** The full pool table behind the SceneController interface. */
 import type { Method, Vec2 } from '../../physics';
-import { aimPreview } from '../../sim/pool/aim';
-import { POOL_MODEL, POOL_PHYSICS } from '../../sim/pool/model';
+import { aimPreview } from '../../sim/pool';
+import { POOL_MODEL, POOL_PHYSICS } from '../../sim/pool';
 import {
   type TableState,
   applyPoolAction,
@@ -9,7 +9,7 @@ import {
   kineticEnergy,
   rackBreak,
   stepTable,
-} from '../../sim/pool/poolScene';
+} from '../../sim/pool';
 import { poolEventSound } from '../../audio';
 import type { View } from '../../render/canvas';
 import { fmt } from '../../render/overlays/draw';

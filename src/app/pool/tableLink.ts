@@ -8,7 +8,7 @@
  *
  * `balls`: one item per ball, `id:x,y` at rest or `id:x,y:vx,vy` moving, with `:pN` after it
  * when it is in pocket N, or `:e` when it escaped through a cushion. `tally` = shots, potted, racks, escapes, capped
- * steps; `clock` = time (s), steps. The table geometry is the standard one (not in the link).
+ * steps; `clock` = time (s), steps, time lost to capped steps (s). The table geometry is the standard one (not in the link).
  * DOM-free.
  */
 import { METHODS, type Method, type Vec2 } from '../../physics';
@@ -19,8 +19,8 @@ import {
   MAX_TABLE_SPEED,
   maxOverlap,
   rackBreak,
-} from '../../sim/pool/poolScene';
-import { insideArea } from '../../sim/pool/table';
+} from '../../sim/pool';
+import { insideArea } from '../../sim/pool';
 import { parseNumber } from '../params';
 
 /** Shortest decimal text that reads back as the same number ('+' is escaped for URLs). */
@@ -49,7 +49,7 @@ export function tableParams(state: TableState): string[] {
     `dt=${num(state.dt)}`,
     `balls=${state.balls.map(ballItem).join(';')}`,
     `tally=${[state.shots, state.potted, state.racks, state.escapes, state.cappedSteps].join(',')}`,
-    `clock=${num(state.time)},${state.steps}`,
+    `clock=${num(state.time)},${state.steps},${num(state.lostTime)}`,
     `phase=${state.phase}`,
   ];
 }
@@ -152,15 +152,23 @@ export function decodeTable(
     : [0, 0, 1, 0, 0];
   let time = 0;
   let steps = 0;
+  let lostTime = 0;
   if (link.clock) {
-    const [t, s] = link.clock.split(',');
-    const tn = parseNumber(t ?? '', { min: 0 });
-    const sn = parseNumber(s ?? '', { min: 0, integer: true });
-    if (typeof tn !== 'number' || typeof sn !== 'number' || link.clock.split(',').length !== 2) {
-      throw new RangeError('clock: expected "time,steps", both ≥ 0');
+    const parts = link.clock.split(',');
+    const tn = parseNumber(parts[0] ?? '', { min: 0 });
+    const sn = parseNumber(parts[1] ?? '', { min: 0, integer: true });
+    const ln = parts[2] === undefined ? 0 : parseNumber(parts[2], { min: 0 });
+    if (
+      typeof tn !== 'number' ||
+      typeof sn !== 'number' ||
+      typeof ln !== 'number' ||
+      parts.length > 3
+    ) {
+      throw new RangeError('clock: expected "time,steps[,lostTime]", all ≥ 0');
     }
     time = tn;
     steps = sn;
+    lostTime = ln;
   }
   const moving = balls.some((b) => !b.pocketed && (b.velocity.x !== 0 || b.velocity.y !== 0));
   const phase = (link.phase ?? (moving ? 'rolling' : 'aiming')) as PoolPhase;
@@ -171,6 +179,7 @@ export function decodeTable(
     balls,
     time,
     steps,
+    lostTime,
     shots: shots ?? 0,
     potted: potted ?? 0,
     racks: racks ?? 1,
