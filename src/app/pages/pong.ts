@@ -41,6 +41,9 @@ import { installGlobalErrorHandler, showNotice } from '../notice';
 import { ParamReader } from '../params';
 import { prefersReducedMotion } from '../reducedMotion';
 import { loadSettings, saveSettings, settingsKey } from '../storage';
+import { exercisesFor } from '../../student/exercises';
+import { mountStudentCode } from '../student';
+import { createStudentPong } from '../student/pongPlay';
 
 installGlobalErrorHandler();
 
@@ -352,6 +355,7 @@ function update(dt: number): void {
   ai = nextAi;
   const restart = game.phase === 'win' && (restartRequested || mode === 'demo');
   restartRequested = false;
+  if (studentPong.queue({ left, right, restart }, dt)) return; // the code worker steps it
   const out = stepPong(game, { left, right, restart }, dt);
   prev = game;
   game = out.state;
@@ -396,6 +400,7 @@ function countdownText(): { center: string | null; sub: string | null } {
 
 let lastSide = 0;
 function render(alpha: number): void {
+  studentPong.flush(game);
   crisp.clear('#0a111c');
   const view = currentView();
   const pose = interpolatePose(prev, game, alpha);
@@ -423,6 +428,31 @@ function render(alpha: number): void {
   }
   syncScreens();
 }
+
+// Student code (issue 11): the "Your code" panel under the game; with "Play with my code" on,
+// the code worker steps the game with the student's boundary / update order.
+const studentBox = el<HTMLElement>('layout').insertAdjacentElement(
+  'afterend',
+  document.createElement('section'),
+)!;
+studentBox.className = 'panel student-code-box';
+const studentCode = mountStudentCode(studentBox as HTMLElement, {
+  scene: 'pong',
+  exercises: exercisesFor('pong'),
+  onUse: (fns) => studentPong.use(fns),
+  pause: (reason) => {
+    loop.pause('user');
+    announce(`Paused: ${reason}`);
+  },
+});
+const studentPong = createStudentPong(
+  (state, events) => {
+    prev = game;
+    game = state;
+    handleEvents(events);
+  },
+  (fault) => studentCode.fault(fault),
+);
 
 const loop = createLoop({
   dt: PONG_DT,
@@ -749,6 +779,7 @@ function worldToPage(p: HookPoint): HookPoint {
 function snapshot(): unknown {
   return {
     scene: 'pong',
+    code: studentCode.inUse(),
     mode,
     phase: screen === 'menu' ? 'menu' : game.phase,
     paused: loop.paused,
@@ -786,6 +817,7 @@ installRicochet(
         startGame(m, d);
       },
       menu: () => toMenu(),
+      studentCode: studentCode.automation,
       /** The sound bank's status (kept out of state(), which must not change while paused). */
       sound: () => ({
         status: sound.status,

@@ -45,6 +45,12 @@ const theme = EditorView.theme(
       borderRadius: '8px',
     },
     '&.cm-focused': { outline: '3px solid #ffd166', outlineOffset: '1px' },
+    '.cm-scroller': {
+      fontFamily: 'ui-monospace, Menlo, Consolas, "DejaVu Sans Mono", monospace',
+      lineHeight: '1.5',
+      overflow: 'auto',
+    },
+    '.cm-gutterElement': { lineHeight: '1.5' },
     '.cm-content': {
       fontFamily: 'ui-monospace, Menlo, Consolas, "DejaVu Sans Mono", monospace',
       caretColor: '#ffd166',
@@ -54,7 +60,6 @@ const theme = EditorView.theme(
     '.cm-activeLineGutter': { backgroundColor: '#1e2d4a' },
     '.cm-cursor': { borderLeftColor: '#ffd166' },
     '&.cm-focused .cm-selectionBackground, .cm-selectionBackground': { backgroundColor: '#35507d' },
-    '.cm-scroller': { overflow: 'auto' },
   },
   { dark: true },
 );

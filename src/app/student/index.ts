@@ -25,6 +25,7 @@ export type MountHost = Readonly<{
   onUse(fns: StudentFunctions | null): void;
   pause(reason: string): void;
   storage?: SafeStorage;
+  canPlay?: boolean;
 }>;
 
 export function mountStudentCode(

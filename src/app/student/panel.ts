@@ -32,6 +32,8 @@ export type StudentHost = Readonly<{
   onUse(fns: StudentFunctions | null): void;
   pause(reason: string): void;
   storage: SafeStorage;
+  /** False: the scene cannot be played on the student's code yet (the switch is not shown). */
+  canPlay?: boolean;
   /** The address hash to read shared code from (default location.hash). */
   hash?: string;
 }>;
@@ -237,6 +239,10 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
   }
 
   async function use(on: boolean): Promise<void> {
+    if (on && host.canPlay === false) {
+      say('This scene cannot be played on your code yet: the checks run, the built-in code plays.');
+      return;
+    }
     if (!on) {
       using = null;
       useBox.checked = false;
@@ -363,7 +369,9 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
       load,
       share,
       report,
-      el('label', { className: 'code-use' }, [useBox, ' Play with my code']),
+      ...(host.canPlay === false
+        ? []
+        : [el('label', { className: 'code-use' }, [useBox, ' Play with my code'])]),
       fileInput,
     ]),
     status,

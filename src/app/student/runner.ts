@@ -79,6 +79,21 @@ export class CodeRunner {
         programs.splice(i, 1);
         continue;
       }
+      if (result.kind === 'failed' && result.exercise === null && programs.length > 0) {
+        // The browser gave no line (it hides details when requests are intercepted): load each
+        // exercise on its own to find the one that does not parse.
+        const culprit = await this.findUnparsable(programs);
+        if (culprit === 'stopped') return problems;
+        if (culprit) {
+          problems[culprit] =
+            'The browser could not parse this code (it gave no line): look for a name declared twice or a misplaced keyword.';
+          programs.splice(
+            programs.findIndex((p) => p.exercise === culprit),
+            1,
+          );
+          continue;
+        }
+      }
       const who = result.exercise ?? programs[0]?.exercise;
       if (who) problems[who] = result.message;
       if (result.kind === 'timeout' && who) {
@@ -92,6 +107,17 @@ export class CodeRunner {
     }
     this.problems = problems;
     return problems;
+  }
+
+  private async findUnparsable(
+    programs: { exercise: Exercise; code: string }[],
+  ): Promise<Exercise | null | 'stopped'> {
+    for (const p of programs) {
+      const r = await this.start([p]);
+      if (r.kind === 'stopped') return 'stopped';
+      if (r.kind === 'failed') return p.exercise;
+    }
+    return null;
   }
 
   private start(
