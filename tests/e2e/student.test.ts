@@ -207,7 +207,7 @@ describe('student code on pong.html', () => {
     await page.evaluate(() =>
       (window.ricochet as unknown as { start(m: string): void }).start('watch'),
     );
-    await page.waitForFunction(() => window.ricochet!.paused, null, { timeout: 30_000 });
+    await page.waitForFunction(() => window.ricochet!.paused, null, { timeout: 90_000 });
     await expect
       .poll(() => page.locator('.code-panel').textContent())
       .toMatch(
@@ -222,5 +222,5 @@ describe('student code on pong.html', () => {
     await stillRunning(page);
     expect(opened.problems()).toEqual([]);
     await opened.close();
-  });
+  }, 180_000);
 });

@@ -7,6 +7,7 @@
 import type { ExerciseReport } from '../../student/check';
 import { EXERCISE_INFO, type Exercise } from '../../student/exercises';
 import type { Fault } from '../../student/protocol';
+import { MAX_SOURCE, compileSource } from '../../student/program';
 import { STARTERS } from '../../student/starters';
 import { el } from '../dom';
 import type { SafeStorage } from '../storage';
@@ -302,7 +303,7 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
     const file = fileInput.files?.[0];
     fileInput.value = '';
     if (!file) return;
-    if (file.size > 1_000_000)
+    if (file.size > MAX_SOURCE)
       return say(
         `${file.name} is too big (${Math.round(file.size / 1000)} KB) to be code for one function.`,
       );
@@ -390,8 +391,14 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
           `${exercise} is not an exercise of this scene (${host.exercises.join(', ')}).`,
         );
       }
+      const text = String(source);
+      if (text.length > MAX_SOURCE) {
+        // Refused before it reaches the editor: a megabyte in the editor stalls the page.
+        const error = compileSource(exercise, text);
+        return toReport(undefined, error.ok ? null : error.message);
+      }
       select(exercise);
-      editors.get(exercise)!.setText(String(source));
+      editors.get(exercise)!.setText(text);
       await run();
       const r = reports.get(exercise);
       return toReport(r, r?.error ?? null);
