@@ -25,6 +25,8 @@ import { createScreens, screenModel } from '../pong/screens';
 import { createPongSession, type Mode } from '../pong/session';
 import { pongSnapshot } from '../pong/snapshot';
 import { createSoundControls } from '../pong/soundControls';
+import { attachPongStudentCode } from '../pong/studentCode';
+import { attachProjectorButton } from '../pong/projector';
 import { offerOffline } from '../offline';
 
 offerOffline();
@@ -82,6 +84,20 @@ const drags = attachPaddleDrags(canvas, {
   onPress: () => canvas.focus({ preventScroll: true }),
 });
 
+// Student code (issue 11): the "Your code" panel under the game (src/app/pong/studentCode.ts).
+const studentCode = attachPongStudentCode({
+  session,
+  after: byId('layout'),
+  onStep(out) {
+    if (session.mode !== 'demo') sound.play(out.events, session.game);
+    for (const text of out.announcements) announcer.say(text);
+  },
+  pause: (reason) => {
+    loop.pause('user');
+    announcer.say(`Paused: ${reason}`);
+  },
+});
+
 const loop = createLoop({
   dt: PONG_DT,
   update(dt) {
@@ -94,6 +110,7 @@ const loop = createLoop({
     for (const text of out.announcements) announcer.say(text);
   },
   render(alpha) {
+    studentCode.flush();
     crisp.clear('#0a111c');
     const v = view();
     const { game, prev } = session;
@@ -286,28 +303,7 @@ byId('step').addEventListener('click', () => loop.step(1));
 byId('btn-pause').addEventListener('click', togglePause);
 byId('btn-debug').addEventListener('click', toggleDebug);
 
-// Projector mode: full screen and larger type; without the Fullscreen API, larger type only.
-const btnProjector = byId<HTMLButtonElement>('btn-projector');
-function setProjector(on: boolean): void {
-  document.documentElement.classList.toggle('projector', on);
-  btnProjector.setAttribute('aria-pressed', String(on));
-}
-btnProjector.addEventListener('click', () => {
-  const on = !document.documentElement.classList.contains('projector');
-  setProjector(on);
-  if (on && !document.fullscreenElement) {
-    document.documentElement.requestFullscreen?.().catch(() => {
-      // Refused (an iframe, a phone browser): the larger type still helps the back row.
-    });
-  } else if (!on && document.fullscreenElement) {
-    void document.exitFullscreen?.();
-  }
-});
-document.addEventListener('fullscreenchange', () => {
-  if (!document.fullscreenElement && document.documentElement.classList.contains('projector')) {
-    setProjector(false);
-  }
-});
+attachProjectorButton(byId<HTMLButtonElement>('btn-projector'));
 
 // Keys at the document: a focused control keeps the keys it uses (src/app/input.ts).
 // Capture phase, as createKeyboard does: lil-gui stops key events from bubbling out of its panel.
@@ -349,7 +345,7 @@ byId('btn-mute').addEventListener('click', () => {
 installRicochet(
   hookForLoop(loop, {
     scene: 'pong',
-    state: () => pongSnapshot(session, loop.paused),
+    state: () => ({ ...pongSnapshot(session, loop.paused), code: studentCode.inUse() }),
     worldToScreen: (p) => {
       const r = canvas.getBoundingClientRect();
       const s = view().worldToScreen(p);
@@ -370,6 +366,8 @@ installRicochet(
         start(m, d);
       },
       menu: () => toMenu(),
+      /** Student code: set(exercise, source) → Report, use(on) (issue 11). */
+      studentCode: studentCode.automation,
       /** The sound bank's status (kept out of state(), which must not change while paused). */
       sound: () => ({
         status: sound.bank.status,

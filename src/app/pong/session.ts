@@ -12,6 +12,7 @@ import {
   type Difficulty,
   NO_BUGS,
   type PaddleInput,
+  type PongInput,
   type PongBugs,
   type PongEvent,
   type PongState,
@@ -86,10 +87,31 @@ export function createPongSession(options: SessionOptions) {
   };
   let traces: StepTrace[] = [];
   let restartRequested = false;
+  let stepper: ((input: PongInput, dt: number) => boolean) | null = null;
   let demo: { name: BugName; watch: string; before: Saved } | null = null;
 
   const playerName = (side: Side): string =>
     mode === '1p' ? (side === 'left' ? 'You' : 'The computer') : side === 'left' ? 'Left' : 'Right';
+
+  /** The bookkeeping after a step: state, traces and the sentences to announce. */
+  const record = (
+    out: Readonly<{ state: PongState; events: readonly PongEvent[] }>,
+    restart: boolean,
+  ): TickResult => {
+    prev = game;
+    game = out.state;
+    if (game.trace) {
+      traces.push(game.trace);
+      if (traces.length > options.traceKeep) traces.splice(0, traces.length - options.traceKeep);
+    }
+    if (out.events.some((e) => e.type === 'score' || e.type === 'serve')) traces = [];
+    const announcements: string[] = [];
+    if (mode !== 'demo') {
+      if (restart) announcements.push(`New game: first to ${game.config.targetScore}.`);
+      announcements.push(...eventSentences(out.events, mode, playerName));
+    }
+    return { events: out.events, announcements, stepped: true };
+  };
 
   const humanInput = (side: Side, input: TickInput): PaddleInput => {
     for (const d of input.drags ?? []) if (d.side === side) return { axis: 0, target: d.y };
@@ -200,20 +222,25 @@ export function createPongSession(options: SessionOptions) {
       ai = nextAi;
       const restart = game.phase === 'win' && (restartRequested || mode === 'demo');
       restartRequested = false;
-      const out = stepPong(game, { left, right, restart }, dt);
-      prev = game;
-      game = out.state;
-      if (game.trace) {
-        traces.push(game.trace);
-        if (traces.length > options.traceKeep) traces.splice(0, traces.length - options.traceKeep);
+      if (stepper?.({ left, right, restart }, dt)) {
+        // The code worker takes this step (student code, issue 11); its answer comes back
+        // through applyStep, which does the same bookkeeping as a local step.
+        return { events: [], announcements: [], stepped: true };
       }
-      if (out.events.some((e) => e.type === 'score' || e.type === 'serve')) traces = [];
-      const announcements: string[] = [];
-      if (mode !== 'demo') {
-        if (restart) announcements.push(`New game: first to ${game.config.targetScore}.`);
-        announcements.push(...eventSentences(out.events, mode, playerName));
-      }
-      return { events: out.events, announcements, stepped: true };
+      return record(stepPong(game, { left, right, restart }, dt), restart);
+    },
+
+    /**
+     * Lets another stepper take the match's fixed steps (the student-code worker): `take`
+     * returns true when it takes the step; null gives the steps back to the built-in rules.
+     */
+    setStepper(take: ((input: PongInput, dt: number) => boolean) | null): void {
+      stepper = take;
+    },
+
+    /** A step run elsewhere (see setStepper) becomes the session's state, with its events. */
+    applyStep(state: PongState, events: readonly PongEvent[]): TickResult {
+      return record({ state, events }, false);
     },
 
     /** Turns the classic-bug switches to `next` (the match goes on with them). */
