@@ -45,7 +45,7 @@ describe('the full table link', () => {
       expect(before.phase).toBe('rolling');
       expect(before.steps).toBe(97);
       await page.waitForFunction(
-        (n) => location.search.includes(`clock=`) && location.search.includes(`,${n}&`),
+        (n) => new RegExp(`clock=[^&]*,${n}(,|&)`).test(location.search),
         97,
       );
       href = await page.evaluate(() => location.href);
