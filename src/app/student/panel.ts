@@ -10,71 +10,14 @@ import type { Fault } from '../../student/protocol';
 import { MAX_SOURCE, compileSource } from '../../student/program';
 import { STARTERS } from '../../student/starters';
 import { el } from '../dom';
-import type { SafeStorage } from '../storage';
 import { type CodeEditor, createEditor } from './editor';
 import { renderCases, renderReport, summaryLine } from './results';
 import { CodeRunner } from './runner';
 import { loadCode, readShared, saveCode, shareHash } from './store';
+import { type StudentCodeHandle, type StudentHost, printReport, toReport } from './panelTypes';
 import './student.css';
 
-export type Report = {
-  passed: number;
-  failed: number;
-  error: string | null;
-  cases: { name: string; ok: boolean; expected: unknown; got: unknown }[];
-};
-
-/** What the page plays with: the exercises in use and the worker that runs them. */
-export type StudentFunctions = Readonly<{ exercises: readonly Exercise[]; runner: CodeRunner }>;
-
-export type StudentHost = Readonly<{
-  scene: 'pong' | 'worksheet';
-  exercises: readonly Exercise[];
-  onUse(fns: StudentFunctions | null): void;
-  pause(reason: string): void;
-  storage: SafeStorage;
-  /** False: the scene cannot be played on the student's code yet (the switch is not shown). */
-  canPlay?: boolean;
-  /** The address hash to read shared code from (default location.hash). */
-  hash?: string;
-}>;
-
-export type StudentCodeHandle = Readonly<{
-  set(exercise: Exercise, source: string): Promise<Report>;
-  use(on: boolean): Promise<void>;
-  run(): Promise<void>;
-  /** The exercises in use in the scene, or null when the built-in code runs. */
-  inUse(): readonly Exercise[] | null;
-  /** Called by the page when the student's code failed during play. */
-  fault(f: Fault): void;
-  readonly runner: CodeRunner;
-  dispose(): void;
-}>;
-
-function toReport(r: ExerciseReport | undefined, error: string | null): Report {
-  if (!r) return { passed: 0, failed: 0, error, cases: [] };
-  return {
-    passed: r.passed,
-    failed: r.failed,
-    error: error ?? r.error,
-    cases: r.cases.map((c) => ({ name: c.name, ok: c.ok, expected: c.expected, got: c.got })),
-  };
-}
-
-/** Prints only the report: a copy of it at the top of the body, removed after printing. */
-function printReport(reportHost: HTMLElement): void {
-  const copy = el('div', { className: 'code-print-copy' });
-  copy.append(...Array.from(reportHost.querySelectorAll('.code-report'), (n) => n.cloneNode(true)));
-  document.body.append(copy);
-  document.body.classList.add('code-printing');
-  const done = () => {
-    document.body.classList.remove('code-printing');
-    copy.remove();
-  };
-  window.addEventListener('afterprint', done, { once: true });
-  window.print();
-  setTimeout(done, 0);
-}
+export type { Report, StudentCodeHandle, StudentFunctions, StudentHost } from './panelTypes';
 
 export function mountPanel(container: HTMLElement, host: StudentHost): StudentCodeHandle {
   const status = el('p', { className: 'code-status', attrs: { 'aria-live': 'polite' } });

@@ -1,0 +1,69 @@
+/**
+ * The "Your code" panel's shapes (what a page passes in and gets back, what a check reports)
+ * and the printable report's print step; the panel itself is panel.ts.
+ */
+import type { ExerciseReport } from '../../student/check';
+import type { Exercise } from '../../student/exercises';
+import type { Fault } from '../../student/protocol';
+import { el } from '../dom';
+import type { SafeStorage } from '../storage';
+import type { CodeRunner } from './runner';
+
+export type Report = {
+  passed: number;
+  failed: number;
+  error: string | null;
+  cases: { name: string; ok: boolean; expected: unknown; got: unknown }[];
+};
+
+/** What the page plays with: the exercises in use and the worker that runs them. */
+export type StudentFunctions = Readonly<{ exercises: readonly Exercise[]; runner: CodeRunner }>;
+
+export type StudentHost = Readonly<{
+  scene: 'pong' | 'worksheet';
+  exercises: readonly Exercise[];
+  onUse(fns: StudentFunctions | null): void;
+  pause(reason: string): void;
+  storage: SafeStorage;
+  /** False: the scene cannot be played on the student's code yet (the switch is not shown). */
+  canPlay?: boolean;
+  /** The address hash to read shared code from (default location.hash). */
+  hash?: string;
+}>;
+
+export type StudentCodeHandle = Readonly<{
+  set(exercise: Exercise, source: string): Promise<Report>;
+  use(on: boolean): Promise<void>;
+  run(): Promise<void>;
+  /** The exercises in use in the scene, or null when the built-in code runs. */
+  inUse(): readonly Exercise[] | null;
+  /** Called by the page when the student's code failed during play. */
+  fault(f: Fault): void;
+  readonly runner: CodeRunner;
+  dispose(): void;
+}>;
+
+export function toReport(r: ExerciseReport | undefined, error: string | null): Report {
+  if (!r) return { passed: 0, failed: 0, error, cases: [] };
+  return {
+    passed: r.passed,
+    failed: r.failed,
+    error: error ?? r.error,
+    cases: r.cases.map((c) => ({ name: c.name, ok: c.ok, expected: c.expected, got: c.got })),
+  };
+}
+
+/** Prints only the report: a copy of it at the top of the body, removed after printing. */
+export function printReport(reportHost: HTMLElement): void {
+  const copy = el('div', { className: 'code-print-copy' });
+  copy.append(...Array.from(reportHost.querySelectorAll('.code-report'), (n) => n.cloneNode(true)));
+  document.body.append(copy);
+  document.body.classList.add('code-printing');
+  const done = () => {
+    document.body.classList.remove('code-printing');
+    copy.remove();
+  };
+  window.addEventListener('afterprint', done, { once: true });
+  window.print();
+  setTimeout(done, 0);
+}
