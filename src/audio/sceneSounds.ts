@@ -3,7 +3,7 @@
  * the cues to `playCues(bank, cues)`. Scenes never call audio: the page feeds their events here.
  */
 import type { PongEvent } from '../sim/pong';
-import type { PoolEvent } from '../sim/pool/poolScene';
+import type { PoolEvent } from '../sim/pool';
 import {
   impactToPlayOptions,
   panForPosition,

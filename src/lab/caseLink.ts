@@ -23,7 +23,7 @@ import {
   type Segment,
   type Vec2,
 } from '../physics/index';
-import type { WorksheetSpec } from '../sim/worksheet/worksheetScene';
+import type { WorksheetSpec } from '../sim/worksheet';
 import { chordCrossesWall, insideConvex, type Failure } from './metrics';
 import type { MethodName } from './methods';
 import { LAB_MAX_BOUNCES_VALUE } from './plans';

@@ -1,6 +1,6 @@
 /**
  * Ricochet's collision maths: pure functions over readonly {x, y} values, no DOM, no timers, no
- * randomness. The names and meanings below are the contract in DESIGN.md ("Physics contract");
+ * randomness. The names and meanings below are the contract in docs/architecture.md ("Physics contract");
  * tests outside the repo and the lab depend on them.
  */
 export {

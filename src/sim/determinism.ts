@@ -5,7 +5,7 @@
  */
 import { atan2Det, cosDet, sinDet } from '../physics';
 import { createAiMatch, stepAiMatch } from './pong';
-import { applyPoolAction, isSettled, rackBreak, stepTable } from './pool/poolScene';
+import { applyPoolAction, isSettled, rackBreak, stepTable } from './pool';
 
 /**
  * FNV-1a (32-bit, Fowler–Noll–Vo) over the JSON text of `value`, as 8 hex digits. JSON writes each

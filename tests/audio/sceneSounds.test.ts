@@ -3,7 +3,7 @@ import { vec2 } from '../../src/physics';
 import { playCues, pongEventSound, poolEventSound } from '../../src/audio/sceneSounds';
 import { SilentSoundBank } from '../../src/audio/silentSoundBank';
 import type { PongEvent } from '../../src/sim/pong';
-import type { PoolEvent } from '../../src/sim/pool/poolScene';
+import type { PoolEvent } from '../../src/sim/pool';
 
 const field = { width: 16, maxSpeed: 22 };
 const table = { minX: 0, maxX: 2.54, refSpeed: 6 };

@@ -3,7 +3,7 @@
  * bounce), pockets, the 16 balls, the cue and ghost-ball aim, and the debugger's overlays.
  */
 import type { AimPreview } from '../../sim/pool/aim';
-import type { PoolBall } from '../../sim/pool/poolScene';
+import type { PoolBall } from '../../sim/pool';
 import type { TableGeometry } from '../../sim/pool/table';
 import type { View } from '../canvas';
 import {

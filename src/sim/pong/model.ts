@@ -1,6 +1,6 @@
 /**
- * What the Pong scene models, declared in one place (DESIGN.md, "Model no more than a scene
- * needs"); the page's model panel shows exactly this.
+ * What the Pong scene models, declared in one place (docs/architecture.md, "Scenes and the model each
+ * declares"); the page's model panel shows exactly this.
  */
 import { BUG_INFO, BUG_NAMES, type PongConfig, hasBugs } from './config';
 

@@ -15,7 +15,7 @@ import {
   advanceBalls,
   createWallIndex,
 } from '../../physics';
-import type { SweepCapsule } from '../worksheet/worksheetScene';
+import type { SweepCapsule } from '../worksheet';
 import { checkMethod, integerIn, positive } from './checks';
 import { isSettled } from './diagnostics';
 import { POOL_PHYSICS } from './model';

@@ -1,6 +1,6 @@
 /** The pool table's state, events and actions: plain data (the rules are in the other files). */
 import type { Method, Vec2 } from '../../physics';
-import type { SweepCapsule } from '../worksheet/worksheetScene';
+import type { SweepCapsule } from '../worksheet';
 import type { TableGeometry } from './table';
 
 export type PoolBall = Readonly<{

@@ -1,5 +1,5 @@
 /**
- * Each scene declares its model in one place (DESIGN.md, "Model no more than a scene needs");
+ * Each scene declares its model in one place (docs/architecture.md, "Scenes and the model each declares");
  * the debugger's model panel shows it as it is.
  */
 

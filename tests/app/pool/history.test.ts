@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { History, recordPoolEvents, recordWorksheetEvents } from '../../../src/app/pool/history';
-import type { PoolEvent } from '../../../src/sim/pool/poolScene';
+import type { PoolEvent } from '../../../src/sim/pool';
 
 const limits = { trailPoints: 3, logLines: 4, marks: 2 };
 const names = { pocket: (i: number) => `pocket ${i}`, method: 'swept' };

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { encodeTableUrl, parseWorksheetUrl } from '../../../src/app/poolUrl';
-import { applyPoolAction, rackBreak, stepTable } from '../../../src/sim/pool/poolScene';
+import { applyPoolAction, rackBreak, stepTable } from '../../../src/sim/pool';
 
 describe('the full table in a link', () => {
   it('round-trips a table mid-break to the bit, and stepping both gives the same table', () => {

@@ -1,10 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { encodeWorksheetUrl, parseWorksheetUrl } from '../../../src/app/poolUrl';
-import {
-  DEFAULT_WORKSHEET_SPEC,
-  type WorksheetSpec,
-} from '../../../src/sim/worksheet/worksheetScene';
+import { DEFAULT_WORKSHEET_SPEC, type WorksheetSpec } from '../../../src/sim/worksheet';
 import { checkProperty } from '../../matchers';
 
 describe('pool URL state', () => {
