@@ -103,10 +103,10 @@ describe('pong.html in a classroom', () => {
       expect(
         Math.max((field.bottom - field.top) / stage.h, (field.right - field.left) / stage.w),
       ).toBeGreaterThan(0.5);
-      // The page itself does not scroll; the debugger scrolls inside its own panel.
-      expect(
-        await page.evaluate(() => document.scrollingElement!.scrollHeight),
-      ).toBeLessThanOrEqual(768);
+      // The first screen holds the whole game (the page scrolls on only to the "Your code"
+      // panel below it); the debugger scrolls inside its own panel.
+      expect((await rect(page, '#layout')).bottom).toBeLessThanOrEqual(768 + 1);
+      expect(await page.evaluate(() => window.scrollY)).toBe(0);
       const side = await page.locator('#side').evaluate((e) => ({
         overflow: getComputedStyle(e).overflowY,
         scrolls: e.scrollHeight > e.clientHeight,

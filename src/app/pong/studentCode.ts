@@ -23,6 +23,18 @@ export type PongStudentParts = Readonly<{
 export function attachPongStudentCode(parts: PongStudentParts) {
   const box = el('section', { className: 'panel student-code-box' });
   parts.after.after(box);
+  // The page now scrolls down to the panel; the first screen stays header + notices + game
+  // (student.css reads --above), so the field and the debugger are never pushed off it.
+  const above = [...document.querySelectorAll<HTMLElement>('body > .page-header, #notices')];
+  const measure = (): void => {
+    const h = above.reduce((sum, e) => sum + e.getBoundingClientRect().height, 0);
+    document.documentElement.style.setProperty('--above', `${Math.ceil(h)}px`);
+  };
+  measure();
+  if (typeof ResizeObserver !== 'undefined') {
+    const watch = new ResizeObserver(measure);
+    for (const e of above) watch.observe(e);
+  }
   let fault: ((f: Parameters<ReturnType<typeof mountStudentCode>['fault']>[0]) => void) | null =
     null;
   const play = createStudentPong(
