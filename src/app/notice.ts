@@ -32,8 +32,19 @@ function region(doc: Document): HTMLElement {
   return el;
 }
 
-/** Longest notice text shown; longer ones are cut with an ellipsis (a 100 KB message would fill the screen). */
-export const MAX_NOTICE_CHARS = 400;
+/**
+ * Longest notice text shown (a 100 KB message would fill the screen). A longer one keeps its
+ * beginning and its end and loses the middle: the last sentence often says what the page did
+ * instead ("Showing the default worksheet scene"), so it must survive the cut.
+ */
+export const MAX_NOTICE_CHARS = 1200;
+
+/** `raw`, or its first and last parts joined by " … " when longer than MAX_NOTICE_CHARS. */
+export function shortenNotice(raw: string): string {
+  if (raw.length <= MAX_NOTICE_CHARS) return raw;
+  const tail = Math.floor(MAX_NOTICE_CHARS / 3);
+  return `${raw.slice(0, MAX_NOTICE_CHARS - tail)} … ${raw.slice(raw.length - tail)}`;
+}
 
 /** Shows `message`; returns a function that removes it. */
 export function showNotice(
@@ -42,7 +53,7 @@ export function showNotice(
   doc: Document = document,
 ): () => void {
   const kind = options.kind ?? 'info';
-  const message = raw.length > MAX_NOTICE_CHARS ? `${raw.slice(0, MAX_NOTICE_CHARS)}…` : raw;
+  const message = shortenNotice(raw);
   const box = region(doc);
   for (const child of Array.from(box.children)) {
     if (child instanceof HTMLElement && child.dataset.message === message) {

@@ -1,0 +1,31 @@
+/**
+ * Notices are cut to a readable length without losing their conclusion. Regression: the cut
+ * kept only the first 400 characters, so the pool page's notice for a broken link lost its last
+ * sentence, "Showing the default worksheet scene", the one that says what the page did.
+ */
+import { describe, expect, it } from 'vitest';
+import { MAX_NOTICE_CHARS, shortenNotice } from '../../src/app/notice';
+
+describe('shortenNotice', () => {
+  it('leaves a notice within the limit as it is', () => {
+    const text = 'Ignored bad parameter r="-1"; using 0.5.';
+    expect(shortenNotice(text)).toBe(text);
+    const exact = 'x'.repeat(MAX_NOTICE_CHARS);
+    expect(shortenNotice(exact)).toBe(exact);
+  });
+
+  it('keeps the beginning and the final sentence of a long notice, and cuts the middle', () => {
+    const head = 'Ignored bad parameter ball="NaN,0". ';
+    const middle = 'Ignored bad parameter junk="…". '.repeat(200);
+    const last = 'Showing the default worksheet scene.';
+    const out = shortenNotice(head + middle + last);
+    expect(out.length).toBeLessThanOrEqual(MAX_NOTICE_CHARS + 3);
+    expect(out.startsWith(head)).toBe(true);
+    expect(out.endsWith(last)).toBe(true);
+    expect(out).toContain(' … ');
+  });
+
+  it('bounds a 100 KB parameter name', () => {
+    expect(shortenNotice('a'.repeat(100_000)).length).toBeLessThanOrEqual(MAX_NOTICE_CHARS + 3);
+  });
+});
