@@ -138,6 +138,7 @@ describe('student code on pong.html', () => {
     const first = await openPage(browser, pageUrl(inject('baseUrl'), 'pong.html'));
     await waitForHook(first.page);
     // Make the link through the panel's own Share button.
+    await first.page.getByRole('button', { name: 'Open the code editor' }).click();
     await first.page.getByRole('tab', { name: 'Boundary' }).click();
     await set(first.page, 'boundary', body('  while (true) {}'));
     await first.page.getByRole('button', { name: 'Share link' }).click();

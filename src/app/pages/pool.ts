@@ -8,7 +8,7 @@ import { installGlobalErrorHandler } from '../notice';
 import { parseWorksheetUrl } from '../poolUrl';
 import { startPoolPage } from '../pool/page';
 import { exercisesFor } from '../../student/exercises';
-import { mountStudentCode } from '../student';
+import { lazyStudentCode } from '../studentLoader';
 import { offerOffline } from '../offline';
 
 offerOffline();
@@ -42,20 +42,20 @@ startPoolPage(
   parseWorksheetUrl(location.search),
 );
 
-// Student code (issue 11): the "Your code" panel under the scene, with the worksheet's Wall2D,
-// Ball2D and Table2D exercises, checked in the code worker. (Playing the worksheet scene on the
-// student's functions is not wired yet: the switch is not shown.)
-const studentBox = document.createElement('section');
-studentBox.className = 'panel student-code-box';
-document.querySelector('main')?.after(studentBox);
-const studentCode = mountStudentCode(studentBox, {
-  scene: 'worksheet',
-  exercises: exercisesFor('worksheet'),
-  canPlay: false,
-  onUse: () => undefined,
-  pause: () => window.ricochet?.pause(),
-});
-if (window.ricochet) {
+// Student code (issue 11): the "Your code" box under the scene, loaded on demand, with the
+// worksheet's Wall2D, Ball2D and Table2D exercises checked in the code worker. (Playing the
+// worksheet scene on the student's functions is not wired yet: the switch is not shown.)
+const main = document.querySelector('main');
+const studentCode = main
+  ? lazyStudentCode(main, {
+      scene: 'worksheet',
+      exercises: exercisesFor('worksheet'),
+      canPlay: false,
+      onUse: () => undefined,
+      pause: () => window.ricochet?.pause(),
+    })
+  : null;
+if (window.ricochet && studentCode) {
   const hook = window.ricochet as unknown as Record<string, unknown>;
   const state = window.ricochet.state.bind(window.ricochet);
   hook.studentCode = studentCode.automation;
