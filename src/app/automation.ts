@@ -7,9 +7,8 @@
  * `state()` returns a JSON-safe snapshot in world units; `worldToScreen`/`screenToWorld` use CSS
  * pixels of the page (relative to the viewport, so a test can click there).
  */
+import type { Vec2 } from '../physics';
 import type { Loop } from './loop';
-
-export type HookPoint = Readonly<{ x: number; y: number }>;
 
 export type RicochetHook = {
   /** 'pong' | 'worksheet' | 'pool' | … */
@@ -21,8 +20,8 @@ export type RicochetHook = {
   step(n?: number): void;
   /** A JSON snapshot of the scene as drawn now, in world units. */
   state(): unknown;
-  worldToScreen(p: HookPoint): HookPoint;
-  screenToWorld(p: HookPoint): HookPoint;
+  worldToScreen(p: Vec2): Vec2;
+  screenToWorld(p: Vec2): Vec2;
   /** Optional: the storage key of this page's saved settings (for reliability tests). */
   readonly settingsKey?: string;
   /** Optional (set by hookForLoop): fixed steps run so far, live. */
@@ -41,8 +40,8 @@ export type HookParts = Readonly<{
   /** The scene's name, or a function giving it now (a page with several scenes). */
   scene: string | (() => string);
   state(): unknown;
-  worldToScreen(p: HookPoint): HookPoint;
-  screenToWorld(p: HookPoint): HookPoint;
+  worldToScreen(p: Vec2): Vec2;
+  screenToWorld(p: Vec2): Vec2;
   settingsKey?: string;
   /** Extra members (for example `setTimeScale`) copied onto the hook. */
   extra?: Record<string, unknown>;

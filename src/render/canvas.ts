@@ -12,8 +12,8 @@
  * CSS pixels relative to the canvas's top-left.
  */
 
-export type Point = Readonly<{ x: number; y: number }>;
-export type WorldRect = Readonly<{ min: Point; max: Point }>;
+import type { Vec2 } from '../physics';
+export type WorldRect = Readonly<{ min: Vec2; max: Vec2 }>;
 export type CssSize = Readonly<{ width: number; height: number }>;
 
 export type CrispCanvas = {
@@ -161,9 +161,9 @@ export type View = Readonly<{
   scale: number;
   yUp: boolean;
   /** Screen position (CSS px) of the world origin. */
-  origin: Point;
-  worldToScreen(p: Point): Point;
-  screenToWorld(p: Point): Point;
+  origin: Vec2;
+  worldToScreen(p: Vec2): Vec2;
+  screenToWorld(p: Vec2): Vec2;
   /** A world length in CSS pixels. */
   toScreenLength(worldLength: number): number;
   /** A CSS-pixel length in world units (for hit radii, line widths). */
@@ -199,13 +199,4 @@ export function fitView(world: WorldRect, size: CssSize, options: ViewOptions = 
     toScreenLength: (l) => l * scale,
     toWorldLength: (l) => l / scale,
   };
-}
-
-/**
- * Sets `ctx`'s transform so drawing happens in world units through `view` (at `dpr`). Line
- * widths are then in world units too: use `view.toWorldLength(px)`.
- */
-export function applyView(ctx: CanvasRenderingContext2D, view: View, dpr: number): void {
-  const ys = view.yUp ? -view.scale : view.scale;
-  ctx.setTransform(dpr * view.scale, 0, 0, dpr * ys, dpr * view.origin.x, dpr * view.origin.y);
 }

@@ -3,9 +3,8 @@
  * a dark halo (readable on the cloth and on a projector), dashed lines, capsules. Layers call
  * these; they never compute physics.
  */
+import type { Vec2 } from '../../physics';
 import type { View } from '../canvas';
-
-export type Pt = Readonly<{ x: number; y: number }>;
 
 /** A label's box on screen, CSS px. */
 export type LabelBox = Readonly<{ x: number; y: number; w: number; h: number }>;
@@ -65,14 +64,14 @@ export function fmt(n: number, digits = 2): string {
 }
 
 /** "(x, y)" for a label. */
-export function fmtVec(v: Pt, digits = 2): string {
+export function fmtVec(v: Vec2, digits = 2): string {
   return `(${fmt(v.x, digits)}, ${fmt(v.y, digits)})`;
 }
 
 export type LineStyle = Readonly<{ color: string; width?: number; dash?: readonly number[] }>;
 
 /** A line between two world points. */
-export function line(d: Draw, a: Pt, b: Pt, style: LineStyle): void {
+export function line(d: Draw, a: Vec2, b: Vec2, style: LineStyle): void {
   const { ctx, view } = d;
   const p = view.worldToScreen(a);
   const q = view.worldToScreen(b);
@@ -89,7 +88,7 @@ export function line(d: Draw, a: Pt, b: Pt, style: LineStyle): void {
 }
 
 /** An arrow from world point a to world point b, head at b (head size in CSS px). */
-export function arrow(d: Draw, a: Pt, b: Pt, style: LineStyle & { head?: number }): void {
+export function arrow(d: Draw, a: Vec2, b: Vec2, style: LineStyle & { head?: number }): void {
   const { ctx, view } = d;
   const p = view.worldToScreen(a);
   const q = view.worldToScreen(b);
@@ -141,7 +140,7 @@ export type LabelOptions = Readonly<{
 }>;
 
 /** Text at a world point, with a dark halo, moved off any label already placed this frame. */
-export function label(d: Draw, at: Pt, full: string, options: LabelOptions = {}): void {
+export function label(d: Draw, at: Vec2, full: string, options: LabelOptions = {}): void {
   const text = d.terse ? terseLabel(full) : full;
   const p = d.view.worldToScreen(at);
   const size = options.size ?? d.font;
@@ -176,7 +175,7 @@ export function flushLabels(d: Draw): void {
 /** Text at a screen point (CSS px), with a dark halo. */
 export function labelScreen(
   ctx: CanvasRenderingContext2D,
-  at: Pt,
+  at: Vec2,
   text: string,
   options: LabelOptions = {},
 ): void {
@@ -207,7 +206,7 @@ export function labelScreen(
 /** A filled and/or stroked circle at a world centre with a world radius. */
 export function circle(
   d: Draw,
-  center: Pt,
+  center: Vec2,
   radius: number,
   style: Readonly<{ fill?: string; stroke?: string; width?: number; dash?: readonly number[] }>,
 ): void {
@@ -231,7 +230,7 @@ export function circle(
 }
 
 /** A dot of a fixed screen size (CSS px) at a world point. */
-export function dot(d: Draw, at: Pt, sizePx: number, color: string): void {
+export function dot(d: Draw, at: Vec2, sizePx: number, color: string): void {
   const p = d.view.worldToScreen(at);
   const { ctx } = d;
   ctx.save();
@@ -246,7 +245,7 @@ export function dot(d: Draw, at: Pt, sizePx: number, color: string): void {
 }
 
 /** The capsule swept by a circle of world radius r from `from` to `to`. */
-export function capsule(d: Draw, from: Pt, to: Pt, r: number): void {
+export function capsule(d: Draw, from: Vec2, to: Vec2, r: number): void {
   const { ctx, view } = d;
   const p = view.worldToScreen(from);
   const q = view.worldToScreen(to);
@@ -267,7 +266,7 @@ export function capsule(d: Draw, from: Pt, to: Pt, r: number): void {
 }
 
 /** A polyline through world points (for trails), fading from old to new. */
-export function trail(d: Draw, points: readonly Pt[], color: string, widthPx: number): void {
+export function trail(d: Draw, points: readonly Vec2[], color: string, widthPx: number): void {
   if (points.length < 2) return;
   const { ctx, view } = d;
   ctx.save();
@@ -284,10 +283,10 @@ export function trail(d: Draw, points: readonly Pt[], color: string, widthPx: nu
     if (i1 <= i0) continue;
     ctx.globalAlpha = 0.15 + (0.75 * (c + 1)) / chunks;
     ctx.beginPath();
-    const s = view.worldToScreen(points[i0] as Pt);
+    const s = view.worldToScreen(points[i0] as Vec2);
     ctx.moveTo(s.x, s.y);
     for (let i = i0 + 1; i <= i1; i++) {
-      const q = view.worldToScreen(points[i] as Pt);
+      const q = view.worldToScreen(points[i] as Vec2);
       ctx.lineTo(q.x, q.y);
     }
     ctx.stroke();

@@ -3,10 +3,10 @@
  * sim (src/sim/worksheet, src/sim/pool); a layer only draws it, labelled with its live numbers.
  * A scene composes the layers it wants, each switchable.
  */
+import type { Vec2 } from '../../physics';
 import {
   COLORS,
   type Draw,
-  type Pt,
   arrow,
   capsule,
   circle,
@@ -19,13 +19,13 @@ import {
   trail,
 } from './draw';
 
-const add = (a: Pt, b: Pt): Pt => ({ x: a.x + b.x, y: a.y + b.y });
-const mul = (a: Pt, s: number): Pt => ({ x: a.x * s, y: a.y * s });
+const add = (a: Vec2, b: Vec2): Vec2 => ({ x: a.x + b.x, y: a.y + b.y });
+const mul = (a: Vec2, s: number): Vec2 => ({ x: a.x * s, y: a.y * s });
 
 /** wallVec = b − a, drawn beside the wall from the bottom (a) handle to the top (b). */
 export function wallVecLayer(
   d: Draw,
-  data: Readonly<{ a: Pt; b: Pt; wallVec: Pt; normal: Pt | null }>,
+  data: Readonly<{ a: Vec2; b: Vec2; wallVec: Vec2; normal: Vec2 | null }>,
 ): void {
   // Offset to the side opposite the normal so it doesn't cover the wall or the normal arrow.
   const side = data.normal ? mul(data.normal, -d.view.toWorldLength(26)) : { x: 0, y: 0 };
@@ -43,7 +43,10 @@ export function wallVecLayer(
 }
 
 /** The wall's centre (a + b) / 2, labelled on the side away from the normal. */
-export function wallCentreLayer(d: Draw, data: Readonly<{ centre: Pt; normal: Pt | null }>): void {
+export function wallCentreLayer(
+  d: Draw,
+  data: Readonly<{ centre: Vec2; normal: Vec2 | null }>,
+): void {
   dot(d, data.centre, 7, COLORS.wallVec);
   const right = data.normal ? data.normal.x <= 0 : true;
   label(d, data.centre, `centre ${fmtVec(data.centre)}`, {
@@ -54,7 +57,7 @@ export function wallCentreLayer(d: Draw, data: Readonly<{ centre: Pt; normal: Pt
 }
 
 /** normalVec = normalize(perpendicular(wallVec)), from the wall's centre, a fixed screen length. */
-export function normalLayer(d: Draw, data: Readonly<{ centre: Pt; normal: Pt }>): void {
+export function normalLayer(d: Draw, data: Readonly<{ centre: Vec2; normal: Vec2 }>): void {
   const tip = add(data.centre, mul(data.normal, d.view.toWorldLength(110)));
   arrow(d, data.centre, tip, { color: COLORS.normal, width: 5 });
   label(d, tip, `normalVec n = ${fmtVec(data.normal)}`, {
@@ -68,7 +71,13 @@ export function normalLayer(d: Draw, data: Readonly<{ centre: Pt; normal: Pt }>)
 /** The distance from the ball's centre to the wall's closest point, against the radius. */
 export function distanceLayer(
   d: Draw,
-  data: Readonly<{ center: Pt; closest: Pt; distance: number; radius: number; colliding: boolean }>,
+  data: Readonly<{
+    center: Vec2;
+    closest: Vec2;
+    distance: number;
+    radius: number;
+    colliding: boolean;
+  }>,
 ): void {
   const color = data.colliding ? COLORS.danger : COLORS.text;
   line(d, data.center, data.closest, { color, width: 3, dash: [4, 6] });
@@ -90,14 +99,14 @@ export function distanceLayer(
 }
 
 export type BounceData = Readonly<{
-  center: Pt; // ball centre at the contact
-  point: Pt; // contact point on the wall
-  normal: Pt; // unit, wall → ball
-  vi: Pt;
-  negVi: Pt;
-  projection: Pt;
-  twoP: Pt;
-  vf: Pt;
+  center: Vec2; // ball centre at the contact
+  point: Vec2; // contact point on the wall
+  normal: Vec2; // unit, wall → ball
+  vi: Vec2;
+  negVi: Vec2;
+  projection: Vec2;
+  twoP: Vec2;
+  vf: Vec2;
   scale: number; // world units drawn per (world unit / s)
   show: Readonly<{ vi: boolean; negVi: boolean; projection: boolean; twoP: boolean; vf: boolean }>;
 }>;
@@ -111,7 +120,7 @@ export function bounceLayer(d: Draw, b: BounceData): void {
   const s = b.scale;
   const viTail = add(c, mul(b.vi, -s));
   const vfTip = add(c, mul(b.vf, s));
-  const side = (v: Pt, px: number): Pt => {
+  const side = (v: Vec2, px: number): Vec2 => {
     const len = Math.hypot(v.x, v.y) || 1;
     return mul({ x: -v.y / len, y: v.x / len }, d.view.toWorldLength(px));
   };
@@ -148,7 +157,7 @@ export function bounceInsetLayer(
   b: BounceData,
   font: number,
 ): void {
-  const v = (p: Pt): Pt => ({ x: p.x, y: -p.y }); // world (y up) → screen direction
+  const v = (p: Vec2): Vec2 => ({ x: p.x, y: -p.y }); // world (y up) → screen direction
   const pts = [v(mul(b.vi, -1)), v(b.vi), v(b.vf), v(b.projection), { x: 0, y: 0 }];
   const minX = Math.min(...pts.map((p) => p.x));
   const maxX = Math.max(...pts.map((p) => p.x));
@@ -163,14 +172,14 @@ export function bounceInsetLayer(
   );
   const ox = box.x + padX + (box.width - 2 * padX - (maxX - minX) * k) / 2 - minX * k;
   const oy = box.y + padTop + (box.height - padTop - padBottom - (maxY - minY) * k) / 2 - minY * k;
-  const at = (p: Pt): Pt => ({ x: ox + v(p).x * k, y: oy + v(p).y * k });
+  const at = (p: Vec2): Vec2 => ({ x: ox + v(p).x * k, y: oy + v(p).y * k });
   // A Draw whose "world" is this box's vector space (identity view in screen px).
   const view = {
     scale: 1,
     yUp: false,
     origin: { x: 0, y: 0 },
-    worldToScreen: (p: Pt) => p,
-    screenToWorld: (p: Pt) => p,
+    worldToScreen: (p: Vec2) => p,
+    screenToWorld: (p: Vec2) => p,
     toScreenLength: (l: number) => l,
     toWorldLength: (l: number) => l,
   };
@@ -212,7 +221,7 @@ export function bounceInsetLayer(
   const viGhost = at(b.vi);
   const pTip = at(b.projection);
   const vfTip = at(b.vf);
-  const tag = (p: Pt, text: string, color: string, align: CanvasTextAlign = 'center'): void =>
+  const tag = (p: Vec2, text: string, color: string, align: CanvasTextAlign = 'center'): void =>
     labelScreen(ctx, p, text, { size: font, color, align });
   if (b.show.vi) {
     arrow(d, viTail, o, { color: COLORS.vi, width: 5 });
@@ -268,7 +277,7 @@ export function bounceInsetLayer(
   dot(d, o, 5, COLORS.danger);
 }
 
-export type ContactMark = Readonly<{ point: Pt; normal: Pt; age: number }>;
+export type ContactMark = Readonly<{ point: Vec2; normal: Vec2; age: number }>;
 
 /** Contact points and their normals (newest brightest); `lengthPx` is the normal's length. */
 export function contactsLayer(d: Draw, contacts: readonly ContactMark[], lengthPx = 40): void {
@@ -287,7 +296,7 @@ export function contactsLayer(d: Draw, contacts: readonly ContactMark[], lengthP
   }
 }
 
-export type Capsule = Readonly<{ from: Pt; to: Pt; radius: number }>;
+export type Capsule = Readonly<{ from: Vec2; to: Vec2; radius: number }>;
 
 /** The capsule each moving ball's centre swept in the last step (what a swept test checks). */
 export function capsuleLayer(d: Draw, capsules: readonly Capsule[]): void {
@@ -297,13 +306,13 @@ export function capsuleLayer(d: Draw, capsules: readonly Capsule[]): void {
 /** Recent paths of the balls. */
 export function trailsLayer(
   d: Draw,
-  trails: readonly (readonly Pt[])[],
+  trails: readonly (readonly Vec2[])[],
   color: string = COLORS.vi,
 ): void {
   for (const t of trails) trail(d, t, color, 3);
 }
 
-export type MarkDrawing = Readonly<{ at: Pt; text: string; radius: number }>;
+export type MarkDrawing = Readonly<{ at: Vec2; text: string; radius: number }>;
 
 /**
  * A lab link's failure marker ("tunnelled here", "stuck here"…): a dashed red ring twice the

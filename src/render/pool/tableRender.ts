@@ -2,20 +2,12 @@
  * Draws the full table: wooden rails, cushions (noses and angled jaws, drawn where the balls
  * bounce), pockets, the 16 balls, the cue and ghost-ball aim, and the debugger's overlays.
  */
+import type { Vec2 } from '../../physics';
 import type { AimPreview } from '../../sim/pool/aim';
 import type { PoolBall } from '../../sim/pool';
 import type { TableGeometry } from '../../sim/pool/table';
 import type { View } from '../canvas';
-import {
-  COLORS,
-  type Draw,
-  type Pt,
-  arrow,
-  circle,
-  flushLabels,
-  labelScreen,
-  line,
-} from '../overlays/draw';
+import { COLORS, type Draw, arrow, circle, flushLabels, labelScreen, line } from '../overlays/draw';
 import {
   type Capsule,
   type ContactMark,
@@ -52,13 +44,13 @@ export type TableFrame = Readonly<{
   size: Readonly<{ width: number; height: number }>;
   table: TableGeometry;
   balls: readonly PoolBall[];
-  trails: readonly (readonly Pt[])[];
+  trails: readonly (readonly Vec2[])[];
   contacts: readonly ContactMark[];
   capsules: readonly Capsule[];
   aim: AimPreview | null;
   cue: CueDrawing | null;
   dragId: number | null;
-  refused: Readonly<{ at: Pt; reason: string }> | null;
+  refused: Readonly<{ at: Vec2; reason: string }> | null;
   message: string | null;
   layers: TableLayers;
   font: number;
@@ -66,7 +58,7 @@ export type TableFrame = Readonly<{
   mark: MarkDrawing | null;
 }>;
 
-function polygon(d: Draw, pts: readonly Pt[], fill: string): void {
+function polygon(d: Draw, pts: readonly Vec2[], fill: string): void {
   const { ctx, view } = d;
   ctx.save();
   ctx.beginPath();
@@ -128,7 +120,7 @@ function drawTableLayers(ctx: CanvasRenderingContext2D, f: TableFrame, d: Draw):
   const hy = t.dimensions.width / 2;
   const rail = 0.15;
   const cushion = 0.05;
-  const rect = (m: number): Pt[] => [
+  const rect = (m: number): Vec2[] => [
     { x: -hx - m, y: -hy - m },
     { x: hx + m, y: -hy - m },
     { x: hx + m, y: hy + m },

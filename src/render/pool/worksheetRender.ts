@@ -3,13 +3,13 @@
  * the white ball (drawn differently while it overlaps the wall), the cue, and the overlays the
  * user switched on. All numbers come from the sim's snapshot.
  */
+import type { Vec2 } from '../../physics';
 import type { WorksheetOverlay } from '../../sim/worksheet';
 import type { View } from '../canvas';
 import {
   COLORS,
   type Draw,
   type LabelBox,
-  type Pt,
   arrow,
   circle,
   fmt,
@@ -67,9 +67,9 @@ export const ALL_WORKSHEET_LAYERS: WorksheetLayers = {
 };
 
 export type CueDrawing = Readonly<{
-  ball: Pt;
-  pointer: Pt;
-  direction: Pt;
+  ball: Vec2;
+  pointer: Vec2;
+  direction: Vec2;
   power: number; // 0..1
   speed: number;
   aimLength: number; // world length of the aim line
@@ -78,14 +78,14 @@ export type CueDrawing = Readonly<{
 export type WorksheetFrame = Readonly<{
   view: View;
   size: Readonly<{ width: number; height: number }>;
-  table: Readonly<{ min: Pt; max: Pt }>;
-  ball: Readonly<{ position: Pt; radius: number; velocity: Pt }>;
-  wall: Readonly<{ a: Pt; b: Pt }>;
-  walls: readonly Readonly<{ a: Pt; b: Pt }>[];
+  table: Readonly<{ min: Vec2; max: Vec2 }>;
+  ball: Readonly<{ position: Vec2; radius: number; velocity: Vec2 }>;
+  wall: Readonly<{ a: Vec2; b: Vec2 }>;
+  walls: readonly Readonly<{ a: Vec2; b: Vec2 }>[];
   colliding: boolean;
   overlay: WorksheetOverlay;
-  lastBounceCenter: Pt | null;
-  trails: readonly (readonly Pt[])[];
+  lastBounceCenter: Vec2 | null;
+  trails: readonly (readonly Vec2[])[];
   contacts: readonly ContactMark[];
   capsule: Capsule | null;
   cue: CueDrawing | null;
@@ -226,7 +226,7 @@ export const TERSE_BELOW_PX = 700;
 
 /** Screen boxes (CSS px) labels must not cover: the ball and the two wall handles. */
 export function worksheetObstacles(f: Pick<WorksheetFrame, 'view' | 'ball' | 'wall'>): LabelBox[] {
-  const box = (p: Pt, r: number): LabelBox => {
+  const box = (p: Vec2, r: number): LabelBox => {
     const s = f.view.worldToScreen(p);
     return { x: s.x - r, y: s.y - r, w: 2 * r, h: 2 * r };
   };
