@@ -26,7 +26,7 @@ import {
 import type { WorksheetSpec } from '../sim/worksheet';
 import { chordCrossesWall, insideConvex, type Failure } from './metrics';
 import type { MethodName } from './methods';
-import { LAB_MAX_BOUNCES_VALUE } from './plans';
+import { LAB_MAX_BOUNCES } from './names';
 import type { Row } from './run';
 import { buildScene, type LabScene } from './scenes';
 
@@ -122,7 +122,7 @@ export function failingStep(
   const exact = advanceBall(ball, walls, dt, {
     method: 'swept',
     restitution: e,
-    maxBounces: LAB_MAX_BOUNCES_VALUE,
+    maxBounces: LAB_MAX_BOUNCES,
   });
   const after = {
     x: ball.position.x + ball.velocity.x * dt,

@@ -2,7 +2,7 @@
  * The experiment grids, as plain data (no engines imported, so the lab page can read them
  * without bundling matter-js and planck outside the worker).
  */
-import { LAB_MAX_BOUNCES, METHOD_NAMES, type MethodName } from './names';
+import { METHOD_NAMES, type MethodName } from './names';
 import type { SceneId } from './scenes';
 
 export type GridPlan = Readonly<{
@@ -19,12 +19,6 @@ export type GridPlan = Readonly<{
   /** Scales every scene's simulated duration (the quick grid runs shorter scenes). */
   durationScale?: number;
 }>;
-
-/**
- * The lab's bounce cap (names.ts LAB_MAX_BOUNCES), under the name summary.ts reads; kept until
- * that file imports LAB_MAX_BOUNCES itself.
- */
-export const LAB_MAX_BOUNCES_VALUE = LAB_MAX_BOUNCES;
 
 /** Every method, in the order of the tables and charts (names.ts METHOD_NAMES). */
 export const ALL_METHODS: readonly MethodName[] = METHOD_NAMES;

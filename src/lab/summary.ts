@@ -3,7 +3,7 @@
  * ratio compares cases measured in the same run, on the same machine). Shared by the bench and
  * the lab page.
  */
-import { LAB_MAX_BOUNCES_VALUE } from './plans';
+import { LAB_MAX_BOUNCES } from './names';
 import type { MethodName } from './methods';
 import type { Row } from './run';
 import type { SceneId } from './scenes';
@@ -169,8 +169,7 @@ export function summarise(rows: readonly Row[]): Summary {
     const posBad = exact.filter((r) => !(r.positionError <= 1e-6 * r.pathLength));
     const chaotic = posBad.filter((r) => r.sensitivity > CHAOTIC_SENSITIVITY);
     const capped = posBad.filter(
-      (r) =>
-        !(r.sensitivity > CHAOTIC_SENSITIVITY) && r.maxContactsPerStep >= LAB_MAX_BOUNCES_VALUE,
+      (r) => !(r.sensitivity > CHAOTIC_SENSITIVITY) && r.maxContactsPerStep >= LAB_MAX_BOUNCES,
     );
     const other = posBad.filter((r) => !chaotic.includes(r) && !capped.includes(r));
     targets.push({
@@ -179,7 +178,7 @@ export function summarise(rows: readonly Row[]): Summary {
       detail:
         `${exact.length - posBad.length}/${exact.length} cases within; of the ${posBad.length} misses, ` +
         `${chaotic.length} are chaotic (a 1e-12 r nudge of the exact solution grows by more than ` +
-        `${CHAOTIC_SENSITIVITY.toExponential(0)}×), ${capped.length} have ${LAB_MAX_BOUNCES_VALUE} or more ` +
+        `${CHAOTIC_SENSITIVITY.toExponential(0)}×), ${capped.length} have ${LAB_MAX_BOUNCES} or more ` +
         `exact bounces in one step (the bounce cap binds), ${other.length} other` +
         (other.length > 0
           ? ` (${other
@@ -199,7 +198,7 @@ export function summarise(rows: readonly Row[]): Summary {
                 ? `${cases(chaotic.length)} ${chaotic.length === 1 ? 'is' : 'are'} chaotic: moving the start by a trillionth of a radius moves the exact answer by more than a millionth of a radius later on, so no computer arithmetic can follow the path that closely (the ball is still never lost).`
                 : '',
               capped.length > 0
-                ? `${cases(capped.length)} bounce${capped.length === 1 ? 's' : ''} ${LAB_MAX_BOUNCES_VALUE} times or more within one time step; the method stops there for the rest of that step, by design, and falls behind the exact path.`
+                ? `${cases(capped.length)} bounce${capped.length === 1 ? 's' : ''} ${LAB_MAX_BOUNCES} times or more within one time step; the method stops there for the rest of that step, by design, and falls behind the exact path.`
                 : '',
               other.length > 0
                 ? `${cases(other.length)} ${other.length === 1 ? 'has' : 'have'} no such excuse and need${other.length === 1 ? 's' : ''} a closer look.`
