@@ -3,11 +3,12 @@
  * each of its methods, side by side: cost, escapes (balls through a cushion), potted balls and
  * the largest overlap left. There is no exact reference here — the table applies its rolling
  * deceleration once per step, so its motion depends on dt by design — so this measures only
- * cost and the failures the table itself can see. The lab's own `pool-break` scene (closed,
- * frictionless, e = 1) is the one compared against an exact solution and the engines.
+ * cost and the failures the table itself can see. The lab's own `pool-break` scene (the same
+ * table with LAB_TABLE_RULES: closed, frictionless, e = 1, in radii) is the one compared against
+ * an exact solution and the engines; labBreakTable turns its balls into this table's state.
  */
-import type { Method } from '../physics/index';
-import { maxOverlap, rackBreak, stepTable } from '../sim/pool';
+import type { Ball, Method } from '../physics/index';
+import { LAB_TABLE_RULES, type TableState, maxOverlap, rackBreak, stepTable } from '../sim/pool';
 
 export type PoolTableRow = Readonly<{
   method: string;
@@ -71,4 +72,35 @@ export function runPoolTable(
     }
   }
   return rows;
+}
+
+/**
+ * The pool table (in metres, with LAB_TABLE_RULES) holding the lab `pool-break` scene's balls
+ * (in radii, in ball id order: the scene's ball k is the table's ball k): every length and speed
+ * multiplied by the ball radius, the inverse of the scene's division (equal to 1 ulp or so, not
+ * bit for bit). `options` as rackBreak's. RangeError for the wrong number of balls.
+ */
+export function labBreakTable(
+  balls: readonly Ball[],
+  options: Readonly<{ method?: Method; substeps?: number; dt?: number }> = {},
+): TableState {
+  const base = rackBreak({ ...options, rules: LAB_TABLE_RULES });
+  if (!Array.isArray(balls) || balls.length !== base.balls.length) {
+    throw new RangeError(`balls must be the break's ${base.balls.length} balls`);
+  }
+  const r = base.table.dimensions.ballRadius;
+  const moving = balls.some((b) => b.velocity.x !== 0 || b.velocity.y !== 0);
+  return {
+    ...base,
+    balls: base.balls.map((b, i) => {
+      const lab = balls[i]!;
+      return {
+        ...b,
+        position: { x: lab.position.x * r, y: lab.position.y * r },
+        velocity: { x: lab.velocity.x * r, y: lab.velocity.y * r },
+      };
+    }),
+    shots: moving ? 1 : 0,
+    phase: moving ? 'rolling' : 'aiming',
+  };
 }

@@ -1,9 +1,11 @@
 /**
  * The lab's benchmark scenes: small, fixed worlds of segment walls and balls, each modelling no
  * more than its question needs. Everything is in radii (the ball radius is 1 world unit), speeds
- * in radii per second, times in seconds. Pure data: no DOM, no timers, no randomness.
+ * in radii per second, times in seconds. Pure data: no DOM, no timers, no randomness (the pool
+ * break's rack is src/sim/pool's, from its fixed seed).
  */
 import type { Aabb, Ball, Segment, Vec2 } from '../physics/index';
+import { LAB_TABLE_RULES, rackBreak, tableWalls } from '../sim/pool';
 
 /** A solid for the real engines: a wall with a thickness on its right (outside a CCW table), or a box. */
 export type Solid =
@@ -248,58 +250,44 @@ function grazing(speed: number): LabScene {
 }
 
 /**
- * Pool break: a 2:1 table (88 × 44 radii, about a 9-ft table's 100 × 50 in with 2.25 in balls)
- * closed by cushions with 45° jaws cut across the four corners, 15 balls racked in a triangle
- * (a 0.001-radius gap between neighbours, so no contact starts exactly degenerate) and the cue
- * ball hitting the apex slightly off-centre. Restitution 1 for balls and cushions and no rolling
- * friction: the question here is collisions among many balls, and with e = 1 the energy must stay
- * exactly constant, which makes any method's energy error plain. (src/sim/pool's table adds
- * pockets, rolling deceleration applied per step, and e = 0.95 / 0.8; a per-step deceleration has
- * no step-free exact solution to compare with, and the engines cannot reproduce it, so the lab
- * keeps its own frictionless break.)
+ * Pool break: src/sim/pool's real table and rack (rackBreak with LAB_TABLE_RULES: no rolling, the
+ * six pocket mouths closed as cushions, e = 1), every length divided by the ball radius so the
+ * ball radius is 1 like every lab scene: a 2.54 × 1.27 m table is 88.9 × 44.4 radii. The walls
+ * are tableWalls (18 cushions, then the 6 mouths); the escape polygon is the playing area. The
+ * rack is seed 1's (0.0004 m gaps and ±0.0001 m jitter, so no contact starts degenerate and the
+ * break is not symmetric), the cue ball on the head spot heading at the apex. With e = 1 and no
+ * friction the energy must stay exactly constant, which makes any method's energy error plain.
+ * labBreakTable (poolTable.ts) turns this scene's balls back into the table's state, in metres.
  */
 function poolBreak(speed: number): LabScene {
-  const W = 44;
-  const H = 22;
-  const c = 3; // corner jaw cut
-  const table = [
-    { x: -W + c, y: -H },
-    { x: W - c, y: -H },
-    { x: W, y: -H + c },
-    { x: W, y: H - c },
-    { x: W - c, y: H },
-    { x: -W + c, y: H },
-    { x: -W, y: H - c },
-    { x: -W, y: -H + c },
-  ];
-  const { walls, solids } = closedTable(table, 2);
-  const balls: Ball[] = [ballAt({ x: -W / 2, y: 0.02 }, { x: 1, y: 0 }, speed)];
-  const gap = 0.001;
-  const d = 2 * R + gap;
-  const apex = W / 2;
-  for (let row = 0; row < 5; row++) {
-    for (let k = 0; k <= row; k++) {
-      balls.push({
-        position: { x: apex + row * d * Math.cos(Math.PI / 6), y: (k - row / 2) * d },
-        velocity: { x: 0, y: 0 },
-        radius: R,
-      });
-    }
-  }
+  const start = rackBreak({ rules: LAB_TABLE_RULES });
+  const r = start.table.dimensions.ballRadius; // metres → radii: divide by r (so r / r = 1 exactly)
+  const scaled = (p: Vec2): Vec2 => ({ x: p.x / r, y: p.y / r });
+  const walls = tableWalls(start.table, start.rules).map((w) => ({
+    a: scaled(w.a),
+    b: scaled(w.b),
+  }));
+  const table = start.table.area.map((e) => scaled(e.a));
+  const balls: Ball[] = start.balls.map((b) => ({
+    position: scaled(b.position),
+    velocity: b.id === 0 ? { x: speed * R, y: 0 } : { x: 0, y: 0 },
+    radius: b.radius / r,
+  }));
   return {
     id: 'pool-break',
     title: 'Pool break',
-    models: '16 equal balls on a closed 2:1 table with angled corner jaws; e = 1, no friction.',
+    models:
+      "16 equal balls on the pool page's table, pocket mouths closed, jaws and all; e = 1, no friction.",
     notModelled:
       "Pockets, rolling friction, spin, throw, lossy bounces: only the break's collisions.",
     radius: R,
     walls,
-    solids,
+    solids: walls.map((wall) => ({ kind: 'wall' as const, wall, thickness: 2 })),
     table,
     balls,
     duration: 2,
-    wallRestitution: 1,
-    ballRestitution: 1,
+    wallRestitution: LAB_TABLE_RULES.cushionRestitution,
+    ballRestitution: LAB_TABLE_RULES.ballRestitution,
   };
 }
 

@@ -3,6 +3,7 @@ import { type Vec2, cosDet, distanceToSegment, sinDet } from '../../physics';
 import { checkMethod, integerIn } from './checks';
 import { isSettled } from './diagnostics';
 import { MAX_SUBSTEPS, MAX_TABLE_SPEED, rackBreak } from './rack';
+import { tableWalls } from './rules';
 import { insideArea } from './table';
 import type { PoolAction, PoolResult, TableState } from './types';
 
@@ -13,7 +14,7 @@ export function placementProblem(state: TableState, id: number, to: Vec2): strin
   if (!Number.isFinite(to.x) || !Number.isFinite(to.y)) return 'that point is not a number';
   if (!insideArea(state.table, to)) return 'that is off the table';
   const r = ball.radius;
-  for (const c of state.table.cushions) {
+  for (const c of tableWalls(state.table, state.rules)) {
     if (distanceToSegment(to, c) < r) return 'it would overlap a cushion';
   }
   for (const other of state.balls) {
@@ -114,6 +115,7 @@ export function applyPoolAction(state: TableState, action: PoolAction): PoolResu
         substeps: state.substeps,
         dt: state.dt,
         seed: state.racks + 1,
+        rules: state.rules,
       });
       return { state: { ...fresh, racks: state.racks + 1 }, events: [] };
     }

@@ -3,6 +3,7 @@
  * and what it would do there. The ghost ball is the cue ball at the moment of contact.
  */
 import { type Vec2, normalize, sweepCircleSegment, sweepCircles } from '../../physics';
+import { tableWalls } from './rules';
 import type { TableState } from './types';
 
 export type AimPreview = Readonly<{
@@ -30,7 +31,7 @@ export function aimPreview(state: TableState, direction: Vec2): AimPreview | nul
   const circle = { center: cue.position, radius: cue.radius };
   let bestT = Infinity;
   let best: { point: Vec2; normal: Vec2; ballId: number | null } | null = null;
-  for (const c of state.table.cushions) {
+  for (const c of tableWalls(state.table, state.rules)) {
     const hit = sweepCircleSegment(circle, motion, c);
     if (hit && hit.t < bestT) {
       bestT = hit.t;

@@ -1,5 +1,6 @@
 /** What the debugger, the lab and the soaks measure on a table. */
 import { distanceToSegment } from '../../physics';
+import { tableWalls } from './rules';
 import type { PoolBall, TableState } from './types';
 
 /** True when every ball on the table is at rest. */
@@ -9,14 +10,15 @@ export function isSettled(state: TableState): boolean {
 
 /**
  * The deepest overlap now, in metres: max over ball pairs of (rA + rB − distance) and over
- * balls and cushions of (r − distance); ≤ 0 means nothing overlaps.
+ * balls and the walls of the state's rules (tableWalls) of (r − distance); ≤ 0 means nothing overlaps.
  */
 export function maxOverlap(state: TableState): number {
   let worst = -Infinity;
   const live = state.balls.filter((b) => !b.pocketed);
+  const walls = tableWalls(state.table, state.rules);
   for (let i = 0; i < live.length; i++) {
     const a = live[i] as PoolBall;
-    for (const c of state.table.cushions) {
+    for (const c of walls) {
       worst = Math.max(worst, a.radius - distanceToSegment(a.position, c));
     }
     for (let j = i + 1; j < live.length; j++) {

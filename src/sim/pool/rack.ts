@@ -2,6 +2,7 @@
 import { atan2Det, cosDet, sinDet } from '../../physics';
 import { mulberry32 } from '../random';
 import { checkMethod, finite, integerIn, positive } from './checks';
+import { DEFAULT_TABLE_RULES, checkRules } from './rules';
 import { buildTable } from './table';
 import type { PoolBall, RackOptions, TableState } from './types';
 
@@ -38,6 +39,7 @@ export function rackBreak(options: RackOptions = {}): TableState {
   const substeps = integerIn('substeps', options.substeps ?? 4, 1, MAX_SUBSTEPS);
   const dt = positive('dt', options.dt ?? DEFAULT_TABLE_DT);
   if (dt > 1) throw new RangeError('dt must be ≤ 1 s');
+  const rules = options.rules === undefined ? DEFAULT_TABLE_RULES : checkRules(options.rules);
 
   const random = mulberry32(seed);
   const pitch = 2 * r + gap;
@@ -75,6 +77,7 @@ export function rackBreak(options: RackOptions = {}): TableState {
   balls.sort((a, b) => a.id - b.id);
   return {
     table,
+    rules,
     balls,
     method,
     substeps,

@@ -3,7 +3,8 @@
  * multi-ball step the lab measures), with the table's cushions as walls (a WallIndex built once
  * per table) and the playing area's edges as sensors: a centre crossing a pocket mouth drops into
  * that pocket; one crossing a cushion's nose has tunnelled and escaped (counted, never hidden).
- * Rolling deceleration is applied after the collisions, once per step.
+ * Rolling deceleration is applied after the collisions, once per step. `state.rules` (rules.ts)
+ * switch rolling and pockets off and set the two restitutions (the lab's closed e = 1 break).
  */
 import {
   type Ball,
@@ -21,6 +22,7 @@ import { isSettled } from './diagnostics';
 import { POOL_PHYSICS } from './model';
 import { MAX_SUBSTEPS } from './rack';
 import { returnCueBall } from './actions';
+import { DEFAULT_TABLE_RULES, type TableRules, tableWalls } from './rules';
 import type { TableGeometry } from './table';
 import type {
   PoolBall,
@@ -31,19 +33,30 @@ import type {
   TableStepOptions,
 } from './types';
 
-/** A table's cushions as a WallIndex and its area's edges as sensors, built once per table. */
-const prepared = new WeakMap<TableGeometry, { walls: WallIndex; sensors: Segment[] }>();
+type Prepared = { walls: WallIndex; sensors: Segment[] };
 
-function prepare(table: TableGeometry): { walls: WallIndex; sensors: Segment[] } {
-  let p = prepared.get(table);
+/**
+ * A table's walls under its rules (tableWalls: the cushions, plus the mouths when the pockets
+ * are closed) as a WallIndex, and its area's edges as sensors; built once per table and rules.
+ */
+const prepared = new WeakMap<TableGeometry, { open?: Prepared; closed?: Prepared }>();
+
+function prepare(table: TableGeometry, rules: TableRules): Prepared {
+  let slot = prepared.get(table);
+  if (slot === undefined) {
+    slot = {};
+    prepared.set(table, slot);
+  }
+  const key = rules.pockets ? 'open' : 'closed';
+  let p = slot[key];
   if (p === undefined) {
     // The area is counter-clockwise: inside is the left of each edge, which a sensor's
     // left-to-right crossing leaves.
     p = {
-      walls: createWallIndex(table.cushions),
+      walls: createWallIndex(tableWalls(table, rules)),
       sensors: table.area.map((e) => ({ a: e.a, b: e.b })),
     };
-    prepared.set(table, p);
+    slot[key] = p;
   }
   return p;
 }
@@ -118,7 +131,8 @@ export function stepTable(
   const method = checkMethod(options.method);
   const substeps = integerIn('substeps', options.substeps ?? state.substeps, 1, MAX_SUBSTEPS);
   if (dt === 0) return { state, events: [] };
-  const { walls, sensors } = prepare(state.table);
+  const rules = state.rules ?? DEFAULT_TABLE_RULES; // a state from before rules existed
+  const { walls, sensors } = prepare(state.table, rules);
   const live: PoolBall[] = state.balls.filter((b) => !b.pocketed);
   const ids = live.map((b) => b.id);
   const sweeps: SweepCapsule[] = [];
@@ -134,8 +148,8 @@ export function stepTable(
   const result = advanceBalls(live as readonly Ball[], walls, dt, {
     method,
     substeps,
-    restitution: POOL_PHYSICS.cushionRestitution,
-    ballRestitution: POOL_PHYSICS.ballRestitution,
+    restitution: rules.cushionRestitution,
+    ballRestitution: rules.ballRestitution,
     maxEvents: POOL_PHYSICS.maxEventsPerStep,
     sensors,
   });
@@ -144,7 +158,7 @@ export function stepTable(
     return {
       id: b.id,
       position: out.position,
-      velocity: roll(out.velocity, dt),
+      velocity: rules.rolling ? roll(out.velocity, dt) : out.velocity,
       radius: b.radius,
       pocketed: false,
       pocket: null,
@@ -160,7 +174,7 @@ export function stepTable(
       event: events[k]!,
     }));
     for (const c of result.captured) {
-      const event = capture(state.table, moved, ids, c, state.time);
+      const event = capture(state.table, rules, moved, ids, c, state.time);
       if (event.type === 'pocket') {
         if (event.id !== 0) potted++;
       } else escapes++;
@@ -206,6 +220,7 @@ export function stepTable(
 /** A captured ball: dropped into the pocket whose mouth it crossed, or escaped through a cushion. */
 function capture(
   table: TableGeometry,
+  rules: TableRules,
   moved: PoolBall[],
   ids: readonly number[],
   c: Capture,
@@ -213,7 +228,8 @@ function capture(
 ): PoolEvent {
   const id = ids[c.ball]!;
   const b = moved[c.ball]!;
-  const pocketIndex = table.area[c.sensor]?.pocket ?? null;
+  // With the pockets closed a mouth is a cushion: crossing it is tunnelling, an escape.
+  const pocketIndex = rules.pockets ? (table.area[c.sensor]?.pocket ?? null) : null;
   const time = time0 + c.time;
   if (pocketIndex !== null) {
     const pocket = table.pockets[pocketIndex];

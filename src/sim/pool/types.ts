@@ -1,6 +1,7 @@
 /** The pool table's state, events and actions: plain data (the rules are in the other files). */
 import type { Method, Vec2 } from '../../physics';
 import type { SweepCapsule } from '../worksheet';
+import type { TableRules } from './rules';
 import type { TableGeometry } from './table';
 
 export type PoolBall = Readonly<{
@@ -22,6 +23,7 @@ export type PoolPhase = 'aiming' | 'rolling' | 'ballInHand';
 
 export type TableState = Readonly<{
   table: TableGeometry;
+  rules: TableRules; // what stepTable applies (rules.ts); DEFAULT_TABLE_RULES for the pool page
   balls: readonly PoolBall[];
   method: Method;
   substeps: number;
@@ -75,6 +77,7 @@ export type RackOptions = Readonly<{
   method?: Method; // default 'swept'
   substeps?: number; // default 4
   dt?: number; // default 1/120 s
+  rules?: TableRules; // default DEFAULT_TABLE_RULES (rules.ts)
 }>;
 
 export type PoolAction =
