@@ -11,6 +11,11 @@
  *   --scaling [--ns 16,100]                only the scaling section (scripts/benchScaling.ts): the
  *                                          gas family per n and method, a ball among 10 vs 1000
  *                                          walls, the pool break's worst step; targets checked
+ *   --pool-break [--against PATH] [--repeats N]
+ *                                          only the pool break's worst and mean step on the real
+ *                                          table (scripts/benchPoolBreak.ts), optionally side by
+ *                                          side with another checkout's src/sim/pool/index.ts;
+ *                                          prints a Markdown table
  *   --jobs N                               run independent cases on N worker threads (results the
  *                                          same as one job but for the timings; wall clock only)
  * A bad --out is refused before anything runs.
@@ -25,6 +30,7 @@ import type { MethodName } from '../src/lab/names';
 import { FULL_PLAN, QUICK_PLAN, runGrid, type GridPlan, type Row } from '../src/lab/run';
 import type { SceneId } from '../src/lab/scenes';
 import { runPoolTable, type PoolTableRow } from '../src/lab/poolTable';
+import { poolBreakTable, runPoolBreak } from './benchPoolBreak';
 import { summarise, type Summary } from '../src/lab/summary';
 import { checkOut, parseBenchArgs } from './benchArgs';
 import { clockOf, runJobs } from './benchJobs';
@@ -168,6 +174,17 @@ async function main(): Promise<void> {
     scenes: (args.scenes as SceneId[] | null) ?? base.scenes,
     methods: (args.methods as MethodName[] | null) ?? base.methods,
   };
+  if (args.poolBreak) {
+    const report = await runPoolBreak({
+      against: args.against,
+      repeats: args.repeats ?? (args.quick ? 5 : 15),
+      quick: args.quick,
+    });
+    console.log(poolBreakTable(report));
+    writeFileSync(out, `${JSON.stringify({ date, poolBreak: report }, null, 1)}\n`);
+    console.log(`\nWrote ${out}`);
+    return;
+  }
   const gridRun = !args.poolTable && !args.scaling;
   const total = gridRun
     ? plan.scenes.length * plan.methods.length * plan.speeds.length * plan.dts.length

@@ -11,6 +11,11 @@ import { SCENE_IDS } from '../src/lab/scenes';
 
 export type BenchArgs = {
   poolTable: boolean;
+  poolBreak: boolean;
+  /** --pool-break: another checkout's src/sim/pool/index.ts, timed side by side. */
+  against: string | null;
+  /** --pool-break: interleaved repeats of every step (the minimum is kept). */
+  repeats: number | null;
   scaling: boolean;
   quick: boolean;
   out: string | null;
@@ -30,6 +35,9 @@ function list(v: string): string[] {
 export function parseBenchArgs(argv: readonly string[]): BenchArgs {
   const args: BenchArgs = {
     poolTable: false,
+    poolBreak: false,
+    against: null,
+    repeats: null,
     scaling: false,
     quick: false,
     out: null,
@@ -49,7 +57,15 @@ export function parseBenchArgs(argv: readonly string[]): BenchArgs {
     if (a === '--quick') args.quick = true;
     else if (a === '--pool-table') args.poolTable = true;
     else if (a === '--scaling') args.scaling = true;
-    else if (a === '--out') args.out = value();
+    else if (a === '--pool-break') args.poolBreak = true;
+    else if (a === '--against') args.against = value();
+    else if (a === '--repeats') {
+      const n = Number(value());
+      if (!Number.isInteger(n) || n < 1 || n > 1000) {
+        throw new Error(`--repeats must be a whole number from 1 to 1000`);
+      }
+      args.repeats = n;
+    } else if (a === '--out') args.out = value();
     else if (a === '--clock') {
       const v = value();
       if (v !== 'wall' && v !== 'cpu') throw new Error(`--clock must be wall or cpu (got ${v})`);
@@ -71,6 +87,9 @@ export function parseBenchArgs(argv: readonly string[]): BenchArgs {
       }
       args.jobs = n;
     } else throw new Error(`unknown option ${a} (see the comment at the top of scripts/bench.ts)`);
+  }
+  if ((args.against !== null || args.repeats !== null) && !args.poolBreak) {
+    throw new Error('--against and --repeats go with --pool-break');
   }
   for (const s of args.scenes ?? []) {
     if (!(SCENE_IDS as readonly string[]).includes(s))

@@ -15,22 +15,24 @@
 const MAX_CELLS_PER_AXIS = 1024;
 
 export class BallGrid {
-  readonly minX: number;
-  readonly minY: number;
-  readonly cell: number;
-  readonly nx: number;
-  readonly ny: number;
-  // Plain arrays: cheaper to allocate than typed arrays at the sizes of a table's step.
-  private readonly head: number[];
-  private readonly next: number[] = [];
-  private readonly entryBall: number[] = [];
-  private readonly entryGen: number[] = [];
-  private readonly gen: number[];
-  private readonly rx0: number[];
-  private readonly rx1: number[];
-  private readonly ry0: number[];
-  private readonly ry1: number[];
-  private readonly mark: number[];
+  minX = 0;
+  minY = 0;
+  cell = 1;
+  nx = 1;
+  ny = 1;
+  // Typed arrays with a write cursor, grown by doubling and kept between resets (a solver
+  // reuses one grid step after step): no garbage, and nothing for the collector to scan.
+  private head = new Int32Array(16);
+  private next = new Int32Array(64);
+  private entryBall = new Int32Array(64);
+  private entryGen = new Int32Array(64);
+  private top = 0;
+  private gen = new Int32Array(16);
+  private rx0 = new Int32Array(16);
+  private rx1 = new Int32Array(16);
+  private ry0 = new Int32Array(16);
+  private ry1 = new Int32Array(16);
+  private mark = new Int32Array(16);
   private stamp = 0;
 
   /**
@@ -45,6 +47,11 @@ export class BallGrid {
     maxY: number,
     minCell: number,
   ) {
+    this.reset(count, minX, minY, maxX, maxY, minCell);
+  }
+
+  /** Empties the grid and lays it out again as the constructor does (its arrays are reused). */
+  reset(count: number, minX: number, minY: number, maxX: number, maxY: number, minCell: number) {
     const w = Math.max(maxX - minX, 0);
     const h = Math.max(maxY - minY, 0);
     let cell = Math.max(minCell, Math.sqrt((w * h) / Math.max(1, count)));
@@ -55,13 +62,33 @@ export class BallGrid {
     this.cell = cell;
     this.nx = Math.max(1, Math.min(MAX_CELLS_PER_AXIS, Math.ceil(w / cell)));
     this.ny = Math.max(1, Math.min(MAX_CELLS_PER_AXIS, Math.ceil(h / cell)));
-    this.head = new Array<number>(this.nx * this.ny).fill(-1);
-    this.gen = new Array<number>(count).fill(0);
-    this.rx0 = new Array<number>(count).fill(0);
-    this.rx1 = new Array<number>(count).fill(-1);
-    this.ry0 = new Array<number>(count).fill(0);
-    this.ry1 = new Array<number>(count).fill(-1);
-    this.mark = new Array<number>(count).fill(0);
+    const cells = this.nx * this.ny;
+    if (this.head.length < cells) this.head = new Int32Array(cells);
+    this.head.fill(-1, 0, cells);
+    if (this.gen.length < count) {
+      this.gen = new Int32Array(count);
+      this.rx0 = new Int32Array(count);
+      this.rx1 = new Int32Array(count);
+      this.ry0 = new Int32Array(count);
+      this.ry1 = new Int32Array(count);
+      this.mark = new Int32Array(count);
+    }
+    this.gen.fill(0, 0, count);
+    this.rx0.fill(0, 0, count);
+    this.rx1.fill(-1, 0, count);
+    this.ry0.fill(0, 0, count);
+    this.ry1.fill(-1, 0, count);
+    this.mark.fill(0, 0, count);
+    this.count = count;
+    this.stamp = 0;
+    this.top = 0;
+  }
+
+  private count = 0;
+
+  /** How many entries the cell lists hold, stale ones included (a persistent solver compacts past a bound). */
+  get entries(): number {
+    return this.top;
   }
 
   private cellX(x: number): number {
@@ -72,6 +99,22 @@ export class BallGrid {
   private cellY(y: number): number {
     const j = Math.floor((y - this.minY) / this.cell);
     return j < 0 ? 0 : j >= this.ny ? this.ny - 1 : j;
+  }
+
+  /** Room for `extra` more entries (doubling). */
+  private reserve(extra: number): void {
+    const need = this.top + extra;
+    if (need <= this.next.length) return;
+    let size = this.next.length * 2;
+    while (size < need) size *= 2;
+    const grow = (a: Int32Array) => {
+      const b = new Int32Array(size);
+      b.set(a.subarray(0, this.top));
+      return b;
+    };
+    this.next = grow(this.next);
+    this.entryBall = grow(this.entryBall);
+    this.entryGen = grow(this.entryGen);
   }
 
   /** Lists ball i in every cell of the box [x0, x1] × [y0, y1] (its old cells no longer count). */
@@ -86,14 +129,46 @@ export class BallGrid {
     this.rx1[i] = cx1;
     this.ry0[i] = cy0;
     this.ry1[i] = cy1;
+    this.reserve((cx1 - cx0 + 1) * (cy1 - cy0 + 1));
+    const { head, next, entryBall, entryGen } = this;
     for (let cy = cy0; cy <= cy1; cy++) {
       for (let cx = cx0; cx <= cx1; cx++) {
-        const e = this.next.length;
+        const e = this.top++;
         const c = cy * this.nx + cx;
-        this.entryBall.push(i);
-        this.entryGen.push(g);
-        this.next.push(this.head[c]!);
-        this.head[c] = e;
+        entryBall[e] = i;
+        entryGen[e] = g;
+        next[e] = head[c]!;
+        head[c] = e;
+      }
+    }
+  }
+
+  /**
+   * Drops the stale entries: every cell list is built again from each ball's current cells
+   * (what insert recorded), so a grid kept across many steps stays as small as a fresh one.
+   * The lists' order changes; their contents do not.
+   */
+  compact(): void {
+    this.head.fill(-1, 0, this.nx * this.ny);
+    this.top = 0;
+    for (let i = 0; i < this.count; i++) {
+      const g = this.gen[i]!;
+      const cx0 = this.rx0[i]!;
+      const cx1 = this.rx1[i]!;
+      const cy0 = this.ry0[i]!;
+      const cy1 = this.ry1[i]!;
+      if (cx1 < cx0 || cy1 < cy0) continue;
+      this.reserve((cx1 - cx0 + 1) * (cy1 - cy0 + 1));
+      const { head, next, entryBall, entryGen } = this;
+      for (let cy = cy0; cy <= cy1; cy++) {
+        for (let cx = cx0; cx <= cx1; cx++) {
+          const e = this.top++;
+          const c = cy * this.nx + cx;
+          entryBall[e] = i;
+          entryGen[e] = g;
+          next[e] = head[c]!;
+          head[c] = e;
+        }
       }
     }
   }

@@ -79,10 +79,23 @@ export function advanceBalls(
       : requireInteger('options.maxEvents', options.maxEvents, 1);
   const sensors = options.sensors ?? [];
   if (!Array.isArray(sensors)) throw new RangeError('options.sensors must be an array of segments');
-  sensors.forEach((s: Segment, i) => {
+  for (let i = 0; i < sensors.length; i++) {
+    const s = sensors[i];
+    // Fast path: four finite checks; the messages (template strings) are built only on failure.
+    if (
+      s &&
+      s.a &&
+      s.b &&
+      Number.isFinite(s.a.x) &&
+      Number.isFinite(s.a.y) &&
+      Number.isFinite(s.b.x) &&
+      Number.isFinite(s.b.y)
+    ) {
+      continue;
+    }
     requireVec(`options.sensors[${i}].a`, s?.a);
     requireVec(`options.sensors[${i}].b`, s?.b);
-  });
+  }
 
   const bodies = toBodies(balls);
   separateCoincident(bodies);
@@ -134,11 +147,25 @@ function toBodies(balls: readonly Ball[]): Bodies {
  */
 export function separateCoincident(b: Bodies): void {
   if (b.n < 2) return;
-  // Quick exit: with no two equal x coordinates no two centres coincide (a numeric typed-array
-  // sort, then neighbours compared), which is every ordinary step.
-  const xs = Float64Array.from(b.px).sort();
+  // Quick exit: with no two equal x coordinates no two centres coincide, which is every
+  // ordinary step: all pairs compared for a few balls (a table's 16: 120 comparisons, no
+  // allocation), else a numeric typed-array sort and neighbours compared.
   let shared = false;
-  for (let k = 1; k < xs.length && !shared; k++) shared = xs[k] === xs[k - 1];
+  if (b.n <= 32) {
+    const px = b.px;
+    for (let i = 1; i < b.n && !shared; i++) {
+      const x = px[i]!;
+      for (let j = 0; j < i; j++) {
+        if (px[j] === x) {
+          shared = true;
+          break;
+        }
+      }
+    }
+  } else {
+    const xs = Float64Array.from(b.px).sort();
+    for (let k = 1; k < xs.length && !shared; k++) shared = xs[k] === xs[k - 1];
+  }
   if (!shared) return;
   let minX = Infinity;
   let minY = Infinity;

@@ -13,6 +13,9 @@
  * off, so nothing repeats within a sub-step and nothing freezes.
  */
 import { BallGrid } from './ballGrid';
+
+/** One grid, laid out again by every pass (a pass never re-enters another). */
+const sharedGrid = new BallGrid(0, 0, 0, 0, 0, 1);
 import {
   type BallHit,
   type Bodies,
@@ -130,7 +133,8 @@ function ballPairs(
   if (live < 2) return;
   // Each ball listed over its centre ± 2r: pairs within reach now, and after the pushes of
   // this pass (each moves a ball by at most half an overlap, < r).
-  const grid = new BallGrid(b.n, minX, minY, maxX, maxY, 4 * rmax);
+  const grid = sharedGrid;
+  grid.reset(b.n, minX, minY, maxX, maxY, 4 * rmax);
   for (let i = 0; i < b.n; i++) {
     if (!b.live[i]) continue;
     const pad = 2 * b.r[i]! + 1e-12 * (Math.abs(b.px[i]!) + Math.abs(b.py[i]!));

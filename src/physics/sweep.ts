@@ -14,61 +14,14 @@
  * A segment grows into a capsule, a box into a rounded box, a circle into a bigger circle.
  */
 import { closestPointOnAabb } from './closest';
-import { ddDiscriminant } from './doubleDouble';
+import { type CircleContact, circlesContact, rayEntersCircle } from './circleContact';
 import type { Aabb, Circle, Segment } from './shapes';
-import { BROAD_PHASE_MARGIN, NEAR_TANGENT_RATIO, TINY_SQUARED_LENGTH } from './tolerance';
+import { BROAD_PHASE_MARGIN, TINY_SQUARED_LENGTH } from './tolerance';
 import { requireNonNegative, requireVec } from './validate';
 import { type Vec2, unitOrNull } from './vec2';
 
 /** A time of impact: when (t ∈ [0, 1] of the motion), where (on the shape) and which way (unit, shape → circle). */
 export type Hit = Readonly<{ t: number; point: Vec2; normal: Vec2 }>;
-
-/**
- * The time t ∈ [0, 1] at which a point p moving by ma first enters the circle about q of radius
- * R = ra + rb, itself moving by mb (so the relative motion is m = ma − mb); Infinity when it does
- * not enter while approaching. The caller has found p outside (c > 0 below) by the same
- * expression, so "inside" is decided one way only.
- *
- * Solve |f + t·m|² = R² with f = p − q: (m·m)t² + 2(f·m)t + (f·f − R²) = 0. With h = f·m the
- * first root is t = (−h − √D) / (m·m), computed as c / (−h + √D) with c = f·f − R² to avoid
- * cancellation (Numerical Recipes §5.6). The discriminant D = h² − (m·m)c is the difference of two
- * nearly equal numbers at a graze (the textbook form loses the graze once its depth is below
- * ε·|f|²/R); by Lagrange's identity it equals |m|²R² − cross(f, m)², whose error is relative to
- * |m|²R·|f| instead, and when even that is too coarse (|D| < NEAR_TANGENT_RATIO·cross²) it is
- * recomputed in double-double from the raw inputs (ddDiscriminant). h ≥ 0 means the distance is
- * not decreasing (moving away): no hit. D < 0 is a miss; D = 0 is a tangent touch, which slides
- * and is no hit, except for R = 0, where it is the point meeting the point head-on.
- */
-function rayEntersCircle(
-  px: number,
-  py: number,
-  qx: number,
-  qy: number,
-  max: number,
-  may: number,
-  mbx: number,
-  mby: number,
-  ra: number,
-  rb: number,
-): number {
-  const mx = max - mbx;
-  const my = may - mby;
-  const fx = px - qx;
-  const fy = py - qy;
-  const h = fx * mx + fy * my;
-  if (h >= 0) return Infinity;
-  const R = ra + rb;
-  const c = fx * fx + fy * fy - R * R;
-  if (c <= 0) return 0; // touching to within rounding (the caller's own test said not), approaching
-  const cr = fx * my - fy * mx;
-  let disc = (mx * mx + my * my) * (R * R) - cr * cr;
-  if (R === 0 || !(Math.abs(disc) >= NEAR_TANGENT_RATIO * (cr * cr))) {
-    disc = ddDiscriminant(px, py, qx, qy, max, may, mbx, mby, ra, rb);
-  }
-  if (disc < 0 || (disc === 0 && R > 0)) return Infinity;
-  const t = c / (-h + Math.sqrt(disc));
-  return t > 1 ? Infinity : t;
-}
 
 /**
  * Bad input to a sweep (a negative or NaN radius, a NaN or infinite coordinate) throws a
@@ -328,25 +281,10 @@ export function sweepCircles(a: Circle, motionA: Vec2, b: Circle, motionB: Vec2)
       ],
     );
   }
-  const mx = motionA.x - motionB.x;
-  const my = motionA.y - motionB.y;
-  const R = ra + rb;
-  const fx = ax - bx;
-  const fy = ay - by;
-  let t: number;
-  let n: Vec2 | null;
-  if (fx * fx + fy * fy - R * R <= 0) {
-    // Starting touched or overlapped: a hit at t = 0 only if approaching.
-    n = fx !== 0 || fy !== 0 ? unitOrNull(fx, fy) : unitOrNull(-mx, -my);
-    if (n === null || n.x * mx + n.y * my >= 0) return null;
-    t = 0;
-  } else {
-    t = rayEntersCircle(ax, ay, bx, by, motionA.x, motionA.y, motionB.x, motionB.y, ra, rb);
-    if (t === Infinity) return null;
-    n = R > 0 ? unitOrNull(fx + t * mx, fy + t * my) : unitOrNull(-mx, -my);
-    if (n === null) return null;
-  }
-  const px = bx + t * motionB.x;
-  const py = by + t * motionB.y;
-  return { t, point: { x: px + n.x * rb, y: py + n.y * rb }, normal: n };
+  const out = contactScratch;
+  const t = circlesContact(ax, ay, ra, motionA.x, motionA.y, bx, by, rb, motionB.x, motionB.y, out);
+  if (t < 0) return null;
+  return { t, point: { x: out.px, y: out.py }, normal: { x: out.nx, y: out.ny } };
 }
+
+const contactScratch: CircleContact = { nx: 0, ny: 0, px: 0, py: 0 };

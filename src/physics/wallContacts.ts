@@ -139,6 +139,18 @@ export function earliestWall(
     const cands = queryWalls(index, x0, y0, x1, y1, scratch);
     for (let c = 0; c < cands.length; c++) {
       const k = cands[c]!;
+      // Box reject: the swept disc lies inside [x0, x1] × [y0, y1] (padded by r and the
+      // round-off margin), so a wall whose own box misses it cannot be touched (a cell shared
+      // is not enough); the sweep would return null, so the result is the same, only cheaper.
+      const w = index.walls[k]!;
+      if (
+        (w.a.x < w.b.x ? w.a.x : w.b.x) > x1 ||
+        (w.a.x > w.b.x ? w.a.x : w.b.x) < x0 ||
+        (w.a.y < w.b.y ? w.a.y : w.b.y) > y1 ||
+        (w.a.y > w.b.y ? w.a.y : w.b.y) < y0
+      ) {
+        continue;
+      }
       const hit = sweepWallSmooth(index, k, px, py, r, mx, my);
       if (hit !== null && (best === null || hit.t < best.t)) {
         best = hit;

@@ -1,0 +1,121 @@
+/**
+ * The circle–circle time of impact on plain numbers, shared by sweep.ts (rayEntersCircle for
+ * every round end and sweepCircles) and the event loop (circlesContact, events.ts).
+ */
+import { ddDiscriminant } from './doubleDouble';
+import { NEAR_TANGENT_RATIO } from './tolerance';
+
+/**
+ * The time t ∈ [0, 1] at which a point p moving by ma first enters the circle about q of radius
+ * R = ra + rb, itself moving by mb (so the relative motion is m = ma − mb); Infinity when it does
+ * not enter while approaching. The caller has found p outside (c > 0 below) by the same
+ * expression, so "inside" is decided one way only.
+ *
+ * Solve |f + t·m|² = R² with f = p − q: (m·m)t² + 2(f·m)t + (f·f − R²) = 0. With h = f·m the
+ * first root is t = (−h − √D) / (m·m), computed as c / (−h + √D) with c = f·f − R² to avoid
+ * cancellation (Numerical Recipes §5.6). The discriminant D = h² − (m·m)c is the difference of two
+ * nearly equal numbers at a graze (the textbook form loses the graze once its depth is below
+ * ε·|f|²/R); by Lagrange's identity it equals |m|²R² − cross(f, m)², whose error is relative to
+ * |m|²R·|f| instead, and when even that is too coarse (|D| < NEAR_TANGENT_RATIO·cross²) it is
+ * recomputed in double-double from the raw inputs (ddDiscriminant). h ≥ 0 means the distance is
+ * not decreasing (moving away): no hit. D < 0 is a miss; D = 0 is a tangent touch, which slides
+ * and is no hit, except for R = 0, where it is the point meeting the point head-on.
+ */
+export function rayEntersCircle(
+  px: number,
+  py: number,
+  qx: number,
+  qy: number,
+  max: number,
+  may: number,
+  mbx: number,
+  mby: number,
+  ra: number,
+  rb: number,
+): number {
+  const mx = max - mbx;
+  const my = may - mby;
+  const fx = px - qx;
+  const fy = py - qy;
+  const h = fx * mx + fy * my;
+  if (h >= 0) return Infinity;
+  const R = ra + rb;
+  const c = fx * fx + fy * fy - R * R;
+  if (c <= 0) return 0; // touching to within rounding (the caller's own test said not), approaching
+  const cr = fx * my - fy * mx;
+  let disc = (mx * mx + my * my) * (R * R) - cr * cr;
+  if (R === 0 || !(Math.abs(disc) >= NEAR_TANGENT_RATIO * (cr * cr))) {
+    disc = ddDiscriminant(px, py, qx, qy, max, may, mbx, mby, ra, rb);
+  }
+  if (disc < 0 || (disc === 0 && R > 0)) return Infinity;
+  const t = c / (-h + Math.sqrt(disc));
+  return t > 1 ? Infinity : t;
+}
+
+export type CircleContact = { nx: number; ny: number; px: number; py: number };
+
+/**
+ * sweepCircles' maths on plain numbers (inputs checked) for the event loop, without its four
+ * objects per pair: t ∈ [0, 1] of the first touch or −1, normal and point on b in `out`; the
+ * operations of sweepCircles before this split (unitOrNull written out), so the same bits.
+ */
+export function circlesContact(
+  ax: number,
+  ay: number,
+  ra: number,
+  max: number,
+  may: number,
+  bx: number,
+  by: number,
+  rb: number,
+  mbx: number,
+  mby: number,
+  out: CircleContact,
+): number {
+  const mx = max - mbx;
+  const my = may - mby;
+  const R = ra + rb;
+  const fx = ax - bx;
+  const fy = ay - by;
+  let t: number;
+  let ux: number;
+  let uy: number;
+  const touching = fx * fx + fy * fy - R * R <= 0;
+  if (touching) {
+    // Starting touched or overlapped: a hit at t = 0 only if approaching.
+    if (fx !== 0 || fy !== 0) {
+      ux = fx;
+      uy = fy;
+    } else {
+      ux = -mx;
+      uy = -my;
+    }
+    t = 0;
+  } else {
+    t = rayEntersCircle(ax, ay, bx, by, max, may, mbx, mby, ra, rb);
+    if (t === Infinity) return -1;
+    if (R > 0) {
+      ux = fx + t * mx;
+      uy = fy + t * my;
+    } else {
+      ux = -mx;
+      uy = -my;
+    }
+  }
+  // unitOrNull(ux, uy): scaled by the larger component first, so no overflow or underflow.
+  const m = Math.max(Math.abs(ux), Math.abs(uy));
+  if (m === 0 || !Number.isFinite(m)) return -1;
+  const sx = ux / m;
+  const sy = uy / m;
+  const len = Math.hypot(sx, sy);
+  const nx = sx / len;
+  const ny = sy / len;
+  if (touching && nx * mx + ny * my >= 0) return -1;
+  const px = bx + t * mbx;
+  const py = by + t * mby;
+  out.nx = nx;
+  out.ny = ny;
+  out.px = px + nx * rb;
+  out.py = py + ny * rb;
+  return t;
+}

@@ -1,0 +1,203 @@
+/**
+ * createBallWorld: advanceBalls' swept step made persistent, for a caller that steps the same
+ * balls again and again (the lab's multi-ball scenes, the gas family): the event queue, the
+ * predictions and the ball grid are kept between steps, so a step re-predicts only the balls an
+ * event touched and those whose prediction window ends within it, instead of every ball
+ * (events.ts explains why no contact is missed). This is the usual form of an event-driven
+ * hard-disc simulation (Rapaport, The Art of Molecular Dynamics Simulation, §14, keeps one
+ * event calendar for the whole run); Box2D's b2World keeps its broad phase between steps the
+ * same way.
+ *
+ * Each step's results are exact to round-off like advanceBalls' (the same contacts, resolved at
+ * their times of impact), but not the same bits: a prediction made steps ago from a ball's last
+ * event rounds differently from one made at this step's start. A world is deterministic (the
+ * same balls and steps give the same bits everywhere).
+ *
+ * Bookkeeping: times are measured from the last rebuild (an epoch). The world rebuilds (every
+ * ball moved to now, queue and grid emptied, every ball predicted again) on its first step,
+ * after a capped step, and when the epoch grows past REBUILD_STEPS steps (so times stay small
+ * next to their round-off). The grid drops its stale entries (BallGrid.compact) when they
+ * outgrow 8 per ball.
+ */
+import { type Ball, validate as validateOne } from './advance';
+import { DEFAULT_MAX_EVENTS_PER_BALL, separateCoincident } from './balls';
+import type { BallsOptions, BallsResult, Bodies } from './ballsTypes';
+import { SweptSolver } from './events';
+import type { Segment } from './shapes';
+import { requireInteger, requireNonNegative, requireVec } from './validate';
+import { boxPad } from './wallContacts';
+import { createWallIndex, isWallIndex, type WallIndex } from './wallIndex';
+
+export type BallWorldOptions = Readonly<
+  Omit<BallsOptions, 'method' | 'substeps'> & {
+    /** Prediction windows reach this many steps past the current one; default 4. */
+    lookahead?: number;
+  }
+>;
+
+export type BallWorld = {
+  /** Advances every ball by dt seconds (swept); hits' times are seconds into this step. */
+  step(dt: number): BallsResult;
+  /** The balls now. */
+  balls(): BallsResult['balls'];
+  /** Counters: steps, full rebuilds, predictions made (one ball against its neighbours and walls). */
+  stats(): { steps: number; rebuilds: number; predictions: number };
+};
+
+/** Steps between forced rebuilds, so the epoch's times stay within a few hundred steps. */
+const REBUILD_STEPS = 256;
+
+/**
+ * A persistent swept simulation of `balls` among `walls` (checked as advanceBalls checks them;
+ * RangeError naming the field). See the module comment.
+ */
+export function createBallWorld(
+  balls: readonly Ball[],
+  walls: readonly Segment[] | WallIndex,
+  options: BallWorldOptions = {},
+): BallWorld {
+  if (!Array.isArray(balls)) throw new RangeError('balls must be an array of balls');
+  const index = isWallIndex(walls) ? walls : createWallIndex(walls as readonly Segment[]);
+  balls.forEach((b, i) => {
+    if (typeof b !== 'object' || b === null) throw new RangeError(`balls[${i}] must be a ball`);
+    requireVec(`balls[${i}].position`, b.position);
+    requireVec(`balls[${i}].velocity`, b.velocity);
+    requireNonNegative(`balls[${i}].radius`, b.radius);
+  });
+  validateOne({ position: { x: 0, y: 0 }, velocity: { x: 0, y: 0 }, radius: 0 }, [], 0, {
+    method: 'swept',
+    restitution: options.restitution,
+  });
+  const wallE = options.restitution ?? 1;
+  const ballE =
+    options.ballRestitution === undefined
+      ? 1
+      : requireNonNegative('options.ballRestitution', options.ballRestitution);
+  const maxEvents =
+    options.maxEvents === undefined
+      ? DEFAULT_MAX_EVENTS_PER_BALL * Math.max(1, balls.length)
+      : requireInteger('options.maxEvents', options.maxEvents, 1);
+  const lookahead =
+    options.lookahead === undefined ? 4 : requireInteger('options.lookahead', options.lookahead, 0);
+  const sensors = (options.sensors ?? []).map((s, i) => ({
+    a: requireVec(`options.sensors[${i}].a`, s?.a),
+    b: requireVec(`options.sensors[${i}].b`, s?.b),
+  }));
+
+  const n = balls.length;
+  const b: Bodies = { n, px: [], py: [], vx: [], vy: [], r: [], live: [] };
+  for (const ball of balls) {
+    b.px.push(ball.position.x);
+    b.py.push(ball.position.y);
+    b.vx.push(ball.velocity.x);
+    b.vy.push(ball.velocity.y);
+    b.r.push(ball.radius);
+    b.live.push(1);
+  }
+  separateCoincident(b);
+  const solver = new SweptSolver();
+  solver.reset(b, index, wallE, ballE, sensors);
+  let now = 0; // time since the epoch
+  let epochSteps = 0;
+  let needRebuild = true;
+  let steps = 0;
+  let rebuilds = 0;
+  let predictions = 0;
+
+  /** Every ball to `now`, then a fresh epoch at time 0 with windows to `until`. */
+  const rebuild = (until: number) => {
+    for (let i = 0; i < n; i++) if (b.live[i]) solver.moveTo(i, now);
+    solver.reset(b, index, wallE, ballE, sensors);
+    now = 0;
+    epochSteps = 0;
+    // The grid spans the walls and every ball's box over its window; later boxes are clamped.
+    let minX = index.minX;
+    let minY = index.minY;
+    let maxX = index.maxX;
+    let maxY = index.maxY;
+    let rmax = 0;
+    for (let i = 0; i < n; i++) {
+      if (!b.live[i]) continue;
+      const x1 = b.px[i]! + b.vx[i]! * until;
+      const y1 = b.py[i]! + b.vy[i]! * until;
+      minX = Math.min(minX, b.px[i]!, x1);
+      maxX = Math.max(maxX, b.px[i]!, x1);
+      minY = Math.min(minY, b.py[i]!, y1);
+      maxY = Math.max(maxY, b.py[i]!, y1);
+      rmax = Math.max(rmax, b.r[i]!);
+    }
+    const pad = boxPad(rmax, Math.abs(minX) + Math.abs(minY) + Math.abs(maxX) + Math.abs(maxY));
+    solver.layGrid(minX - pad, minY - pad, maxX + pad, maxY + pad, 2 * rmax);
+    for (let i = 0; i < n; i++) solver.until[i] = until;
+    for (let i = 0; i < n; i++) if (b.live[i]) solver.place(i, 0);
+    for (let i = 0; i < n; i++) {
+      if (b.live[i]) {
+        solver.predict(i, 0, -1, true);
+        predictions++;
+      }
+    }
+    rebuilds++;
+    needRebuild = false;
+  };
+
+  const snapshot = (at: number): BallsResult['balls'] => {
+    const out = [];
+    for (let i = 0; i < n; i++) {
+      const h = b.live[i] ? at - solver.tl[i]! : 0;
+      out.push({
+        position: { x: b.px[i]! + b.vx[i]! * h, y: b.py[i]! + b.vy[i]! * h },
+        velocity: { x: b.vx[i]!, y: b.vy[i]! },
+        radius: b.r[i]!,
+      });
+    }
+    return out;
+  };
+
+  let last: BallsResult['balls'] = snapshot(0);
+
+  return {
+    step(dt: number): BallsResult {
+      requireNonNegative('dt', dt);
+      steps++;
+      if (epochSteps >= REBUILD_STEPS) needRebuild = true;
+      const horizon = dt * (lookahead + 1);
+      if (needRebuild) rebuild(horizon);
+      else if (solver.useGrid && solver.grid.entries > 8 * n + 1024) solver.grid.compact();
+      const start = now;
+      const end = now + dt;
+      const window = start + horizon;
+      // Renew the windows that end within this step (they are at least `start`: see events.ts).
+      for (let i = 0; i < n; i++) {
+        if (b.live[i] && solver.until[i]! < end) {
+          solver.moveTo(i, start);
+          solver.until[i] = window;
+          solver.count[i]!++; // its old predictions are superseded by the new ones
+          solver.place(i, start);
+          solver.predict(i, start, -1, false);
+          predictions++;
+        }
+      }
+      const result = solver.run(start, end, end, window, maxEvents);
+      // Each contact predicts one or two balls again.
+      for (const h of result.hits) predictions += h.kind === 'ball' ? 2 : 1;
+      epochSteps++;
+      if (result.capped) {
+        // The balls wait where they were at the contact the cap stopped at (as advanceBalls):
+        // they are now at time `end` without having moved since then.
+        for (let i = 0; i < n; i++) if (b.live[i]) solver.tl[i] = end;
+        needRebuild = true;
+      }
+      now = end;
+      last = snapshot(end);
+      return {
+        balls: last,
+        hits: result.hits,
+        captured: result.captured,
+        capped: result.capped,
+        timeLeft: result.timeLeft,
+      };
+    },
+    balls: () => last,
+    stats: () => ({ steps, rebuilds, predictions }),
+  };
+}
