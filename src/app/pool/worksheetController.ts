@@ -36,12 +36,29 @@ export type ControllerDeps = Readonly<{
 const HANDLE_PX = 18;
 const BALL_SLOP_PX = 6;
 
+/**
+ * Takes the scene's fixed steps elsewhere (the student's code worker, batched): called for each
+ * step with the state it would start from; true when it takes the step, false to step here.
+ */
+export type WorksheetStepper = (dt: number, state: WorksheetState) => boolean;
+
+/** One step run elsewhere: its events, and the centre after it when the ball was moving. */
+export type SteppedElsewhere = Readonly<{ events: readonly WorksheetEvent[]; trail: Vec2 | null }>;
+
 export type WorksheetController = SceneController & {
   readonly state: WorksheetState;
   /** The student's functions, when the student page runs them here (see WorksheetHooks). */
   hooks: WorksheetHooks | undefined;
   /** Cue speed cap (world units / s), from the settings. */
   setMaxSpeed(speed: number): void;
+  /** Lets another stepper take the scene's steps (null gives them back), like Pong's session. */
+  setStepper(take: WorksheetStepper | null): void;
+  /**
+   * Steps run elsewhere (see setStepper) from the state `from` to `to` become the scene's state,
+   * with each step's bookkeeping in order (sounds, log, trail), as local steps would do. Refused
+   * (false, nothing changes) when the scene changed since `from`: a drag, shot or reset wins.
+   */
+  applyStep(from: WorksheetState, to: WorksheetState, steps: readonly SteppedElsewhere[]): boolean;
   /** Draws the lecture slide's construction of the last bounce on its own canvas. */
   drawInset(
     ctx: CanvasRenderingContext2D,
@@ -83,6 +100,7 @@ export function createWorksheetController(
     for (const reason of recordWorksheetEvents(history, list)) deps.notify(reason);
   };
   const moving = (): boolean => state.ball.velocity.x !== 0 || state.ball.velocity.y !== 0;
+  let stepper: WorksheetStepper | null = null;
 
   const c: WorksheetController = {
     scene: 'worksheet',
@@ -101,6 +119,7 @@ export function createWorksheetController(
     radius: () => state.ball.radius,
     lastContact: () => state.lastBounce?.point ?? null,
     step(dt) {
+      if (stepper?.(dt, state)) return; // taken elsewhere; the answer comes through applyStep
       const r = stepWorksheet(state, dt, c.hooks);
       state = r.state;
       events(r.events);
@@ -242,6 +261,18 @@ export function createWorksheetController(
     ],
     setMaxSpeed(speed) {
       cue.maxSpeed = speed;
+    },
+    setStepper(take) {
+      stepper = take;
+    },
+    applyStep(from, to, steps) {
+      if (from !== state) return false;
+      state = to;
+      for (const s of steps) {
+        events(s.events);
+        if (s.trail) history.trail(0, s.trail);
+      }
+      return true;
     },
   };
   return c;
