@@ -203,6 +203,14 @@ function isCollidingCases(): Case[] {
       [ball(2.25, 3, 0, 0, 0.5), VERTICAL],
       ['beyondEnd'],
     ),
+    // The worksheet's wall, the ball on its line 1.58 past the top end b (5, 3): n·(p − centre)
+    // = 0 exactly ((0.5, 1.5)·(−6, 2) = 0), so a test on the infinite line says colliding.
+    fixed(
+      e,
+      "past the worksheet wall's top end, on its line but clear of it",
+      [ball(5.5, 4.5, 0, 0, 0.5), W],
+      ['beyondEnd'],
+    ),
     fixed(
       e,
       'a zero-speed ball resting on a horizontal wall',

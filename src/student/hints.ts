@@ -4,7 +4,16 @@
  * the ball left inside the wall. Tolerance: 1e-6 relative (an equivalent formula may round
  * differently; a real mistake is far larger).
  */
-import { type Vec2, dot, length, wallNormal, wallVector } from '../physics';
+import {
+  type Vec2,
+  closestPointOnSegment,
+  dot,
+  length,
+  sub,
+  wallCenter,
+  wallNormal,
+  wallVector,
+} from '../physics';
 import type { Case } from './cases';
 import type { StudentBall, StudentWall } from './exercises';
 import type { BallMotion } from './reference';
@@ -134,14 +143,30 @@ function responseHint(c: Case, got: Vec2, expected: Vec2): string {
   return commonVectorHint(got, expected, false) ?? differs(got, expected);
 }
 
+/**
+ * A ball past an end that an infinite-line test calls colliding (docs/architecture.md, "Student
+ * code": the wall is a segment). The numbers: |n·(p − centre)|, the distance from the wall's line,
+ * is within r, but the nearest point of the wall is the end itself and it is farther than r.
+ */
+export function beyondEndHint(ball: StudentBall, wall: StudentWall): string {
+  const p = ball.position;
+  const line = Math.abs(dot(sub(p, wallCenter(wall)), wallNormal(wall)));
+  const q = closestPointOnSegment(p, wall);
+  const end = length(sub(q, wall.a)) <= length(sub(q, wall.b)) ? 'bottom end a' : 'top end b';
+  return (
+    `Past the ${end} ${fmtVec(q)}: the centre is ${fmt(line)} from the wall's infinite line ` +
+    `(n·(p − centre) ≤ r = ${fmt(ball.radius)}), but ${fmt(length(sub(p, q)))} from the wall's ` +
+    `nearest point, its end, so the ball misses. The wall ends at a and b: keep the projection ` +
+    `between them (clamp t to 0…1) and measure to that point.`
+  );
+}
+
 function collidingHint(c: Case, got: boolean): string {
   const b = c.args[0] as StudentBall;
   if (c.tags.includes('touching') && !got) {
     return '`<` for `<=`: the ball exactly touches (distance = radius), which counts as colliding.';
   }
-  if (c.tags.includes('beyondEnd') && got) {
-    return 'The wall has ends: past an end, measure to the end point (clamp the projection to the wall), not to the infinite line.';
-  }
+  if (c.tags.includes('beyondEnd') && got) return beyondEndHint(b, c.args[1] as StudentWall);
   if (c.tags.includes('wallEnd') && !got) {
     return 'Near a wall end: the closest point is the end itself, and it is within the radius.';
   }

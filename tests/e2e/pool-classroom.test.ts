@@ -130,7 +130,7 @@ describe('the worksheet scene', () => {
       expect(seg).toMatch(/^1\.\d\d > r/);
       expect(line).toMatch(/≤ r$/);
       await expect(page.locator('#numbers-note').textContent()).resolves.toMatch(
-        /IsCollidingWith tests n·\(p − centre\)/,
+        /IsCollidingWith tests the distance to the wall segment/,
       );
       await expect(page.locator('#status').textContent()).resolves.toBe('no collision');
       expect(opened.problems()).toEqual([]);

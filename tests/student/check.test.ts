@@ -119,3 +119,37 @@ describe('update order', () => {
     });
   });
 });
+
+describe("IsCollidingWith: the wall is a segment, not the worksheet's infinite line", () => {
+  // The worksheet's line test as a student types it from Part 3 Q4: the distance from the wall's
+  // centre along normalVec, |n·(p − centre)| ≤ r. It is right beside the wall and wrong past an
+  // end (issue 11: the scene's default used it while the reference used the segment).
+  const LINE = `function isCollidingWith(ball, wall) {
+  const wallVec = new Vector2(wall.b.x - wall.a.x, wall.b.y - wall.a.y);
+  const normalVec = Vector2.Perpendicular(wallVec).normalized;
+  const centre = new Vector2((wall.a.x + wall.b.x) / 2, (wall.a.y + wall.b.y) / 2);
+  const distance = Math.abs(Vector2.Dot(Vector2.from(ball.position).minus(centre), normalVec));
+  return distance <= ball.radius;
+}`;
+
+  it('fails exactly the cases past an end, beside the line but clear of the wall', () => {
+    const report = checkExercise('isColliding', load('isColliding', LINE));
+    const failing = report.cases.filter((c) => !c.ok);
+    const beyond = casesFor('isColliding').filter((c) => c.tags.includes('beyondEnd'));
+    expect(beyond.length).toBeGreaterThanOrEqual(2);
+    expect(failing.map((c) => c.name).sort()).toEqual(beyond.map((c) => c.name).sort());
+  });
+
+  it('says which end, both distances and what to change, with numbers worked by hand', () => {
+    const report = checkExercise('isColliding', load('isColliding', LINE));
+    const c = report.cases.find((k) => k.name.startsWith("past the worksheet wall's top end"))!;
+    // Ball (5.5, 4.5), r 0.5; wall (3, −3) → (5, 3): (p − centre) = (1.5, 4.5) ∥ wallVec (2, 6), so
+    // n·(p − centre) = 0; the nearest point is the end b (5, 3), |(0.5, 1.5)| = √2.5 ≈ 1.581.
+    expect(c.ok).toBe(false);
+    expect(c.hint).toBe(
+      "Past the top end b (5, 3): the centre is 0 from the wall's infinite line (n·(p − centre) ≤ r = 0.5), " +
+        "but 1.581 from the wall's nearest point, its end, so the ball misses. The wall ends at a and b: " +
+        'keep the projection between them (clamp t to 0…1) and measure to that point.',
+    );
+  });
+});

@@ -241,9 +241,9 @@ export function createWorksheetController(
       ];
     },
     sideNote:
-      'IsCollidingWith tests n·(p − centre): the distance from the wall’s infinite line. The ' +
-      'physics tests the distance to the segment. Beside the wall they agree; past an end, ' +
-      'n·(p − centre) stays small while the ball misses the wall.',
+      'IsCollidingWith tests the distance to the wall segment (its nearest point, kept between ' +
+      'a and b), as the physics does. n·(p − centre) is the distance to the wall’s infinite ' +
+      'line: beside the wall they agree; past an end it stays small while the ball misses.',
     ariaLabel:
       'Worksheet scene: a ball and an angled wall. Drag the ball or the wall ends; press elsewhere and pull back to shoot.',
     help: [

@@ -3,10 +3,10 @@
  * the student's answer (orange) beside it, with their numbers. `sceneOf` turns a case result into
  * plain shapes in world units (y up); `drawCase` fits them into a canvas.
  */
-import type { Vec2 } from '../../physics';
+import { type Vec2, closestPointOnSegment } from '../../physics';
 import type { CaseResult } from '../../student/check';
 import type { Exercise, StudentBall, StudentBounds, StudentWall } from '../../student/exercises';
-import { fmtVec } from '../../student/hints';
+import { fmt, fmtVec } from '../../student/hints';
 import type { BallMotion } from '../../student/reference';
 
 export const COLORS = {
@@ -27,6 +27,30 @@ const add = (a: Vec2, b: Vec2): Vec2 => ({ x: a.x + b.x, y: a.y + b.y });
 const mid = (w: StudentWall): Vec2 => ({ x: (w.a.x + w.b.x) / 2, y: (w.a.y + w.b.y) / 2 });
 const isVec = (v: unknown): v is Vec2 =>
   typeof v === 'object' && v !== null && typeof (v as Vec2).x === 'number';
+
+/**
+ * The wall's infinite line (dashed), drawn as far past the ends as the ball is, so a case past an
+ * end shows the line an n·(p − centre) test measures to, and where the wall really stops.
+ */
+function lineThrough(w: StudentWall, b: StudentBall): Shape | null {
+  const dx = w.b.x - w.a.x;
+  const dy = w.b.y - w.a.y;
+  const len2 = dx * dx + dy * dy;
+  if (len2 === 0) return null;
+  const t = ((b.position.x - w.a.x) * dx + (b.position.y - w.a.y) * dy) / len2;
+  const pad = b.radius / Math.sqrt(len2);
+  const t0 = Math.min(0, t - pad);
+  const t1 = Math.max(1, t + pad);
+  if (t0 === 0 && t1 === 1) return null; // beside the wall: the line adds nothing
+  return {
+    kind: 'segment',
+    a: { x: w.a.x + t0 * dx, y: w.a.y + t0 * dy },
+    b: { x: w.a.x + t1 * dx, y: w.a.y + t1 * dy },
+    color: COLORS.input,
+    width: 1,
+    dash: true,
+  };
+}
 
 function wallShape(w: StudentWall): Shape {
   return { kind: 'segment', a: w.a, b: w.b, color: COLORS.wall, width: 3 };
@@ -111,8 +135,21 @@ export function sceneOf(exercise: Exercise, r: CaseResult): Shape[] {
     case 'isColliding': {
       const b = r.args[0] as StudentBall;
       const w = r.args[1] as StudentWall;
+      const line = lineThrough(w, b);
+      if (line) out.push(line);
       out.push(wallShape(w));
       out.push({ kind: 'circle', c: b.position, r: b.radius, color: COLORS.ball });
+      // The distance that decides it: from the centre to the wall's nearest point (an end, when
+      // the ball is past one), drawn so a ball beside the line but past the end shows its gap.
+      const q = closestPointOnSegment(b.position, w);
+      out.push({
+        kind: 'segment',
+        a: b.position,
+        b: q,
+        color: r.expected ? COLORS.expected : COLORS.got,
+        width: 1.5,
+      });
+      out.push({ kind: 'circle', c: q, r: 0, color: COLORS.wall });
       break;
     }
     case 'boundary':
@@ -251,9 +288,16 @@ export function drawCase(
     }
   }
   if (exercise === 'isColliding') {
+    const b = r.args[0] as StudentBall;
+    const q = closestPointOnSegment(b.position, r.args[1] as StudentWall);
+    const d = Math.hypot(b.position.x - q.x, b.position.y - q.y);
     ctx.font = '13px system-ui, sans-serif';
     ctx.fillStyle = COLORS.expected;
-    ctx.fillText(`right: ${r.expected ? 'colliding' : 'not colliding'}`, 8, 18);
+    ctx.fillText(
+      `right: ${r.expected ? 'colliding' : 'not colliding'} (to the wall ${fmt(d)} ${d <= b.radius ? '≤' : '>'} r ${fmt(b.radius)})`,
+      8,
+      18,
+    );
     ctx.fillStyle = COLORS.got;
     ctx.fillText(`yours: ${r.got === null ? '—' : r.got ? 'colliding' : 'not colliding'}`, 8, 34);
   }

@@ -2,8 +2,9 @@
  * The student-code hooks of the worksheet scene: the four functions the worksheet asks for
  * (Wall2D's wallVec and normalVec, Ball2D.IsCollidingWith, the collision response in
  * Table2D.Update). Each is optional; a missing one is the worksheet's own answer, built on the
- * hooks that were given (normalVector defaults to normalize(perpendicular(wallVector(wall)))), so
- * a student's wallVector shows through everything that depends on it.
+ * hooks that were given (normalVector defaults to normalize(perpendicular(wallVector(wall))),
+ * IsCollidingWith to the distance to the segment a → a + wallVector(wall)), so a student's
+ * wallVector shows through everything that depends on it.
  *
  * A hook's result is checked: a NaN, an infinity or a non-boolean is a RangeError naming the
  * hook, never a silent NaN in the ball's position.
@@ -12,7 +13,10 @@ import {
   type Ball,
   type Segment,
   type Vec2,
+  add,
+  closestPointOnSegment,
   dot,
+  length,
   normalize,
   perpendicular,
   sub,
@@ -60,9 +64,10 @@ function checkedVec(name: string, v: unknown): Vec2 {
 }
 
 /**
- * The worksheet's IsCollidingWith: the distance from the wall's infinite line, measured along
- * the normal, |n·(p − centre)| ≤ r. Unlike the distance to the segment it ignores where the
- * wall ends, so near (and beyond) an end it says "colliding" where the ball misses the wall.
+ * n·(p − centre): the signed distance from the wall's infinite line, measured along the normal
+ * (the lecture's point–line distance). Beside the wall it equals the distance to the wall; past an
+ * end it stays small while the ball misses the wall, so IsCollidingWith does not use it (it
+ * measures to the segment, docs/architecture.md "Student code"); the overlay shows it beside.
  */
 export function normalDistance(ball: Vec2, wall: Segment, normal: Vec2): number {
   return dot(sub(ball, wallCenter(wall)), normal);
@@ -79,7 +84,11 @@ export function resolveHooks(hooks: WorksheetHooks = {}): ResolvedHooks {
       : normalize(perpendicular(wallVector(wall)));
   const isCollidingWith = (ball: Ball, wall: Segment): boolean => {
     if (!given.isCollidingWith) {
-      return Math.abs(normalDistance(ball.position, wall, normalVector(wall))) <= ball.radius;
+      // The wall is the segment from a to a + wallVec (the wall itself for a right wallVec):
+      // colliding when its nearest point is within the radius (touching counts).
+      const end = add(wall.a, wallVector(wall));
+      const q = closestPointOnSegment(ball.position, { a: wall.a, b: end });
+      return length(sub(ball.position, q)) <= ball.radius;
     }
     const r: unknown = given.isCollidingWith(ball, wall);
     if (typeof r !== 'boolean')

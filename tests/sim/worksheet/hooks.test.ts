@@ -9,6 +9,7 @@ import {
   type WorksheetHooks,
   applyWorksheetAction,
   createWorksheet,
+  normalDistance,
   stepWorksheet,
   worksheetOverlay,
 } from '../../../src/sim/worksheet';
@@ -66,16 +67,45 @@ describe('worksheet hooks: the step', () => {
     expect(asked[0]).toBeCloseTo(-0.45, 12); // asked after the move, as in Table2D.Update
   });
 
-  it("the default IsCollidingWith is the worksheet's: the infinite line, |n·(p − c)| ≤ r", () => {
-    // Beyond the wall's top end (y = 7, the wall ends at 5), 0.3 from the line: the worksheet's
-    // test says colliding, the distance to the segment (√(0.3² + 2²) ≈ 2.02) says not.
+  it('the default IsCollidingWith measures to the segment, not to the infinite line', () => {
+    // Issue 11: the worksheet's pool default used the infinite line while the reference and the
+    // checks used the segment, so "collision detected" lit up past the wall's end where the
+    // ball misses. Beyond the top end (y = 7, the wall ends at 5), 0.3 from the line: the
+    // distance to the segment is √(0.3² + 2²) ≈ 2.02 > r, so not colliding — with the default
+    // test in the student's step too (only the response given), not only the built-in one.
     const s = createWorksheet({ ball: { x: -0.3, y: 7 }, radius: 0.5, wall: WALL, table: TABLE });
     const hooks: WorksheetHooks = { collisionResponse: (vi) => vi };
-    expect(worksheetSnapshot(s, true, hooks).colliding).toBe(true);
+    expect(worksheetSnapshot(s, true, hooks).colliding).toBe(false);
     expect(worksheetSnapshot(s, true).colliding).toBe(false);
+    // A student's line test is what the scene then plays (and it says colliding here).
+    const line: WorksheetHooks = {
+      ...hooks,
+      isCollidingWith: (ball, wall) =>
+        Math.abs(normalDistance(ball.position, wall, { x: -1, y: 0 })) <= ball.radius,
+    };
+    expect(worksheetSnapshot(s, true, line).colliding).toBe(true);
     const o = worksheetOverlay(s);
     expect(o.normalDistance).toBeCloseTo(0.3, 12); // n = normalize(perp(0, 10)) = (−1, 0)
     expect(o.distance).toBeCloseTo(Math.hypot(0.3, 2), 12);
+    // Beside the wall the default still detects a touch (distance exactly r counts).
+    const beside = createWorksheet({
+      ball: { x: -0.5, y: 0 },
+      radius: 0.5,
+      wall: WALL,
+      table: TABLE,
+    });
+    expect(worksheetSnapshot(beside, true, hooks).colliding).toBe(true);
+  });
+
+  it("the default IsCollidingWith follows the student's wallVector (segment a → a + wallVec)", () => {
+    // A wallVec half as long ends the wall at y = 0: a ball beside y = 3 then misses it.
+    const s = createWorksheet({ ball: { x: -0.3, y: 3 }, radius: 0.5, wall: WALL, table: TABLE });
+    const half: WorksheetHooks = {
+      wallVector: (w) => ({ x: (w.b.x - w.a.x) / 2, y: (w.b.y - w.a.y) / 2 }),
+      collisionResponse: (vi) => vi,
+    };
+    expect(worksheetSnapshot(s, true, { collisionResponse: (vi) => vi }).colliding).toBe(true);
+    expect(worksheetSnapshot(s, true, half).colliding).toBe(false);
   });
 
   it('names the hook that returned a bad value', () => {
