@@ -50,15 +50,57 @@ function showValue(v: unknown): string {
   return String(v);
 }
 
-/** Parses one finite number with the rule, or returns a reason it is not acceptable. */
+/**
+ * Whether decimal text (already matched by DECIMAL) names exactly the integer `n`: its digits
+ * shifted by the exponent leave no non-zero fraction, and the integer they spell is `n` to the
+ * digit (BigInt), so "2.0000000000000001" (a double's 2) and "9007199254740993" (2^53 + 1, read
+ * as 2^53) are not exact whole numbers.
+ */
+function isExactInteger(t: string, n: number): boolean {
+  const m = DECIMAL.exec(t);
+  if (!m) return false;
+  const intDigits = m[2] ?? '';
+  const all = intDigits + (m[3] ?? '') + (m[4] ?? '');
+  const lead = /^0*/.exec(all)![0].length;
+  const digits = all.slice(lead).replace(/0+$/, ''); // significant digits only
+  if (digits === '') return n === 0;
+  // Where the decimal point falls in `digits` (n is finite, so this stays within a few hundred).
+  const point = intDigits.length - lead + Number(m[5] ?? '0');
+  if (point < digits.length) return false; // a non-zero digit after the point
+  const sign = m[1] === '-' ? -1n : 1n;
+  return sign * BigInt(digits + '0'.repeat(point - digits.length)) === BigInt(n);
+}
+
+/** Plain decimal notation: sign, integer digits, fraction digits, exponent. */
+const DECIMAL = /^([+-]?)(?:(\d+)\.?(\d*)|\.(\d+))(?:e([+-]?\d+))?$/i;
+
+/**
+ * Parses one finite number with the rule, or returns a reason it is not acceptable. Text whose
+ * number a double cannot hold is refused with that reason, never rounded quietly: a value too
+ * large (1e999 → Infinity), one too close to 0 (1e-400 → 0, issue 10 item 24: a seed of 1e-400
+ * silently became 0), and, for a whole-number rule, text that is not exactly a whole number a
+ * double holds (2.0000000000000001, 9007199254740993).
+ */
 export function parseNumber(text: string, rule: NumberRule = {}): number | { error: string } {
   const t = text.trim();
+  const expected = `expected ${describeRule(rule)}`;
   // Number('') is 0 and Number('0x10') is 16: accept plain decimal notation only.
-  if (!/^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(t))
-    return { error: `expected ${describeRule(rule)}` };
+  const m = DECIMAL.exec(t);
+  if (!m) return { error: expected };
   const n = Number(t);
-  if (!Number.isFinite(n)) return { error: `expected ${describeRule(rule)}` };
-  if (rule.integer && !Number.isInteger(n)) return { error: `expected ${describeRule(rule)}` };
+  if (!Number.isFinite(n))
+    return { error: `too large: a number this big is stored as Infinity; ${expected}` };
+  const nonZeroDigits = /[1-9]/.test((m[2] ?? '') + (m[3] ?? '') + (m[4] ?? ''));
+  if (n === 0 && nonZeroDigits) {
+    return { error: `too close to 0: it would be stored as 0; ${expected}` };
+  }
+  if (rule.integer && !isExactInteger(t, n)) {
+    return Number.isInteger(n)
+      ? {
+          error: `not exactly a whole number a double can hold: it would be stored as ${n}; ${expected}`,
+        }
+      : { error: expected };
+  }
   if ((rule.min !== undefined && n < rule.min) || (rule.max !== undefined && n > rule.max)) {
     return { error: `expected ${describeRule(rule)}` };
   }

@@ -128,3 +128,65 @@ describe('ParamReader notices stay short (issue 10, item 19)', () => {
     expect(p.problems[0]!.length).toBeLessThan(160);
   });
 });
+
+describe('numbers a double cannot hold are refused, never rounded quietly (issue 10, item 24)', () => {
+  // The bug: Number('1e-400') is 0, a whole number in range, so `seed=1e-400` silently became
+  // seed 0 with no notice. The text names a positive number; storing it as 0 is a different value.
+  it('underflow to 0 is refused with a reason; a real 0 in any spelling is still 0', () => {
+    for (const t of ['1e-400', '-1e-400', '0.000001e-330', '.5e-999']) {
+      const r = parseNumber(t, { min: 0, max: 2 ** 31, integer: true });
+      expect(r, t).toEqual({
+        error: expect.stringMatching(
+          /^too close to 0: it would be stored as 0; expected a whole number from 0 to 2147483648$/,
+        ),
+      });
+      expect(parseNumber(t), t).toEqual({ error: expect.stringMatching(/too close to 0/) });
+    }
+    for (const t of ['0', '0.000', '0e-400', '00.0e5', '.0']) {
+      expect(parseNumber(t, { integer: true }), t).toBe(0);
+    }
+    expect(parseNumber('-0', { integer: true })).toBe(-0); // links write -0 to keep the sign
+  });
+
+  it('overflow says so', () => {
+    expect(parseNumber('1e400')).toEqual({
+      error: 'too large: a number this big is stored as Infinity; expected a number',
+    });
+    expect(parseNumber('-2e308', { min: 0 })).toEqual({
+      error: expect.stringMatching(/^too large/),
+    });
+  });
+
+  it('a whole-number rule takes only text that is exactly a whole number a double holds', () => {
+    // 2.0000000000000001 and 9007199254740993 (2^53 + 1) both read as whole doubles (2 and 2^53).
+    expect(parseNumber('2.0000000000000001', { integer: true })).toEqual({
+      error:
+        'not exactly a whole number a double can hold: it would be stored as 2; expected a whole number',
+    });
+    expect(parseNumber('9007199254740993', { integer: true })).toEqual({
+      error: expect.stringMatching(/stored as 9007199254740992/),
+    });
+    expect(parseNumber('1.5', { integer: true })).toEqual({ error: 'expected a whole number' });
+    expect(parseNumber('0.5e1', { integer: true })).toBe(5);
+    expect(parseNumber('12.000', { integer: true })).toBe(12);
+    expect(parseNumber('1e3', { integer: true })).toBe(1000);
+    expect(parseNumber('-4.20e1', { integer: true })).toBe(-42);
+    expect(parseNumber('9007199254740992', { integer: true })).toBe(2 ** 53);
+    expect(parseNumber('2147483648', { min: 0, max: 2 ** 31, integer: true })).toBe(2 ** 31);
+    expect(parseNumber('1e20', { integer: true })).toBe(1e20); // 1e20 is a double exactly
+  });
+
+  it('non-integer rules keep the nearest double, subnormals included (links write them)', () => {
+    expect(parseNumber('0.1')).toBe(0.1);
+    expect(parseNumber('5e-324')).toBe(5e-324);
+    expect(parseNumber(String(-2.5e-310))).toBe(-2.5e-310);
+  });
+
+  it("pong's seed reader: seed=1e-400 gives the fallback and a notice naming why", () => {
+    const p = new ParamReader('?seed=1e-400');
+    expect(p.number('seed', 1, { min: 0, max: 2 ** 31, integer: true })).toBe(1);
+    expect(p.problems).toEqual([
+      'Ignored bad parameter seed="1e-400" (too close to 0: it would be stored as 0; expected a whole number from 0 to 2147483648); using 1.',
+    ]);
+  });
+});
