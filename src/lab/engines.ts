@@ -8,15 +8,24 @@
  *   wall extends outward by its thickness; a zero-thickness ("paper") wall becomes a 0.02-radius
  *   slab, since matter has no segments. Circles are its default polygons (20 sides at 20 px).
  *   Its warning about steps over 16.667 ms is silenced (logLevel 0) and stated here instead.
- * - planck.js 1.4 (Box2D 2.4): 1 radius = 0.5 m. Walls are Edge shapes (true segments), boxes
+ * - planck.js 1.4 (Box2D 2.4), through the adapter engine Pong shares (src/sim/engines/planck.ts):
+ *   1 radius = 0.5 m. Walls are Edge shapes (true segments), boxes
  *   Box shapes. Settings.maxTranslation (default 2 m per step, a speed clamp of 4 radii per step)
  *   is raised to 1e6 m for the run so the ball keeps the scene's speed; it is restored on dispose.
  *   Everything else is the default: velocityThreshold 1 m/s (2 radii/s, below every lab speed),
  *   8 velocity and 3 position iterations, continuous collision against static bodies.
  */
 import Matter from 'matter-js';
-import { Box, Circle, Edge, Settings, World, type Body as PlanckBody, type Contact } from 'planck';
-import type { Ball, Vec2 } from '../physics/index';
+import type { Ball } from '../physics/index';
+import {
+  addBall,
+  addBox,
+  addEdge,
+  createPlanckWorld,
+  overridePlanckSettings,
+  readBody,
+  recordContactPaths,
+} from '../sim/engines/planck';
 import type { Simulation, SimulationOptions } from './simulation';
 import type { LabScene, Solid } from './scenes';
 
@@ -116,93 +125,42 @@ export function createMatterSimulation(scene: LabScene, updates: number): Simula
   };
 }
 
-const PLANCK_SCALE = 0.5;
+const PLANCK_UNITS = { scale: 0.5 };
 
-/** planck.js on the scene; `bullet` marks every ball as a bullet. */
+/** planck.js on the scene (through the shared adapter, src/sim/engines/planck.ts); `bullet`
+ * marks every ball as a bullet. */
 export function createPlanckSimulation(
   scene: LabScene,
   bullet: boolean,
   options: SimulationOptions = {},
 ): Simulation {
-  const savedMaxTranslation = Settings.maxTranslation;
-  Settings.maxTranslation = 1e6;
-  const s = PLANCK_SCALE;
-  const world = new World({ gravity: { x: 0, y: 0 } });
+  const restore = overridePlanckSettings({ maxTranslation: 1e6 });
+  const u = PLANCK_UNITS;
+  const world = createPlanckWorld();
   const ground = world.createBody();
+  const surface = { restitution: scene.wallRestitution };
   for (const solid of scene.solids) {
-    if (solid.kind === 'wall') {
-      const { a, b } = solid.wall;
-      ground.createFixture(new Edge({ x: a.x * s, y: a.y * s }, { x: b.x * s, y: b.y * s }), {
-        friction: 0,
-        restitution: scene.wallRestitution,
-      });
-    } else {
-      const { min, max } = solid.box;
-      ground.createFixture(
-        new Box(((max.x - min.x) / 2) * s, ((max.y - min.y) / 2) * s, {
-          x: ((min.x + max.x) / 2) * s,
-          y: ((min.y + max.y) / 2) * s,
-        }),
-        { friction: 0, restitution: scene.wallRestitution },
-      );
-    }
+    if (solid.kind === 'wall') addEdge(ground, u, solid.wall, surface);
+    else addBox(ground, u, solid.box, surface);
   }
-  const bodies: PlanckBody[] = scene.balls.map((b) => {
-    const body = world.createBody({
-      type: 'dynamic',
-      position: { x: b.position.x * s, y: b.position.y * s },
-      linearVelocity: { x: b.velocity.x * s, y: b.velocity.y * s },
-      fixedRotation: true,
-      bullet,
-      allowSleep: false,
-      linearDamping: 0,
-      angularDamping: 0,
-    });
-    body.createFixture(new Circle(b.radius * s), {
-      density: 1,
-      friction: 0,
-      restitution: scene.ballRestitution,
-    });
-    return body;
-  });
+  const bodies = scene.balls.map((b) =>
+    addBall(world, u, b, { bullet, restitution: scene.ballRestitution }),
+  );
   const radii = scene.balls.map((b) => b.radius);
-  // With recordPaths, each ball's position at every contact update: Box2D calls pre-solve at the
-  // start of a step and again after moving a body back to a time of impact, so a step with
-  // several bounces becomes the polyline through those points. (post-solve is not used: after
-  // the discrete phase it can report a position the time-of-impact phase then takes back.)
-  let paths: Vec2[][] | null = null;
-  if (options.recordPaths) {
-    const index = new Map<PlanckBody, number>(bodies.map((b, i) => [b, i]));
-    const record = (contact: Contact) => {
-      for (const body of [contact.getFixtureA().getBody(), contact.getFixtureB().getBody()]) {
-        const i = index.get(body);
-        if (i === undefined || paths === null) continue;
-        const p = body.getPosition();
-        paths[i]!.push({ x: p.x / s, y: p.y / s });
-      }
-    };
-    world.on('pre-solve', record);
-  }
+  // With recordPaths, each ball's position at every contact update (see recordContactPaths).
+  const recorder = options.recordPaths ? recordContactPaths(world, u, bodies) : null;
   return {
     step(dt) {
-      if (options.recordPaths) paths = bodies.map(() => []);
+      recorder?.begin();
       world.step(dt);
     },
     balls(): Ball[] {
-      return bodies.map((body, i) => {
-        const p = body.getPosition();
-        const v = body.getLinearVelocity();
-        return {
-          position: { x: p.x / s, y: p.y / s },
-          velocity: { x: v.x / s, y: v.y / s },
-          radius: radii[i]!,
-        };
-      });
+      return bodies.map((body, i) => ({ ...readBody(u, body), radius: radii[i]! }));
     },
-    paths: () => paths,
+    paths: () => recorder?.paths() ?? null,
     stats: () => ({}),
     dispose() {
-      Settings.maxTranslation = savedMaxTranslation;
+      restore();
     },
   };
 }

@@ -13,3 +13,4 @@ export * from '../random';
 /** The fixed step the page runs Pong at (seconds). */
 export const PONG_DT = 1 / 120;
 export * from './bugDemos';
+export * from './engineDemos';

@@ -3,7 +3,7 @@
  * soak): both AIs read the same state, then the rules step once.
  */
 import { type AiState, type Difficulty, createAi, stepAi } from './ai';
-import { stepPong } from './rules';
+import { type PongStepOptions, stepPong } from './rules';
 import { type CreatePongOptions, type PongEvent, type PongState, createPongState } from './state';
 
 export type AiMatch = Readonly<{ game: PongState; left: AiState; right: AiState }>;
@@ -25,6 +25,7 @@ export function createAiMatch(
 export function stepAiMatch(
   match: AiMatch,
   dt: number,
+  options: PongStepOptions = {},
 ): Readonly<{ match: AiMatch; events: readonly PongEvent[] }> {
   const l = stepAi(match.left, match.game, dt);
   const r = stepAi(match.right, match.game, dt);
@@ -32,6 +33,7 @@ export function stepAiMatch(
     match.game,
     { left: l.input, right: r.input, restart: match.game.phase === 'win' },
     dt,
+    options,
   );
   return { match: { game: out.state, left: l.ai, right: r.ai }, events: out.events };
 }

@@ -4,7 +4,8 @@
  */
 import { cosDet, requireFinite, requireNonNegative, sinDet } from '../../physics';
 import { squeezeRoom } from './config';
-import { moveBall } from './ball';
+import { type BallStep, type PaddlesInMotion, moveBall } from './ball';
+import type { PongConfig } from './config';
 import { type StudentPongHooks, moveBallStudent } from './student';
 import { nextInRange } from '../random';
 import {
@@ -98,8 +99,18 @@ function serve(state: PongState, events: PongEvent[]): PongState {
   };
 }
 
+/** Moves the ball for one step in place of ball.ts (engine Pong: src/sim/pong/engine.ts). */
+export type BallMover = (
+  config: PongConfig,
+  ball: PongState['ball'],
+  paddles: PaddlesInMotion,
+  dt: number,
+) => BallStep;
+
 /** Optional extras for one step; all optional, none changes the default game. */
 export type PongStepOptions = Readonly<{
+  /** Another physics for the ball (a real engine); the rules around it stay the same. */
+  mover?: BallMover;
   /** A student's boundary code for the top and bottom walls (see student.ts). */
   student?: StudentPongHooks;
 }>;
@@ -152,7 +163,7 @@ export function stepPong(
     const boundary = options.student?.boundary;
     const moved = boundary
       ? moveBallStudent(c, state.ball, paddles, dt, boundary, options.student?.order)
-      : moveBall(c, state.ball, paddles, dt);
+      : (options.mover ?? moveBall)(c, state.ball, paddles, dt);
     let { rally, hits, lastContact } = state;
     for (const contact of moved.trace.contacts) {
       lastContact = contact;

@@ -34,13 +34,18 @@ export type Contact = Readonly<{
 
 /** What the last step did to the ball, for the debug overlay ("the swept path of the last step"). */
 export type StepTrace = Readonly<{
-  method: 'swept' | 'discrete';
+  method: 'swept' | 'discrete' | 'engine';
   from: Vec2;
   to: Vec2;
   /** The centre at the start, at each contact, and at the end. */
   path: readonly Vec2[];
   contacts: readonly Contact[];
+  /** Engine Pong only: the contacts Box2D itself holds after the step (its points, normals). */
+  engineContacts?: readonly EngineContactView[];
 }>;
+
+/** A contact as the engine reports it: its manifold point and normal (toward the ball). */
+export type EngineContactView = Readonly<{ point: Vec2; normal: Vec2 }>;
 
 export type PongState = Readonly<{
   config: PongConfig;
