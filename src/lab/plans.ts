@@ -14,7 +14,10 @@ export type GridPlan = Readonly<{
   dts: readonly number[];
   /** Timed repeats per case (the median is reported). */
   repeats: number;
-  /** Each timed repeat runs the case as many times as it takes to last at least this long. */
+  /**
+   * Each timed repeat is a batch of runs that lasts at least this long by the clock, and at
+   * least 20 of its ticks (run.ts timeRuns); 0 times single runs (tests with fake clocks).
+   */
   minRepeatMs: number;
   /** Scales every scene's simulated duration (the quick grid runs shorter scenes). */
   durationScale?: number;

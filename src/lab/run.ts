@@ -1,7 +1,7 @@
 /**
  * Runs a grid of experiments (scene × method × speed × dt) and measures each case: first one
- * run with every metric recorded, then the cost — a warm-up run, then the median of `repeats`
- * timed repeats (each long enough to be above the timer's resolution). Shared by the bench
+ * run with every metric recorded, then the cost — the median of `repeats` timed batches of runs,
+ * each batch long enough to span many ticks of the clock (timeRuns). Shared by the bench
  * (node) and the lab page's worker; time comes from an injected `now()` in milliseconds.
  */
 import type { Ball } from '../physics/index';
@@ -11,6 +11,7 @@ import type { MethodName } from './names';
 import { solveReference, truthReference, type Reference } from './reference';
 import type { GridPlan } from './plans';
 import { buildScene, type LabScene, type SceneId } from './scenes';
+import type { Simulation } from './simulation';
 
 export type { GridPlan } from './plans';
 export { ALL_METHODS, FULL_PLAN, mapsPlan, QUICK_PLAN } from './plans';
@@ -80,6 +81,8 @@ export type RunOptions = Readonly<{
   signal?: AbortSignal;
   /** Lets pending messages (a cancel) in; called between cases every ~50 ms. */
   yieldToEvents?: () => Promise<void>;
+  /** The clock's resolution in ms, when known; otherwise clockResolution(now) measures it. */
+  clockResolutionMs?: number;
 }>;
 
 export type GridResult = Readonly<{ rows: Row[]; cancelled: boolean }>;
@@ -102,22 +105,94 @@ function median(xs: number[]): number {
   return s.length % 2 ? s[m]! : (s[m - 1]! + s[m]!) / 2;
 }
 
-/** Milliseconds taken by `steps` steps of dt (creation and disposal not counted). */
-function timeOnce(
-  method: MethodName,
-  scene: LabScene,
-  dt: number,
+/** What timeRuns needs of a simulation: steps, and letting go of it. */
+export type Timeable = Pick<Simulation, 'step' | 'dispose'>;
+
+/** Most fresh simulations timed in one batch (they all exist at once, so memory bounds this). */
+export const MAX_BATCH = 1024;
+
+/** A timed batch must span at least this many ticks of the clock (±1 tick is ±5 %). */
+export const MIN_TICKS = 20;
+
+/**
+ * Milliseconds taken by `runs` fresh runs of `steps` steps of dt, measured once around the whole
+ * batch: the simulations are created first and disposed after, so neither is timed.
+ */
+function timeBatch(
+  create: () => Timeable,
+  runs: number,
   steps: number,
+  dt: number,
   now: () => number,
 ): number {
-  const sim = methodSpec(method).create(scene);
+  const sims: Timeable[] = [];
   try {
+    for (let i = 0; i < runs; i++) sims.push(create());
     const t0 = now();
-    for (let k = 0; k < steps; k++) sim.step(dt);
+    for (const sim of sims) for (let k = 0; k < steps; k++) sim.step(dt);
     return now() - t0;
   } finally {
-    sim.dispose();
+    for (const sim of sims) sim.dispose();
   }
+}
+
+/**
+ * The smallest step between two distinct readings of `now` (ms): 0.1 ms for performance.now()
+ * in a browser page or worker without cross-origin isolation (Chromium, measured: readings move
+ * in 0.1 ms steps), about 1 µs in node. Reads at most `maxReads` times; a clock that never moves
+ * in that time is taken as 1 ms.
+ */
+export function clockResolution(now: () => number, maxReads = 200_000): number {
+  let best = Infinity;
+  let changes = 0;
+  let last = now();
+  for (let i = 0; i < maxReads && changes < 5; i++) {
+    const t = now();
+    if (t !== last) {
+      best = Math.min(best, t - last);
+      changes++;
+      last = t;
+    }
+  }
+  return Number.isFinite(best) && best > 0 ? best : 1;
+}
+
+/**
+ * The median time of one run (ms), timed as issue 10 item 8 asked: the old timer timed each run
+ * on its own and summed them, but with a 0.1 ms clock a 30 µs run reads 0 or 0.1 ms, so a case
+ * that read 0 was repeated 1000 times per sample (3000 runs of a 30 µs case, and a Quick grid
+ * three times slower than in node) while one that read 0.1 ms got 10 runs and a ±50 % figure.
+ * Now runs are batched: the batch grows until one measured span lasts at least `minSpanMs`
+ * (≥ MIN_TICKS ticks of the clock); the first `repeats` batches that do are the samples, and
+ * the first run is the warm-up. `minSpanMs` 0 times single runs (tests with fake clocks).
+ */
+export function timeRuns(
+  create: () => Timeable,
+  steps: number,
+  dt: number,
+  repeats: number,
+  minSpanMs: number,
+  now: () => number,
+): { msPerRun: number; runsPerSample: number } {
+  let runs = 1;
+  let span = timeBatch(create, runs, steps, dt, now); // the warm-up: never a sample
+  const samples: number[] = [];
+  while (samples.length < Math.max(1, repeats)) {
+    if (span < minSpanMs && runs < MAX_BATCH) {
+      // Aim 1.2× past the target from the rate seen (a span of 0 says only "much faster": × 8).
+      const next = span > 0 ? Math.ceil((runs * 1.2 * minSpanMs) / span) : runs * 8;
+      runs = Math.min(MAX_BATCH, Math.max(runs * 2, next));
+    }
+    span = timeBatch(create, runs, steps, dt, now);
+    // A batch long enough (or as big as allowed) is a sample; a short one only sizes the next.
+    if (span >= minSpanMs || runs >= MAX_BATCH) samples.push(span / runs);
+  }
+  return { msPerRun: median(samples), runsPerSample: runs };
+}
+
+/** The span a timed batch must reach: the plan's minimum, and at least MIN_TICKS clock ticks. */
+export function minSpanFor(plan: Pick<GridPlan, 'minRepeatMs'>, resolutionMs: number): number {
+  return plan.minRepeatMs > 0 ? Math.max(plan.minRepeatMs, MIN_TICKS * resolutionMs) : 0;
 }
 
 /** Every metric of one run of the case. */
@@ -142,25 +217,26 @@ export function measureCase(
   }
 }
 
-/** The median cost of the case in ns per simulated second, after a warm-up run. */
+/** The median cost of the case in ns per simulated second (timeRuns; warm-up included). */
 export function timeCase(
   method: MethodName,
   scene: LabScene,
   dt: number,
   plan: Pick<GridPlan, 'repeats' | 'minRepeatMs'>,
   now: () => number,
+  resolutionMs = clockResolution(now),
 ): number {
   const steps = Math.max(1, Math.round(scene.duration / dt));
-  const warm = timeOnce(method, scene, dt, steps, now);
-  const inner = Math.max(1, Math.min(1000, Math.ceil(plan.minRepeatMs / Math.max(warm, 1e-3))));
-  const samples: number[] = [];
-  for (let r = 0; r < Math.max(1, plan.repeats); r++) {
-    let total = 0;
-    for (let i = 0; i < inner; i++) total += timeOnce(method, scene, dt, steps, now);
-    samples.push(total / inner);
-  }
-  const simSeconds = steps * dt;
-  return (median(samples) * 1e6) / simSeconds;
+  const spec = methodSpec(method);
+  const { msPerRun } = timeRuns(
+    () => spec.create(scene),
+    steps,
+    dt,
+    plan.repeats,
+    minSpanFor(plan, resolutionMs),
+    now,
+  );
+  return (msPerRun * 1e6) / (steps * dt);
 }
 
 /** Runs every case of the plan; stops early (cancelled: true) when the signal aborts. */
@@ -171,6 +247,7 @@ export async function runGrid(plan: GridPlan, options: RunOptions): Promise<Grid
     string,
     { scene: LabScene; ref: Reference | Error; nudged: Reference | null }
   >();
+  const resolution = options.clockResolutionMs ?? clockResolution(options.now);
   warmUp(plan, options.now);
   let lastYield = options.now();
   for (let c = 0; c < cases.length; c++) {
@@ -193,7 +270,17 @@ export async function runGrid(plan: GridPlan, options: RunOptions): Promise<Grid
       entry = { scene, ref, nudged };
       refs.set(key, entry);
     }
-    const row = runCase(method, entry.scene, entry.ref, speed, dt, plan, options.now, entry.nudged);
+    const row = runCase(
+      method,
+      entry.scene,
+      entry.ref,
+      speed,
+      dt,
+      plan,
+      options.now,
+      entry.nudged,
+      resolution,
+    );
     rows.push(row);
     options.onProgress?.({ done: c + 1, total: cases.length, row });
     if (options.yieldToEvents && options.now() - lastYield > 50) {
@@ -245,7 +332,7 @@ function sensitivityOf(
 /** Runs every method of the plan once on a small case, untimed, so the first timings are not cold. */
 function warmUp(plan: GridPlan, now: () => number): void {
   const scene = buildScene('pong', 600);
-  for (const m of plan.methods) timeOnce(m, scene, 1 / 60, 60, now);
+  for (const m of plan.methods) timeRuns(() => methodSpec(m).create(scene), 60, 1 / 60, 1, 0, now);
 }
 
 function runCase(
@@ -257,12 +344,13 @@ function runCase(
   plan: GridPlan,
   now: () => number,
   nudged: Reference | null,
+  resolutionMs: number,
 ): Row {
   const base = { scene: scene.id, method, speed, dt };
   try {
     if (ref instanceof Error) throw new Error(`reference failed: ${ref.message}`);
     const { metrics: m, stats } = measureCase(method, scene, ref, dt);
-    const ns = timeCase(method, scene, dt, plan, now);
+    const ns = timeCase(method, scene, dt, plan, now, resolutionMs);
     return {
       ...base,
       nsPerSimSecond: ns,
