@@ -7,10 +7,12 @@
  * `wall` is the wall with the draggable handles (a = bottom, b = top); `walls` are extra walls
  * (lab cases). `table=minx,miny,maxx,maxy` is optional; without it the view fits the walls.
  * `scene=pool` opens the full table instead (method, substeps, dt and paused apply to it too);
- * with `balls=…` (see pool/tableLink.ts, written by `encodeTableUrl`) it is that exact table.
+ * with `balls=…` (see pool/tableLink.ts, written by `encodeTableUrl`) it is that exact table, and
+ * `rules=lab` (or `R,P,eBall,eCushion`) gives it other rules than the pool table's own.
  *
- * Both scenes take `mark=KIND,x,y` (KIND tunnel, stuck, escaped or energy: a marker such as
- * "tunnelled here" drawn at world point x,y, with the view framed on it) and `steps=K` (advance K
+ * Both scenes take `mark=KIND,x,y[,fx,fy]` (KIND tunnel, stuck, escaped or energy: a marker such
+ * as "tunnelled here" drawn at world point x,y, with the view framed on it and on fx,fy when
+ * given) and `steps=K` (advance K
  * fixed steps after loading, then stay paused): the lab's links open a case at the step before it
  * failed, with the failure marked.
  *
@@ -30,17 +32,26 @@ import {
   type WorksheetSpec,
   resolveWorksheetSpec,
 } from '../sim/worksheet';
-import { DEFAULT_TABLE_DT } from '../sim/pool';
-import type { TableState } from '../sim/pool';
+import { DEFAULT_TABLE_DT, DEFAULT_TABLE_RULES } from '../sim/pool';
+import type { TableRules, TableState } from '../sim/pool';
 import { ParamReader, parseNumber } from './params';
-import { decodeTable, num, tableParams } from './pool/tableLink';
+import { decodeTable, num, parseRules, tableParams } from './pool/tableLink';
 
 export type PoolScene = 'worksheet' | 'pool';
 
 /** What a link's marker says went wrong at that point. */
 export const MARK_KINDS = ['tunnel', 'stuck', 'escaped', 'energy'] as const;
 export type MarkKind = (typeof MARK_KINDS)[number];
-export type Mark = Readonly<{ kind: MarkKind; at: Vec2 }>;
+/**
+ * `focus`, when given, is a second point the view is framed on with the mark (the lab's table
+ * cases: the ball that is about to fail); without it the page frames the mark and the cue ball.
+ */
+export type Mark = Readonly<{ kind: MarkKind; at: Vec2; focus?: Vec2 }>;
+
+/** `KIND,x,y[,fx,fy]`: the `mark=` value, numbers that read back exactly. */
+export function markText(mark: Mark): string {
+  return `${mark.kind},${pair(mark.at)}${mark.focus ? `,${pair(mark.focus)}` : ''}`;
+}
 
 /** Most steps a link may ask for (they run in chunks; a bigger K is a typo or an attack). */
 export const MAX_LINK_STEPS = 200_000;
@@ -63,13 +74,15 @@ export type ParsedPoolUrl = Readonly<{
   mark: Mark | null;
   /** Fixed steps to run after loading (then paused); 0 for none. */
   steps: number;
+  /** The table's rules (`rules=`; src/app/pool/tableLink.ts): the default table without it. */
+  rules: TableRules;
 }>;
 
 function extrasParams(extras: LinkExtras): string[] {
   const parts: string[] = [];
   if (extras.paused !== undefined) parts.push(`paused=${extras.paused ? 1 : 0}`);
   if (extras.steps !== undefined && extras.steps > 0) parts.push(`steps=${extras.steps}`);
-  if (extras.mark) parts.push(`mark=${extras.mark.kind},${pair(extras.mark.at)}`);
+  if (extras.mark) parts.push(`mark=${markText(extras.mark)}`);
   return parts;
 }
 
@@ -197,26 +210,36 @@ export function parseWorksheetUrl(search: string): ParsedPoolUrl {
       : DEFAULT_TABLE_DT;
   const steps = p.number('steps', 0, { min: 0, max: MAX_LINK_STEPS, integer: true });
   let mark: Mark | null = null;
-  const markText = p.raw('mark');
-  if (markText !== undefined) {
-    const [kind, x, y, ...more] = markText.split(',');
-    const nx = parseNumber(x ?? '', COORD);
-    const ny = parseNumber(y ?? '', COORD);
+  const markValue = p.raw('mark');
+  if (markValue !== undefined) {
+    const [kind, ...coords] = markValue.split(',');
+    const n = coords.map((c) => parseNumber(c, COORD));
     if (
-      more.length === 0 &&
+      (coords.length === 2 || coords.length === 4) &&
       (MARK_KINDS as readonly string[]).includes(kind ?? '') &&
-      typeof nx === 'number' &&
-      typeof ny === 'number'
+      n.every((v) => typeof v === 'number')
     ) {
-      mark = { kind: kind as MarkKind, at: { x: nx, y: ny } };
+      const [x, y, fx, fy] = n as number[];
+      mark = {
+        kind: kind as MarkKind,
+        at: { x: x!, y: y! },
+        ...(fx !== undefined && fy !== undefined ? { focus: { x: fx, y: fy } } : {}),
+      };
     } else {
       p.reject(
         'mark',
-        markText,
-        `expected "KIND,x,y" with KIND one of ${MARK_KINDS.join(', ')}`,
+        markValue,
+        `expected "KIND,x,y" (or "KIND,x,y,fx,fy") with KIND one of ${MARK_KINDS.join(', ')}`,
         'no mark',
       );
     }
+  }
+  let rules: TableRules = DEFAULT_TABLE_RULES;
+  const rulesValue = p.raw('rules');
+  if (rulesValue !== undefined) {
+    const r = parseRules(rulesValue);
+    if ('error' in r) p.reject('rules', rulesValue, r.error, 'the pool table');
+    else rules = r;
   }
   let tableState: TableState | null = null;
   const ballsText = p.raw('balls');
@@ -232,7 +255,7 @@ export function parseWorksheetUrl(search: string): ParsedPoolUrl {
           ...(clock !== undefined ? { clock } : {}),
           ...(phase !== undefined ? { phase } : {}),
         },
-        { method, substeps, dt: tableDt },
+        { method, substeps, dt: tableDt, rules },
       );
     } catch (err) {
       p.problems.push(
@@ -271,5 +294,16 @@ export function parseWorksheetUrl(search: string): ParsedPoolUrl {
     }
   }
   if (fellBack) problems.push('Showing the default worksheet scene instead.');
-  return { scene, spec, problems, fellBack, given, tableDt, table: tableState, mark, steps };
+  return {
+    scene,
+    spec,
+    problems,
+    fellBack,
+    given,
+    tableDt,
+    table: tableState,
+    mark,
+    steps,
+    rules,
+  };
 }

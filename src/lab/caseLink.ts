@@ -23,11 +23,13 @@ import {
   type Segment,
   type Vec2,
 } from '../physics/index';
+import type { TableState } from '../sim/pool';
 import type { WorksheetSpec } from '../sim/worksheet';
 import { chordCrossesWall, insideConvex, type Failure } from './metrics';
 import type { MethodName } from './methods';
 import { LAB_MAX_BOUNCES } from './names';
 import type { Row } from './run';
+import { labBreakTable } from './poolTable';
 import { buildScene, type LabScene } from './scenes';
 
 /** The debugger's method for a lab method (the engines and auto open as swept, the exact one). */
@@ -41,7 +43,8 @@ export function debuggerMethod(name: MethodName): { method: Method; substeps?: n
 /** The pool page's marker kinds (`mark=KIND,x,y`). */
 export type MarkKind = 'tunnel' | 'stuck' | 'escaped' | 'energy';
 
-export type CaseMark = Readonly<{ kind: MarkKind; at: Vec2 }>;
+/** Where the failure is drawn; `focus` is the failing ball before the step (framed with it). */
+export type CaseMark = Readonly<{ kind: MarkKind; at: Vec2; focus?: Vec2 }>;
 
 const MARK_OF: Record<Failure, MarkKind | null> = {
   tunnel: 'tunnel',
@@ -55,19 +58,17 @@ export type DebuggerCase =
   | Readonly<{ scene: 'worksheet'; spec: WorksheetSpec; mark: CaseMark | null }>
   | Readonly<{
       scene: 'pool';
-      method: Method;
-      substeps?: number;
-      dt: number;
-      paused: true;
-      /** Fixed steps to advance after loading, to reach the step before the failure. */
-      steps: number;
+      /**
+       * The pool table (metres, LAB_TABLE_RULES, the case's method, substeps and dt) holding the
+       * break's balls after `failureStep` steps — the step before it failed — with its clock at
+       * that step; the start of the break for a case that never failed.
+       */
+      table: TableState;
       mark: CaseMark | null;
-      /** The query pool.html reads today (method, dt, paused, steps, mark). */
-      query: string;
     }>;
 
 type CaseRow = Pick<Row, 'scene' | 'method' | 'speed' | 'dt' | 'failureBalls'> &
-  Partial<Pick<Row, 'failure' | 'failureStep'>>;
+  Partial<Pick<Row, 'failure' | 'failureStep' | 'failureAfter'>>;
 
 /** The point where chord p→q crosses segment w (assumes chordCrossesWall(p, q, w)). */
 function crossing(p: Vec2, q: Vec2, w: Segment): Vec2 {
@@ -134,33 +135,17 @@ export function failingStep(
   return { wall: w, at, after, kind: MARK_OF[failure] };
 }
 
-/** The debugger case for `row`: a worksheet spec, or for the 16-ball break the full table. */
+/**
+ * The debugger case for `row`: a worksheet spec, or for the 16-ball break the pool page's table
+ * with the lab's rules (src/sim/pool LAB_TABLE_RULES: the same geometry, pockets closed, no
+ * friction, e = 1), which is the lab's break in metres (labBreakTable).
+ */
 export function debuggerCase(row: CaseRow): DebuggerCase {
   const { method, substeps } = debuggerMethod(row.method);
   const failure: Failure =
     row.failure === undefined || row.failure === 'error' ? 'fine' : row.failure;
   const scene = buildScene(row.scene, row.speed);
-  if (row.scene === 'pool-break') {
-    // The debugger's worksheet holds one ball, so the break opens on the pool page's full table
-    // with the case's method, dt, paused. That table is not the lab's: it has pockets, rolling
-    // and e = 0.95 / 0.8 on a fixed standard geometry, and its link (encodeTableUrl) carries
-    // balls on that geometry only. The lab's break (closed, frictionless, e = 1, its own jaws)
-    // cannot be written into it, so no `steps` and no `mark` are sent: on that table they would
-    // point at a moment and a place that never happen there.
-    const parts = [`scene=pool`, `method=${method}`];
-    if (substeps !== undefined) parts.push(`substeps=${substeps}`);
-    parts.push(`dt=${row.dt}`, 'paused=1');
-    return {
-      scene: 'pool',
-      method,
-      ...(substeps !== undefined ? { substeps } : {}),
-      dt: row.dt,
-      paused: true,
-      steps: 0,
-      mark: null,
-      query: `?${parts.join('&')}`,
-    };
-  }
+  if (row.scene === 'pool-break') return tableCase(row, scene, failure);
   const ball = row.failureBalls?.[0] ?? scene.balls[0]!;
   const walls = scene.walls.slice();
   let handles = nearestWall(ball.position, walls);
@@ -197,7 +182,69 @@ export function debuggerCase(row: CaseRow): DebuggerCase {
   };
 }
 
-/** `mark=KIND,x,y` with numbers that read back exactly. */
-export function markParam(mark: CaseMark): string {
-  return `mark=${mark.kind},${String(mark.at.x).replace('+', '%2B')},${String(mark.at.y).replace('+', '%2B')}`;
+/**
+ * Which ball fails in the break's failing step, and where: the first ball whose centre path
+ * (the chord before → after) crosses a wall is a tunnel at the crossing; else the first whose
+ * centre ends outside the table has escaped, marked on the nearest wall; else (a stick, or an
+ * energy error) the ball whose kinetic energy changed most in the step, marked where it ends.
+ * In the scene's units (radii).
+ */
+export function failingBall(
+  scene: LabScene,
+  before: readonly Ball[],
+  after: readonly Ball[],
+  failure: Failure,
+): { ball: number; at: Vec2; kind: MarkKind } | null {
+  const n = Math.min(before.length, after.length);
+  for (let i = 0; i < n; i++) {
+    const p = before[i]!.position;
+    const q = after[i]!.position;
+    for (const w of scene.walls) {
+      if (chordCrossesWall(p, q, w)) return { ball: i, at: crossing(p, q, w), kind: 'tunnel' };
+    }
+  }
+  for (let i = 0; i < n; i++) {
+    const q = after[i]!.position;
+    if (!insideConvex(q, scene.table)) {
+      const w = scene.walls[nearestWall(q, scene.walls)]!;
+      return { ball: i, at: closestPointOnSegment(q, w), kind: 'escaped' };
+    }
+  }
+  const kind = MARK_OF[failure];
+  if (kind === null || n === 0) return null;
+  const e = (b: Ball) => b.velocity.x * b.velocity.x + b.velocity.y * b.velocity.y;
+  let best = 0;
+  for (let i = 1; i < n; i++) {
+    if (Math.abs(e(after[i]!) - e(before[i]!)) > Math.abs(e(after[best]!) - e(before[best]!)))
+      best = i;
+  }
+  return { ball: best, at: after[best]!.position, kind };
+}
+
+/** The break's case on the pool page's table: see debuggerCase. */
+function tableCase(row: CaseRow, scene: LabScene, failure: Failure): DebuggerCase {
+  const { method, substeps } = debuggerMethod(row.method);
+  const failed = failure !== 'fine' && row.failureBalls && row.failureStep != null;
+  const balls = failed ? row.failureBalls! : scene.balls;
+  const step = failed ? row.failureStep! : 0;
+  const start = labBreakTable(balls, {
+    method,
+    ...(substeps !== undefined ? { substeps } : {}),
+    dt: row.dt,
+  });
+  const table: TableState = { ...start, steps: step, time: step * row.dt };
+  let mark: CaseMark | null = null;
+  if (failed && row.failureAfter) {
+    const f = failingBall(scene, balls, row.failureAfter, failure);
+    const r = start.table.dimensions.ballRadius; // radii → metres, as labBreakTable does
+    if (f) {
+      const p = balls[f.ball]!.position;
+      mark = {
+        kind: f.kind,
+        at: { x: f.at.x * r, y: f.at.y * r },
+        focus: { x: p.x * r, y: p.y * r },
+      };
+    }
+  }
+  return { scene: 'pool', table, mark };
 }

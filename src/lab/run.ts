@@ -5,13 +5,19 @@
  * (node) and the lab page's worker; time comes from an injected `now()` in milliseconds.
  */
 import type { Ball } from '../physics/index';
-import { classifyFailure, MetricsRecorder, type CaseMetrics, type Failure } from './metrics';
+import {
+  classifyFailure,
+  ENERGY_TOLERANCE,
+  MetricsRecorder,
+  type CaseMetrics,
+  type Failure,
+} from './metrics';
 import { methodSpec } from './methods';
 import type { MethodName } from './names';
-import { solveReference, truthReference, type Reference } from './reference';
+import { kineticEnergy, solveReference, truthReference, type Reference } from './reference';
 import type { GridPlan } from './plans';
 import { buildScene, type LabScene, type SceneId } from './scenes';
-import type { Simulation } from './simulation';
+import { clockResolution, minSpanFor, timeRuns } from './timing';
 
 export type { GridPlan } from './plans';
 export { ALL_METHODS, FULL_PLAN, mapsPlan, QUICK_PLAN } from './plans';
@@ -40,9 +46,15 @@ export type Row = MeasuredMetrics &
     timeLeft?: number;
     /** Method counters (auto: discreteSteps, sweptSteps). */
     stats: Readonly<Record<string, number>>;
-    /** The balls just before the first failing step, so the case can be opened at that moment. */
+    /**
+     * The balls just before the first failing step (measureCase: a tunnel, escape or stick, or
+     * for an energy-only failure the first step past the energy tolerance), so the case can be
+     * opened at that moment; the step's index (the balls are those after `failureStep` steps).
+     */
     failureBalls: readonly Ball[] | null;
     failureStep: number | null;
+    /** The balls after the failing step (optional: rows saved before it existed lack it). */
+    failureAfter?: readonly Ball[] | null;
     /**
      * How ill-conditioned the case is: the exact solution started 1e-12 radii away ends up
      * `sensitivity` × 1e-12 radii away (max over the step times). Where this is huge (a chaotic
@@ -99,123 +111,58 @@ export function planCases(
   return out;
 }
 
-function median(xs: number[]): number {
-  const s = xs.slice().sort((a, b) => a - b);
-  const m = s.length >> 1;
-  return s.length % 2 ? s[m]! : (s[m - 1]! + s[m]!) / 2;
-}
-
-/** What timeRuns needs of a simulation: steps, and letting go of it. */
-export type Timeable = Pick<Simulation, 'step' | 'dispose'>;
-
-/** Most fresh simulations timed in one batch (they all exist at once, so memory bounds this). */
-export const MAX_BATCH = 1024;
-
-/** A timed batch must span at least this many ticks of the clock (±1 tick is ±5 %). */
-export const MIN_TICKS = 20;
-
 /**
- * Milliseconds taken by `runs` fresh runs of `steps` steps of dt, measured once around the whole
- * batch: the simulations are created first and disposed after, so neither is timed.
+ * Every metric of one run of the case, and the moment it first failed: the step (k − 1 → k) and
+ * the balls before and after it. That is metrics.ts's first geometric failure (tunnel, escape,
+ * stick) or, for a run whose only failure is energy, the first step whose energy error against
+ * the reference passed ENERGY_TOLERANCE (the maps' threshold), so every failing cell can open
+ * its case at the step before it failed.
  */
-function timeBatch(
-  create: () => Timeable,
-  runs: number,
-  steps: number,
-  dt: number,
-  now: () => number,
-): number {
-  const sims: Timeable[] = [];
-  try {
-    for (let i = 0; i < runs; i++) sims.push(create());
-    const t0 = now();
-    for (const sim of sims) for (let k = 0; k < steps; k++) sim.step(dt);
-    return now() - t0;
-  } finally {
-    for (const sim of sims) sim.dispose();
-  }
-}
-
-/**
- * The smallest step between two distinct readings of `now` (ms): 0.1 ms for performance.now()
- * in a browser page or worker without cross-origin isolation (Chromium, measured: readings move
- * in 0.1 ms steps), about 1 µs in node. Reads at most `maxReads` times; a clock that never moves
- * in that time is taken as 1 ms.
- */
-export function clockResolution(now: () => number, maxReads = 200_000): number {
-  let best = Infinity;
-  let changes = 0;
-  let last = now();
-  for (let i = 0; i < maxReads && changes < 5; i++) {
-    const t = now();
-    if (t !== last) {
-      best = Math.min(best, t - last);
-      changes++;
-      last = t;
-    }
-  }
-  return Number.isFinite(best) && best > 0 ? best : 1;
-}
-
-/**
- * The median time of one run (ms), timed as issue 10 item 8 asked: the old timer timed each run
- * on its own and summed them, but with a 0.1 ms clock a 30 µs run reads 0 or 0.1 ms, so a case
- * that read 0 was repeated 1000 times per sample (3000 runs of a 30 µs case, and a Quick grid
- * three times slower than in node) while one that read 0.1 ms got 10 runs and a ±50 % figure.
- * Now runs are batched: the batch grows until one measured span lasts at least `minSpanMs`
- * (≥ MIN_TICKS ticks of the clock); the first `repeats` batches that do are the samples, and
- * the first run is the warm-up. `minSpanMs` 0 times single runs (tests with fake clocks).
- */
-export function timeRuns(
-  create: () => Timeable,
-  steps: number,
-  dt: number,
-  repeats: number,
-  minSpanMs: number,
-  now: () => number,
-): { msPerRun: number; runsPerSample: number } {
-  let runs = 1;
-  let span = timeBatch(create, runs, steps, dt, now); // the warm-up: never a sample
-  const samples: number[] = [];
-  while (samples.length < Math.max(1, repeats)) {
-    if (span < minSpanMs && runs < MAX_BATCH) {
-      // Aim 1.2× past the target from the rate seen (a span of 0 says only "much faster": × 8).
-      const next = span > 0 ? Math.ceil((runs * 1.2 * minSpanMs) / span) : runs * 8;
-      runs = Math.min(MAX_BATCH, Math.max(runs * 2, next));
-    }
-    span = timeBatch(create, runs, steps, dt, now);
-    // A batch long enough (or as big as allowed) is a sample; a short one only sizes the next.
-    if (span >= minSpanMs || runs >= MAX_BATCH) samples.push(span / runs);
-  }
-  return { msPerRun: median(samples), runsPerSample: runs };
-}
-
-/** The span a timed batch must reach: the plan's minimum, and at least MIN_TICKS clock ticks. */
-export function minSpanFor(plan: Pick<GridPlan, 'minRepeatMs'>, resolutionMs: number): number {
-  return plan.minRepeatMs > 0 ? Math.max(plan.minRepeatMs, MIN_TICKS * resolutionMs) : 0;
-}
-
-/** Every metric of one run of the case. */
 export function measureCase(
   method: MethodName,
   scene: LabScene,
   reference: Reference,
   dt: number,
-): { metrics: CaseMetrics; stats: Readonly<Record<string, number>> } {
+): {
+  metrics: CaseMetrics;
+  stats: Readonly<Record<string, number>>;
+  failure: FirstFailure | null;
+} {
   const steps = Math.max(1, Math.round(scene.duration / dt));
   const sim = methodSpec(method).create(scene, { recordPaths: true });
   try {
     const rec = new MetricsRecorder(scene, reference, dt);
-    rec.observe(sim.balls());
-    for (let k = 0; k < steps; k++) {
+    // Every step's balls (each sim.balls() is a fresh array; metrics.ts keeps them too).
+    const seen: (readonly Ball[])[] = [sim.balls()];
+    rec.observe(seen[0]!);
+    let energyStep: number | null = null;
+    const e0 = reference.energy0;
+    for (let k = 1; k <= steps; k++) {
       sim.step(dt);
-      rec.observe(sim.balls(), sim.paths());
+      const balls = sim.balls();
+      seen.push(balls);
+      rec.observe(balls, sim.paths());
+      if (energyStep === null && e0 > 0) {
+        const drift = Math.abs(kineticEnergy(balls) - reference.energyAt(k * dt)) / e0;
+        if (!(drift <= ENERGY_TOLERANCE)) energyStep = k - 1;
+      }
     }
-    return { metrics: rec.result(), stats: sim.stats() };
+    const metrics = rec.result();
+    const step = metrics.firstFailure?.step ?? energyStep;
+    const failure =
+      step === null ? null : { step, before: seen[step]!, after: seen[step + 1] ?? seen[step]! };
+    return { metrics, stats: sim.stats(), failure };
   } finally {
     sim.dispose();
   }
 }
+
+/** The step a case first failed at (k → k + 1) and the balls before and after it. */
+export type FirstFailure = Readonly<{
+  step: number;
+  before: readonly Ball[];
+  after: readonly Ball[];
+}>;
 
 /** The median cost of the case in ns per simulated second (timeRuns; warm-up included). */
 export function timeCase(
@@ -349,7 +296,7 @@ function runCase(
   const base = { scene: scene.id, method, speed, dt };
   try {
     if (ref instanceof Error) throw new Error(`reference failed: ${ref.message}`);
-    const { metrics: m, stats } = measureCase(method, scene, ref, dt);
+    const { metrics: m, stats, failure: first } = measureCase(method, scene, ref, dt);
     const ns = timeCase(method, scene, dt, plan, now, resolutionMs);
     return {
       ...base,
@@ -370,8 +317,9 @@ function runCase(
       cappedSteps: stats.cappedSteps ?? 0,
       timeLeft: stats.timeLeft ?? 0,
       stats,
-      failureBalls: m.firstFailure?.balls ?? null,
-      failureStep: m.firstFailure?.step ?? null,
+      failureBalls: first?.before ?? null,
+      failureStep: first?.step ?? null,
+      failureAfter: first?.after ?? null,
       sensitivity: sensitivityOf(scene, ref.fast ?? ref, nudged, dt),
       maxContactsPerStep: ref.maxContactsPerStep(dt),
     };
@@ -397,6 +345,7 @@ function runCase(
       stats: {},
       failureBalls: null,
       failureStep: null,
+      failureAfter: null,
       sensitivity: NaN,
       maxContactsPerStep: 0,
       error: err instanceof Error ? err.message : String(err),

@@ -1,9 +1,15 @@
 /**
  * Links that reproduce (issue 10, items 4 and 5): the full table's whole state lives in the
  * address, so a reload gives the same positions to the bit; `steps=K` opens K steps in, paused;
- * `mark=KIND,x,y` draws the failure and frames the view on it.
+ * `mark=KIND,x,y` draws the failure and frames the view on it; a lab pool-break cell opens the
+ * table with the lab's rules at the step before it failed.
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { caseHref } from '../../src/app/lab/maps';
+import { debuggerCase, failingBall } from '../../src/lab/caseLink';
+import { runGrid, type Row } from '../../src/lab/run';
+import { buildScene } from '../../src/lab/scenes';
+import { LAB_TABLE_RULES } from '../../src/sim/pool';
 import { type Browser, frames, launchBrowser, openPage, pageUrl, waitForHook } from './harness';
 import { type V, dragWorld, snap, toScreen } from './pool-helpers';
 
@@ -162,6 +168,112 @@ describe('steps= and mark= (the lab opens a failing case)', () => {
         },
       );
       expect(await page.evaluate(() => window.ricochet!.paused)).toBe(true);
+      expect(opened.problems()).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+});
+
+/** Red pixels (the mark's colour) in a 14×14 px box of the canvas around a screen point. */
+function redAround(page: import('./harness').Page, p: V): Promise<number> {
+  return page.evaluate(
+    ([x, y]) => {
+      const c = document.querySelector('#canvas') as HTMLCanvasElement;
+      const r = c.getBoundingClientRect();
+      const k = c.width / r.width;
+      const data = c
+        .getContext('2d')!
+        .getImageData((x! - r.left) * k - 7, (y! - r.top) * k - 7, 14, 14).data;
+      let red = 0;
+      for (let i = 0; i < data.length; i += 4) if (data[i]! > 180 && data[i + 1]! < 110) red++;
+      return red;
+    },
+    [p.x, p.y],
+  );
+}
+
+describe('a lab pool-break cell (issue 10, item 4)', () => {
+  // The bug: the lab's frictionless break was not the pool page's table, so its cells opened a
+  // fresh rack with the method, dt and paused only: no step, no mark, a different table.
+  let row: Row;
+  beforeAll(async () => {
+    // discrete, 3000 r/s, dt 1/60 (50 radii per step): the break tunnels in its first steps.
+    const { rows } = await runGrid(
+      {
+        scenes: ['pool-break'],
+        methods: ['discrete'],
+        speeds: [3000],
+        dts: [1 / 60],
+        repeats: 1,
+        minRepeatMs: 0,
+        durationScale: 0.5,
+      },
+      { now: () => performance.now() },
+    );
+    row = rows[0]!;
+  }, 60_000);
+
+  it('opens at the step before the failure, paused and marked; one step later the ball is through', async () => {
+    expect(row.failure).toBe('tunnel');
+    const c = debuggerCase(row);
+    if (c.scene !== 'pool' || !c.mark) throw new Error('expected a marked table case');
+    const href = caseHref(row);
+    expect(href).toMatch(/^\.\/pool\.html\?scene=pool&rules=lab&/);
+    const opened = await openPage(browser, url(href.slice('./pool.html'.length)));
+    try {
+      const page = opened.page;
+      await waitForHook(page);
+      type S = PoolSnap & {
+        rules: unknown;
+        escapes: number;
+        method: string;
+        balls: (Ball & { escaped: boolean })[];
+      };
+      const s = await snap<S>(page);
+      expect(s.scene).toBe('pool');
+      expect(s.paused).toBe(true);
+      expect(s.rules).toEqual(LAB_TABLE_RULES);
+      expect(s.method).toBe('discrete');
+      expect(s.steps).toBe(row.failureStep);
+      // That step's state, to the bit: the lab's balls (radii) in metres.
+      expect(s.balls.map((b) => [b.position, b.velocity])).toEqual(
+        c.table.balls.map((b) => [b.position, b.velocity]),
+      );
+      expect(s.escapes).toBe(0);
+      // The mark is drawn where the ball will cross, inside the canvas, with its label.
+      const m = await toScreen(page, c.mark.at);
+      const box = (await page.locator('#canvas').boundingBox())!;
+      expect(m.x).toBeGreaterThan(box.x);
+      expect(m.x).toBeLessThan(box.x + box.width);
+      expect(m.y).toBeGreaterThan(box.y);
+      expect(m.y).toBeLessThan(box.y + box.height);
+      await expect.poll(() => redAround(page, m), { timeout: 10_000 }).toBeGreaterThan(0);
+      // Framed on the failure: the failing ball and the mark are on screen, and the view is
+      // zoomed in from the whole table (the mark-to-ball distance spans a good part of it).
+      const f = failingBall(
+        buildScene('pool-break', 3000),
+        row.failureBalls!,
+        row.failureAfter!,
+        'tunnel',
+      )!;
+      const ballOnScreen = await toScreen(page, s.balls[f.ball]!.position);
+      expect(ballOnScreen.x).toBeGreaterThan(box.x);
+      expect(ballOnScreen.x).toBeLessThan(box.x + box.width);
+      // One step later the failure shows: that ball went through the cushion at the mark.
+      await page.evaluate(() => window.ricochet!.step(1));
+      await page.waitForFunction(
+        (k) => (window.ricochet!.state() as { steps: number }).steps === k,
+        row.failureStep! + 1,
+      );
+      const t = await snap<S>(page);
+      expect(t.paused).toBe(true);
+      expect(t.escapes).toBe(1);
+      const gone = t.balls[f.ball]!;
+      expect(gone.escaped).toBe(true);
+      expect(Math.hypot(gone.position.x - c.mark.at.x, gone.position.y - c.mark.at.y)).toBeLessThan(
+        1e-9,
+      );
       expect(opened.problems()).toEqual([]);
     } finally {
       await opened.close();

@@ -3,16 +3,17 @@
  * with the handles and the mark on the wall it failed at: it parses back unchanged.
  */
 import { describe, expect, it } from 'vitest';
-import { encodeWorksheetUrl, parseWorksheetUrl } from '../../src/app/poolUrl';
-import { debuggerCase, debuggerMethod, failingStep, markParam } from '../../src/lab/caseLink';
+import { encodeTableUrl, encodeWorksheetUrl, parseWorksheetUrl } from '../../src/app/poolUrl';
+import { debuggerCase, debuggerMethod, failingStep } from '../../src/lab/caseLink';
 import { buildScene } from '../../src/lab/scenes';
+import { LAB_TABLE_RULES, sameRules } from '../../src/sim/pool';
 
 type CaseRow = Parameters<typeof debuggerCase>[0];
 
 /** The worksheet part of the query the lab page links to (as src/app/lab/maps.ts builds it). */
 function caseQuery(row: CaseRow): string {
   const c = debuggerCase(row);
-  return c.scene === 'pool' ? c.query : encodeWorksheetUrl(c.spec);
+  return c.scene === 'pool' ? encodeTableUrl(c.table) : encodeWorksheetUrl(c.spec);
 }
 
 const TOP_WALL = { a: { x: 20, y: 12 }, b: { x: -20, y: 12 } }; // pong's top wall (CCW table)
@@ -62,7 +63,7 @@ describe('debuggerCase', () => {
     expect(c.mark?.at.y).toBeCloseTo(12, 12);
     // The view holds the ball after the failing step (so one Step shows it past the wall).
     expect(c.spec.table!.max.y).toBeGreaterThanOrEqual(20.5);
-    expect(markParam(c.mark!)).toMatch(/^mark=tunnel,/);
+    expect(encodeWorksheetUrl(c.spec, { mark: c.mark! })).toMatch(/&mark=tunnel,/);
   });
 
   it('marks where the ball should have bounced for the exact methods and the engines', () => {
@@ -114,30 +115,27 @@ describe('debuggerCase', () => {
     expect(s.method).toBe('swept');
   });
 
-  it('opens the pool break on the full table, keeping the method, dt and paused', () => {
-    const ball = { position: { x: 4, y: -2 }, velocity: { x: 30, y: 0 }, radius: 1 };
+  it('opens a break that never failed at its start on the table with the lab rules', () => {
     const c = debuggerCase({
       scene: 'pool-break',
       method: 'substep-4',
       speed: 600,
       dt: 0.01,
-      failureBalls: [ball],
-      failure: 'escape',
-      failureStep: 41,
+      failureBalls: null,
+      failure: 'fine',
     });
     if (c.scene !== 'pool') throw new Error('expected the full table');
-    expect(c.dt).toBe(0.01);
-    expect(c.paused).toBe(true);
-    // The pool page's table is not the lab's break: no step count or mark that would not happen there.
-    expect(c.steps).toBe(0);
     expect(c.mark).toBeNull();
-    const q = new URLSearchParams(c.query);
-    expect([...q.keys()]).toEqual(['scene', 'method', 'substeps', 'dt', 'paused']);
-    const parsed = parseWorksheetUrl(c.query);
-    expect(parsed.scene).toBe('pool');
-    expect(parsed.problems).toEqual([]);
-    expect(parsed.spec.method).toBe('substep');
-    expect(parsed.spec.substeps).toBe(4);
+    expect(c.table.steps).toBe(0);
+    expect(sameRules(c.table.rules, LAB_TABLE_RULES)).toBe(true);
+    expect(c.table.method).toBe('substep');
+    expect(c.table.substeps).toBe(4);
+    expect(c.table.dt).toBe(0.01);
+    const r = c.table.table.dimensions.ballRadius;
+    const start = buildScene('pool-break', 600).balls;
+    expect(c.table.balls.map((b) => b.position.x / r)).toEqual(
+      start.map((b) => expect.closeTo(b.position.x, 9)),
+    );
   });
 
   it('maps lab methods onto the debugger methods', () => {

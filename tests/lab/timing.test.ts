@@ -7,14 +7,8 @@
  * costs a known time on a virtual clock that is read through a 0.1 ms (or 1 ms) floor.
  */
 import { describe, expect, it } from 'vitest';
-import {
-  clockResolution,
-  MAX_BATCH,
-  minSpanFor,
-  MIN_TICKS,
-  timeCase,
-  timeRuns,
-} from '../../src/lab/run';
+import { timeCase } from '../../src/lab/run';
+import { clockResolution, MAX_BATCH, minSpanFor, MIN_TICKS, timeRuns } from '../../src/lab/timing';
 import { buildScene } from '../../src/lab/scenes';
 
 /** A virtual clock (ms) read through a floor of `tick` ms, and simulations that cost `stepMs`. */

@@ -3,18 +3,20 @@
  * the worst failure of that case (a colour and a letter), linking to the pool debugger opened
  * on that exact case, paused at the step before it failed, with the failure marked.
  */
-import { debuggerCase, markParam } from '../../lab/caseLink';
+import { debuggerCase } from '../../lab/caseLink';
 import { ALL_METHODS } from '../../lab/plans';
 import type { Row } from '../../lab/run';
-import { encodeWorksheetUrl } from '../poolUrl';
+import { encodeTableUrl, encodeWorksheetUrl } from '../poolUrl';
 import { dtLabel, FAILURE_STYLE, fmt } from './format';
 import { el } from '../dom';
 
 /** The pool.html link that opens `row`'s case (relative, so it works from any sub-path). */
 export function caseHref(row: Row): string {
   const c = debuggerCase(row);
-  if (c.scene === 'pool') return `./pool.html${c.query}`;
-  return `./pool.html${encodeWorksheetUrl(c.spec)}${c.mark ? `&${markParam(c.mark)}` : ''}`;
+  const extras = c.mark ? { mark: c.mark } : {};
+  if (c.scene === 'pool')
+    return `./pool.html${encodeTableUrl(c.table, { paused: true, ...extras })}`;
+  return `./pool.html${encodeWorksheetUrl(c.spec, extras)}`;
 }
 
 /** The legend of failure colours and letters. */
@@ -61,12 +63,14 @@ export function drawMaps(box: HTMLElement, rows: readonly Row[]): void {
         a.target = '_blank';
         a.rel = 'noopener';
         a.dataset.failure = row.outcome ?? row.failure;
-        const opens =
+        const where =
           row.scene === 'pool-break'
-            ? "Opens the pool page's own table (pockets, friction) with this method and step, paused: the lab's frictionless break cannot be written into its link."
-            : row.failure === 'fine' || row.failure === 'error' || !row.failureBalls
-              ? 'Opens this case in the pool debugger, paused at the start.'
-              : 'Opens this case in the pool debugger, paused at the step before it failed.';
+            ? "the pool page's table, with the lab's rules"
+            : 'the pool debugger';
+        const opens =
+          row.failure === 'fine' || row.failure === 'error' || !row.failureBalls
+            ? `Opens this case on ${where}, paused at the start.`
+            : `Opens this case on ${where}, paused at the step before it failed, with the failure marked.`;
         a.title =
           `${m}, ${fmt(speed)} r/s, dt ${dtLabel(dt)} (${fmt(row.speed * row.dt)} radii per step): ${f.label}. ` +
           `${row.tunnels} tunnels, ${row.escapes} escapes, ${row.sticks} sticks, energy ${fmt(row.energyDrift)}, ` +

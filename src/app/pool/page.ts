@@ -13,7 +13,7 @@ import { hookForLoop, installRicochet } from '../automation';
 import { attachPointer, keyBelongsToControl } from '../input';
 import { stepInChunks } from '../loop';
 import { showNotice } from '../notice';
-import { type ParsedPoolUrl, type PoolScene } from '../poolUrl';
+import { type ParsedPoolUrl, type PoolScene, markText } from '../poolUrl';
 import { prefersReducedMotion } from '../reducedMotion';
 import { type SceneController, frameAround } from './controller';
 import * as gestures from './gestures';
@@ -24,7 +24,6 @@ import { createRunner } from './runner';
 import { createTableController } from './tableController';
 import { createWorksheetController } from './worksheetController';
 import { copyLink, linkWriter } from './links';
-import { num } from './tableLink';
 
 export type PoolPageElements = Readonly<{
   canvas: HTMLCanvasElement;
@@ -67,6 +66,7 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
         method: link.given.method ? link.spec.method : 'swept',
         substeps: link.spec.substeps,
         dt: link.tableDt,
+        rules: link.rules,
       }),
     deps,
   );
@@ -99,7 +99,7 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
     let world = c.world();
     const r = c.radius();
     const m = markFor(c);
-    const ball = c.cueBall();
+    const ball = m?.focus ?? c.cueBall();
     if (framing === 'mark' && m) world = frameAround(ball ? [m.at, ball] : [m.at], 6 * r, 8 * r);
     else if (framing === 'contact') {
       const p = c.lastContact();
@@ -125,7 +125,7 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
   const links = linkWriter(() => {
     const c = active();
     const m = markFor(c);
-    return c.url(runner.paused) + (m ? `&mark=${m.kind},${num(m.at.x)},${num(m.at.y)}` : '');
+    return c.url(runner.paused) + (m ? `&mark=${markText(m)}` : '');
   });
   const draw = (): void => {
     const c = active();

@@ -4,10 +4,13 @@ import { aimPreview } from '../../sim/pool';
 import { POOL_MODEL, POOL_PHYSICS } from '../../sim/pool';
 import {
   type TableState,
+  DEFAULT_TABLE_RULES,
+  LAB_TABLE_RULES,
   applyPoolAction,
   isSettled,
   kineticEnergy,
   rackBreak,
+  sameRules,
   stepTable,
 } from '../../sim/pool';
 import { poolEventSound } from '../../audio';
@@ -201,6 +204,7 @@ export function createTableController(initial: TableState, deps: ControllerDeps)
           value: state.method === 'substep' ? `substep × ${state.substeps}` : state.method,
         },
         { name: 'time', value: `${fmt(state.time, 2)} s · dt ${fmt(state.dt, 4)}` },
+        ...rulesRow(state),
       ];
     },
     sideNote: null,
@@ -213,6 +217,16 @@ export function createTableController(initial: TableState, deps: ControllerDeps)
     ],
   };
   return c;
+}
+
+/** A side-panel row saying the table runs other rules than its own (a lab case), or none. */
+function rulesRow(state: TableState): SideRow[] {
+  const r = state.rules;
+  if (sameRules(r, DEFAULT_TABLE_RULES)) return [];
+  const value = sameRules(r, LAB_TABLE_RULES)
+    ? "the lab's: pockets closed, no friction, e = 1"
+    : `${r.pockets ? 'pockets' : 'pockets closed'}, ${r.rolling ? 'rolling' : 'no friction'}, e = ${r.ballRestitution} / ${r.cushionRestitution}`;
+  return [{ name: 'rules', value }];
 }
 
 /** A fresh rack for the page. */

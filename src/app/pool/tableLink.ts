@@ -9,16 +9,24 @@
  * `balls`: one item per ball, `id:x,y` at rest or `id:x,y:vx,vy` moving, with `:pN` after it
  * when it is in pocket N, or `:e` when it escaped through a cushion. `tally` = shots, potted, racks, escapes, capped
  * steps; `clock` = time (s), steps, time lost to capped steps (s). The table geometry is the standard one (not in the link).
+ * `rules` (src/sim/pool TableRules) is written only when they are not the table's default:
+ * `rules=lab` for LAB_TABLE_RULES (the lab's break: closed, frictionless, e = 1), otherwise
+ * `rules=R,P,eBall,eCushion` (R rolling and P pockets as 1 or 0, the restitutions as numbers).
  * DOM-free.
  */
 import { METHODS, type Method, type Vec2 } from '../../physics';
 import {
   type PoolBall,
   type PoolPhase,
+  type TableRules,
   type TableState,
+  DEFAULT_TABLE_RULES,
+  LAB_TABLE_RULES,
   MAX_TABLE_SPEED,
+  checkRules,
   maxOverlap,
   rackBreak,
+  sameRules,
 } from '../../sim/pool';
 import { insideArea } from '../../sim/pool';
 import { parseNumber } from '../params';
@@ -41,9 +49,53 @@ function ballItem(b: PoolBall): string {
   return moving;
 }
 
+/** The `rules=` value for `rules`, or null for the default table (which writes nothing). */
+export function rulesText(rules: TableRules | undefined): string | null {
+  if (rules === undefined || sameRules(rules, DEFAULT_TABLE_RULES)) return null;
+  if (sameRules(rules, LAB_TABLE_RULES)) return 'lab';
+  const bit = (b: boolean) => (b ? '1' : '0');
+  return [
+    bit(rules.rolling),
+    bit(rules.pockets),
+    num(rules.ballRestitution),
+    num(rules.cushionRestitution),
+  ].join(',');
+}
+
+/** The rules a `rules=` value names, or a reason it names none. */
+export function parseRules(text: string): TableRules | { error: string } {
+  if (text === 'lab') return LAB_TABLE_RULES;
+  if (text === 'table') return DEFAULT_TABLE_RULES;
+  const parts = text.split(',');
+  const bits = parts.slice(0, 2).map((b) => (b === '1' ? true : b === '0' ? false : null));
+  const e = parts.slice(2).map((x) => parseNumber(x, { min: 0, max: 1 }));
+  if (parts.length !== 4 || bits.includes(null) || e.some((x) => typeof x !== 'number')) {
+    return {
+      error:
+        'expected lab, table, or "R,P,eBall,eCushion" (rolling and pockets 1 or 0, restitutions from 0 to 1)',
+    };
+  }
+  return checkRules({
+    rolling: bits[0],
+    pockets: bits[1],
+    ballRestitution: e[0],
+    cushionRestitution: e[1],
+  });
+}
+
+/**
+ * The fastest ball a link may hold: the table's own limit, or twice it under other rules (the
+ * lab's fastest cell, 60000 radii per second, is 1714 m/s on this table).
+ */
+export function linkSpeedLimit(rules: TableRules): number {
+  return sameRules(rules, DEFAULT_TABLE_RULES) ? MAX_TABLE_SPEED : 2 * MAX_TABLE_SPEED;
+}
+
 /** The query parts (no '?') that hold `state`; `encodeTableUrl` adds the scene and options. */
 export function tableParams(state: TableState): string[] {
+  const rules = rulesText(state.rules);
   return [
+    ...(rules === null ? [] : [`rules=${rules}`]),
     `method=${state.method}`,
     `substeps=${state.substeps}`,
     `dt=${num(state.dt)}`,
@@ -84,18 +136,21 @@ function wholeNumbers(text: string, field: string, count: number): number[] {
 }
 
 /**
- * The table state a link describes, on the standard table with `method`, `substeps` and `dt`.
- * RangeError naming what is wrong: a missing or repeated ball, a number that is not one, a ball
- * off the cloth, balls overlapping by more than half a radius, a speed over the table's limit.
+ * The table state a link describes, on the standard table with `method`, `substeps`, `dt` and
+ * `rules` (default: the table's own). RangeError naming what is wrong: a missing or repeated
+ * ball, a number that is not one, a ball off the cloth, a speed over linkSpeedLimit, and on the
+ * default table balls overlapping by more than half a radius. Under other rules (a lab case)
+ * overlaps are kept: the lab's discrete methods leave them, and the link must open that moment.
  */
 export function decodeTable(
   link: TableLinkText,
-  options: Readonly<{ method: Method; substeps: number; dt: number }>,
+  options: Readonly<{ method: Method; substeps: number; dt: number; rules?: TableRules }>,
 ): TableState {
   if (!(METHODS as readonly string[]).includes(options.method)) {
     throw new RangeError(`unknown method ${options.method}`);
   }
   const base = rackBreak(options);
+  const maxSpeed = linkSpeedLimit(base.rules);
   const byId = new Map<number, PoolBall>();
   const items = link.balls.split(';');
   for (const item of items) {
@@ -114,8 +169,8 @@ export function decodeTable(
     const position = pairOf(nums[0] ?? '', `balls: ball ${id}`);
     const velocity =
       nums[1] === undefined ? { x: 0, y: 0 } : pairOf(nums[1], `balls: ball ${id} velocity`);
-    if (Math.hypot(velocity.x, velocity.y) > MAX_TABLE_SPEED) {
-      throw new RangeError(`balls: ball ${id} is faster than ${MAX_TABLE_SPEED} m/s`);
+    if (Math.hypot(velocity.x, velocity.y) > maxSpeed) {
+      throw new RangeError(`balls: ball ${id} is faster than ${maxSpeed} m/s`);
     }
     if (Math.abs(position.x) > 10 || Math.abs(position.y) > 10) {
       throw new RangeError(
@@ -188,7 +243,7 @@ export function decodeTable(
     phase,
   };
   const r = base.table.dimensions.ballRadius;
-  if (maxOverlap(state) > r / 2) {
+  if (sameRules(base.rules, DEFAULT_TABLE_RULES) && maxOverlap(state) > r / 2) {
     throw new RangeError(
       'balls: two balls (or a ball and a cushion) overlap by more than half a radius',
     );

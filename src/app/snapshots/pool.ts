@@ -21,6 +21,7 @@ export function poolSnapshot(state: TableState, paused: boolean) {
     method: state.method,
     substeps: state.substeps,
     dt: state.dt,
+    rules: state.rules,
     settled: isSettled(state),
     balls: state.balls,
     walls: state.table.cushions,
