@@ -11,8 +11,10 @@
  * the engines (which the debugger opens as swept) the mark is the exact contact of that step:
  * the wall the ball should have bounced off. The table view is widened to hold the ball's
  * position after the failing step, so one Step shows the ball past the wall instead of sending
- * it home. The page turns the case into a link with src/app/poolUrl.ts (the lab layer does not
- * import the app). DOM-free.
+ * it home. The pool break (16 balls) opens on the pool page's table instead: the same geometry
+ * with the lab's rules (LAB_TABLE_RULES), its balls and clock at the step before the failure,
+ * and the mark on the ball that fails (failingBall). The page turns the case into a link with
+ * src/app/poolUrl.ts (the lab layer does not import the app). DOM-free.
  */
 import {
   advanceBall,
