@@ -1,10 +1,10 @@
 /**
  * The code editor: CodeMirror 6 (@codemirror/view, state and language, which
  * @codemirror/lang-javascript brings) with JavaScript/TypeScript highlighting, line numbers,
- * bracket matching, a dark theme in the site's colours, Tab to indent, and a small undo/redo
- * history (the installed `codemirror` package is the old version 5 line, and
- * @codemirror/commands is not installed, so the history is written here: each edit stores its
- * inverse change set).
+ * bracket matching and a dark theme in the site's colours, and @codemirror/commands for the
+ * standard keymap and the history (Ctrl/Cmd+Z, Ctrl+Y, Ctrl/Cmd+Shift+Z, grouped edits, the
+ * selection restored). Tab indents (`indentWithTab`); so that Tab does not trap keyboard users,
+ * Escape then Tab moves focus out of the editor, as CodeMirror documents (its tab-focus mode).
  */
 import { javascript } from '@codemirror/lang-javascript';
 import {
@@ -13,7 +13,8 @@ import {
   indentOnInput,
   syntaxHighlighting,
 } from '@codemirror/language';
-import { type ChangeSet, EditorState, type Extension, Transaction } from '@codemirror/state';
+import { defaultKeymap, history, historyKeymap, indentWithTab } from '@codemirror/commands';
+import { EditorState } from '@codemirror/state';
 import {
   EditorView,
   drawSelection,
@@ -64,62 +65,22 @@ const theme = EditorView.theme(
   { dark: true },
 );
 
-/** Undo and redo: each edit's inverse, kept per editor. */
-function history(): Extension {
-  const undo: ChangeSet[] = [];
-  const redo: ChangeSet[] = [];
-  const listener = EditorView.updateListener.of((u) => {
-    for (const tr of u.transactions) {
-      if (!tr.docChanged) continue;
-      const kind = tr.annotation(Transaction.userEvent);
-      const inverse = tr.changes.invert(tr.startState.doc);
-      if (kind === 'undo') redo.push(inverse);
-      else if (kind === 'redo') undo.push(inverse);
-      else {
-        undo.push(inverse);
-        redo.length = 0;
-        if (undo.length > 500) undo.shift();
-      }
-    }
-  });
-  const apply = (stack: ChangeSet[], event: 'undo' | 'redo') => (view: EditorView) => {
-    const changes = stack.pop();
-    if (!changes) return false;
-    view.dispatch({ changes, userEvent: event, scrollIntoView: true });
-    return true;
-  };
-  return [
-    listener,
-    keymap.of([
-      { key: 'Mod-z', run: apply(undo, 'undo'), preventDefault: true },
-      { key: 'Mod-y', run: apply(redo, 'redo'), preventDefault: true },
-      { key: 'Mod-Shift-z', run: apply(redo, 'redo'), preventDefault: true },
-    ]),
-  ];
-}
-
-const indentKeys = keymap.of([
-  {
-    key: 'Tab',
-    run: (view) => {
-      view.dispatch(view.state.replaceSelection('  '));
-      return true;
-    },
-  },
-]);
-
 export type CodeEditor = Readonly<{
   view: EditorView;
   text(): string;
   setText(text: string): void;
 }>;
 
-/** An editor in `parent` holding `doc`; `onChange` hears every edit. */
+/**
+ * An editor in `parent` holding `doc`; `onChange` hears every edit. `describedBy`: the id of
+ * the text that tells keyboard users how to leave it (Escape, then Tab).
+ */
 export function createEditor(
   parent: HTMLElement,
   doc: string,
   label: string,
   onChange: (text: string) => void,
+  describedBy?: string,
 ): CodeEditor {
   const view = new EditorView({
     parent,
@@ -133,11 +94,14 @@ export function createEditor(
         indentOnInput(),
         bracketMatching(),
         history(),
-        indentKeys,
+        keymap.of([...defaultKeymap, ...historyKeymap, indentWithTab]),
         javascript({ typescript: true }),
         syntaxHighlighting(style),
         theme,
-        EditorView.contentAttributes.of({ 'aria-label': label }),
+        EditorView.contentAttributes.of({
+          'aria-label': label,
+          ...(describedBy ? { 'aria-describedby': describedBy } : {}),
+        }),
         EditorView.updateListener.of((u) => {
           if (u.docChanged) onChange(u.state.doc.toString());
         }),

@@ -37,6 +37,12 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
     attrs: { type: 'file', accept: '.ts,.js,.txt,text/plain', hidden: '' },
   }) as HTMLInputElement;
 
+  const keysId = `code-keys-${host.scene}`;
+  const keys = el('p', {
+    className: 'code-keys',
+    text: 'Tab indents. To leave the editor with the keyboard: Esc, then Tab. Ctrl+Z undoes, Ctrl+Shift+Z or Ctrl+Y redoes.',
+    attrs: { id: keysId },
+  });
   const editors = new Map<Exercise, CodeEditor>();
   const boxes = new Map<Exercise, HTMLElement>();
   const tabButtons = new Map<Exercise, HTMLButtonElement>();
@@ -75,9 +81,15 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
     boxes.set(ex, box);
     editors.set(
       ex,
-      createEditor(box, doc, `Your code: ${EXERCISE_INFO[ex].fn}`, (text) => {
-        if (!fromLink.has(ex)) saveCode(host.storage, ex, text);
-      }),
+      createEditor(
+        box,
+        doc,
+        `Your code: ${EXERCISE_INFO[ex].fn}`,
+        (text) => {
+          if (!fromLink.has(ex)) saveCode(host.storage, ex, text);
+        },
+        keysId,
+      ),
     );
     if (saved.unreadable !== undefined) {
       const raw = saved.unreadable;
@@ -306,6 +318,7 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
     }),
     tabs,
     editorsHost,
+    keys,
     el('div', { className: 'toolbar code-toolbar' }, [
       runBtn,
       reset,
