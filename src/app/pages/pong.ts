@@ -7,26 +7,26 @@
  */
 import { type BugName, DIFFICULTIES, type Difficulty, NO_BUGS, PONG_DT } from '../../sim/pong';
 import { createCrispCanvas } from '../../render/canvas';
-import { drawPongDebug } from '../../render/overlays/pongDebug';
+import { type DebugLabel, drawPongDebug } from '../../render/overlays/pongDebug';
 import { drawPongFrame, interpolatePose } from '../../render/pong/pongRender';
 import { type PongView, pongView } from '../../render/pong/pongView';
-import { hookForLoop, installRicochet } from '../automation';
 import { byId, el } from '../dom';
 import { createKeyboard, keyBelongsToControl } from '../input';
 import { createLoop, pauseWhenHidden } from '../loop';
 import { installGlobalErrorHandler, showNotice } from '../notice';
 import { watchReducedMotion } from '../reducedMotion';
-import { pageStorage, settingsKey } from '../storage';
+import { pageStorage } from '../storage';
 import { createAnnouncer, startSentence } from '../pong/announcer';
 import { createDebugPanel } from '../pong/debugPanel';
 import { attachPaddleDrags } from '../pong/drags';
 import { TARGETS, effectiveSettings, openPongSettings, readPongParams } from '../pong/pageConfig';
 import { createScreens, screenModel } from '../pong/screens';
 import { createPongSession, type Mode } from '../pong/session';
-import { pongSnapshot } from '../pong/snapshot';
+import { installPongHook } from '../pong/hook';
 import { createSoundControls } from '../pong/soundControls';
 import { attachPongStudentCode } from '../pong/studentCode';
 import { attachProjectorButton } from '../pong/projector';
+import { addressWithPhysics, attachPhysicsSwitch, demoNote } from '../pong/physics';
 import { offerOffline } from '../offline';
 
 offerOffline();
@@ -71,6 +71,7 @@ const view = (): PongView => pongView(session.game.config, crisp.size);
 let pauseNote: string | null = null;
 const frameListeners = new Set<(paused: boolean) => void>();
 let hideBehind: (() => void) | null = null;
+let debugLabels: DebugLabel[] = [];
 
 const keyboard = createKeyboard(
   document,
@@ -131,7 +132,7 @@ const loop = createLoop({
       const font = Math.round(
         Math.max(15, Math.min(24, Math.min(crisp.size.height, crisp.size.width) / 36)),
       );
-      drawPongDebug(
+      debugLabels = drawPongDebug(
         { ctx: crisp.ctx, view: v, font },
         { state: game, ball: pose.ball, paddles: pose.paddles, traces: session.traces },
       );
@@ -193,6 +194,14 @@ const panel = createDebugPanel(
       syncScreens();
       announcer.say(text);
     },
+    showEngineDemo: (name) => {
+      loop.pause('step');
+      void physics.showDemo(name).then((text) => {
+        syncDebug();
+        syncScreens();
+        announcer.say(text);
+      });
+    },
     fastBall: () => session.fastBall(),
     allOff: () => {
       session.setBugs(NO_BUGS);
@@ -204,8 +213,23 @@ const panel = createDebugPanel(
     },
   },
 );
+// The physics switch (src/app/pong/physics.ts): the engine loads on demand.
+const physics = attachPhysicsSwitch({
+  session,
+  select: byId<HTMLSelectElement>('physics'),
+  notice: (text) => void showNotice(text, { kind: 'warning' }),
+  changed: (p) => {
+    history.replaceState(history.state, '', addressWithPhysics(location.href, p));
+    announcer.say(`Physics: ${p === 'engine' ? 'engine, Box2D via planck.js' : 'hand-written'}`);
+    syncDebug();
+  },
+});
+if (params.physics === 'engine') void physics.set('engine');
 function syncDebug(): void {
-  if (debugOpen) panel.sync(session.game, session.bugs, session.demo?.watch ?? null, loop.paused);
+  physics.sync();
+  if (debugOpen) {
+    panel.sync(session.game, session.bugs, demoNote(session.demo), loop.paused, session.physics);
+  }
 }
 let lastNumbers = 0;
 frameListeners.add((paused) => {
@@ -341,46 +365,19 @@ byId('btn-mute').addEventListener('click', () => {
   announcer.say(sound.bank.muted ? 'Sound muted' : 'Sound on');
 });
 
-// window.ricochet (docs/architecture.md): state, stepping and page↔world points for tests.
-installRicochet(
-  hookForLoop(loop, {
-    scene: 'pong',
-    state: () => ({ ...pongSnapshot(session, loop.paused), code: studentCode.inUse() }),
-    worldToScreen: (p) => {
-      const r = canvas.getBoundingClientRect();
-      const s = view().worldToScreen(p);
-      return { x: s.x + r.left, y: s.y + r.top };
-    },
-    screenToWorld: (p) => {
-      const r = canvas.getBoundingClientRect();
-      return view().screenToWorld({ x: p.x - r.left, y: p.y - r.top });
-    },
-    settingsKey: settingsKey('pong'),
-    extra: {
-      /** Starts a game: `start('1p', 'hard')` or `start('2p')`. */
-      start: (m: '1p' | '2p' | 'watch' = '1p', d: Difficulty = session.difficulty) => {
-        if (m !== '1p' && m !== '2p' && m !== 'watch')
-          throw new RangeError(`start(mode): '1p', '2p' or 'watch' (got ${String(m)})`);
-        if (!DIFFICULTIES.includes(d))
-          throw new RangeError(`start(mode, difficulty): one of ${DIFFICULTIES.join(', ')}`);
-        start(m, d);
-      },
-      menu: () => toMenu(),
-      /** Student code: set(exercise, source) → Report, use(on) (issue 11). */
-      studentCode: studentCode.automation,
-      /** The sound bank's status (kept out of state(), which must not change while paused). */
-      sound: () => ({
-        status: sound.bank.status,
-        reason: sound.bank.reason ?? null,
-        muted: sound.bank.muted,
-        volume: sound.bank.volume,
-        music: sound.bank.musicOn,
-      }),
-      /** Whether the field is turned a quarter turn (a tall screen). */
-      view: () => ({ rotated: view().rotated, scale: view().scale }),
-    },
-  }),
-);
+// window.ricochet (docs/architecture.md): src/app/pong/hook.ts.
+installPongHook({
+  loop,
+  session,
+  canvas,
+  view,
+  studentCode,
+  sound,
+  physics,
+  start,
+  toMenu,
+  debugLabels: () => ({ labels: debugOpen ? debugLabels : [], canvas: crisp.size }),
+});
 
 start('demo');
 pauseWhenHidden(loop, document);

@@ -8,16 +8,21 @@ import {
   BUG_INFO,
   BUG_NAMES,
   type BugName,
+  ENGINE_DEMO_INFO,
+  ENGINE_DEMO_NAMES,
+  type EngineDemoName,
   NO_BUGS,
   type PongBugs,
   type PongState,
 } from '../../sim/pong';
 import { el } from '../dom';
-import { bugRows, modelSections, numberRows } from './debugRows';
+import { bugRows, engineRows, modelSections, numberRows } from './debugRows';
+import type { Physics } from './session';
 
 export type DebugActions = Readonly<{
   setBugs(bugs: PongBugs): void;
   showDemo(name: BugName): void;
+  showEngineDemo(name: EngineDemoName): void;
   fastBall(): void;
   allOff(): void;
   step(): void;
@@ -33,7 +38,13 @@ export type DebugParts = Readonly<{
 
 export type DebugPanel = Readonly<{
   /** Redraws the lists and switches for these bugs, demo and game. */
-  sync(game: PongState, bugs: PongBugs, demoWatch: string | null, paused: boolean): void;
+  sync(
+    game: PongState,
+    bugs: PongBugs,
+    demoWatch: string | null,
+    paused: boolean,
+    physics?: Physics,
+  ): void;
   /** Redraws the live numbers only (cheap; the page calls it a few times a second). */
   numbers(game: PongState, bugs: PongBugs, paused: boolean): void;
 }>;
@@ -62,6 +73,13 @@ export function createDebugPanel(parts: DebugParts, actions: DebugActions): Debu
   show.add(tools, 'showNoApproachCheck').name('No approach check');
   show.add(tools, 'showNoPositionCorrection').name('No position correction');
   show.add(tools, 'showDiscreteStep').name('Discrete step, fast ball');
+  const engineShow = gui.addFolder('Engine: show me (Box2D via planck.js)');
+  const engineTools = Object.fromEntries(
+    ENGINE_DEMO_NAMES.map((name) => [name, () => actions.showEngineDemo(name)]),
+  );
+  for (const name of ENGINE_DEMO_NAMES) {
+    engineShow.add(engineTools, name).name(ENGINE_DEMO_INFO[name].label);
+  }
   const folder = gui.addFolder('Tools');
   folder.add(tools, 'fastBall').name('Fast ball (150 units/s)');
   folder
@@ -81,17 +99,22 @@ export function createDebugPanel(parts: DebugParts, actions: DebugActions): Debu
   };
 
   return {
-    sync(game, bugs, demoWatch, paused) {
+    sync(game, bugs, demoWatch, paused, physics = 'hand-written') {
       Object.assign(model, bugs);
       for (const c of gui.controllersRecursive()) c.updateDisplay();
       parts.bugList.replaceChildren(
         ...bugRows(bugs).map((r) =>
           el('li', { className: r.on ? 'on' : '' }, [el('strong', { text: r.title }), r.why]),
         ),
+        ...(physics === 'engine'
+          ? engineRows().map((r) =>
+              el('li', { className: 'engine' }, [el('strong', { text: r.title }), r.why]),
+            )
+          : []),
         ...(demoWatch ? [el('p', { text: demoWatch })] : []),
       );
       parts.model.replaceChildren(
-        ...modelSections(game).flatMap(([title, items]) => [
+        ...modelSections(game, physics).flatMap(([title, items]) => [
           el('strong', { text: title }),
           el(
             'ul',

@@ -6,8 +6,12 @@ import {
   type PongBugs,
   type PongState,
   PONG_DT,
+  ENGINE_DEMO_INFO,
+  ENGINE_DEMO_NAMES,
+  type EngineDemoName,
   describePongModel,
 } from '../../sim/pong';
+import type { Physics } from './session';
 import { fmt, fmtVec } from '../../render/overlays/draw';
 
 /** "The maths, live": name → value rows for the ball, the last contact and the step. */
@@ -45,9 +49,25 @@ export function bugRows(
   }));
 }
 
+/** "What goes wrong" under the engine: one line per engine effect (src/sim/pong/engineDemos.ts). */
+export function engineRows(): readonly Readonly<{
+  name: EngineDemoName;
+  title: string;
+  why: string;
+}>[] {
+  return ENGINE_DEMO_NAMES.map((name) => ({
+    name,
+    title: `Engine — ${ENGINE_DEMO_INFO[name].label}: `,
+    why: ENGINE_DEMO_INFO[name].why,
+  }));
+}
+
 /** The model panel's sections, title → items. */
-export function modelSections(game: PongState): readonly (readonly [string, readonly string[]])[] {
-  const m = describePongModel(game.config);
+export function modelSections(
+  game: PongState,
+  physics: Physics = 'hand-written',
+): readonly (readonly [string, readonly string[]])[] {
+  const m = describePongModel(game.config, physics);
   return [
     ['Shapes', m.shapes],
     ['Method', [m.method]],

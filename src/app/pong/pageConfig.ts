@@ -3,12 +3,17 @@
  * player chose (saved with src/app/settings.ts), the parameters change this visit only and are
  * never saved (issue 10, item 18: `?debug=1` once used to stick for every later visit).
  *
- * URL parameters: seed (whole number), debug (true/false), target (1–99), difficulty (a level).
+ * URL parameters: seed (whole number), debug (true/false), target (1–99), difficulty (a level),
+ * physics (`hand-written` or `engine`: Box2D via planck.js; a bad value keeps hand-written).
  */
 import { DIFFICULTIES, type Difficulty } from '../../sim/pong';
 import { ParamReader } from '../params';
 import { type Settings, field, openSettings } from '../settings';
 import type { SafeStorage } from '../storage';
+import type { Physics } from './session';
+
+/** The physics a Pong address may ask for (`?physics=`). */
+export const PHYSICS: readonly Physics[] = ['hand-written', 'engine'];
 
 export type PongSettings = {
   muted: boolean;
@@ -52,6 +57,8 @@ export type PongParams = Readonly<{
   debug?: boolean;
   target?: number;
   difficulty?: Difficulty;
+  /** The physics for this visit ('hand-written' unless the address asks for the engine). */
+  physics: Physics;
   /** One notice text for every problem with the address, or null. */
   notice: string | null;
 }>;
@@ -68,8 +75,9 @@ export function readPongParams(search: string, saved: PongSettings): PongParams 
     debug?: boolean;
     target?: number;
     difficulty?: Difficulty;
+    physics: Physics;
     notice: string | null;
-  } = { seed, notice: null };
+  } = { seed, physics: p.oneOf('physics', PHYSICS, 'hand-written'), notice: null };
   // Each reader records a problem and returns the saved value when the text is bad; only a
   // good value becomes an override.
   const before = (): number => p.problems.length;

@@ -7,6 +7,7 @@
  */
 import {
   type AiState,
+  type BallMover,
   BUG_INFO,
   type BugName,
   type Difficulty,
@@ -18,6 +19,9 @@ import {
   type PongState,
   type Side,
   type StepTrace,
+  ENGINE_DEMO_INFO,
+  type EngineDemo,
+  type EngineDemoName,
   bugDemo,
   createAi,
   createPongConfig,
@@ -63,7 +67,19 @@ export type SessionOptions = Readonly<{
 }>;
 
 type Ai = Readonly<{ left: AiState | null; right: AiState | null }>;
-type Saved = Readonly<{ mode: Mode; screen: Screen; game: PongState; ai: Ai; bugs: PongBugs }>;
+/** Which physics moves the ball: the hand-written sweep (src/sim/pong/ball.ts) or a real engine
+ * (a BallMover, src/sim/pong/engine.ts, loaded on demand by src/app/pong/physics.ts). */
+export type Physics = 'hand-written' | 'engine';
+type Engine = Readonly<{ physics: Physics; mover: BallMover | null }>;
+type Saved = Readonly<{
+  mode: Mode;
+  screen: Screen;
+  game: PongState;
+  ai: Ai;
+  bugs: PongBugs;
+  engine: Engine;
+}>;
+const HAND_WRITTEN: Engine = { physics: 'hand-written', mover: null };
 
 export type PongSession = ReturnType<typeof createPongSession>;
 
@@ -88,7 +104,20 @@ export function createPongSession(options: SessionOptions) {
   let traces: StepTrace[] = [];
   let restartRequested = false;
   let stepper: ((input: PongInput, dt: number) => boolean) | null = null;
-  let demo: { name: BugName; watch: string; before: Saved } | null = null;
+  let demo: { name: BugName | EngineDemoName; watch: string; before: Saved } | null = null;
+  let engine: Engine = HAND_WRITTEN;
+  const saved = (): Saved => demo?.before ?? { mode, screen, game, ai, bugs, engine };
+  /** Loads a demo's moment (the game under way is kept aside; endDemo brings it back). */
+  const loadDemo = (name: BugName | EngineDemoName, watch: string, state: PongState): void => {
+    demo = { name, watch, before: saved() };
+    if (screen === 'menu') {
+      mode = '2p';
+      screen = 'game';
+    }
+    game = state;
+    prev = game;
+    traces = [];
+  };
 
   const playerName = (side: Side): string =>
     mode === '1p' ? (side === 'left' ? 'You' : 'The computer') : side === 'left' ? 'Left' : 'Right';
@@ -154,14 +183,20 @@ export function createPongSession(options: SessionOptions) {
     get target(): number {
       return target;
     },
+    /** The physics moving the ball now. */
+    get physics(): Physics {
+      return engine.physics;
+    },
     /** The "Show me" demo on screen (its bug and what to watch), or null. */
-    get demo(): Readonly<{ name: BugName; watch: string }> | null {
+    get demo(): Readonly<{ name: BugName | EngineDemoName; watch: string }> | null {
       return demo && { name: demo.name, watch: demo.watch };
     },
     playerName,
 
     /** Starts a game (or, with 'demo', the menu's attract game). Returns what to announce. */
     start(next: Mode, level: Difficulty = difficulty): string | null {
+      // A demo's own engine (e.g. the tunnelling demo's dynamic paddles) never outlives it.
+      if (demo) engine = demo.before.engine;
       demo = null;
       mode = next;
       difficulty = level;
@@ -227,7 +262,8 @@ export function createPongSession(options: SessionOptions) {
         // through applyStep, which does the same bookkeeping as a local step.
         return { events: [], announcements: [], stepped: true };
       }
-      return record(stepPong(game, { left, right, restart }, dt), restart);
+      const options = engine.mover ? { mover: engine.mover } : {};
+      return record(stepPong(game, { left, right, restart }, dt, options), restart);
     },
 
     /**
@@ -246,6 +282,8 @@ export function createPongSession(options: SessionOptions) {
     /** Turns the classic-bug switches to `next` (the match goes on with them). */
     setBugs(next: PongBugs): void {
       bugs = { ...next };
+      // The classic bugs live in the hand-written rules: switching one on leaves the engine.
+      if (Object.values(bugs).some(Boolean)) engine = HAND_WRITTEN;
       game = { ...game, config: createPongConfig({ ...game.config, bugs }) };
       prev = { ...prev, config: game.config };
     },
@@ -257,18 +295,34 @@ export function createPongSession(options: SessionOptions) {
      * a 2-player one, reset the score and leave the demo's bug on.
      */
     showDemo(name: BugName): string {
-      const before: Saved = demo ? demo.before : { mode, screen, game, ai, bugs };
-      const d = bugDemo(name, before.game.config);
-      demo = { name, watch: d.watch, before };
+      const d = bugDemo(name, saved().game.config);
+      loadDemo(name, d.watch, d.state);
       bugs = { ...d.bugs };
-      if (screen === 'menu') {
-        mode = '2p';
-        screen = 'game';
-      }
-      game = d.state;
-      prev = game;
-      traces = [];
+      // The classic bugs are the hand-written rules' (the discrete path of ball.ts).
+      engine = HAND_WRITTEN;
       return `${BUG_INFO[name].label}: ${d.watch}`;
+    },
+
+    /**
+     * Loads an engine "Show me" moment (src/sim/pong/engineDemos.ts) moved by `mover` (built by
+     * the page with the demo's engine options), paused by the page; kept aside and brought back
+     * as showDemo's are. With `mover` null the same moment runs on the hand-written rules.
+     */
+    showEngineDemo(d: EngineDemo, mover: BallMover | null): string {
+      loadDemo(d.name, d.watch, d.state);
+      bugs = { ...NO_BUGS };
+      engine = mover ? { physics: 'engine', mover } : HAND_WRITTEN;
+      return `${ENGINE_DEMO_INFO[d.name].label}: ${d.watch}`;
+    },
+
+    /**
+     * Switches the physics for the match under way (and the next ones): `mover` null is the
+     * hand-written rules. The engine takes the ball as it is now. The classic-bug switches are
+     * the hand-written rules' own, so the engine turns them off.
+     */
+    setPhysics(mover: BallMover | null): void {
+      engine = mover ? { physics: 'engine', mover } : HAND_WRITTEN;
+      if (mover && Object.values(bugs).some(Boolean)) session.setBugs(NO_BUGS);
     },
 
     /** Ends a demo: the game kept aside comes back. Returns false when no demo was on. */
@@ -282,6 +336,7 @@ export function createPongSession(options: SessionOptions) {
       prev = game;
       ai = b.ai;
       bugs = b.bugs;
+      engine = b.engine;
       traces = [];
       return true;
     },

@@ -22,6 +22,8 @@ export function pongSnapshot(session: PongSession, paused: boolean) {
     difficulty: session.difficulty,
     field: { width: game.config.width, height: game.config.height },
     bugs: session.bugs,
+    /** 'engine' (Box2D via planck.js) or 'hand-written': what moves the ball now. */
+    physics: session.physics,
     demo: session.demo?.name ?? null,
     lastContact: game.lastContact,
   };

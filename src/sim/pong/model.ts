@@ -14,8 +14,18 @@ export type PongModel = Readonly<{
   units: string;
 }>;
 
-/** The scene's model under `config`. */
-export function describePongModel(config: PongConfig): PongModel {
+/** What moves the ball under engine physics (src/sim/pong/engine.ts, Box2D's defaults). */
+export const ENGINE_METHOD =
+  'engine: Box2D 2.4 via planck.js — a dynamic circle (restitution 1, friction 0), kinematic ' +
+  'paddle boxes, static edges; 8 velocity and 3 position iterations, continuous collision ' +
+  'against static and kinematic bodies, velocityThreshold 1 unit/s, maxTranslation 2 units a ' +
+  'step; the hit angle from the paddle offset applied on contact (noobtuts)';
+
+/** The scene's model under `config` and the physics in use. */
+export function describePongModel(
+  config: PongConfig,
+  physics: 'hand-written' | 'engine' = 'hand-written',
+): PongModel {
   const bugs = BUG_NAMES.filter((name) => config.bugs[name]).map((name) => BUG_INFO[name].label);
   return {
     scene: 'pong',
@@ -24,10 +34,13 @@ export function describePongModel(config: PongConfig): PongModel {
       'two segment walls: the top and bottom boundaries (axis-aligned)',
       `two axis-aligned boxes: the paddles (${config.paddleWidth} × ${config.paddleHeight}), moved by the players`,
     ],
-    method: hasBugs(config)
-      ? `discrete (the worksheet's check) with classic bugs on: ${bugs.join(', ')}`
-      : 'swept: earliest time of impact over sweepCircleSegment (walls) and sweepCircleAabb ' +
-        "(paddles, in each paddle's moving frame), move there, bounce, repeat — never tunnels",
+    method:
+      physics === 'engine'
+        ? ENGINE_METHOD
+        : hasBugs(config)
+          ? `discrete (the worksheet's check) with classic bugs on: ${bugs.join(', ')}`
+          : 'swept: earliest time of impact over sweepCircleSegment (walls) and sweepCircleAabb ' +
+            "(paddles, in each paddle's moving frame), move there, bounce, repeat — never tunnels",
     effects: [
       'wall bounce: vf = vi + 2·proj(−vi, n), restitution 1',
       `paddle return angle set by where the ball meets the paddle (up to ±${Math.round(
