@@ -52,6 +52,7 @@ export default defineConfig({
         pool: resolve(root, 'pool.html'),
         lab: resolve(root, 'lab.html'),
         findings: resolve(root, 'findings.html'),
+        teacher: resolve(root, 'teacher.html'),
       },
     },
   },

@@ -240,6 +240,7 @@ export function parseWorksheetUrl(search: string): ParsedPoolUrl {
       );
     }
   }
+  p.has('guide'); // read by src/app/guide/url.ts
   p.reportUnknown();
   const problems = [...p.problems];
 

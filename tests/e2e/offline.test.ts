@@ -35,6 +35,11 @@ const RUNS: Record<string, (page: Page) => Promise<void>> = {
   'findings.html': async (page) => {
     await expect.poll(() => page.locator('h1, h2').count()).toBeGreaterThan(0);
   },
+  'teacher.html': async (page) => {
+    await expect
+      .poll(() => page.locator('#step-links a[href*="guide="]').count())
+      .toBeGreaterThan(0);
+  },
   'index.html': async (page) => {
     await expect.poll(() => page.locator('a[href*="pong.html"]').count()).toBeGreaterThan(0);
   },

@@ -8,7 +8,14 @@ import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { frames, launchBrowser, openPage, pageUrl, type Browser } from './harness';
 
-export const PAGES = ['index.html', 'pong.html', 'pool.html', 'lab.html', 'findings.html'] as const;
+export const PAGES = [
+  'index.html',
+  'pong.html',
+  'pool.html',
+  'lab.html',
+  'findings.html',
+  'teacher.html',
+] as const;
 
 let browser: Browser;
 beforeAll(async () => {

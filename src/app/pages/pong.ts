@@ -28,6 +28,8 @@ import { createSoundControls } from '../pong/soundControls';
 import { attachPongStudentCode } from '../pong/studentCode';
 import { attachProjectorButton } from '../pong/projector';
 import { offerOffline } from '../offline';
+import { mountGuide } from '../guide/mount';
+import { pongGuideHost } from '../guide/pongHost';
 
 offerOffline();
 
@@ -385,3 +387,17 @@ installRicochet(
 start('demo');
 pauseWhenHidden(loop, document);
 loop.start();
+// The Worksheet guide (src/app/guide): Part 1 and Q3 a–c here; `?guide=STEP` opens a step.
+mountGuide(
+  { into: byId('side') },
+  pongGuideHost({
+    watch: () => start('watch'),
+    debug: (on) => on !== debugOpen && toggleDebug(),
+    showDemo: (n) => (
+      announcer.say(session.showDemo(n)),
+      loop.pause('step'),
+      syncDebug(),
+      syncScreens()
+    ),
+  }),
+);

@@ -10,12 +10,17 @@ import { startPoolPage } from '../pool/page';
 import { exercisesFor } from '../../student/exercises';
 import { lazyStudentCode } from '../studentLoader';
 import { offerOffline } from '../offline';
+import { mountGuide } from '../guide/mount';
+import { poolGuideHost } from '../guide/poolHost';
+import { mountTypedPanel } from '../pool/typedPanel';
 
 offerOffline();
+// Read before the page writes its scene into the address (history.replaceState).
+const search = location.search;
 
 installGlobalErrorHandler();
 
-startPoolPage(
+const pool = startPoolPage(
   document,
   {
     canvas: byId<HTMLCanvasElement>('canvas'),
@@ -39,7 +44,7 @@ startPoolPage(
       help: byId('help'),
     },
   },
-  parseWorksheetUrl(location.search),
+  parseWorksheetUrl(search),
 );
 
 // Student code (issue 11): the "Your code" box under the scene, loaded on demand, with the
@@ -61,3 +66,8 @@ if (window.ricochet && studentCode) {
   hook.studentCode = studentCode.automation;
   hook.state = () => ({ ...(state() as object), code: studentCode.inUse() });
 }
+
+// Type the numbers, save a PNG, print (issue 14, item 5), under the live numbers.
+mountTypedPanel(byId('typed-host'), pool);
+// The Worksheet guide (src/app/guide, issue 14): Q4 and Q5 here; `?guide=STEP` opens a step.
+mountGuide({ into: byId('guide-host') }, poolGuideHost(pool), search);

@@ -86,6 +86,7 @@ export function readPongParams(search: string, saved: PongSettings): PongParams 
     ? p.oneOf('difficulty', DIFFICULTIES, saved.difficulty)
     : undefined;
   if (level !== undefined && before() === n) out.difficulty = level;
+  p.has('guide'); // read by src/app/guide/url.ts
   p.reportUnknown();
   out.notice = p.summary();
   return out;

@@ -8,7 +8,7 @@ import { aimCue, createWorksheet } from '../../sim/worksheet';
 import { rackBreak } from '../../sim/pool';
 import { createSoundBank, playCues } from '../../audio';
 import { type View, createCrispCanvas, fitView } from '../../render/canvas';
-import type { CueDrawing } from '../../render/pool/worksheetRender';
+import type { CueDrawing, WorksheetLayers } from '../../render/pool/worksheetRender';
 import { hookForLoop, installRicochet } from '../automation';
 import { attachPointer, keyBelongsToControl } from '../input';
 import { stepInChunks } from '../loop';
@@ -22,7 +22,7 @@ import { POOL_SETTINGS_KEY, openPoolSettings } from './settings';
 import { createSidePanel } from './sidePanel';
 import { createRunner } from './runner';
 import { createTableController } from './tableController';
-import { createWorksheetController } from './worksheetController';
+import { type WorksheetController, createWorksheetController } from './worksheetController';
 import { copyLink, linkWriter } from './links';
 import { num } from './tableLink';
 
@@ -39,7 +39,21 @@ export type PoolPageElements = Readonly<{
   side: Parameters<typeof createSidePanel>[0];
 }>;
 
-export function startPoolPage(doc: Document, els: PoolPageElements, link: ParsedPoolUrl): void {
+/** What the guide and the typed-values panel (src/app/guide, ./typedPanel.ts) work the page with. */
+export type PoolPage = Readonly<{
+  worksheet: WorksheetController;
+  scene(): PoolScene;
+  setScene(next: PoolScene): void;
+  readonly loop: ReturnType<typeof createRunner>['loop'];
+  /** Overlays chosen by a guide step, over the saved ones (null: the saved ones). */
+  setLayers(override: Partial<WorksheetLayers> | null): void;
+  /** Redraws and rewrites the address after a change made from outside. */
+  changed(): void;
+  canvas: HTMLCanvasElement;
+  inset: HTMLCanvasElement;
+}>;
+
+export function startPoolPage(doc: Document, els: PoolPageElements, link: ParsedPoolUrl): PoolPage {
   // 1. Settings, messages, sound.
   if (link.problems.length > 0) {
     showNotice(link.problems.join(' '), { kind: link.fellBack ? 'warning' : 'info' });
@@ -48,6 +62,8 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
   if (settings.notice) showNotice(settings.notice, { kind: 'warning' });
   // `settings.value` is replaced on every update: always read it afresh.
   const cfg = () => settings.value;
+  let guideLayers: Partial<WorksheetLayers> | null = null;
+  const layers = () => ({ ...cfg().layers, ...guideLayers, aim: cfg().aim });
   const sound = createSoundBank({ muted: cfg().muted, volume: 0.8, music: false });
   const notify = (text: string): void => void showNotice(text, { kind: 'info', timeoutMs: 2500 });
   const limits = { trailPoints: prefersReducedMotion() ? 40 : 240, logLines: 40, marks: 30 };
@@ -136,7 +152,7 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
       view: v,
       size: crisp.size,
       font: fontSize(),
-      layers: { ...cfg().layers, aim: cfg().aim },
+      layers: layers(),
       cue: cueDrawing(v),
       hover,
       dragging: gesture?.kind === 'drag' ? gesture.target : null,
@@ -144,7 +160,7 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
     });
     if (c.scene === 'worksheet') {
       inset.clear('#0a111c');
-      worksheet.drawInset(inset.ctx, inset.size, { ...cfg().layers, aim: cfg().aim });
+      worksheet.drawInset(inset.ctx, inset.size, layers());
     }
     side.update(c);
     links.write(false);
@@ -373,4 +389,24 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
       links.write(true);
     });
   }
+  return {
+    worksheet,
+    scene: () => runner.scene,
+    setScene,
+    get loop() {
+      return runner.loop;
+    },
+    setLayers(override) {
+      guideLayers = override;
+      draw();
+    },
+    changed() {
+      panel.sync();
+      side.show(active());
+      links.write(true);
+      draw();
+    },
+    canvas: els.canvas,
+    inset: els.inset,
+  };
 }

@@ -39,6 +39,7 @@ export type Panel = {
 
 const LAYER_NAMES: Record<keyof WorksheetLayers, string> = {
   wallVec: 'wallVec (b − a)',
+  perp: 'perp = Perpendicular(wallVec)',
   wallCentre: 'wall centre',
   normal: 'normalVec n',
   distance: 'distance vs radius',
@@ -54,6 +55,7 @@ const LAYER_NAMES: Record<keyof WorksheetLayers, string> = {
 
 const WORKSHEET_ONLY = new Set<keyof WorksheetLayers>([
   'wallVec',
+  'perp',
   'wallCentre',
   'normal',
   'distance',

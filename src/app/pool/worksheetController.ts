@@ -42,6 +42,10 @@ export type WorksheetController = SceneController & {
   hooks: WorksheetHooks | undefined;
   /** Cue speed cap (world units / s), from the settings. */
   setMaxSpeed(speed: number): void;
+  /** Replaces the scene (a guide step's set-up, typed values); trails and the log start afresh. */
+  load(next: WorksheetState): void;
+  /** While true the side panel hides n and |vf| (the guide's "predict, then reveal"). */
+  concealed: boolean;
   /** Draws the lecture slide's construction of the last bounce on its own canvas. */
   drawInset(
     ctx: CanvasRenderingContext2D,
@@ -94,6 +98,7 @@ export function createWorksheetController(
     cue: cue as CueSettings,
     markLife: 2,
     hooks: options.hooks,
+    concealed: false,
     get state() {
       return state;
     },
@@ -203,7 +208,11 @@ export function createWorksheetController(
       return [
         { name: 'wallVec = b − a', value: fmtVec(o.wallVec) },
         { name: 'wall centre', value: fmtVec(o.wallCentre) },
-        { name: 'normalVec n', value: o.normal ? fmtVec(o.normal, 3) : '—', tone: 'normal' },
+        {
+          name: 'normalVec n',
+          value: c.concealed ? '? (predict it)' : o.normal ? fmtVec(o.normal, 3) : '—',
+          tone: 'normal',
+        },
         {
           name: 'distance to segment',
           value: `${fmt(o.distance)} ${o.distance <= o.radius ? '≤' : '>'} r ${fmt(o.radius)}`,
@@ -214,7 +223,12 @@ export function createWorksheetController(
           value: nd === null ? '—' : `${fmt(nd)} ${lineHit ? '≤' : '>'} r`,
           ...(lineHit ? { tone: 'hit' as const } : {}),
         },
-        { name: '|vi| → |vf|', value: `${speed(o.vi)} → ${speed(o.vf)}` },
+        {
+          name: '|vi| → |vf|',
+          value: c.concealed
+            ? `${fmt(Math.hypot(state.ball.velocity.x, state.ball.velocity.y))} → ?`
+            : `${speed(o.vi)} → ${speed(o.vf)}`,
+        },
         {
           name: 'method · dt',
           value: `${state.method === 'substep' ? `substep × ${state.substeps}` : state.method} · ${fmt(state.dt, 4)} s`,
@@ -242,6 +256,10 @@ export function createWorksheetController(
     ],
     setMaxSpeed(speed) {
       cue.maxSpeed = speed;
+    },
+    load(next) {
+      state = next;
+      history.clear();
     },
   };
   return c;

@@ -45,6 +45,7 @@ export const COLORS = {
   wall: '#f1f5fb',
   wallVec: '#e8eef7',
   normal: '#4cc9f0',
+  perp: '#90e0ef',
   vi: '#ffd166',
   negVi: '#f8961e',
   projection: '#c77dff',

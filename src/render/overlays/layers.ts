@@ -56,6 +56,23 @@ export function wallCentreLayer(
   });
 }
 
+/**
+ * perp = Perpendicular(wallVec) = (−y, x), drawn from the wall's centre at its true world length
+ * (as long as the wall): the worksheet's step before normalising, so beside n it shows what
+ * `.normalized` changes (the direction stays, the length becomes 1).
+ */
+export function perpLayer(d: Draw, data: Readonly<{ centre: Vec2; wallVec: Vec2 }>): void {
+  const perp = { x: -data.wallVec.y, y: data.wallVec.x };
+  const tip = add(data.centre, perp);
+  arrow(d, data.centre, tip, { color: COLORS.perp, width: 4, dash: [12, 6] });
+  label(d, tip, `perp = ${fmtVec(perp)}, |perp| = ${fmt(Math.hypot(perp.x, perp.y))}`, {
+    color: COLORS.perp,
+    dx: perp.x >= 0 ? 10 : -10,
+    align: perp.x >= 0 ? 'left' : 'right',
+    dy: perp.y >= 0 ? -12 : 12,
+  });
+}
+
 /** normalVec = normalize(perpendicular(wallVec)), from the wall's centre, a fixed screen length. */
 export function normalLayer(d: Draw, data: Readonly<{ centre: Vec2; normal: Vec2 }>): void {
   const tip = add(data.centre, mul(data.normal, d.view.toWorldLength(110)));

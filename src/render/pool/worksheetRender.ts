@@ -31,6 +31,7 @@ import {
   contactsLayer,
   distanceLayer,
   normalLayer,
+  perpLayer,
   trailsLayer,
   wallCentreLayer,
   wallVecLayer,
@@ -38,6 +39,8 @@ import {
 
 export type WorksheetLayers = {
   wallVec: boolean;
+  /** perp = Perpendicular(wallVec), before normalising (Q5 step 1); off unless asked for. */
+  perp: boolean;
   wallCentre: boolean;
   normal: boolean;
   distance: boolean;
@@ -51,8 +54,10 @@ export type WorksheetLayers = {
   capsule: boolean;
 };
 
+/** The default overlays: all of them but `perp` (it doubles the normal; the guide's Q5 shows it). */
 export const ALL_WORKSHEET_LAYERS: WorksheetLayers = {
   wallVec: true,
+  perp: false,
   wallCentre: true,
   normal: true,
   distance: true,
@@ -283,6 +288,7 @@ function drawWorksheetLayers(ctx: CanvasRenderingContext2D, f: WorksheetFrame, d
   const o = f.overlay;
   if (L.wallVec)
     wallVecLayer(d, { a: f.wall.a, b: f.wall.b, wallVec: o.wallVec, normal: o.normal });
+  if (L.perp) perpLayer(d, { centre: o.wallCentre, wallVec: o.wallVec });
   if (L.wallCentre) wallCentreLayer(d, { centre: o.wallCentre, normal: o.normal });
   if (L.normal && o.normal) normalLayer(d, { centre: o.wallCentre, normal: o.normal });
   if (L.distance) {

@@ -8,3 +8,5 @@ export * from './step';
 export * from './overlay';
 export * from './cue';
 export * from './model';
+export * from './predict';
+export * from './typed';

@@ -1,0 +1,54 @@
+/**
+ * The guide on the Pong page: Part 1 and Q3 a–c. A step opens the debugger and either starts
+ * computer vs computer or loads its "Show me" demo (which pauses on the moment to step through).
+ * The page passes the few things it already does for its own buttons (src/app/pages/pong.ts).
+ */
+import type { BugName } from '../../sim/pong';
+import { el } from '../dom';
+import type { GuideHost } from './host';
+import { type GuideStep, stepHref } from './steps';
+
+export type PongGuideActions = Readonly<{
+  /** Starts computer vs computer (the menu's "Watch"). */
+  watch(): void;
+  /** Opens or closes the debugger (key D) when it is not already so. */
+  debug(open: boolean): unknown;
+  /** Loads a "Show me" demo and pauses on it. */
+  showDemo(name: BugName): unknown;
+}>;
+
+/** The physics running: `window.ricochet.state().physics` ('engine' or 'hand-written'). */
+function physicsNow(): string {
+  const s = window.ricochet?.state() as { physics?: unknown } | undefined;
+  return typeof s?.physics === 'string' ? s.physics : 'hand-written';
+}
+
+export function pongGuideHost(actions: PongGuideActions): GuideHost {
+  return {
+    page: 'pong',
+    apply(step: GuideStep) {
+      const s = step.setup;
+      if (s.page !== 'pong') return;
+      actions.debug(s.debug);
+      if (s.demo) actions.showDemo(s.demo);
+      else actions.watch();
+    },
+    release() {},
+    extras(step, into) {
+      const s = step.setup;
+      if (s.page !== 'pong' || physicsNow() === s.physics) return;
+      into.append(
+        el('p', { className: 'guide-elsewhere' }, [
+          s.physics === 'engine'
+            ? 'This step is about Pong on the engine: '
+            : 'This step is about the hand-written physics: ',
+          el('a', {
+            text: s.physics === 'engine' ? 'open Pong on the engine' : 'open the hand-written Pong',
+            attrs: { href: `./${stepHref(step)}` },
+          }),
+          '.',
+        ]),
+      );
+    },
+  };
+}
