@@ -28,6 +28,8 @@ import { attachPongStudentCode } from '../pong/studentCode';
 import { attachProjectorButton } from '../pong/projector';
 import { addressWithPhysics, attachPhysicsSwitch, demoNote } from '../pong/physics';
 import { offerOffline } from '../offline';
+import { mountGuide } from '../guide/mount';
+import { pongGuideHost } from '../guide/pongHost';
 
 offerOffline();
 
@@ -382,3 +384,17 @@ installPongHook({
 start('demo');
 pauseWhenHidden(loop, document);
 loop.start();
+// The Worksheet guide (src/app/guide): Part 1 and Q3 a–c here; `?guide=STEP` opens a step.
+mountGuide(
+  { into: byId('side') },
+  pongGuideHost({
+    watch: () => start('watch'),
+    debug: (on) => on !== debugOpen && toggleDebug(),
+    showDemo: (n) => (
+      announcer.say(session.showDemo(n)),
+      loop.pause('step'),
+      syncDebug(),
+      syncScreens()
+    ),
+  }),
+);
