@@ -36,12 +36,33 @@ export type ControllerDeps = Readonly<{
 const HANDLE_PX = 18;
 const BALL_SLOP_PX = 6;
 
+/**
+ * Takes the scene's fixed steps elsewhere (the student's code worker, batched): called for each
+ * step with the state it would start from; true when it takes the step, false to step here.
+ */
+export type WorksheetStepper = (dt: number, state: WorksheetState) => boolean;
+
+/** One step run elsewhere: its events, and the centre after it when the ball was moving. */
+export type SteppedElsewhere = Readonly<{ events: readonly WorksheetEvent[]; trail: Vec2 | null }>;
+
 export type WorksheetController = SceneController & {
   readonly state: WorksheetState;
   /** The student's functions, when the student page runs them here (see WorksheetHooks). */
   hooks: WorksheetHooks | undefined;
   /** Cue speed cap (world units / s), from the settings. */
   setMaxSpeed(speed: number): void;
+  /** Replaces the scene (a guide step's set-up, typed values); trails and the log start afresh. */
+  load(next: WorksheetState): void;
+  /** While true the side panel hides n and |vf| (the guide's "predict, then reveal"). */
+  concealed: boolean;
+  /** Lets another stepper take the scene's steps (null gives them back), like Pong's session. */
+  setStepper(take: WorksheetStepper | null): void;
+  /**
+   * Steps run elsewhere (see setStepper) from the state `from` to `to` become the scene's state,
+   * with each step's bookkeeping in order (sounds, log, trail), as local steps would do. Refused
+   * (false, nothing changes) when the scene changed since `from`: a drag, shot or reset wins.
+   */
+  applyStep(from: WorksheetState, to: WorksheetState, steps: readonly SteppedElsewhere[]): boolean;
   /** Draws the lecture slide's construction of the last bounce on its own canvas. */
   drawInset(
     ctx: CanvasRenderingContext2D,
@@ -83,6 +104,7 @@ export function createWorksheetController(
     for (const reason of recordWorksheetEvents(history, list)) deps.notify(reason);
   };
   const moving = (): boolean => state.ball.velocity.x !== 0 || state.ball.velocity.y !== 0;
+  let stepper: WorksheetStepper | null = null;
 
   const c: WorksheetController = {
     scene: 'worksheet',
@@ -94,6 +116,7 @@ export function createWorksheetController(
     cue: cue as CueSettings,
     markLife: 2,
     hooks: options.hooks,
+    concealed: false,
     get state() {
       return state;
     },
@@ -101,6 +124,7 @@ export function createWorksheetController(
     radius: () => state.ball.radius,
     lastContact: () => state.lastBounce?.point ?? null,
     step(dt) {
+      if (stepper?.(dt, state)) return; // taken elsewhere; the answer comes through applyStep
       const r = stepWorksheet(state, dt, c.hooks);
       state = r.state;
       events(r.events);
@@ -203,7 +227,11 @@ export function createWorksheetController(
       return [
         { name: 'wallVec = b − a', value: fmtVec(o.wallVec) },
         { name: 'wall centre', value: fmtVec(o.wallCentre) },
-        { name: 'normalVec n', value: o.normal ? fmtVec(o.normal, 3) : '—', tone: 'normal' },
+        {
+          name: 'normalVec n',
+          value: c.concealed ? '? (predict it)' : o.normal ? fmtVec(o.normal, 3) : '—',
+          tone: 'normal',
+        },
         {
           name: 'distance to segment',
           value: `${fmt(o.distance)} ${o.distance <= o.radius ? '≤' : '>'} r ${fmt(o.radius)}`,
@@ -214,7 +242,12 @@ export function createWorksheetController(
           value: nd === null ? '—' : `${fmt(nd)} ${lineHit ? '≤' : '>'} r`,
           ...(lineHit ? { tone: 'hit' as const } : {}),
         },
-        { name: '|vi| → |vf|', value: `${speed(o.vi)} → ${speed(o.vf)}` },
+        {
+          name: '|vi| → |vf|',
+          value: c.concealed
+            ? `${fmt(Math.hypot(state.ball.velocity.x, state.ball.velocity.y))} → ?`
+            : `${speed(o.vi)} → ${speed(o.vf)}`,
+        },
         {
           name: 'method · dt',
           value: `${state.method === 'substep' ? `substep × ${state.substeps}` : state.method} · ${fmt(state.dt, 4)} s`,
@@ -222,9 +255,9 @@ export function createWorksheetController(
       ];
     },
     sideNote:
-      'IsCollidingWith tests n·(p − centre): the distance from the wall’s infinite line. The ' +
-      'physics tests the distance to the segment. Beside the wall they agree; past an end, ' +
-      'n·(p − centre) stays small while the ball misses the wall.',
+      'IsCollidingWith tests the distance to the wall segment (its nearest point, kept between ' +
+      'a and b), as the physics does. n·(p − centre) is the distance to the wall’s infinite ' +
+      'line: beside the wall they agree; past an end it stays small while the ball misses.',
     ariaLabel:
       'Worksheet scene: a ball and an angled wall. Drag the ball or the wall ends; press elsewhere and pull back to shoot.',
     help: [
@@ -242,6 +275,22 @@ export function createWorksheetController(
     ],
     setMaxSpeed(speed) {
       cue.maxSpeed = speed;
+    },
+    load(next) {
+      state = next;
+      history.clear();
+    },
+    setStepper(take) {
+      stepper = take;
+    },
+    applyStep(from, to, steps) {
+      if (from !== state) return false;
+      state = to;
+      for (const s of steps) {
+        events(s.events);
+        if (s.trail) history.trail(0, s.trail);
+      }
+      return true;
     },
   };
   return c;
