@@ -4,7 +4,6 @@
  * real table (src/sim/pool), with the issue 12 targets checked side by side in one run.
  */
 import { loadavg } from 'node:os';
-import { performance } from 'node:perf_hooks';
 import { methodSpec } from '../src/lab/methods';
 import type { MethodName } from '../src/lab/names';
 import {
@@ -14,7 +13,13 @@ import {
   planScaling,
   wallsScene,
 } from '../src/lab/scaling';
-import { isSettled, rackBreak, stepTable, type TableState } from '../src/sim/pool';
+import * as ours from '../src/sim/pool';
+import {
+  type PoolBreakReport,
+  type PoolModule,
+  poolBreakTable,
+  timePoolBreak,
+} from './benchPoolBreak';
 import { type Clock, clockOf, runJobs } from './benchJobs';
 
 export type ScalingReport = {
@@ -27,6 +32,7 @@ export type ScalingReport = {
     worstStepUs: number;
     meanStepUs: number;
     repeats: number;
+    report: PoolBreakReport;
   };
   targets: { name: string; value: number; limit: string; holds: boolean }[];
 };
@@ -53,39 +59,17 @@ function timeWalls(method: MethodName, count: number, now: () => number, repeats
   return (best * 1e6) / steps;
 }
 
-/**
- * 20 seeded breaks of the real table at 120 Hz, each stepped to rest; every step is then timed
- * again from its saved state `repeats` times and its cost is the minimum (the issue's rule: the
- * minimum of repeats of the same step, on a shared machine). Worst and mean over all steps.
- */
-function poolBreak(now: () => number, repeats: number): ScalingReport['poolBreak'] {
-  const states: TableState[] = [];
-  for (let seed = 1; seed <= 20; seed++) {
-    let s = rackBreak({ seed, speed: 6 + (seed % 7), angle: (seed % 5) - 2 });
-    for (let i = 0; i < 4000 && !isSettled(s); i++) {
-      states.push(s);
-      s = stepTable(s).state;
-    }
-  }
-  for (let w = 0; w < 3; w++) for (const s of states) stepTable(s); // warm the JIT
-  let worst = 0;
-  let total = 0;
-  for (const s of states) {
-    let best = Infinity;
-    for (let r = 0; r < repeats; r++) {
-      const t0 = now();
-      stepTable(s);
-      best = Math.min(best, now() - t0);
-    }
-    worst = Math.max(worst, best);
-    total += best;
-  }
+/** The pool break (scripts/benchPoolBreak.ts: interleaved repeats, minimum per step). */
+function poolBreak(repeats: number): ScalingReport['poolBreak'] {
+  const r = timePoolBreak([{ label: 'this branch', pool: ours as unknown as PoolModule }], repeats);
+  const row = r.rows[0]!;
   return {
-    breaks: 20,
-    steps: states.length,
-    worstStepUs: worst * 1000,
-    meanStepUs: (total / states.length) * 1000,
+    breaks: row.breaks,
+    steps: row.steps,
+    worstStepUs: row.worstStepUs,
+    meanStepUs: row.meanStepUs,
     repeats,
+    report: r,
   };
 }
 
@@ -127,7 +111,7 @@ export async function runScaling(options: {
       walls.push({ method, walls: count, nsPerStep: timeWalls(method, count, now, 5) });
     }
   }
-  const pool = poolBreak(() => performance.now(), options.quick ? 3 : 7);
+  const pool = poolBreak(options.quick ? 3 : 9);
   const cost = (n: number, m: MethodName) =>
     rows.find((r) => r.n === n && r.method === m)?.nsPerSimSecond ?? NaN;
   const targets: ScalingReport['targets'] = [];
@@ -196,4 +180,42 @@ export function printScaling(report: ScalingReport): void {
   console.log('\nTargets (issue 12)');
   for (const x of report.targets)
     console.log(`${x.holds ? 'HOLDS  ' : 'FAILS  '} ${x.name}: ${fmt(x.value)} (${x.limit})`);
+  console.log(`\nReady to paste (docs/lab.md "Scaling"):\n\n${scalingMarkdown(report)}`);
+}
+
+/** The run as Markdown tables: cost per n and method, swept's contacts, the targets, the pool break. */
+export function scalingMarkdown(report: ScalingReport): string {
+  const ns = [...new Set(report.rows.map((r) => r.n))];
+  const methods = [...new Set(report.rows.map((r) => r.method))];
+  const cell = (n: number, m: string) => {
+    const r = report.rows.find((x) => x.n === n && x.method === m);
+    return r === undefined ? '' : r.error ? 'error' : fmt(r.nsPerSimSecond);
+  };
+  const out = [
+    `Load average ${report.load.map((l) => l.toFixed(1)).join(', ')} at the start. Cost in ns per simulated second:`,
+    '',
+    `| n | ${methods.join(' | ')} |`,
+    `| --- | ${methods.map(() => '---:').join(' | ')} |`,
+    ...ns.map((n) => `| ${n} | ${methods.map((m) => cell(n, m)).join(' | ')} |`),
+    '',
+    '| n | method | contacts | contacts per second | overlap / r | escapes | energy drift |',
+    '| --- | --- | ---: | ---: | ---: | ---: | ---: |',
+    ...report.rows
+      .filter(
+        (r) => r.contacts > 0 || r.method.startsWith('planck') || r.method.startsWith('matter'),
+      )
+      .map(
+        (r) =>
+          `| ${r.n} | ${r.method} | ${r.contacts} | ${fmt(r.contactsPerSecond)} | ${fmt(r.maxOverlap)} | ${r.escapes} | ${fmt(r.energyDrift)} |`,
+      ),
+    '',
+    '| target (issue 12) | measured | limit | |',
+    '| --- | ---: | --- | --- |',
+    ...report.targets.map(
+      (x) => `| ${x.name} | ${fmt(x.value)} | ${x.limit} | ${x.holds ? 'holds' : '**fails**'} |`,
+    ),
+    '',
+    poolBreakTable(report.poolBreak.report),
+  ];
+  return out.join('\n');
 }

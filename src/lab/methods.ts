@@ -6,6 +6,7 @@
 import {
   advanceBall,
   advanceBalls,
+  createBallWorld,
   createWallIndex,
   type Ball,
   type BallsResult,
@@ -103,7 +104,8 @@ class CapCounter {
 
 /**
  * One of Ricochet's fixed methods on a scene: advanceBall for one ball, advanceBalls for
- * several, both against the scene's walls indexed once (createWallIndex).
+ * several (swept: createBallWorld, advanceBalls' step with its queue kept between steps), all
+ * against the scene's walls indexed once (createWallIndex).
  */
 function createRicochet(
   scene: LabScene,
@@ -118,6 +120,16 @@ function createRicochet(
   const record = sim.recordPaths === true && options.method === 'swept';
   let paths: Vec2[][] | null = null;
   const caps = new CapCounter();
+  // Several balls, swept: one persistent world (the event queue kept between steps), with
+  // advanceBalls' restitutions and cap.
+  const world =
+    !single && options.method === 'swept'
+      ? createBallWorld(balls, walls, {
+          restitution: scene.wallRestitution,
+          ballRestitution: scene.ballRestitution,
+          maxEvents: LAB_MAX_BOUNCES * balls.length,
+        })
+      : null;
   return {
     step(dt) {
       if (single) {
@@ -125,6 +137,11 @@ function createRicochet(
         balls = [result.ball];
         caps.add(result);
         if (record) paths = [contactCentres(result)];
+      } else if (world !== null) {
+        const result = world.step(dt);
+        balls = result.balls;
+        caps.add(result);
+        if (record) paths = ballPaths(result);
       } else {
         const result = ballsStep(scene, walls, balls, dt, options);
         balls = result.balls;

@@ -29,6 +29,25 @@ describe('bench arguments', () => {
     expect(() => parseBenchArgs(['--jobs', '0'])).toThrow(/--jobs/);
     expect(() => parseBenchArgs(['--out'])).toThrow(/needs a value/);
   });
+
+  it('--pool-break takes --against PATH and --repeats N, which need it', () => {
+    const a = parseBenchArgs([
+      '--pool-break',
+      '--against',
+      '/tmp/main/src/sim/pool/index.ts',
+      '--repeats',
+      '21',
+    ]);
+    expect([a.poolBreak, a.against, a.repeats]).toEqual([
+      true,
+      '/tmp/main/src/sim/pool/index.ts',
+      21,
+    ]);
+    expect(parseBenchArgs(['--pool-break']).repeats).toBeNull();
+    expect(() => parseBenchArgs(['--against', 'x.ts'])).toThrow(/go with --pool-break/);
+    expect(() => parseBenchArgs(['--pool-break', '--repeats', '0'])).toThrow(/--repeats/);
+    expect(() => parseBenchArgs(['--pool-break', '--repeats', '2.5'])).toThrow(/--repeats/);
+  });
 });
 
 describe('checkOut: a bad --out is refused before anything runs', () => {
