@@ -108,6 +108,24 @@ describe('createBallWorld', () => {
     expect(w.step(1).balls[0]!.position).toBeVec(0, 0); // a captured ball stays where it crossed
   });
 
+  it('degenerate starts resolve as in advanceBalls: coincident balls part, a centre on a wall leaves', () => {
+    // Coincident: moved apart along −(vi − vj)/|vi − vj| = −x, half of 2r each, then they
+    // separate at their own speeds (the rule in balls.ts). On a wall: bounced off it at t = 0
+    // and moved out to just touching (events.ts), never a freeze at the cap.
+    const w = createBallWorld([ball(0, 0, 1, 0), ball(0, 0, -1, 0)], [], { maxEvents: 50 });
+    const r = w.step(0.5);
+    expect(r.capped).toBe(false);
+    expect(r.balls[0]!.position).toBeVec(-1.5, 0);
+    expect(r.balls[1]!.position).toBeVec(1.5, 0);
+    const floor: Segment[] = [{ a: { x: -10, y: 0 }, b: { x: 10, y: 0 } }];
+    const on = createBallWorld([ball(0, 0, 0, -2)], floor, { maxEvents: 50 });
+    const s = on.step(0.5);
+    expect(s.capped).toBe(false);
+    expect(s.hits).toHaveLength(1);
+    expect(s.balls[0]!.velocity).toEqual({ x: 0, y: 2 });
+    expect(s.balls[0]!.position.y).toBeCloseTo(1 + 2 * 0.5, 12);
+  });
+
   it('refuses bad input by name', () => {
     expect(() => createBallWorld([ball(0, Number.NaN, 0, 0)], [])).toThrow(/balls\[0\]\.position/);
     expect(() => createBallWorld([ball(0, 0, 0, 0, -1)], [])).toThrow(/balls\[0\]\.radius/);
