@@ -25,6 +25,8 @@ export type LazyStudentCode = Readonly<{
   /** The exercises in use in the scene, or null (also while the panel is not loaded). */
   inUse(): readonly Exercise[] | null;
   fault(f: Fault): void;
+  /** The watchdog stopped the student's code mid-play: the built-in code plays, and why. */
+  fallBack(reason: string): void;
   /** Loads and shows the panel (idempotent). */
   open(): Promise<Mounted>;
 }>;
@@ -87,6 +89,7 @@ export function lazyStudentCode(
     },
     inUse: () => mounted?.inUse() ?? null,
     fault: (f) => mounted?.fault(f),
+    fallBack: (reason) => void mounted?.fallBack(reason),
     open,
   };
 }

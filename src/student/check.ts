@@ -81,6 +81,11 @@ export function thrownMessage(
   return `${signature(exercise)} threw ${errorText(err)}${where}, on the case “${caseName}”.`;
 }
 
+/** True when the report says the source defines no function for its exercise (nothing to play). */
+export function definesNothing(report: ExerciseReport): boolean {
+  return report.error?.startsWith('No function ') ?? false;
+}
+
 /**
  * Runs every case of `exercise` through `fn`. `fn` is called with `this` undefined and fresh
  * arguments. `onCase` is told each case's name before it runs (the runner uses it to say which

@@ -4,6 +4,8 @@
  * endless loop can be named by its case when the page stops the worker after 1 s.
  */
 import type { PongInput, PongState, PongEvent } from '../sim/pong';
+import type { Segment, Vec2 } from '../physics';
+import type { WorksheetEvent, WorksheetState } from '../sim/worksheet';
 import type { ExerciseReport } from './check';
 import type { Exercise } from './exercises';
 import type { UpdateOrder } from './reference';
@@ -33,8 +35,37 @@ export type PongBatch = Readonly<{
   use: readonly Exercise[];
 }>;
 
+/** One step's bookkeeping for the page (the controller's `applyStep`). */
+export type WorksheetStepRecord = Readonly<{
+  events: readonly WorksheetEvent[];
+  trail: Vec2 | null;
+}>;
+
+/** The student's answers for one wall of a state, for the overlay and the collision status. */
+export type ProbedWall = Readonly<{
+  wall: Segment;
+  wallVector: Vec2;
+  normalVector: Vec2;
+  colliding: boolean;
+}>;
+
+/** What the page draws with: the student's answers for the state's ball and every wall. */
+export type WorksheetProbe = Readonly<{ ball: Vec2; radius: number; walls: readonly ProbedWall[] }>;
+
+/** The worksheet scene: `steps` fixed steps (0: only probe the state) on the student's code. */
+export type WorksheetBatch = Readonly<{
+  type: 'worksheet';
+  id: number;
+  state: WorksheetState;
+  dt: number;
+  steps: number;
+  use: readonly Exercise[];
+}>;
+
 export type ToWorker =
-  Readonly<{ type: 'check'; id: number; exercises: readonly Exercise[] }> | PongBatch;
+  | Readonly<{ type: 'check'; id: number; exercises: readonly Exercise[] }>
+  | PongBatch
+  | WorksheetBatch;
 
 /** Per exercise: its function loaded, or why not (an exception at the top of the code). */
 export type LoadState = Readonly<Partial<Record<Exercise, string | null>>>;
@@ -55,6 +86,15 @@ export type FromWorker =
       state: PongState;
       events: readonly PongEvent[];
       stepsDone: number;
+      fault: Fault | null;
+      ms: number;
+    }>
+  | Readonly<{
+      type: 'worksheet';
+      id: number;
+      state: WorksheetState;
+      steps: readonly WorksheetStepRecord[];
+      probe: WorksheetProbe | null;
       fault: Fault | null;
       ms: number;
     }>;

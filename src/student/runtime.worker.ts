@@ -2,8 +2,8 @@
  * The code worker's runtime, loaded (importScripts) by the worker script program.ts builds,
  * before any student code exists. `guard` takes the network and the page's messaging away from
  * the worker's global scope; `start` loads each exercise's function from its factory and then
- * answers the page: checks (check.ts) and batches of Pong steps played with the student's
- * functions inline (the sim's `student` hook). Student code never runs on the page's thread.
+ * answers the page: checks (check.ts), batches of Pong steps played with the student's
+ * functions inline (the sim's `student` hook), and batches of worksheet steps (worksheetPlay.ts). Student code never runs on the page's thread.
  */
 import { stepPong, type PongEvent, type StudentPongHooks } from '../sim/pong';
 import { checkExercise, createOrderEnv, errorText, orderOf, type OrderEnv } from './check';
@@ -20,6 +20,7 @@ import {
 import { referenceBoundary } from './reference';
 import { readReturned } from './shape';
 import { Vector2 } from './vector2';
+import { playWorksheet, studentHooks } from './worksheetPlay';
 
 type Post = (message: FromWorker) => void;
 type Factory = (moveBall: unknown, handleBoundaryCollision: unknown) => unknown;
@@ -131,6 +132,13 @@ function start(post: Post, factories: Record<string, Factory>, ranges: readonly 
       });
     } else if (msg.type === 'pong') {
       post(playPong(msg, fns, env, locate));
+    } else if (msg.type === 'worksheet') {
+      const t0 = performance.now();
+      const hooks = studentHooks(fns, msg.use, locate, (exercise) =>
+        post({ type: 'case', id: msg.id, exercise, name: 'during play' }),
+      );
+      const r = playWorksheet(msg.state, msg.dt, msg.steps, hooks, msg.use);
+      post({ type: 'worksheet', id: msg.id, ...r, ms: performance.now() - t0 });
     }
   });
 }

@@ -7,15 +7,14 @@ import { byId } from '../dom';
 import { installGlobalErrorHandler } from '../notice';
 import { parseWorksheetUrl } from '../poolUrl';
 import { startPoolPage } from '../pool/page';
-import { exercisesFor } from '../../student/exercises';
-import { lazyStudentCode } from '../studentLoader';
+import { attachPoolStudentCode } from '../pool/studentCode';
 import { offerOffline } from '../offline';
 
 offerOffline();
 
 installGlobalErrorHandler();
 
-startPoolPage(
+const page = startPoolPage(
   document,
   {
     canvas: byId<HTMLCanvasElement>('canvas'),
@@ -42,17 +41,15 @@ startPoolPage(
   parseWorksheetUrl(location.search),
 );
 
-// Student code (issue 11): the "Your code" box under the scene, loaded on demand, with the
-// worksheet's Wall2D, Ball2D and Table2D exercises checked in the code worker. (Playing the
-// worksheet scene on the student's functions is not wired yet: the switch is not shown.)
+// Student code (issue 11): the "Your code" box under the scene, loaded on demand; "Use my code"
+// plays the worksheet scene on the student's functions (src/app/pool/studentCode.ts).
 const main = document.querySelector('main');
 const studentCode = main
-  ? lazyStudentCode(main, {
-      scene: 'worksheet',
-      exercises: exercisesFor('worksheet'),
-      canPlay: false,
-      onUse: () => undefined,
+  ? attachPoolStudentCode({
+      worksheet: page.worksheet,
+      after: main,
       pause: () => window.ricochet?.pause(),
+      scene: () => window.ricochet?.scene ?? '',
     })
   : null;
 if (window.ricochet && studentCode) {

@@ -22,7 +22,7 @@ import { POOL_SETTINGS_KEY, openPoolSettings } from './settings';
 import { createSidePanel } from './sidePanel';
 import { createRunner } from './runner';
 import { createTableController } from './tableController';
-import { createWorksheetController } from './worksheetController';
+import { type WorksheetController, createWorksheetController } from './worksheetController';
 import { copyLink, linkWriter } from './links';
 import { num } from './tableLink';
 
@@ -39,7 +39,14 @@ export type PoolPageElements = Readonly<{
   side: Parameters<typeof createSidePanel>[0];
 }>;
 
-export function startPoolPage(doc: Document, els: PoolPageElements, link: ParsedPoolUrl): void {
+/** What the page hands back for later wiring (the student's code plays the worksheet scene). */
+export type PoolPageParts = Readonly<{ worksheet: WorksheetController }>;
+
+export function startPoolPage(
+  doc: Document,
+  els: PoolPageElements,
+  link: ParsedPoolUrl,
+): PoolPageParts {
   // 1. Settings, messages, sound.
   if (link.problems.length > 0) {
     showNotice(link.problems.join(' '), { kind: link.fellBack ? 'warning' : 'info' });
@@ -373,4 +380,5 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
       links.write(true);
     });
   }
+  return { worksheet };
 }

@@ -4,7 +4,7 @@
  * exercise (store.ts); code from a link is shown and only runs when the student presses Run.
  * The checks run in the code worker (runner.ts); this file only wires the page's side.
  */
-import type { ExerciseReport } from '../../student/check';
+import { type ExerciseReport, definesNothing } from '../../student/check';
 import { EXERCISE_INFO, type Exercise } from '../../student/exercises';
 import type { Fault } from '../../student/protocol';
 import { MAX_SOURCE, compileSource } from '../../student/program';
@@ -30,9 +30,6 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
     className: 'code-tabs',
     attrs: { role: 'tablist', 'aria-label': 'Exercises' },
   });
-  const useBox = el('input', {
-    attrs: { type: 'checkbox', id: `code-use-${host.scene}` },
-  }) as HTMLInputElement;
   const fileInput = el('input', {
     attrs: { type: 'file', accept: '.ts,.js,.txt,text/plain', hidden: '' },
   }) as HTMLInputElement;
@@ -201,24 +198,34 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
     }
     if (!on) {
       using = null;
-      useBox.checked = false;
+      syncSwitch();
       host.onUse(null);
       say('The built-in code runs the scene.');
       return;
     }
     if (!runner.ready) await run();
-    const inUse = host.exercises.filter(
-      (ex) => runner.problems[ex] === undefined && reports.has(ex),
-    );
+    // A tab that defines no function is not played: the built-in answer stands in for it.
+    const inUse = host.exercises.filter((ex) => {
+      const rep = reports.get(ex);
+      return runner.problems[ex] === undefined && rep !== undefined && !definesNothing(rep);
+    });
     if (inUse.length === 0) {
-      useBox.checked = false;
+      syncSwitch();
       say('None of your functions could be loaded, so the built-in code runs the scene.');
       return;
     }
     using = inUse;
-    useBox.checked = true;
+    syncSwitch();
     host.onUse({ exercises: inUse, runner });
     say(`Playing with your ${inUse.map((ex) => EXERCISE_INFO[ex].fn).join(', ')}.`);
+  }
+
+  /** The watchdog stopped the student's code mid-play: the built-in code plays, and why. */
+  async function fallBack(reason: string): Promise<void> {
+    await use(false);
+    warn(
+      `${reason} The built-in code plays the scene now. Fix your code, press Run, then Use my code.`,
+    );
   }
 
   function fault(f: Fault): void {
@@ -307,7 +314,22 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
     }
   });
   const runBtn = button('Run', () => void run(), true);
-  useBox.addEventListener('change', () => void use(useBox.checked));
+  // Which code plays the scene: two buttons, the one in force pressed (and said in the status).
+  const mineBtn = button('Use my code', () => void use(true));
+  const builtInBtn = button('Use built-in', () => void use(false));
+  const switchBox = el(
+    'div',
+    {
+      className: 'code-switch',
+      attrs: { role: 'group', 'aria-label': 'Which code plays the scene' },
+    },
+    [mineBtn, builtInBtn],
+  );
+  function syncSwitch(): void {
+    mineBtn.setAttribute('aria-pressed', String(using !== null));
+    builtInBtn.setAttribute('aria-pressed', String(using === null));
+  }
+  syncSwitch();
 
   container.classList.add('code-panel');
   container.replaceChildren(
@@ -326,9 +348,7 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
       load,
       share,
       report,
-      ...(host.canPlay === false
-        ? []
-        : [el('label', { className: 'code-use' }, [useBox, ' Play with my code'])]),
+      ...(host.canPlay === false ? [] : [switchBox]),
       fileInput,
     ]),
     status,
@@ -363,6 +383,7 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
     run,
     inUse: () => using,
     fault,
+    fallBack,
     runner,
     dispose: () => runner.stop(),
   };

@@ -39,6 +39,8 @@ export type StudentCodeHandle = Readonly<{
   inUse(): readonly Exercise[] | null;
   /** Called by the page when the student's code failed during play. */
   fault(f: Fault): void;
+  /** Called by the page when the watchdog stopped the student's code: back to the built-in code. */
+  fallBack(reason: string): Promise<void>;
   readonly runner: CodeRunner;
   dispose(): void;
 }>;

@@ -10,7 +10,13 @@ import runtimeUrl from '../../student/runtime.worker.ts?worker&url';
 import type { ExerciseReport } from '../../student/check';
 import { type Exercise, EXERCISE_INFO, signature } from '../../student/exercises';
 import { type LineRange, buildWorkerScript, compileSource, mapLine } from '../../student/program';
-import type { FromWorker, LoadState, PongBatch, ToWorker } from '../../student/protocol';
+import type {
+  FromWorker,
+  LoadState,
+  PongBatch,
+  ToWorker,
+  WorksheetBatch,
+} from '../../student/protocol';
 import type { UpdateOrder } from '../../student/reference';
 
 export const TIMEOUT_MS = 1000;
@@ -213,7 +219,9 @@ export class CodeRunner {
         const where =
           at && at.name !== '(loading the code)' && msg.type === 'check'
             ? `${signature(at.exercise)} on the case “${at.name}”`
-            : what;
+            : at && msg.type === 'worksheet'
+              ? `${signature(at.exercise)} during play`
+              : what;
         reject(
           new TimeoutError(
             `${where} did not finish within ${this.timeoutMs / 1000} s (an endless loop?), so the code worker was stopped and restarted.`,
@@ -243,6 +251,18 @@ export class CodeRunner {
       : `${signature('updateOrder')} during play`;
     const m = await this.request({ type: 'pong', id: this.nextId++, ...batch }, what);
     if (m.type !== 'pong') throw new Error('unexpected reply from the code worker');
+    return m;
+  }
+
+  /** Plays a batch of worksheet steps (or, with 0 steps, probes the state) in the worker. */
+  async worksheet(
+    batch: Omit<WorksheetBatch, 'type' | 'id'>,
+  ): Promise<Extract<FromWorker, { type: 'worksheet' }>> {
+    const m = await this.request(
+      { type: 'worksheet', id: this.nextId++, ...batch },
+      'your code during play',
+    );
+    if (m.type !== 'worksheet') throw new Error('unexpected reply from the code worker');
     return m;
   }
 
