@@ -1,16 +1,23 @@
 /**
  * Runs a grid of experiments (scene × method × speed × dt) and measures each case: first one
- * run with every metric recorded, then the cost — a warm-up run, then the median of `repeats`
- * timed repeats (each long enough to be above the timer's resolution). Shared by the bench
+ * run with every metric recorded, then the cost — the median of `repeats` timed batches of runs,
+ * each batch long enough to span many ticks of the clock (timeRuns). Shared by the bench
  * (node) and the lab page's worker; time comes from an injected `now()` in milliseconds.
  */
 import type { Ball } from '../physics/index';
-import { classifyFailure, MetricsRecorder, type CaseMetrics, type Failure } from './metrics';
+import {
+  classifyFailure,
+  ENERGY_TOLERANCE,
+  MetricsRecorder,
+  type CaseMetrics,
+  type Failure,
+} from './metrics';
 import { methodSpec } from './methods';
 import type { MethodName } from './names';
-import { solveReference, truthReference, type Reference } from './reference';
+import { kineticEnergy, solveReference, truthReference, type Reference } from './reference';
 import type { GridPlan } from './plans';
 import { buildScene, type LabScene, type SceneId } from './scenes';
+import { clockResolution, minSpanFor, timeRuns } from './timing';
 
 export type { GridPlan } from './plans';
 export { ALL_METHODS, FULL_PLAN, mapsPlan, QUICK_PLAN } from './plans';
@@ -39,9 +46,15 @@ export type Row = MeasuredMetrics &
     timeLeft?: number;
     /** Method counters (auto: discreteSteps, sweptSteps). */
     stats: Readonly<Record<string, number>>;
-    /** The balls just before the first failing step, so the case can be opened at that moment. */
+    /**
+     * The balls just before the first failing step (measureCase: a tunnel, escape or stick, or
+     * for an energy-only failure the first step past the energy tolerance), so the case can be
+     * opened at that moment; the step's index (the balls are those after `failureStep` steps).
+     */
     failureBalls: readonly Ball[] | null;
     failureStep: number | null;
+    /** The balls after the failing step (optional: rows saved before it existed lack it). */
+    failureAfter?: readonly Ball[] | null;
     /**
      * How ill-conditioned the case is: the exact solution started 1e-12 radii away ends up
      * `sensitivity` × 1e-12 radii away (max over the step times). Where this is huge (a chaotic
@@ -80,6 +93,8 @@ export type RunOptions = Readonly<{
   signal?: AbortSignal;
   /** Lets pending messages (a cancel) in; called between cases every ~50 ms. */
   yieldToEvents?: () => Promise<void>;
+  /** The clock's resolution in ms, when known; otherwise clockResolution(now) measures it. */
+  clockResolutionMs?: number;
 }>;
 
 export type GridResult = Readonly<{ rows: Row[]; cancelled: boolean }>;
@@ -96,71 +111,79 @@ export function planCases(
   return out;
 }
 
-function median(xs: number[]): number {
-  const s = xs.slice().sort((a, b) => a - b);
-  const m = s.length >> 1;
-  return s.length % 2 ? s[m]! : (s[m - 1]! + s[m]!) / 2;
-}
-
-/** Milliseconds taken by `steps` steps of dt (creation and disposal not counted). */
-function timeOnce(
-  method: MethodName,
-  scene: LabScene,
-  dt: number,
-  steps: number,
-  now: () => number,
-): number {
-  const sim = methodSpec(method).create(scene);
-  try {
-    const t0 = now();
-    for (let k = 0; k < steps; k++) sim.step(dt);
-    return now() - t0;
-  } finally {
-    sim.dispose();
-  }
-}
-
-/** Every metric of one run of the case. */
+/**
+ * Every metric of one run of the case, and the moment it first failed: the step (k − 1 → k) and
+ * the balls before and after it. That is metrics.ts's first geometric failure (tunnel, escape,
+ * stick) or, for a run whose only failure is energy, the first step whose energy error against
+ * the reference passed ENERGY_TOLERANCE (the maps' threshold), so every failing cell can open
+ * its case at the step before it failed.
+ */
 export function measureCase(
   method: MethodName,
   scene: LabScene,
   reference: Reference,
   dt: number,
-): { metrics: CaseMetrics; stats: Readonly<Record<string, number>> } {
+): {
+  metrics: CaseMetrics;
+  stats: Readonly<Record<string, number>>;
+  failure: FirstFailure | null;
+} {
   const steps = Math.max(1, Math.round(scene.duration / dt));
   const sim = methodSpec(method).create(scene, { recordPaths: true });
   try {
     const rec = new MetricsRecorder(scene, reference, dt);
-    rec.observe(sim.balls());
-    for (let k = 0; k < steps; k++) {
+    // Every step's balls (each sim.balls() is a fresh array; metrics.ts keeps them too).
+    const seen: (readonly Ball[])[] = [sim.balls()];
+    rec.observe(seen[0]!);
+    let energyStep: number | null = null;
+    const e0 = reference.energy0;
+    for (let k = 1; k <= steps; k++) {
       sim.step(dt);
-      rec.observe(sim.balls(), sim.paths());
+      const balls = sim.balls();
+      seen.push(balls);
+      rec.observe(balls, sim.paths());
+      if (energyStep === null && e0 > 0) {
+        const drift = Math.abs(kineticEnergy(balls) - reference.energyAt(k * dt)) / e0;
+        if (!(drift <= ENERGY_TOLERANCE)) energyStep = k - 1;
+      }
     }
-    return { metrics: rec.result(), stats: sim.stats() };
+    const metrics = rec.result();
+    const step = metrics.firstFailure?.step ?? energyStep;
+    const failure =
+      step === null ? null : { step, before: seen[step]!, after: seen[step + 1] ?? seen[step]! };
+    return { metrics, stats: sim.stats(), failure };
   } finally {
     sim.dispose();
   }
 }
 
-/** The median cost of the case in ns per simulated second, after a warm-up run. */
+/** The step a case first failed at (k → k + 1) and the balls before and after it. */
+export type FirstFailure = Readonly<{
+  step: number;
+  before: readonly Ball[];
+  after: readonly Ball[];
+}>;
+
+/** The median cost of the case in ns per simulated second (timeRuns; warm-up included). */
 export function timeCase(
   method: MethodName,
   scene: LabScene,
   dt: number,
   plan: Pick<GridPlan, 'repeats' | 'minRepeatMs'>,
   now: () => number,
+  resolutionMs = clockResolution(now),
 ): number {
   const steps = Math.max(1, Math.round(scene.duration / dt));
-  const warm = timeOnce(method, scene, dt, steps, now);
-  const inner = Math.max(1, Math.min(1000, Math.ceil(plan.minRepeatMs / Math.max(warm, 1e-3))));
-  const samples: number[] = [];
-  for (let r = 0; r < Math.max(1, plan.repeats); r++) {
-    let total = 0;
-    for (let i = 0; i < inner; i++) total += timeOnce(method, scene, dt, steps, now);
-    samples.push(total / inner);
-  }
-  const simSeconds = steps * dt;
-  return (median(samples) * 1e6) / simSeconds;
+  const spec = methodSpec(method);
+  const { msPerRun } = timeRuns(
+    () => spec.create(scene),
+    steps,
+    dt,
+    plan.repeats,
+    minSpanFor(plan, resolutionMs),
+    now,
+  );
+  return (msPerRun * 1e6) / (steps * dt);
 }
 
 /** Runs every case of the plan; stops early (cancelled: true) when the signal aborts. */
@@ -171,6 +194,7 @@ export async function runGrid(plan: GridPlan, options: RunOptions): Promise<Grid
     string,
     { scene: LabScene; ref: Reference | Error; nudged: Reference | null }
   >();
+  const resolution = options.clockResolutionMs ?? clockResolution(options.now);
   warmUp(plan, options.now);
   let lastYield = options.now();
   for (let c = 0; c < cases.length; c++) {
@@ -193,7 +217,17 @@ export async function runGrid(plan: GridPlan, options: RunOptions): Promise<Grid
       entry = { scene, ref, nudged };
       refs.set(key, entry);
     }
-    const row = runCase(method, entry.scene, entry.ref, speed, dt, plan, options.now, entry.nudged);
+    const row = runCase(
+      method,
+      entry.scene,
+      entry.ref,
+      speed,
+      dt,
+      plan,
+      options.now,
+      entry.nudged,
+      resolution,
+    );
     rows.push(row);
     options.onProgress?.({ done: c + 1, total: cases.length, row });
     if (options.yieldToEvents && options.now() - lastYield > 50) {
@@ -245,7 +279,7 @@ function sensitivityOf(
 /** Runs every method of the plan once on a small case, untimed, so the first timings are not cold. */
 function warmUp(plan: GridPlan, now: () => number): void {
   const scene = buildScene('pong', 600);
-  for (const m of plan.methods) timeOnce(m, scene, 1 / 60, 60, now);
+  for (const m of plan.methods) timeRuns(() => methodSpec(m).create(scene), 60, 1 / 60, 1, 0, now);
 }
 
 function runCase(
@@ -257,12 +291,13 @@ function runCase(
   plan: GridPlan,
   now: () => number,
   nudged: Reference | null,
+  resolutionMs: number,
 ): Row {
   const base = { scene: scene.id, method, speed, dt };
   try {
     if (ref instanceof Error) throw new Error(`reference failed: ${ref.message}`);
-    const { metrics: m, stats } = measureCase(method, scene, ref, dt);
-    const ns = timeCase(method, scene, dt, plan, now);
+    const { metrics: m, stats, failure: first } = measureCase(method, scene, ref, dt);
+    const ns = timeCase(method, scene, dt, plan, now, resolutionMs);
     return {
       ...base,
       nsPerSimSecond: ns,
@@ -282,8 +317,9 @@ function runCase(
       cappedSteps: stats.cappedSteps ?? 0,
       timeLeft: stats.timeLeft ?? 0,
       stats,
-      failureBalls: m.firstFailure?.balls ?? null,
-      failureStep: m.firstFailure?.step ?? null,
+      failureBalls: first?.before ?? null,
+      failureStep: first?.step ?? null,
+      failureAfter: first?.after ?? null,
       sensitivity: sensitivityOf(scene, ref.fast ?? ref, nudged, dt),
       maxContactsPerStep: ref.maxContactsPerStep(dt),
     };
@@ -309,6 +345,7 @@ function runCase(
       stats: {},
       failureBalls: null,
       failureStep: null,
+      failureAfter: null,
       sensitivity: NaN,
       maxContactsPerStep: 0,
       error: err instanceof Error ? err.message : String(err),

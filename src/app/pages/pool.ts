@@ -9,12 +9,17 @@ import { parseWorksheetUrl } from '../poolUrl';
 import { startPoolPage } from '../pool/page';
 import { attachPoolStudentCode } from '../pool/studentCode';
 import { offerOffline } from '../offline';
+import { mountGuide } from '../guide/mount';
+import { poolGuideHost } from '../guide/poolHost';
+import { mountTypedPanel } from '../pool/typedPanel';
 
 offerOffline();
+// Read before the page writes its scene into the address (history.replaceState).
+const search = location.search;
 
 installGlobalErrorHandler();
 
-const page = startPoolPage(
+const pool = startPoolPage(
   document,
   {
     canvas: byId<HTMLCanvasElement>('canvas'),
@@ -38,7 +43,7 @@ const page = startPoolPage(
       help: byId('help'),
     },
   },
-  parseWorksheetUrl(location.search),
+  parseWorksheetUrl(search),
 );
 
 // Student code (issue 11): the "Your code" box under the scene, loaded on demand; "Use my code"
@@ -46,10 +51,10 @@ const page = startPoolPage(
 const main = document.querySelector('main');
 const studentCode = main
   ? attachPoolStudentCode({
-      worksheet: page.worksheet,
+      worksheet: pool.worksheet,
       after: main,
       pause: () => window.ricochet?.pause(),
-      scene: () => window.ricochet?.scene ?? '',
+      scene: () => pool.scene(),
     })
   : null;
 if (window.ricochet && studentCode) {
@@ -58,3 +63,8 @@ if (window.ricochet && studentCode) {
   hook.studentCode = studentCode.automation;
   hook.state = () => ({ ...(state() as object), code: studentCode.inUse() });
 }
+
+// Type the numbers, save a PNG, print (issue 14, item 5), under the live numbers.
+mountTypedPanel(byId('typed-host'), pool);
+// The Worksheet guide (src/app/guide, issue 14): Q4 and Q5 here; `?guide=STEP` opens a step.
+mountGuide({ into: byId('guide-host') }, poolGuideHost(pool), search);
