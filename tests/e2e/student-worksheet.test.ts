@@ -160,8 +160,16 @@ describe('the worksheet scene on the student code', () => {
       console.log(
         `student worksheet: ${(((p1.s - p0.s) / (p1.t - p0.t)) * 1000).toFixed(1)} steps/s (100 wanted)`,
       );
-      await page.getByRole('button', { name: 'Use built-in' }).click();
+      // The badge on the scene says so, and takes the scene back to the built-in code.
+      const badge = page.locator('#stage .code-badge');
+      expect(await badge.isVisible()).toBe(true);
+      expect(await badge.textContent()).toMatch(/Your code plays this scene/);
+      await page.getByRole('button', { name: 'Back to built-in' }).click(); // the badge's button
       await expect.poll(() => snap<Ws>(page).then((s) => s.code)).toBeNull();
+      expect(await badge.isVisible()).toBe(false);
+      expect(
+        await page.getByRole('button', { name: 'Use built-in' }).getAttribute('aria-pressed'),
+      ).toBe('true');
       expect(opened.problems()).toEqual([]);
     } finally {
       await opened.close();
@@ -300,6 +308,7 @@ describe('the worksheet scene on the student code', () => {
       const pool = await snap<Ws>(page);
       expect(pool.scene).toBe('pool');
       expect(pool.code).toBeNull();
+      expect(await page.locator('#stage .code-badge').isVisible()).toBe(false); // not on the table
       await page.evaluate(() =>
         (window.ricochet as unknown as { setScene(s: string): void }).setScene('worksheet'),
       );

@@ -55,6 +55,7 @@ const studentCode = main
       after: main,
       pause: () => window.ricochet?.pause(),
       scene: () => pool.scene(),
+      stage: document.getElementById('stage'),
     })
   : null;
 if (window.ricochet && studentCode) {

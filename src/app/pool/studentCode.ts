@@ -8,6 +8,7 @@
  * student code: `state().code` is null there.
  */
 import { exercisesFor } from '../../student/exercises';
+import { el } from '../dom';
 import { showNotice } from '../notice';
 import type { StudentWorksheet } from '../student/worksheetPlay';
 import { lazyStudentCode } from '../studentLoader';
@@ -21,10 +22,33 @@ export type PoolStudentParts = Readonly<{
   pause(): void;
   /** The scene on screen now. */
   scene(): string;
+  /** The scene's stage (its canvas box): the "your code plays" badge goes on it. */
+  stage?: HTMLElement | null;
 }>;
 
 export function attachPoolStudentCode(parts: PoolStudentParts) {
   let play: StudentWorksheet | null = null;
+  // On the scene itself, while the student's code plays it: a badge that says so, with the way
+  // back (the panel's switch is below the scene, often off the first screen).
+  const back = el('button', {
+    className: 'button',
+    text: 'Built-in',
+    attrs: { type: 'button', 'aria-label': 'Back to built-in' },
+  });
+  const badge = el('div', { className: 'code-badge', attrs: { role: 'status', hidden: '' } }, [
+    el('span', { className: 'code-badge-long', text: 'Your code plays this scene' }),
+    el('span', {
+      className: 'code-badge-short',
+      text: 'Your code',
+      attrs: { 'aria-hidden': 'true' },
+    }),
+    back,
+  ]);
+  back.addEventListener('click', () => void lazy.automation.use(false));
+  parts.stage?.append(badge);
+  const showBadge = (on: boolean): void => {
+    badge.hidden = !on;
+  };
   const lazy = lazyStudentCode(
     parts.after,
     {
@@ -32,7 +56,10 @@ export function attachPoolStudentCode(parts: PoolStudentParts) {
       exercises: exercisesFor('worksheet'),
       // The panel's pressed switch and its status line say which code plays (a notice here
       // would shift the scene under a pointer mid-drag).
-      onUse: (fns) => play?.use(fns),
+      onUse: (fns) => {
+        play?.use(fns);
+        showBadge(fns !== null);
+      },
       pause: (reason) => {
         parts.pause();
         showNotice(`Paused: ${reason}`, { kind: 'warning' });

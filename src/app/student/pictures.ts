@@ -38,16 +38,16 @@ function lineThrough(w: StudentWall, b: StudentBall): Shape | null {
   const len2 = dx * dx + dy * dy;
   if (len2 === 0) return null;
   const t = ((b.position.x - w.a.x) * dx + (b.position.y - w.a.y) * dy) / len2;
-  const pad = b.radius / Math.sqrt(len2);
+  if (t >= 0 && t <= 1) return null; // beside the wall: the line adds nothing
+  const pad = (3 * b.radius) / Math.sqrt(len2);
   const t0 = Math.min(0, t - pad);
   const t1 = Math.max(1, t + pad);
-  if (t0 === 0 && t1 === 1) return null; // beside the wall: the line adds nothing
   return {
     kind: 'segment',
     a: { x: w.a.x + t0 * dx, y: w.a.y + t0 * dy },
     b: { x: w.a.x + t1 * dx, y: w.a.y + t1 * dy },
     color: COLORS.input,
-    width: 1,
+    width: 1.5,
     dash: true,
   };
 }
@@ -215,6 +215,16 @@ function bounds(shapes: Shape[]): { min: Vec2; max: Vec2 } {
   return { min: { x: minX, y: minY }, max: { x: maxX, y: maxY } };
 }
 
+function collisionFrame(r: CaseResult): { min: Vec2; max: Vec2 } {
+  const b = r.args[0] as StudentBall;
+  const q = closestPointOnSegment(b.position, r.args[1] as StudentWall);
+  const m = 2.5 * b.radius;
+  return bounds([
+    { kind: 'circle', c: b.position, r: m, color: '' },
+    { kind: 'circle', c: q, r: m, color: '' },
+  ]);
+}
+
 /** Draws a case into `canvas` (CSS size w × h, crisp on any pixel ratio). */
 export function drawCase(
   canvas: HTMLCanvasElement,
@@ -235,9 +245,11 @@ export function drawCase(
   ctx.fillRect(0, 0, w, h);
   const shapes = sceneOf(exercise, r);
   const labelRows =
-    exercise === 'isColliding' ? 2 : shapes.filter((s) => s.kind === 'arrow').length;
+    exercise === 'isColliding' ? 3 : shapes.filter((s) => s.kind === 'arrow').length;
   const top = 6 + labelRows * 16;
-  const box = bounds(shapes);
+  // A collision case is framed on the ball and the wall's nearest point (an end, past one), so
+  // the gap that decides it is large enough to see; the rest of the wall runs off the picture.
+  const box = exercise === 'isColliding' ? collisionFrame(r) : bounds(shapes);
   const sx = (w - 24) / Math.max(1e-9, box.max.x - box.min.x);
   const sy = (h - top - 12) / Math.max(1e-9, box.max.y - box.min.y);
   const s = Math.min(sx, sy, 80);
@@ -293,12 +305,10 @@ export function drawCase(
     const d = Math.hypot(b.position.x - q.x, b.position.y - q.y);
     ctx.font = '13px system-ui, sans-serif';
     ctx.fillStyle = COLORS.expected;
-    ctx.fillText(
-      `right: ${r.expected ? 'colliding' : 'not colliding'} (to the wall ${fmt(d)} ${d <= b.radius ? '≤' : '>'} r ${fmt(b.radius)})`,
-      8,
-      18,
-    );
+    ctx.fillText(`right: ${r.expected ? 'colliding' : 'not colliding'}`, 8, 18);
     ctx.fillStyle = COLORS.got;
     ctx.fillText(`yours: ${r.got === null ? '—' : r.got ? 'colliding' : 'not colliding'}`, 8, 34);
+    ctx.fillStyle = COLORS.wall;
+    ctx.fillText(`to the wall ${fmt(d)} ${d <= b.radius ? '≤' : '>'} r ${fmt(b.radius)}`, 8, 50);
   }
 }
