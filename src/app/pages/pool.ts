@@ -7,8 +7,7 @@ import { byId } from '../dom';
 import { installGlobalErrorHandler } from '../notice';
 import { parseWorksheetUrl } from '../poolUrl';
 import { startPoolPage } from '../pool/page';
-import { exercisesFor } from '../../student/exercises';
-import { lazyStudentCode } from '../studentLoader';
+import { attachPoolStudentCode } from '../pool/studentCode';
 import { offerOffline } from '../offline';
 import { mountGuide } from '../guide/mount';
 import { poolGuideHost } from '../guide/poolHost';
@@ -47,17 +46,16 @@ const pool = startPoolPage(
   parseWorksheetUrl(search),
 );
 
-// Student code (issue 11): the "Your code" box under the scene, loaded on demand, with the
-// worksheet's Wall2D, Ball2D and Table2D exercises checked in the code worker. (Playing the
-// worksheet scene on the student's functions is not wired yet: the switch is not shown.)
+// Student code (issue 11): the "Your code" box under the scene, loaded on demand; "Use my code"
+// plays the worksheet scene on the student's functions (src/app/pool/studentCode.ts).
 const main = document.querySelector('main');
 const studentCode = main
-  ? lazyStudentCode(main, {
-      scene: 'worksheet',
-      exercises: exercisesFor('worksheet'),
-      canPlay: false,
-      onUse: () => undefined,
+  ? attachPoolStudentCode({
+      worksheet: pool.worksheet,
+      after: main,
       pause: () => window.ricochet?.pause(),
+      scene: () => pool.scene(),
+      stage: document.getElementById('stage'),
     })
   : null;
 if (window.ricochet && studentCode) {
