@@ -9,7 +9,7 @@
  *                                                  // are the same on every run and worker
  *
  * Also here: the two single-purpose checks of the issue's targets, a ball among many walls it
- * never touches (wallsScene) and the pool break's steps (poolBreakSteps).
+ * never touches (wallsScene); the pool break's steps are timed by scripts/benchPoolBreak.ts.
  */
 import { createWallIndex, type Ball, type Segment } from '../physics/index';
 import { mulberry32 } from '../sim/random';
