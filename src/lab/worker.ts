@@ -1,14 +1,25 @@
 /**
- * The lab's Web Worker: runs a grid with src/lab/run.ts off the page's thread, posting progress
- * after every case. A 'cancel' message aborts at the next case (runGrid yields between cases so
- * the message gets in).
+ * The lab's Web Worker: runs experiments with src/lab off the page's thread. Requests:
+ * - `run`: a grid (run.ts runGrid), a `progress` reply after every case, then `done`;
+ * - `scaling`: the gas cases of planScaling({ ns, methods }) (scaling.ts), each measured with
+ *   measureScalingCase, a `scaling-progress` reply after each, then `done`;
+ * - `cancel`: stops a run or a scaling run at the next case (both yield between cases so the
+ *   message gets in).
+ * Time is performance.now() (0.1 ms steps in a browser without cross-origin isolation; run.ts
+ * batches runs so that does not matter).
  */
 import './workerGuard'; // first: disables eval, Function and the network before any other code
 import { runGrid, type GridPlan, type Row } from './run';
+import type { MethodName } from './names';
+import { measureScalingCase, planScaling, type ScalingCase, type ScalingRow } from './scaling';
 
-export type WorkerRequest = { type: 'run'; plan: GridPlan } | { type: 'cancel' };
+export type WorkerRequest =
+  | { type: 'run'; plan: GridPlan }
+  | { type: 'scaling'; ns: readonly number[]; methods: readonly MethodName[] }
+  | { type: 'cancel' };
 export type WorkerReply =
   | { type: 'progress'; done: number; total: number; row: Row }
+  | { type: 'scaling-progress'; done: number; total: number; row: ScalingRow }
   | { type: 'done'; cancelled: boolean; count: number }
   | { type: 'error'; message: string };
 
@@ -17,7 +28,23 @@ const scope = self as unknown as {
   addEventListener(type: 'message', listener: (e: MessageEvent<WorkerRequest>) => void): void;
 };
 
+const now = () => performance.now();
+const yieldToEvents = () => new Promise<void>((resolve) => setTimeout(resolve, 0));
+const fail = (err: unknown) =>
+  scope.postMessage({ type: 'error', message: err instanceof Error ? err.message : String(err) });
+
 let controller: AbortController | null = null;
+
+/** Measures each case in turn, yielding between cases so a cancel can get in. */
+async function runScaling(cases: readonly ScalingCase[], signal: AbortSignal): Promise<boolean> {
+  for (let k = 0; k < cases.length; k++) {
+    if (signal.aborted) return true;
+    const row = measureScalingCase(cases[k]!, now);
+    scope.postMessage({ type: 'scaling-progress', done: k + 1, total: cases.length, row });
+    await yieldToEvents();
+  }
+  return signal.aborted;
+}
 
 scope.addEventListener('message', (e) => {
   const msg = e.data;
@@ -25,23 +52,27 @@ scope.addEventListener('message', (e) => {
     controller?.abort();
     return;
   }
-  if (msg.type !== 'run') return;
+  if (msg.type !== 'run' && msg.type !== 'scaling') return;
   controller?.abort();
   const mine = new AbortController();
   controller = mine;
+  if (msg.type === 'scaling') {
+    const cases = planScaling({ ns: msg.ns, methods: msg.methods });
+    runScaling(cases, mine.signal)
+      .then((cancelled) =>
+        scope.postMessage({ type: 'done', cancelled, count: cancelled ? 0 : cases.length }),
+      )
+      .catch(fail);
+    return;
+  }
   runGrid(msg.plan, {
-    now: () => performance.now(),
+    now,
     signal: mine.signal,
     onProgress: ({ done, total, row }) => scope.postMessage({ type: 'progress', done, total, row }),
-    yieldToEvents: () => new Promise((resolve) => setTimeout(resolve, 0)),
+    yieldToEvents,
   })
     .then((result) =>
       scope.postMessage({ type: 'done', cancelled: result.cancelled, count: result.rows.length }),
     )
-    .catch((err: unknown) =>
-      scope.postMessage({
-        type: 'error',
-        message: err instanceof Error ? err.message : String(err),
-      }),
-    );
+    .catch(fail);
 });

@@ -63,10 +63,11 @@ describe('lab.html', () => {
     try {
       // Before a run the chart says so instead of showing an empty grid.
       expect(await page.isVisible('#chart-empty')).toBe(true);
-      // Each grid says how many cases it has and how long it should take.
-      expect(await page.textContent('#grid option[value="scene"]')).toMatch(
-        /\(24 cases, (\d+ s|about \d+ min)\)/,
-      );
+      // Each grid says how many cases it has and how long it should take, from a calibration
+      // timed on this machine when the page opened (item 8: the first estimates were guesses).
+      await expect
+        .poll(() => page.textContent('#grid option[value="scene"]'), { timeout: 20_000 })
+        .toMatch(/\(24 cases, (\d+ s|under a second|about \d+ min), from a test run here\)/);
       await page.click('#run');
       // While running, the time left comes from the measured rate.
       await page.waitForFunction(
@@ -84,7 +85,9 @@ describe('lab.html', () => {
       });
       expect(bar.max).toBe(12 * 2); // 12 methods × 2 speeds × 1 dt
       expect(bar.value).toBe(bar.max);
-      expect(await page.textContent('#grid option[value="scene"]')).toMatch(/here last time\)/);
+      expect(await page.textContent('#grid option[value="scene"]')).toMatch(
+        /, as last time here\)/,
+      );
       expect(await page.isVisible('#chart-empty')).toBe(false);
 
       // The chart: the swept series' colour (#06d6a0) is on the canvas (polled: it redraws).
@@ -94,7 +97,7 @@ describe('lab.html', () => {
         .toBeGreaterThan(20);
 
       // No point is clipped or drawn outside the plot (the legend is outside the canvas).
-      const layout = await page.evaluate(() => window.ricochetLab!.chart.layout());
+      const layout = (await page.evaluate(() => window.ricochetLab!.chart.layout()))!;
       expect(layout.points.length).toBeGreaterThan(0);
       for (const p of layout.points) {
         expect(p.x - layout.radius, p.method).toBeGreaterThanOrEqual(layout.area.left);
@@ -280,29 +283,139 @@ describe('lab.html', () => {
     }
   });
 
-  it('charts cost against n, log–log, one line per method, from scaling rows', async () => {
-    const opened = await openPage(browser, lab());
+  it('runs a small scaling experiment on the workers and charts cost against n per method', async () => {
+    // Issue 12 item 5: the chart existed and was tested only on fed rows; nothing ran the gas.
+    const opened = await openPage(browser, lab('?scaling=8,16'));
     const { page } = opened;
     try {
-      expect(await page.isVisible('#scaling')).toBe(false);
-      await page.evaluate(() =>
-        window.ricochetLab!.showScaling([
-          { method: 'swept', n: 16, nsPerSimSecond: 1e5 },
-          { method: 'swept', n: 100, nsPerSimSecond: 1e6 },
-          { method: 'swept', n: 1000, nsPerSimSecond: 1e7 },
-          { method: 'discrete', n: 16, nsPerSimSecond: 1e5 },
-          { method: 'discrete', n: 1000, nsPerSimSecond: 1e9 },
-        ]),
-      );
+      await page.waitForFunction(() => window.ricochetLab);
       expect(await page.isVisible('#scaling')).toBe(true);
+      expect(await page.textContent('#scaling-sizes option:checked')).toMatch(/n = 8, 16/);
+      expect(await page.isVisible('#scaling-status')).toBe(true); // "No results yet"
+      await page.click('#scaling-run');
+      await page.waitForFunction(() => document.body.dataset.scalingState === 'running');
+      expect(await page.isEnabled('#scaling-cancel')).toBe(true);
+      expect(await page.isDisabled('#run')).toBe(true); // one experiment at a time
+      await page.waitForFunction(() => document.body.dataset.scalingState !== 'running', null, {
+        timeout: 150_000,
+      });
+      expect(await page.evaluate(() => document.body.dataset.scalingState)).toBe('done');
+      expect(await page.isEnabled('#run')).toBe(true);
+      const rows = await page.evaluate(() => window.ricochetLab!.scaling());
+      expect(rows).toHaveLength(2 * ALL_METHODS.length);
+      for (const m of ALL_METHODS) {
+        const mine = rows.filter((r) => r.method === m);
+        expect(
+          mine.map((r) => r.n).sort((a, b) => a - b),
+          m,
+        ).toEqual([8, 16]);
+        for (const r of mine) {
+          expect(r.error, m).toBeUndefined();
+          expect(r.nsPerSimSecond, m).toBeGreaterThan(0);
+          expect(r.escapes, m).toBe(0);
+        }
+      }
+      // The chart draws two points for every method, and says each method's growth.
+      await expect
+        .poll(() => page.evaluate(() => window.ricochetLab!.scalingChart()), { timeout: 20_000 })
+        .toEqual(Object.fromEntries(ALL_METHODS.map((m) => [m, 2])));
       await expect
         .poll(() => colourPixels(page, 'scaling-chart', [6, 214, 160]), { timeout: 10_000 })
         .toBeGreaterThan(20);
-      // cost ∝ n for swept (slope 1: 1e5 → 1e7 over 16 → 1000 is log(100)/log(62.5) = 1.1),
-      // ∝ n^2.2 for discrete: the caption states both.
-      const caption = await page.textContent('#scaling-caption');
-      expect(caption).toMatch(/swept 1\.1/);
-      expect(caption).toMatch(/discrete 2\.2/);
+      expect(await page.isVisible('#scaling-status')).toBe(false);
+      expect(await page.textContent('#scaling-caption')).toMatch(/swept -?\d/);
+      expect(await page.locator('#scaling-table tbody tr').count()).toBe(2 * ALL_METHODS.length);
+      expect(await page.textContent('#scaling-progress-text')).toMatch(/^Done: 24 cases/);
+      expect(opened.problems()).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+
+  it('cancels a scaling run part-way', async () => {
+    const opened = await openPage(browser, lab('?scaling=1000'));
+    const { page } = opened;
+    try {
+      await page.waitForFunction(() => window.ricochetLab);
+      await page.click('#scaling-run');
+      await page.waitForFunction(() => document.body.dataset.scalingState === 'running');
+      await page.click('#scaling-cancel');
+      await page.waitForFunction(() => document.body.dataset.scalingState === 'cancelled', null, {
+        timeout: 30_000,
+      });
+      expect(await page.textContent('#scaling-progress-text')).toMatch(
+        /^Cancelled after \d+ cases/,
+      );
+      expect(await page.evaluate(() => window.ricochetLab!.busyWorkers())).toBe(0);
+      expect(await page.isEnabled('#scaling-run')).toBe(true);
+    } finally {
+      await opened.close();
+    }
+  });
+
+  it('loads Chart.js only when a chart has points; a chunk that fails to load says so', async () => {
+    const CHART_CHUNK = /\/assets\/(costChart|scalingChart)-[^/]*\.js$/;
+    // 1. Nothing to draw: no chart code is fetched (the page stays inside the weight budget).
+    const plain = await openPage(browser, lab());
+    try {
+      const fetched: string[] = [];
+      plain.page.on('request', (r) => fetched.push(r.url()));
+      await expect
+        .poll(() => plain.page.evaluate(() => window.ricochetLab?.calibration() ?? null), {
+          timeout: 20_000,
+        })
+        .not.toBeNull();
+      const all = await plain.page.evaluate(() =>
+        performance.getEntriesByType('resource').map((e) => e.name),
+      );
+      expect([...all, ...fetched].filter((u) => CHART_CHUNK.test(u))).toEqual([]);
+      expect(await plain.page.textContent('#chart-empty')).toMatch(/No results yet/);
+    } finally {
+      await plain.close();
+    }
+    // 2. The chart chunks blocked (a class proxy, a first visit offline): a clear message, and
+    // every result still in the tables and the maps.
+    const opened = await openPage(browser, lab('?scene=wedge-30&grid=scene'));
+    const { page } = opened;
+    try {
+      await opened.context.route(CHART_CHUNK, (route) => route.abort('blockedbyclient'));
+      await page.waitForFunction(() => window.ricochetLab);
+      const row = {
+        n: 16,
+        method: 'swept',
+        steps: 300,
+        simSeconds: 5,
+        ms: 20,
+        nsPerSimSecond: 4e6,
+        contacts: 120,
+        contactsPerSecond: 6000,
+        maxOverlap: -0.1,
+        escapes: 0,
+        energyDrift: 1e-16,
+        energyDriftPerContact: 1e-18,
+        cappedSteps: 0,
+      } as const;
+      await page.evaluate((r) => window.ricochetLab!.showScaling([r, { ...r, n: 100 }]), row);
+      await expect
+        .poll(() => page.textContent('#scaling-status'), { timeout: 20_000 })
+        .toMatch(
+          /^The chart could not be loaded \(.+\)\. Every result is still in the table below/,
+        );
+      expect(await page.locator('#scaling-table tbody tr').count()).toBe(2);
+
+      expect(await runToEnd(page)).toBe('done');
+      await expect
+        .poll(() => page.textContent('#chart-empty'), { timeout: 20_000 })
+        .toMatch(/^The chart could not be loaded .*in the table below and in the maps/);
+      expect(await page.isVisible('#chart-empty')).toBe(true);
+      expect(
+        await page.evaluate(
+          () => (document.querySelector('.chart-points') as HTMLDetailsElement).open,
+        ),
+      ).toBe(true);
+      expect(await page.locator('#chart-table tbody tr').count()).toBeGreaterThan(0);
+      expect(await page.locator('table.map a.cell').count()).toBe(24);
+      expect(opened.pageErrors).toEqual([]);
     } finally {
       await opened.close();
     }

@@ -10,7 +10,6 @@ import { launchBrowser, openPage, pageUrl, type Browser, type Page } from './har
 
 const KB = 1024;
 const PAGE_BUDGET = 250 * KB;
-const LAB_RAW_BUDGET = 350 * KB;
 const PONG_WITH_MUSIC_BUDGET = 450 * KB;
 
 let browser: Browser;
@@ -103,11 +102,12 @@ describe.each(CASES)('%s from %s', (name, server, key) => {
           `; sounds: ${files(all, 'audio').join(', ') || 'none'}`,
       );
       expect(Number.isFinite(bytes)).toBe(true);
-      // The lab alone draws with Chart.js (about 200 KB before compression): compressed it is
-      // about 81 KB, far inside the budget, but served uncompressed it is over. Until Chart.js
-      // loads on demand (left open on issue 10) its uncompressed budget is LAB_RAW_BUDGET.
-      const budget = name === 'lab.html' && key === 'subpathUrl' ? LAB_RAW_BUDGET : PAGE_BUDGET;
-      expect(bytes, all.map((t) => `${t.url} ${t.bytes}`).join('\n')).toBeLessThanOrEqual(budget);
+      // Every page, the lab included: its Chart.js (about 175 KB before compression) loads only
+      // when a chart has something to draw (src/app/lab/lazyCharts.ts), so it has the same
+      // budget served uncompressed as the others.
+      expect(bytes, all.map((t) => `${t.url} ${t.bytes}`).join('\n')).toBeLessThanOrEqual(
+        PAGE_BUDGET,
+      );
       // Only the page's own sounds, and no music before it is wanted.
       const sounds = files(all, 'audio');
       expect(sounds).not.toContain('music.mp3');

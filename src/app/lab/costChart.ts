@@ -1,9 +1,10 @@
 /**
  * The cost-against-error chart (Chart.js, log–log): one series per method, the Pareto front as a
  * dashed line, a legend of buttons outside the canvas (so no point ever sits under it, and it
- * wraps on a phone), an HTML tooltip that says each point's speed, step and failure, and the same
- * points as a table for keyboard and screen-reader users. The axes are fitted to the data with a
- * margin, so no point is clipped at an edge.
+ * wraps on a phone), and an HTML tooltip that says each point's speed, step and failure. The
+ * axes are fitted to the data with a margin, so no point is clipped at an edge. The same points
+ * as a table, for keyboard and screen-reader users, are drawn without Chart.js (chartData.ts):
+ * this module is loaded on demand (src/app/lab/lazyCharts.ts).
  */
 import {
   Chart,
@@ -19,7 +20,16 @@ import {
 } from 'chart.js';
 import { ALL_METHODS } from '../../lab/plans';
 import type { Row } from '../../lab/run';
-import { dtLabel, FAILURE_STYLE, fmt, METHOD_STYLE } from './format';
+import {
+  chartPoints,
+  describePoint,
+  logBounds,
+  paretoFront,
+  powerOfTen,
+  type ChartPoint,
+} from './chartData';
+import { METHOD_STYLE } from './format';
+import { themeCharts } from './scalingChart';
 import { el } from '../dom';
 
 Chart.register(
@@ -31,61 +41,7 @@ Chart.register(
   LineElement,
   Tooltip,
 );
-Chart.defaults.color = '#e8eef7';
-Chart.defaults.font.size = 16;
-Chart.defaults.borderColor = '#2c3d5e';
-
-/** Errors of 0 cannot sit on a log axis: they are drawn at this floor. */
-export const ERROR_FLOOR = 1e-16;
-
-export type ChartPoint = { x: number; y: number; row: Row };
-
-/** Log-axis labels at powers of ten only, as 1e-12 … 1e6; other ticks stay unlabelled. */
-function powerOfTen(value: number | string): string {
-  const l = Math.log10(Number(value));
-  return Math.abs(l - Math.round(l)) < 1e-9 ? `1e${Math.round(l)}` : '';
-}
-
-/**
- * Log-axis bounds that hold every value with at least half a decade to spare on each side, at
- * powers of ten (so the end ticks are labelled).
- */
-export function logBounds(values: readonly number[]): { min: number; max: number } | null {
-  const v = values.filter((x) => x > 0 && Number.isFinite(x));
-  if (v.length === 0) return null;
-  const lo = Math.log10(Math.min(...v));
-  const hi = Math.log10(Math.max(...v));
-  return { min: 10 ** Math.floor(lo - 0.5), max: 10 ** Math.ceil(hi + 0.5) };
-}
-
-/** The cases no other case beats on both cost and error, sorted by error. */
-export function paretoFront<T extends { x: number; y: number }>(points: readonly T[]): T[] {
-  const sorted = points.slice().sort((a, b) => a.x - b.x || a.y - b.y);
-  const front: T[] = [];
-  let best = Infinity;
-  for (const p of sorted) {
-    if (p.y < best) {
-      front.push(p);
-      best = p.y;
-    }
-  }
-  return front;
-}
-
-/** The lines a point's tooltip shows (also the points table's cells). */
-export function describePoint(row: Row): { title: string; lines: string[] } {
-  const f = FAILURE_STYLE[row.outcome ?? row.failure];
-  return {
-    title: row.method,
-    lines: [
-      `speed ${fmt(row.speed)} r/s`,
-      `step ${dtLabel(row.dt)} (${fmt(row.speed * row.dt)} radii per step)`,
-      `failure: ${(row.outcome ?? row.failure) === 'fine' ? 'none' : f.plain}`,
-      `cost ${fmt(row.nsPerSimSecond)} ns per simulated second`,
-      `error ${fmt(row.positionError)} radii`,
-    ],
-  };
-}
+themeCharts();
 
 const POINT_RADIUS = 7;
 
@@ -109,8 +65,6 @@ export class CostChart {
     private readonly canvas: HTMLCanvasElement,
     private readonly legend: HTMLElement,
     private readonly tip: HTMLElement,
-    private readonly table: HTMLTableSectionElement,
-    private readonly empty: HTMLElement,
   ) {
     this.chart = new Chart(canvas, {
       type: 'scatter',
@@ -148,13 +102,9 @@ export class CostChart {
   draw(rows: readonly Row[]): void {
     const all: ChartPoint[] = [];
     const datasets: ChartDataset<'scatter' | 'line', ChartPoint[]>[] = [];
+    const byMethod = chartPoints(rows);
     for (const m of ALL_METHODS) {
-      const pts: ChartPoint[] = [];
-      for (const r of rows) {
-        if (r.method !== m) continue;
-        if (!(r.nsPerSimSecond > 0) || !Number.isFinite(r.positionError)) continue;
-        pts.push({ x: Math.max(ERROR_FLOOR, r.positionError), y: r.nsPerSimSecond, row: r });
-      }
+      const pts = byMethod.get(m) ?? [];
       if (pts.length === 0) continue;
       all.push(...pts);
       const st = METHOD_STYLE[m];
@@ -195,10 +145,8 @@ export class CostChart {
     Object.assign(scales.y!, yb ?? { min: undefined, max: undefined });
     this.chart.data.datasets = datasets;
     this.chart.update();
-    this.empty.hidden = all.length > 0;
     this.tip.hidden = true;
     this.drawLegend(datasets);
-    this.drawTable(all);
   }
 
   /** Every drawn point's centre in canvas CSS pixels and the plot area (for tests). */
@@ -297,25 +245,6 @@ export class CostChart {
       });
       this.legend.append(el('li', {}, [button]));
     });
-  }
-
-  private drawTable(points: readonly ChartPoint[]): void {
-    this.table.replaceChildren();
-    for (const p of points.slice().sort((a, b) => a.y - b.y)) {
-      const r = p.row;
-      const tr = this.table.insertRow();
-      for (const text of [
-        r.method,
-        `${fmt(r.speed)} r/s`,
-        dtLabel(r.dt),
-        fmt(r.speed * r.dt),
-        (r.outcome ?? r.failure) === 'fine' ? 'none' : FAILURE_STYLE[r.outcome ?? r.failure].plain,
-        fmt(r.nsPerSimSecond),
-        fmt(r.positionError),
-      ]) {
-        tr.insertCell().textContent = text;
-      }
-    }
   }
 
   get pointCount(): number {

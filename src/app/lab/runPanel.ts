@@ -1,15 +1,19 @@
 /**
  * The experiment controls: which grid, Run and Cancel, the progress bar, and honest time
- * estimates. Each grid's option says how many cases it has and how long it should take here:
- * from the last run of that grid in this browser (saved), or else from a run measured on a
- * 2-core laptop in Chromium; during a run the time left comes from the rate measured so far.
+ * estimates. Each grid's option says how many cases it has and how long it should take here,
+ * and where that figure comes from: the last finished run of that grid (and scene) in this
+ * browser (saved), or else a calibration timed on this machine when the page opened
+ * (estimates.ts), or, until that arrives, no figure at all. During a run the time left comes
+ * from the rate measured so far.
  */
 import type { GridPlan } from '../../lab/plans';
 import { FULL_PLAN, mapsPlan, QUICK_PLAN } from '../../lab/plans';
 import type { SceneId } from '../../lab/scenes';
 import { loadSettings, saveSettings, settingsKey } from '../storage';
+import { calibratedSeconds } from './estimates';
 import { durationLabel } from './format';
 import { caseCount, estimateSeconds, parseRate, secondsLeft, type MeasuredRate } from './jobs';
+import type { CalibrationResult } from '../../lab/calibrate';
 
 export const GRID_KINDS = ['scene', 'quick', 'maps', 'full'] as const;
 export type GridKind = (typeof GRID_KINDS)[number];
@@ -29,37 +33,36 @@ const NAMES: Record<GridKind, string> = {
   full: 'Full: every scene and cell',
 };
 
-/**
- * Rates measured in headless Chromium on a 2-core machine (load ≈ 2, two workers), used until
- * this browser has run a grid of that kind itself.
- */
-export const MEASURED_RATES: Record<GridKind, MeasuredRate> = {
-  scene: { seconds: 9, cases: 24, workers: 2 },
-  quick: { seconds: 60, cases: 168, workers: 2 },
-  maps: { seconds: 60, cases: 240, workers: 2 },
-  full: { seconds: 3600, cases: 2688, workers: 2 },
-};
-
-type Rates = Partial<Record<GridKind, MeasuredRate>>;
+/** Saved rates: `quick`, `full`, or `scene:ID` / `maps:ID` (their cost depends on the scene). */
+type Rates = Readonly<Record<string, MeasuredRate>>;
 
 const KEY = settingsKey('lab');
-const VERSION = 1;
+const VERSION = 2; // 1 kept one rate per kind, for whichever scene was run: dropped
+
+/** The saved-rate key of a grid: the scene's own for the one-scene grids. */
+export function rateKey(kind: GridKind, scene: SceneId): string {
+  return kind === 'scene' || kind === 'maps' ? `${kind}:${scene}` : kind;
+}
 
 function validateRates(raw: unknown): Rates | undefined {
-  if (typeof raw !== 'object' || raw === null) return undefined;
-  const out: Rates = {};
-  for (const k of GRID_KINDS) {
-    const v = (raw as Record<string, unknown>)[k];
-    if (v === undefined) continue;
+  if (typeof raw !== 'object' || raw === null || Array.isArray(raw)) return undefined;
+  const out: Record<string, MeasuredRate> = {};
+  for (const [k, v] of Object.entries(raw as Record<string, unknown>)) {
+    if (!/^(quick|full|(scene|maps):[a-z0-9-]{1,40})$/.test(k)) continue;
     const r = parseRate(v);
     if (r) out[k] = r;
   }
   return out;
 }
 
+/** Where an estimate comes from. */
+export type EstimateSource = 'last run' | 'calibration' | 'none';
+
 export class RunPanel {
   private rates: Rates;
+  private calibration: CalibrationResult | { error: string } | null = null;
   private startedAt = 0;
+  private runKey = '';
   readonly notice: string | undefined;
 
   constructor(
@@ -67,6 +70,8 @@ export class RunPanel {
     private readonly progress: HTMLProgressElement,
     private readonly text: HTMLElement,
     private readonly workers: number,
+    /** A visible line saying the chosen grid's estimate (a phone cuts the option's text). */
+    private readonly estimateLine: HTMLElement | null = null,
     private readonly now: () => number = () => performance.now(),
   ) {
     const loaded = loadSettings<Rates>(KEY, VERSION, validateRates, {});
@@ -78,29 +83,55 @@ export class RunPanel {
     return this.select.value as GridKind;
   }
 
-  /** Seconds the grid of `kind` should take on this page's workers, and where the figure comes from. */
-  estimate(kind: GridKind, scene: SceneId): { seconds: number; measuredHere: boolean } {
-    const saved = this.rates[kind];
-    const rate = saved ?? MEASURED_RATES[kind];
-    return {
-      seconds: estimateSeconds(rate, caseCount(planFor(kind, scene)), this.workers),
-      measuredHere: !!saved,
-    };
+  /** The calibration result, or why there is none (shown in the options until it arrives). */
+  setCalibration(c: CalibrationResult | { error: string } | null): void {
+    this.calibration = c;
   }
 
-  /** Rewrites each option: name, case count, time estimate. */
+  /** Seconds the grid of `kind` should take on this page's workers, and where that comes from. */
+  estimate(kind: GridKind, scene: SceneId): { seconds: number | null; source: EstimateSource } {
+    const plan = planFor(kind, scene);
+    const saved = this.rates[rateKey(kind, scene)];
+    if (saved) {
+      return { seconds: estimateSeconds(saved, caseCount(plan), this.workers), source: 'last run' };
+    }
+    const c = this.calibration;
+    if (c && 'stepsPerSecond' in c) {
+      return {
+        seconds: calibratedSeconds(kind, scene, plan, c.stepsPerSecond, this.workers),
+        source: 'calibration',
+      };
+    }
+    return { seconds: null, source: 'none' };
+  }
+
+  /** Rewrites each option: name, case count, time estimate and its source. */
   label(scene: SceneId): void {
     for (const opt of Array.from(this.select.options)) {
       const kind = opt.value as GridKind;
       if (!GRID_KINDS.includes(kind)) continue;
       const n = caseCount(planFor(kind, scene));
       const e = this.estimate(kind, scene);
-      const time = durationLabel(e.seconds);
-      opt.textContent = `${NAMES[kind]} (${n} cases, ${time}${e.measuredHere ? ' here last time' : ''})`;
+      const c = this.calibration;
+      const time =
+        e.seconds === null
+          ? c && 'error' in c
+            ? 'time unknown'
+            : 'timing this machine…'
+          : e.source === 'last run'
+            ? `${durationLabel(e.seconds)}, as last time here`
+            : `${kind === 'full' ? durationLabel(e.seconds).replace(/^(about )?/, 'roughly ') : durationLabel(e.seconds)}, from a test run here`;
+      opt.textContent = `${NAMES[kind]} (${n} cases, ${time})`;
+      if (opt.selected && this.estimateLine) {
+        this.estimateLine.textContent = `This experiment: ${n} cases, ${time}.`;
+      }
+      opt.dataset.estimate = e.seconds === null ? '' : String(e.seconds);
+      opt.dataset.source = e.source;
     }
   }
 
-  start(total: number): void {
+  start(total: number, scene: SceneId): void {
+    this.runKey = rateKey(this.kind, scene);
     this.startedAt = this.now();
     this.progress.value = 0;
     this.progress.max = Math.max(1, total);
@@ -119,7 +150,10 @@ export class RunPanel {
   end(state: 'done' | 'cancelled' | 'failed', count: number, scene: SceneId): void {
     const seconds = (this.now() - this.startedAt) / 1000;
     if (state === 'done') {
-      this.rates = { ...this.rates, [this.kind]: { seconds, cases: count, workers: this.workers } };
+      this.rates = {
+        ...this.rates,
+        [this.runKey]: { seconds, cases: count, workers: this.workers },
+      };
       saveSettings(KEY, VERSION, this.rates);
       this.label(scene);
       this.text.textContent = `Done: ${count} cases in ${durationLabel(seconds)}, timed in this browser on ${this.workers} worker${this.workers === 1 ? '' : 's'}.`;

@@ -16,7 +16,7 @@ import {
   type ChartDataset,
 } from 'chart.js';
 import { fmt, METHOD_STYLE } from './format';
-import { logBounds } from './costChart';
+import { logBounds, powerOfTen } from './chartData';
 
 Chart.register(
   LineController,
@@ -27,6 +27,14 @@ Chart.register(
   Legend,
   Tooltip,
 );
+themeCharts();
+
+/** The page's chart colours and type size (both charts; either may load first). */
+export function themeCharts(): void {
+  Chart.defaults.color = '#e8eef7';
+  Chart.defaults.font.size = 16;
+  Chart.defaults.borderColor = '#2c3d5e';
+}
 
 export type ScalingRow = Readonly<{ method: string; n: number; nsPerSimSecond: number }>;
 
@@ -57,6 +65,12 @@ export function growthExponent(points: readonly { x: number; y: number }[]): num
 
 export class ScalingChart {
   private readonly chart: Chart<'line', { x: number; y: number }[]>;
+  private drawn: Record<string, number> = {};
+
+  /** Points drawn per method by the last draw. */
+  pointsPerMethod(): Record<string, number> {
+    return { ...this.drawn };
+  }
 
   constructor(
     canvas: HTMLCanvasElement,
@@ -72,7 +86,11 @@ export class ScalingChart {
         layout: { padding: { top: 12, right: 16 } },
         scales: {
           x: { type: 'logarithmic', title: { display: true, text: 'number of balls n' } },
-          y: { type: 'logarithmic', title: { display: true, text: 'ns per simulated second' } },
+          y: {
+            type: 'logarithmic',
+            title: { display: true, text: 'ns per simulated second' },
+            ticks: { callback: powerOfTen },
+          },
         },
         plugins: {
           legend: {
@@ -115,6 +133,7 @@ export class ScalingChart {
     Object.assign(this.chart.options.scales!.y!, yb ?? { min: undefined, max: undefined });
     this.chart.data.datasets = datasets;
     this.chart.update();
+    this.drawn = Object.fromEntries(series.map((x) => [x.method, x.points.length]));
     this.caption.textContent =
       series.length === 0
         ? ''

@@ -2,13 +2,16 @@
  * Runs a grid on a pool of Web Workers (one per core, `navigator.hardwareConcurrency`): the grid
  * is cut into one job per (scene, speed) (src/app/lab/jobs.ts), each idle worker takes the next
  * job, and rows come back as they finish. The rows are the same as one worker's; only their
- * arrival order and the timings differ (tests/e2e/lab-pool.test.ts compares them).
+ * arrival order and the timings differ (tests/e2e/lab-worker.test.ts compares them). A scaling
+ * run (src/lab/scaling.ts cases) is shared the same way, one job per case.
  *
  * Cancel asks every busy worker to stop after its current case; a worker that has not answered
  * within `cancelGraceMs` is terminated. A worker error stops the whole run with its message.
  */
 import type { GridPlan } from '../../lab/plans';
 import type { Row } from '../../lab/run';
+import type { MethodName } from '../../lab/names';
+import type { ScalingRow } from '../../lab/scaling';
 import type { WorkerReply, WorkerRequest } from '../../lab/worker';
 import { caseCount, splitPlan } from './jobs';
 
@@ -18,17 +21,19 @@ export type RunEnd = Readonly<{
   message?: string;
 }>;
 
-export type RunEvents = Readonly<{
-  onRow(row: Row, done: number, total: number): void;
+export type RunEvents<R = Row> = Readonly<{
+  onRow(row: R, done: number, total: number): void;
   onEnd(end: RunEnd): void;
 }>;
 
-type Slot = { worker: Worker; job: GridPlan | null };
+type Job = Extract<WorkerRequest, { type: 'run' | 'scaling' }>;
+type Slot = { worker: Worker; job: Job | null };
+type AnyEvents = RunEvents<Row> | RunEvents<ScalingRow>;
 
 export class WorkerPool {
   private slots: Slot[] = [];
-  private queue: GridPlan[] = [];
-  private events: RunEvents | null = null;
+  private queue: Job[] = [];
+  private events: AnyEvents | null = null;
   private done = 0;
   private total = 0;
   private cancelling = false;
@@ -54,11 +59,36 @@ export class WorkerPool {
     return this.slots.length;
   }
 
-  run(plan: GridPlan, events: RunEvents): void {
+  run(plan: GridPlan, events: RunEvents<Row>): void {
+    this.start(
+      splitPlan(plan).map((job) => ({ type: 'run', plan: job })),
+      caseCount(plan),
+      events,
+    );
+  }
+
+  /**
+   * Measures the gas at sizes `ns` for `methods` (the worker plans the cases with scaling.ts
+   * planScaling; this page never imports it, since it brings the engines): one job per size and
+   * method, the biggest n first, so no long case is left for last.
+   */
+  runScaling(
+    ns: readonly number[],
+    methods: readonly MethodName[],
+    events: RunEvents<ScalingRow>,
+  ): void {
+    const sizes = [...new Set(ns)].sort((a, b) => b - a);
+    const jobs: Job[] = sizes.flatMap((n) =>
+      [...new Set(methods)].map((m) => ({ type: 'scaling' as const, ns: [n], methods: [m] })),
+    );
+    this.start(jobs, jobs.length, events);
+  }
+
+  private start(jobs: Job[], total: number, events: AnyEvents): void {
     if (this.running) throw new Error('A run is already in progress');
     this.events = events;
-    this.queue = splitPlan(plan);
-    this.total = caseCount(plan);
+    this.queue = jobs;
+    this.total = total;
     this.done = 0;
     this.cancelling = false;
     const want = Math.min(this.size, this.queue.length);
@@ -113,18 +143,24 @@ export class WorkerPool {
   private dispatch(slot: Slot): void {
     const job = this.cancelling ? undefined : this.queue.shift();
     slot.job = job ?? null;
-    if (job) this.post(slot, { type: 'run', plan: job });
+    if (job) this.post(slot, job);
   }
 
   private onMessage(slot: Slot, msg: WorkerReply): void {
     if (!this.events || slot.job === null) return; // a late message after a stop
-    if (msg.type === 'progress') {
+    if (msg.type === 'progress' || msg.type === 'scaling-progress') {
       this.done++;
-      this.events.onRow(msg.row, this.done, this.total);
+      // A grid job answers with grid rows and a scaling job with scaling rows (start() pairs
+      // each run's jobs with its events), so the row goes to the events it belongs to.
+      (this.events.onRow as (row: Row | ScalingRow, done: number, total: number) => void)(
+        msg.row,
+        this.done,
+        this.total,
+      );
     } else if (msg.type === 'done') {
       this.dispatch(slot);
       if (this.slots.every((s) => s.job === null)) this.end(this.cancelling ? 'cancelled' : 'done');
-    } else {
+    } else if (msg.type === 'error') {
       this.fail(`The experiment stopped with an error: ${msg.message}`);
     }
   }

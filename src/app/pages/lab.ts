@@ -1,26 +1,30 @@
 /**
  * lab.html: wiring only. The experiments (src/lab) run on a pool of Web Workers; the parts under
- * src/app/lab draw what comes back: the cost-against-error chart, one stability map per method,
- * the targets in plain words, the scaling chart, and the method glossary.
+ * src/app/lab draw what comes back: the cost-against-error chart (Chart.js, loaded when there is
+ * something to draw), one stability map per method, the targets in plain words, the scaling
+ * experiment, and the method glossary. When the page is idle it times a short calibration
+ * (src/lab/calibrate.ts) for the grids' time estimates.
  *
  * URL parameters: `scene` (a scene id), `grid` (scene, quick, maps, full), `jobs` (workers, 1–16;
- * default: the browser's core count). `window.ricochetLab` gives tests and curious students the
+ * default: the browser's core count), `scaling` (gas sizes for the scaling experiment, e.g.
+ * `scaling=8,16`: 1 to 6 whole numbers from 1 to 5000). `window.ricochetLab` gives tests and curious students the
  * rows measured so far.
  */
+import { calibrate } from '../../lab/calibrate';
 import { SCENE_IDS, buildScene, type SceneId } from '../../lab/scenes';
 import type { Row } from '../../lab/run';
-import { CostChart } from '../lab/costChart';
 import { glossaryElement } from '../lab/glossary';
 import type { LabHook } from '../lab/hook';
 import { byId, el } from '../dom';
 import { workerCount } from '../lab/jobs';
+import { LazyCostChart } from '../lab/lazyCharts';
 import { drawMaps, failureLegend } from '../lab/maps';
 import { GRID_KINDS, planFor, RunPanel } from '../lab/runPanel';
-import { ScalingChart, type ScalingRow } from '../lab/scalingChart';
+import { ScalingPanel } from '../lab/scalingPanel';
 import { drawTargets } from '../lab/targets';
 import { WorkerPool } from '../lab/workerPool';
 import { installGlobalErrorHandler, showNotice } from '../notice';
-import { ParamReader } from '../params';
+import { ParamReader, parseNumber } from '../params';
 import { offerOffline } from '../offline';
 
 offerOffline();
@@ -31,6 +35,15 @@ const params = new ParamReader(location.search);
 const firstScene = params.oneOf('scene', SCENE_IDS, 'pong');
 const firstGrid = params.oneOf('grid', GRID_KINDS, 'scene');
 const jobs = params.number('jobs', 0, { min: 1, max: 16, integer: true });
+const sizes = params.list(
+  'scaling',
+  (t) => {
+    const n = parseNumber(t, { min: 1, max: 5000, integer: true });
+    return typeof n === 'number' ? n : undefined;
+  },
+  [],
+  { minItems: 1, maxItems: 6, describe: 'ball counts from 1 to 5000' },
+);
 params.reportUnknown();
 for (const p of params.problems) showNotice(p, { kind: 'warning' });
 
@@ -56,16 +69,22 @@ byId('glossary').replaceChildren(glossaryElement());
 failureLegend(byId('legend'));
 
 const cores = jobs > 0 ? jobs : workerCount(navigator.hardwareConcurrency, 64);
-const panel = new RunPanel(gridSelect, byId('progress'), byId('progress-text'), cores);
-if (panel.notice) showNotice(panel.notice, { kind: 'info' });
-const chart = new CostChart(
-  byId('chart'),
-  byId('chart-legend'),
-  byId('chart-tip'),
-  byId<HTMLTableElement>('chart-table').tBodies[0]!,
-  byId('chart-empty'),
+const panel = new RunPanel(
+  gridSelect,
+  byId('progress'),
+  byId('progress-text'),
+  cores,
+  byId('estimate'),
 );
-const scaling = new ScalingChart(byId('scaling-chart'), byId('scaling-caption'));
+if (panel.notice) showNotice(panel.notice, { kind: 'info' });
+const chart = new LazyCostChart({
+  canvas: byId('chart'),
+  legend: byId('chart-legend'),
+  tip: byId('chart-tip'),
+  table: byId<HTMLTableElement>('chart-table').tBodies[0]!,
+  empty: byId('chart-empty'),
+  details: byId<HTMLElement>('chart-table').closest('details'),
+});
 const pool = new WorkerPool(
   () => new Worker(new URL('../../lab/worker.ts', import.meta.url), { type: 'module' }),
   cores,
@@ -93,18 +112,63 @@ function scheduleRedraw(): void {
   }, 250);
 }
 
+const scaling = new ScalingPanel(
+  {
+    sizes: byId('scaling-sizes'),
+    run: byId('scaling-run'),
+    cancel: byId('scaling-cancel'),
+    progress: byId('scaling-progress'),
+    text: byId('scaling-progress-text'),
+    canvas: byId('scaling-chart'),
+    caption: byId('scaling-caption'),
+    status: byId('scaling-status'),
+    table: byId<HTMLTableElement>('scaling-table').tBodies[0]!,
+  },
+  pool,
+  (busy) => (runButton.disabled = busy),
+  (message) => showNotice(message, { kind: 'error' }),
+);
+
+if (sizes.length > 0) scaling.offerSizes(sizes);
+
 function setState(state: 'idle' | 'running' | 'done' | 'cancelled' | 'failed'): void {
   document.body.dataset.labState = state;
   runButton.disabled = state === 'running';
   cancelButton.disabled = state !== 'running';
   gridSelect.disabled = state === 'running';
+  scaling.setAvailable(state !== 'running');
 }
 
+// The calibration: on the page's thread in short chunks once the page is idle, stopped by Run.
+const calibration = new AbortController();
+let calibrated: Awaited<ReturnType<typeof calibrate>> | null = null;
+setTimeout(() => {
+  calibrate(() => performance.now(), {
+    signal: calibration.signal,
+    pause: () => new Promise((resolve) => setTimeout(resolve, 0)),
+  }).then(
+    (c) => {
+      calibrated = c;
+      panel.setCalibration(c);
+      panel.label(scene());
+    },
+    (err: unknown) => {
+      panel.setCalibration({ error: err instanceof Error ? err.message : String(err) });
+      panel.label(scene());
+    },
+  );
+}, 300);
+
 runButton.addEventListener('click', () => {
+  if (pool.running) return;
+  calibration.abort();
   const plan = planFor(panel.kind, scene());
   const runScene = scene();
   setState('running');
-  panel.start(plan.scenes.length * plan.speeds.length * plan.dts.length * plan.methods.length);
+  panel.start(
+    plan.scenes.length * plan.speeds.length * plan.dts.length * plan.methods.length,
+    runScene,
+  );
   pool.run(plan, {
     onRow(row, done, total) {
       rows.set(keyOf(row), row);
@@ -126,18 +190,17 @@ cancelButton.addEventListener('click', () => {
 });
 
 sceneSelect.addEventListener('change', redraw);
-
-function showScaling(r: readonly ScalingRow[]): void {
-  byId('scaling').hidden = r.length === 0;
-  scaling.draw(r);
-}
+gridSelect.addEventListener('change', () => panel.label(scene()));
 
 const hook: LabHook = {
   rows: () => [...rows.values()],
   workers: cores,
   busyWorkers: () => pool.busy,
   chart,
-  showScaling,
+  showScaling: (r) => scaling.show(r),
+  scaling: () => scaling.results,
+  scalingChart: () => scaling.chart.pointsPerMethod(),
+  calibration: () => calibrated,
 };
 window.ricochetLab = hook;
 setState('idle');

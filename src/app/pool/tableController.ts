@@ -223,9 +223,10 @@ export function createTableController(initial: TableState, deps: ControllerDeps)
 function rulesRow(state: TableState): SideRow[] {
   const r = state.rules;
   if (sameRules(r, DEFAULT_TABLE_RULES)) return [];
+  // Short: the panel's values do not wrap (the Model panel explains the rules in full).
   const value = sameRules(r, LAB_TABLE_RULES)
-    ? "the lab's: pockets closed, no friction, e = 1"
-    : `${r.pockets ? 'pockets' : 'pockets closed'}, ${r.rolling ? 'rolling' : 'no friction'}, e = ${r.ballRestitution} / ${r.cushionRestitution}`;
+    ? 'lab: e = 1, no friction'
+    : `e ${r.ballRestitution}/${r.cushionRestitution}${r.rolling ? '' : ', no friction'}${r.pockets ? '' : ', closed'}`;
   return [{ name: 'rules', value }];
 }
 

@@ -1,0 +1,96 @@
+/**
+ * The cost-against-error chart's data, without Chart.js (so the page can show every result
+ * before, or without, the chart module): the points per method, the Pareto front, log-axis
+ * bounds and labels, each point's description, and the points as an HTML table. DOM-light:
+ * only drawPointsTable touches the page.
+ */
+import type { MethodName } from '../../lab/names';
+import type { Row } from '../../lab/run';
+import { dtLabel, FAILURE_STYLE, fmt } from './format';
+
+/** Errors of 0 cannot sit on a log axis: they are drawn at this floor. */
+export const ERROR_FLOOR = 1e-16;
+
+export type ChartPoint = { x: number; y: number; row: Row };
+
+/** Log-axis labels at powers of ten only, as 1e-12 … 1e6; other ticks stay unlabelled. */
+export function powerOfTen(value: number | string): string {
+  const l = Math.log10(Number(value));
+  return Math.abs(l - Math.round(l)) < 1e-9 ? `1e${Math.round(l)}` : '';
+}
+
+/**
+ * Log-axis bounds that hold every value with at least half a decade to spare on each side, at
+ * powers of ten (so the end ticks are labelled).
+ */
+export function logBounds(values: readonly number[]): { min: number; max: number } | null {
+  const v = values.filter((x) => x > 0 && Number.isFinite(x));
+  if (v.length === 0) return null;
+  const lo = Math.log10(Math.min(...v));
+  const hi = Math.log10(Math.max(...v));
+  return { min: 10 ** Math.floor(lo - 0.5), max: 10 ** Math.ceil(hi + 0.5) };
+}
+
+/** The cases no other case beats on both cost and error, sorted by error. */
+export function paretoFront<T extends { x: number; y: number }>(points: readonly T[]): T[] {
+  const sorted = points.slice().sort((a, b) => a.x - b.x || a.y - b.y);
+  const front: T[] = [];
+  let best = Infinity;
+  for (const p of sorted) {
+    if (p.y < best) {
+      front.push(p);
+      best = p.y;
+    }
+  }
+  return front;
+}
+
+/** The lines a point's tooltip shows (also the points table's cells). */
+export function describePoint(row: Row): { title: string; lines: string[] } {
+  const f = FAILURE_STYLE[row.outcome ?? row.failure];
+  return {
+    title: row.method,
+    lines: [
+      `speed ${fmt(row.speed)} r/s`,
+      `step ${dtLabel(row.dt)} (${fmt(row.speed * row.dt)} radii per step)`,
+      `failure: ${(row.outcome ?? row.failure) === 'fine' ? 'none' : f.plain}`,
+      `cost ${fmt(row.nsPerSimSecond)} ns per simulated second`,
+      `error ${fmt(row.positionError)} radii`,
+    ],
+  };
+}
+
+/** The drawable points of `rows` per method: a positive cost and a finite error (0 → the floor). */
+export function chartPoints(rows: readonly Row[]): Map<MethodName, ChartPoint[]> {
+  const out = new Map<MethodName, ChartPoint[]>();
+  for (const r of rows) {
+    if (!(r.nsPerSimSecond > 0) || !Number.isFinite(r.positionError)) continue;
+    let pts = out.get(r.method);
+    if (!pts) out.set(r.method, (pts = []));
+    pts.push({ x: Math.max(ERROR_FLOOR, r.positionError), y: r.nsPerSimSecond, row: r });
+  }
+  return out;
+}
+
+/** Fills `table` with one row per point, cheapest first. */
+export function drawPointsTable(
+  table: HTMLTableSectionElement,
+  points: readonly ChartPoint[],
+): void {
+  table.replaceChildren();
+  for (const p of points.slice().sort((a, b) => a.y - b.y)) {
+    const r = p.row;
+    const tr = table.insertRow();
+    for (const text of [
+      r.method,
+      `${fmt(r.speed)} r/s`,
+      dtLabel(r.dt),
+      fmt(r.speed * r.dt),
+      (r.outcome ?? r.failure) === 'fine' ? 'none' : FAILURE_STYLE[r.outcome ?? r.failure].plain,
+      fmt(r.nsPerSimSecond),
+      fmt(r.positionError),
+    ]) {
+      tr.insertCell().textContent = text;
+    }
+  }
+}
