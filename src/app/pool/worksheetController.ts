@@ -51,6 +51,10 @@ export type WorksheetController = SceneController & {
   hooks: WorksheetHooks | undefined;
   /** Cue speed cap (world units / s), from the settings. */
   setMaxSpeed(speed: number): void;
+  /** Replaces the scene (a guide step's set-up, typed values); trails and the log start afresh. */
+  load(next: WorksheetState): void;
+  /** While true the side panel hides n and |vf| (the guide's "predict, then reveal"). */
+  concealed: boolean;
   /** Lets another stepper take the scene's steps (null gives them back), like Pong's session. */
   setStepper(take: WorksheetStepper | null): void;
   /**
@@ -112,6 +116,7 @@ export function createWorksheetController(
     cue: cue as CueSettings,
     markLife: 2,
     hooks: options.hooks,
+    concealed: false,
     get state() {
       return state;
     },
@@ -222,7 +227,11 @@ export function createWorksheetController(
       return [
         { name: 'wallVec = b − a', value: fmtVec(o.wallVec) },
         { name: 'wall centre', value: fmtVec(o.wallCentre) },
-        { name: 'normalVec n', value: o.normal ? fmtVec(o.normal, 3) : '—', tone: 'normal' },
+        {
+          name: 'normalVec n',
+          value: c.concealed ? '? (predict it)' : o.normal ? fmtVec(o.normal, 3) : '—',
+          tone: 'normal',
+        },
         {
           name: 'distance to segment',
           value: `${fmt(o.distance)} ${o.distance <= o.radius ? '≤' : '>'} r ${fmt(o.radius)}`,
@@ -233,7 +242,12 @@ export function createWorksheetController(
           value: nd === null ? '—' : `${fmt(nd)} ${lineHit ? '≤' : '>'} r`,
           ...(lineHit ? { tone: 'hit' as const } : {}),
         },
-        { name: '|vi| → |vf|', value: `${speed(o.vi)} → ${speed(o.vf)}` },
+        {
+          name: '|vi| → |vf|',
+          value: c.concealed
+            ? `${fmt(Math.hypot(state.ball.velocity.x, state.ball.velocity.y))} → ?`
+            : `${speed(o.vi)} → ${speed(o.vf)}`,
+        },
         {
           name: 'method · dt',
           value: `${state.method === 'substep' ? `substep × ${state.substeps}` : state.method} · ${fmt(state.dt, 4)} s`,
@@ -261,6 +275,10 @@ export function createWorksheetController(
     ],
     setMaxSpeed(speed) {
       cue.maxSpeed = speed;
+    },
+    load(next) {
+      state = next;
+      history.clear();
     },
     setStepper(take) {
       stepper = take;
