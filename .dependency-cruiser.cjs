@@ -55,9 +55,10 @@ const forbidden = [
   },
   {
     name: 'student-beside',
-    comment: "src/student (the exercises' checks and runner logic): physics and sim only.",
+    comment:
+      "src/student (the exercises' checks and runner logic): physics, sim and lab (the 'your code' lab method).",
     from: { path: '^src/student/' },
-    to: { path: '^src/(render|audio|app|lab)/' },
+    to: { path: '^src/(render|audio|app)/' },
   },
   {
     name: 'pages-on-top',

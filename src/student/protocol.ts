@@ -9,6 +9,8 @@ import type { WorksheetEvent, WorksheetState } from '../sim/worksheet';
 import type { ExerciseReport } from './check';
 import type { Exercise } from './exercises';
 import type { UpdateOrder } from './reference';
+import type { SceneId } from '../lab/scenes';
+import type { Failure } from '../lab/metrics';
 
 /** The most steps one batch may ask for (a frame of the page's loop never needs more). */
 export const MAX_BATCH = 64;
@@ -62,10 +64,40 @@ export type WorksheetBatch = Readonly<{
   use: readonly Exercise[];
 }>;
 
+/** The lab scenes with one ball and only walls: the worksheet's situation. */
+export const YOUR_CODE_SCENES = ['bounce-house', 'paper-wall', 'grazing'] as const;
+export type YourCodeScene = (typeof YOUR_CODE_SCENES)[number];
+
+/** The lab's quick grid for one scene (src/lab/plans.ts QUICK_PLAN): 30 and 3000 r/s, dt 1/60. */
+export const YOUR_CODE_SPEEDS = [30, 3000] as const;
+export const YOUR_CODE_DT = 1 / 60;
+export type YourCodeRow = Readonly<{
+  scene: SceneId;
+  speed: number;
+  dt: number;
+  /** Largest distance from the exact solution, in radii. */
+  positionError: number;
+  failure: Failure;
+  tunnels: number;
+  contacts: number;
+  nsPerSimSecond: number;
+}>;
+
+/** One lab cell on the student's isCollidingWith and collisionResponse (labMethod.ts). */
+export type LabRequest = Readonly<{
+  type: 'lab';
+  id: number;
+  scene: YourCodeScene;
+  speed: number;
+  dt: number;
+  use: readonly Exercise[];
+}>;
+
 export type ToWorker =
   | Readonly<{ type: 'check'; id: number; exercises: readonly Exercise[] }>
   | PongBatch
-  | WorksheetBatch;
+  | WorksheetBatch
+  | LabRequest;
 
 /** Per exercise: its function loaded, or why not (an exception at the top of the code). */
 export type LoadState = Readonly<Partial<Record<Exercise, string | null>>>;
@@ -97,4 +129,5 @@ export type FromWorker =
       probe: WorksheetProbe | null;
       fault: Fault | null;
       ms: number;
-    }>;
+    }>
+  | Readonly<{ type: 'lab'; id: number; row: YourCodeRow | null; fault: Fault | null }>;

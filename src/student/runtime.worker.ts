@@ -20,6 +20,7 @@ import {
 import { referenceBoundary } from './reference';
 import { readReturned } from './shape';
 import { Vector2 } from './vector2';
+import { labCell } from './labMethod';
 import { playWorksheet, studentHooks } from './worksheetPlay';
 
 type Post = (message: FromWorker) => void;
@@ -139,6 +140,11 @@ function start(post: Post, factories: Record<string, Factory>, ranges: readonly 
       );
       const r = playWorksheet(msg.state, msg.dt, msg.steps, hooks, msg.use);
       post({ type: 'worksheet', id: msg.id, ...r, ms: performance.now() - t0 });
+    } else if (msg.type === 'lab') {
+      const hooks = studentHooks(fns, msg.use, locate, (exercise) =>
+        post({ type: 'case', id: msg.id, exercise, name: 'on the lab scene' }),
+      );
+      post({ type: 'lab', id: msg.id, ...labCell(msg, hooks, () => performance.now()) });
     }
   });
 }

@@ -43,6 +43,11 @@ class StudentFault extends Error {
   }
 }
 
+/** True for the error a wrapped student function throws (it carries the Fault). */
+export function isStudentFault(err: unknown): err is StudentFault {
+  return err instanceof StudentFault;
+}
+
 const copyVec = (v: Vec2): Vec2 => ({ x: v.x, y: v.y });
 const copyWall = (w: Segment): Segment => ({ a: copyVec(w.a), b: copyVec(w.b) });
 
@@ -62,15 +67,23 @@ export function studentHooks(
   announce: (exercise: Exercise) => void = () => undefined,
 ): Required<WorksheetHooks> {
   let last: Exercise | null = null;
-  const call = (exercise: WorksheetPlayExercise, args: readonly unknown[]): unknown => {
+  // `args` are fresh copies for the student's function; the fault's text describes `given`,
+  // the scene's own values (so a function that changes its arguments is shown what it got),
+  // and is only built when there is a fault (a batch makes hundreds of calls).
+  const call = (
+    exercise: WorksheetPlayExercise,
+    args: readonly unknown[],
+    given: readonly unknown[],
+  ): unknown => {
     if (exercise !== last) {
       last = exercise;
       announce(exercise);
     }
     const fn = fns[exercise] as (...a: unknown[]) => unknown;
-    const input = JSON.stringify(
-      Object.fromEntries(EXERCISE_INFO[exercise].params.map((p, i) => [p, args[i]])),
-    );
+    const describe = () =>
+      JSON.stringify(
+        Object.fromEntries(EXERCISE_INFO[exercise].params.map((p, i) => [p, given[i]])),
+      );
     let raw: unknown;
     try {
       raw = fn(...args);
@@ -79,7 +92,7 @@ export function studentHooks(
         exercise,
         call: signature(exercise),
         message: `threw ${errorText(err)}`,
-        input,
+        input: describe(),
         line: locate(err)?.line ?? null,
       });
     }
@@ -89,7 +102,7 @@ export function studentHooks(
         exercise,
         call: signature(exercise),
         message: shaped.message,
-        input,
+        input: describe(),
         line: null,
       });
     }
@@ -98,25 +111,29 @@ export function studentHooks(
   const on = (e: WorksheetPlayExercise): boolean => use.includes(e) && typeof fns[e] === 'function';
   const given: WorksheetHooks = {
     ...(on('wallVector') && {
-      wallVector: (wall: Segment) => call('wallVector', [copyWall(wall)]) as Vec2,
+      wallVector: (wall: Segment) => call('wallVector', [copyWall(wall)], [wall]) as Vec2,
     }),
     ...(on('normalVector') && {
-      normalVector: (wall: Segment) => call('normalVector', [copyWall(wall)]) as Vec2,
+      normalVector: (wall: Segment) => call('normalVector', [copyWall(wall)], [wall]) as Vec2,
     }),
     ...(on('isColliding') && {
       isCollidingWith: (ball: Ball, wall: Segment) =>
-        call('isColliding', [
-          {
-            position: copyVec(ball.position),
-            velocity: copyVec(ball.velocity),
-            radius: ball.radius,
-          },
-          copyWall(wall),
-        ]) as boolean,
+        call(
+          'isColliding',
+          [
+            {
+              position: copyVec(ball.position),
+              velocity: copyVec(ball.velocity),
+              radius: ball.radius,
+            },
+            copyWall(wall),
+          ],
+          [ball, wall],
+        ) as boolean,
     }),
     ...(on('response') && {
       collisionResponse: (vi: Vec2, wall: Segment) =>
-        call('response', [copyVec(vi), copyWall(wall)]) as Vec2,
+        call('response', [copyVec(vi), copyWall(wall)], [vi, wall]) as Vec2,
     }),
   };
   return resolveHooks(given);

@@ -19,6 +19,7 @@ import { GRID_KINDS, planFor, RunPanel } from '../lab/runPanel';
 import { ScalingChart, type ScalingRow } from '../lab/scalingChart';
 import { drawTargets } from '../lab/targets';
 import { WorkerPool } from '../lab/workerPool';
+import { mountYourCode } from '../lab/yourCode';
 import { installGlobalErrorHandler, showNotice } from '../notice';
 import { ParamReader } from '../params';
 import { offerOffline } from '../offline';
@@ -73,6 +74,9 @@ const pool = new WorkerPool(
 
 const rows = new Map<string, Row>();
 const keyOf = (r: Row) => `${r.scene}|${r.method}|${r.speed}|${r.dt}`;
+// Your code (issue 11): the student's IsCollidingWith and response as a lab method, measured in
+// the code worker, beside the lab's rows (src/app/lab/yourCode.ts).
+const yourCode = mountYourCode(byId('chart').closest('section')!, () => [...rows.values()]);
 const scene = (): SceneId => sceneSelect.value as SceneId;
 
 function redraw(): void {
@@ -83,6 +87,7 @@ function redraw(): void {
   drawMaps(byId('maps'), mine);
   drawTargets(byId('targets'), [...rows.values()]);
   panel.label(scene());
+  yourCode.redraw();
 }
 
 let redrawTimer: ReturnType<typeof setTimeout> | null = null;

@@ -14,6 +14,7 @@ import type {
   FromWorker,
   LoadState,
   PongBatch,
+  LabRequest,
   ToWorker,
   WorksheetBatch,
 } from '../../student/protocol';
@@ -221,7 +222,9 @@ export class CodeRunner {
             ? `${signature(at.exercise)} on the case “${at.name}”`
             : at && msg.type === 'worksheet'
               ? `${signature(at.exercise)} during play`
-              : what;
+              : at && msg.type === 'lab'
+                ? `${signature(at.exercise)} on the lab scene ${msg.scene}`
+                : what;
         reject(
           new TimeoutError(
             `${where} did not finish within ${this.timeoutMs / 1000} s (an endless loop?), so the code worker was stopped and restarted.`,
@@ -263,6 +266,16 @@ export class CodeRunner {
       'your code during play',
     );
     if (m.type !== 'worksheet') throw new Error('unexpected reply from the code worker');
+    return m;
+  }
+
+  /** Measures one lab cell on the student's isCollidingWith and collisionResponse. */
+  async lab(cell: Omit<LabRequest, 'type' | 'id'>): Promise<Extract<FromWorker, { type: 'lab' }>> {
+    const m = await this.request(
+      { type: 'lab', id: this.nextId++, ...cell },
+      'your code on the lab scene',
+    );
+    if (m.type !== 'lab') throw new Error('unexpected reply from the code worker');
     return m;
   }
 

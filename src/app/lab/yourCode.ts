@@ -1,0 +1,169 @@
+/**
+ * "Your code" on the lab page (issue 11, item 4): the student's isCollidingWith and
+ * collisionResponse, as saved by the Your-code panel on the pool page, measured on the lab's
+ * single-ball scenes (bounce house, paper wall, grazing; the Quick grid's 30 and 3000 r/s at
+ * dt 1/60) in the code worker (src/student/labMethod.ts; the lab's own workers refuse student
+ * code), shown as rows labelled "your code" beside the lab's discrete and swept rows for the same
+ * cases when the lab has run them. The editor's worker code loads only when the button is pressed.
+ */
+import type { Row } from '../../lab/run';
+import { buildScene } from '../../lab/scenes';
+import type { Exercise } from '../../student/exercises';
+import {
+  type YourCodeRow,
+  YOUR_CODE_DT,
+  YOUR_CODE_SCENES,
+  YOUR_CODE_SPEEDS,
+} from '../../student/protocol';
+import { el } from '../dom';
+import { pageStorage } from '../storage';
+
+const USE: readonly Exercise[] = ['isColliding', 'response'];
+const COMPARE = ['discrete', 'swept'] as const;
+
+const fmtError = (x: number): string =>
+  !Number.isFinite(x) ? '—' : x === 0 ? '0' : x < 1e-3 ? x.toExponential(1) : x.toPrecision(3);
+const fmtCost = (ns: number): string =>
+  ns >= 1e6 ? `${(ns / 1e6).toPrecision(3)} ms` : `${(ns / 1e3).toPrecision(3)} µs`;
+
+/** The "your code" section, after `after`; `builtIn` gives the lab's rows measured so far. */
+export function mountYourCode(after: Element, builtIn: () => readonly Row[]) {
+  const status = el('p', { className: 'muted', attrs: { 'aria-live': 'polite' } });
+  const body = el('tbody');
+  const run = el('button', {
+    className: 'primary',
+    text: 'Measure your code',
+    attrs: { type: 'button' },
+  }) as HTMLButtonElement;
+  const section = el(
+    'section',
+    { className: 'panel', attrs: { 'aria-labelledby': 'your-code-title' } },
+    [
+      el('h2', { text: 'Your code on the lab scenes', attrs: { id: 'your-code-title' } }),
+      el('p', {
+        text:
+          'Your IsCollidingWith and collision response (saved from the Your-code panel on the Pool page) ' +
+          'as a method: move, then check each wall and respond, as in Table2D.Update. It runs in the ' +
+          'code worker, beside the lab’s discrete and swept rows for the same cases (run the lab first to fill those).',
+      }),
+      run,
+      status,
+      el('div', { className: 'table-scroll' }, [
+        el('table', { className: 'points', attrs: { id: 'your-code-table' } }, [
+          el('thead', {}, [
+            el('tr', {}, [
+              el('th', { text: 'scene', attrs: { scope: 'col' } }),
+              el('th', { text: 'speed (r/s)', attrs: { scope: 'col' } }),
+              el('th', { text: 'method', attrs: { scope: 'col' } }),
+              el('th', { text: 'failure', attrs: { scope: 'col' } }),
+              el('th', { text: 'max error (radii)', attrs: { scope: 'col' } }),
+              el('th', { text: 'cost per simulated second', attrs: { scope: 'col' } }),
+            ]),
+          ]),
+          body,
+        ]),
+      ]),
+    ],
+  );
+  after.after(section);
+
+  const rowOf = (
+    scene: string,
+    speed: number,
+    method: string,
+    failure: string,
+    error: number,
+    ns: number | null,
+    mine: boolean,
+  ) =>
+    el('tr', { className: mine ? 'your-code' : '' }, [
+      el('td', { text: buildScene(scene as (typeof YOUR_CODE_SCENES)[number], 0).title }),
+      el('td', { text: String(speed) }),
+      el('th', { text: method, attrs: { scope: 'row' } }),
+      el('td', { text: failure === 'fine' ? 'none' : failure }),
+      el('td', { text: fmtError(error) }),
+      el('td', { text: ns === null ? '—' : fmtCost(ns) }),
+    ]);
+
+  const results: YourCodeRow[] = [];
+  const redraw = (): void => {
+    const lab = builtIn();
+    body.replaceChildren(
+      ...results.flatMap((r) => [
+        rowOf(r.scene, r.speed, 'your code', r.failure, r.positionError, r.nsPerSimSecond, true),
+        ...COMPARE.flatMap((m) => {
+          const b = lab.find(
+            (x) => x.scene === r.scene && x.speed === r.speed && x.dt === r.dt && x.method === m,
+          );
+          return b
+            ? [
+                rowOf(
+                  b.scene,
+                  b.speed,
+                  m,
+                  b.outcome ?? b.failure,
+                  b.positionError,
+                  b.nsPerSimSecond,
+                  false,
+                ),
+              ]
+            : [];
+        }),
+      ]),
+    );
+  };
+
+  run.addEventListener('click', () => {
+    void (async () => {
+      run.disabled = true;
+      results.length = 0;
+      redraw();
+      status.textContent = 'Loading your code…';
+      const storage = pageStorage();
+      const { loadCode } = await import('../student/store');
+      const { STARTERS } = await import('../../student/starters');
+      const { CodeRunner } = await import('../student/runner');
+      const sources: Partial<Record<Exercise, string>> = {};
+      const starters: string[] = [];
+      for (const ex of USE) {
+        const saved = loadCode(storage, ex).source;
+        sources[ex] = saved ?? STARTERS[ex];
+        if (saved === null)
+          starters.push(ex === 'isColliding' ? 'IsCollidingWith' : 'the response');
+      }
+      const runner = new CodeRunner();
+      try {
+        const problems = await runner.load(sources);
+        const bad = Object.values(problems);
+        if (bad.length > 0) {
+          status.textContent = `Your code could not be loaded: ${bad.join(' ')}`;
+          return;
+        }
+        for (const scene of YOUR_CODE_SCENES) {
+          for (const speed of YOUR_CODE_SPEEDS) {
+            status.textContent = `Measuring your code: ${scene} at ${speed} r/s…`;
+            const r = await runner.lab({ scene, speed, dt: YOUR_CODE_DT, use: USE });
+            if (r.fault) {
+              status.textContent = `${r.fault.call}${r.fault.line !== null ? ` (line ${r.fault.line})` : ''}: ${r.fault.message} — on ${scene} at ${speed} r/s.`;
+              return;
+            }
+            if (r.row) results.push(r.row);
+            redraw();
+          }
+        }
+        status.textContent =
+          `Measured ${results.length} cases.` +
+          (starters.length > 0
+            ? ` No saved code for ${starters.join(' or ')}: the starter was used (write yours on the Pool page).`
+            : '');
+      } catch (err) {
+        status.textContent = err instanceof Error ? err.message : String(err);
+      } finally {
+        runner.stop();
+        run.disabled = false;
+      }
+    })();
+  });
+
+  return { redraw, results: (): readonly YourCodeRow[] => results };
+}
