@@ -221,4 +221,93 @@ describe('engine Pong', () => {
       }
     });
   }
+
+  it('side by side: the shallow serve diverges measurably, counted and drawn, on a phone and a projector', async () => {
+    type Run = {
+      physics: string;
+      ball: { position: Vec };
+      speedDrift: number;
+      missedHits: number;
+      steps: number;
+      pathPoints: number;
+    };
+    type CompareState = { open: boolean; runs: (Run | null)[] };
+    type Compare = {
+      open(s: string): Promise<void>;
+      hold(on?: boolean): void;
+      step(n: number): void;
+      state(): CompareState;
+      close(): void;
+    };
+    for (const viewport of [
+      { width: 390, height: 844 },
+      { width: 1024, height: 768 },
+    ]) {
+      const opened = await openPage(browser, url('?seed=5'), { viewport });
+      const { page } = opened;
+      try {
+        await waitForHook(page);
+        await page.click('#btn-compare');
+        await expect.poll(() => page.locator('#compare').isVisible()).toBe(true);
+        expect(await page.locator('#layout').isVisible()).toBe(false);
+        expect(await page.evaluate(() => window.ricochet!.paused)).toBe(true);
+        const cmp = (): Promise<CompareState> =>
+          page.evaluate(() => (window.ricochet as unknown as { compare: Compare }).compare.state());
+        await page.selectOption('#compare-serve', 'shallow');
+        await expect.poll(async () => (await cmp()).runs[1] !== null).toBe(true);
+        // Hold it, start again from the serve, and step both runs together.
+        const runs = await page.evaluate(async () => {
+          const c = (window.ricochet as unknown as { compare: Compare }).compare;
+          c.hold(true);
+          await c.open('shallow');
+          c.step(240);
+          return c.state().runs;
+        });
+        const [hand, engine] = runs as [Run, Run];
+        expect(hand.steps).toBe(240);
+        expect(engine.steps).toBe(240);
+        const apart = Math.hypot(
+          hand.ball.position.x - engine.ball.position.x,
+          hand.ball.position.y - engine.ball.position.y,
+        );
+        expect(apart).toBeGreaterThan(0.5);
+        expect(Math.abs(hand.speedDrift)).toBeLessThan(1e-9);
+        expect(engine.speedDrift).toBeCloseTo(7 - Math.hypot(7, 0.8), 4);
+        expect(engine.pathPoints).toBeGreaterThan(100); // the trajectory is kept and drawn
+        // The counters read on the page, and both fields are on screen side by side or stacked.
+        await expect
+          .poll(() => page.locator('#compare-stat-engine').innerText())
+          .toMatch(/speed drift -0\.046/);
+        await expect
+          .poll(() => page.locator('#compare-stat-hand').innerText())
+          .toMatch(/speed drift 0\.000.*missed hits 0/);
+        const boxes = await page.evaluate(() =>
+          ['#compare-hand', '#compare-engine'].map((s) => {
+            const r = document.querySelector(s)!.getBoundingClientRect();
+            return {
+              left: r.left,
+              right: r.right,
+              top: r.top,
+              bottom: r.bottom,
+              w: r.width,
+              h: r.height,
+            };
+          }),
+        );
+        for (const b of boxes) {
+          expect(b.left).toBeGreaterThanOrEqual(0);
+          expect(b.right).toBeLessThanOrEqual(viewport.width);
+          expect(b.w).toBeGreaterThan(viewport.width < 500 ? 300 : 400);
+          expect(b.h).toBeGreaterThan(b.w * 0.4);
+        }
+        if (viewport.width < 500) expect(boxes[1]!.top).toBeGreaterThanOrEqual(boxes[0]!.bottom);
+        else expect(boxes[1]!.left).toBeGreaterThanOrEqual(boxes[0]!.right);
+        await page.click('#compare-close');
+        await expect.poll(() => page.locator('#layout').isVisible()).toBe(true);
+        expect(opened.problems()).toEqual([]);
+      } finally {
+        await opened.close();
+      }
+    }
+  });
 });

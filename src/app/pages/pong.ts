@@ -5,12 +5,12 @@
  * whose callbacks use only those; then what needs the loop (the debug panel, the keys, the
  * buttons, `window.ricochet`). Rules are in src/sim/pong, drawing in src/render/pong.
  */
-import { type BugName, DIFFICULTIES, type Difficulty, NO_BUGS, PONG_DT } from '../../sim/pong';
+import { type BugName, type Difficulty, NO_BUGS, PONG_DT } from '../../sim/pong';
 import { createCrispCanvas } from '../../render/canvas';
 import { type DebugLabel, drawPongDebug } from '../../render/overlays/pongDebug';
 import { drawPongFrame, interpolatePose } from '../../render/pong/pongRender';
 import { type PongView, pongView } from '../../render/pong/pongView';
-import { byId, el } from '../dom';
+import { byId } from '../dom';
 import { createKeyboard, keyBelongsToControl } from '../input';
 import { createLoop, pauseWhenHidden } from '../loop';
 import { installGlobalErrorHandler, showNotice } from '../notice';
@@ -19,14 +19,16 @@ import { pageStorage } from '../storage';
 import { createAnnouncer, startSentence } from '../pong/announcer';
 import { createDebugPanel } from '../pong/debugPanel';
 import { attachPaddleDrags } from '../pong/drags';
-import { TARGETS, effectiveSettings, openPongSettings, readPongParams } from '../pong/pageConfig';
+import { effectiveSettings, openPongSettings, readPongParams } from '../pong/pageConfig';
 import { createScreens, screenModel } from '../pong/screens';
 import { createPongSession, type Mode } from '../pong/session';
 import { installPongHook } from '../pong/hook';
 import { createSoundControls } from '../pong/soundControls';
 import { attachPongStudentCode } from '../pong/studentCode';
 import { attachProjectorButton } from '../pong/projector';
-import { addressWithPhysics, attachPhysicsSwitch, demoNote } from '../pong/physics';
+import { attachPhysicsSwitch, demoNote, physicsSentence } from '../pong/physics';
+import { attachCompare } from '../pong/compare';
+import { attachMenuChoices } from '../pong/menuChoices';
 import { offerOffline } from '../offline';
 
 offerOffline();
@@ -214,13 +216,13 @@ const panel = createDebugPanel(
   },
 );
 // The physics switch (src/app/pong/physics.ts): the engine loads on demand.
+const warn = (text: string): void => void showNotice(text, { kind: 'warning' });
 const physics = attachPhysicsSwitch({
   session,
   select: byId<HTMLSelectElement>('physics'),
-  notice: (text) => void showNotice(text, { kind: 'warning' }),
+  notice: warn,
   changed: (p) => {
-    history.replaceState(history.state, '', addressWithPhysics(location.href, p));
-    announcer.say(`Physics: ${p === 'engine' ? 'engine, Box2D via planck.js' : 'hand-written'}`);
+    announcer.say(physicsSentence(p));
     syncDebug();
   },
 });
@@ -280,34 +282,7 @@ function toggleDebug(): void {
   syncScreens();
   syncDebug();
 }
-function chooseDifficulty(level: Difficulty): void {
-  session.setDifficulty(level);
-  save({ difficulty: level });
-  markDifficulty(level);
-}
-function markDifficulty(level: Difficulty): void {
-  for (const b of document.querySelectorAll<HTMLButtonElement>('[data-difficulty]')) {
-    b.setAttribute('aria-pressed', String(b.dataset.difficulty === level));
-  }
-}
-for (const b of document.querySelectorAll<HTMLButtonElement>('[data-difficulty]')) {
-  const level = b.dataset.difficulty as Difficulty;
-  if (DIFFICULTIES.includes(level)) b.addEventListener('click', () => chooseDifficulty(level));
-}
-markDifficulty(session.difficulty); // shown, not saved: opening the page writes nothing
-
-const targetEl = byId<HTMLSelectElement>('target');
-if (!TARGETS.includes(session.target)) {
-  targetEl.append(
-    el('option', { text: String(session.target), attrs: { value: String(session.target) } }),
-  );
-}
-targetEl.value = String(session.target);
-targetEl.addEventListener('change', () => {
-  const n = Number(targetEl.value);
-  session.setTarget(n);
-  if (TARGETS.includes(n)) save({ target: n });
-});
+attachMenuChoices(session, save);
 
 byId('start-1p').addEventListener('click', () => start('1p'));
 byId('start-2p').addEventListener('click', () => start('2p'));
@@ -365,6 +340,18 @@ byId('btn-mute').addEventListener('click', () => {
   announcer.say(sound.bank.muted ? 'Sound muted' : 'Sound on');
 });
 
+// Side by side (src/app/pong/compare.ts): the same serve under both physics; the game waits.
+const compare = attachCompare({
+  config: () => session.game.config,
+  opened: () => {
+    if (!loop.paused) loop.pause('user');
+    pauseNote = 'Paused for the side-by-side view.';
+    syncScreens();
+  },
+  closed: () => syncScreens(),
+  notice: warn,
+});
+
 // window.ricochet (docs/architecture.md): src/app/pong/hook.ts.
 installPongHook({
   loop,
@@ -377,6 +364,7 @@ installPongHook({
   start,
   toMenu,
   debugLabels: () => ({ labels: debugOpen ? debugLabels : [], canvas: crisp.size }),
+  compare: compare.automation,
 });
 
 start('demo');

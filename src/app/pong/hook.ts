@@ -25,6 +25,8 @@ export type PongHookParts = Readonly<{
   toMenu(): void;
   /** The debug overlay's label boxes last frame (CSS px of the canvas) and the canvas size. */
   debugLabels(): unknown;
+  /** The side-by-side view's controls (src/app/pong/compare.ts). */
+  compare: unknown;
 }>;
 
 export function installPongHook(h: PongHookParts): void {
@@ -69,6 +71,8 @@ export function installPongHook(h: PongHookParts): void {
           volume: sound.bank.volume,
           music: sound.bank.musicOn,
         }),
+        /** Side by side: open(serve), close(), hold(on), step(n), state(). */
+        compare: h.compare,
         /** The debug overlay's labels as placed last frame (issue 10, item 7). */
         debugLabels: () => h.debugLabels(),
         /** Whether the field is turned a quarter turn (a tall screen). */

@@ -70,6 +70,8 @@ export function attachPhysicsSwitch(h: PhysicsHooks): PhysicsSwitch {
       }
     }
     sync();
+    // The address reproduces the choice (a copied link opens the same physics).
+    history.replaceState(history.state, '', addressWithPhysics(location.href, h.session.physics));
     h.changed(h.session.physics);
     return h.session.physics;
   };
@@ -102,6 +104,11 @@ export function addressWithPhysics(href: string, physics: Physics): string {
   if (physics === 'engine') url.searchParams.set('physics', 'engine');
   else url.searchParams.delete('physics');
   return url.toString();
+}
+
+/** What the screen reader hears after a switch. */
+export function physicsSentence(physics: Physics): string {
+  return `Physics: ${physics === 'engine' ? 'engine, Box2D via planck.js' : 'hand-written'}`;
 }
 
 /** The "What goes wrong" note for a demo: an engine demo's why, then what to watch. */

@@ -14,3 +14,4 @@ export * from '../random';
 export const PONG_DT = 1 / 120;
 export * from './bugDemos';
 export * from './engineDemos';
+export * from './compare';
