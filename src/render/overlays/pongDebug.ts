@@ -188,11 +188,26 @@ export function fieldBox(d: Draw, state: PongState, inset = 2): Box {
 export type DebugLabel = PlacedLabel & Readonly<{ text: string }>;
 
 /** Places the queued labels inside the field, clear of each other and of the ball; draws them. */
-function placeLabels(d: Draw, state: PongState, ball: Vec2): DebugLabel[] {
+function placeLabels(
+  d: Draw,
+  state: PongState,
+  ball: Vec2,
+  paddles: readonly [Aabb, Aabb],
+): DebugLabel[] {
   const bounds = fieldBox(d, state);
   const b = d.view.worldToScreen(ball);
   const r = d.view.toScreenLength(state.ball.radius) + 3;
-  const fixed: Box[] = [{ x: b.x - r, y: b.y - r, w: 2 * r, h: 2 * r }];
+  // The ball and the paddles stay uncovered (a label on the paddle hid it in the fast-ball demo).
+  const fixed: Box[] = [
+    { x: b.x - r, y: b.y - r, w: 2 * r, h: 2 * r },
+    ...paddles.map((p) => {
+      const a = d.view.worldToScreen(p.min);
+      const c = d.view.worldToScreen(p.max);
+      const x = Math.min(a.x, c.x) - 2;
+      const y = Math.min(a.y, c.y) - 2;
+      return { x, y, w: Math.abs(c.x - a.x) + 4, h: Math.abs(c.y - a.y) + 4 };
+    }),
+  ];
   const h = Math.round(d.font * 1.3);
   const { ctx } = d;
   ctx.save();
@@ -232,7 +247,7 @@ export function drawPongDebug(d: Draw, data: PongDebugData): DebugLabel[] {
   contactLayer(d, data.state.lastContact);
   engineContactsLayer(d, data.traces[data.traces.length - 1] ?? data.state.trace);
   velocityLayer(d, data.ball, data.state.ball.velocity);
-  const out = placeLabels(d, data.state, data.ball);
+  const out = placeLabels(d, data.state, data.ball, data.paddles);
   queue = [];
   return out;
 }
