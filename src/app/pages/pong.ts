@@ -30,6 +30,8 @@ import { attachPhysicsSwitch, demoNote, physicsSentence } from '../pong/physics'
 import { attachCompare } from '../pong/compare';
 import { attachMenuChoices } from '../pong/menuChoices';
 import { offerOffline } from '../offline';
+import { mountGuide } from '../guide/mount';
+import { pongGuideHost } from '../guide/pongHost';
 
 offerOffline();
 
@@ -370,3 +372,17 @@ installPongHook({
 start('demo');
 pauseWhenHidden(loop, document);
 loop.start();
+// The Worksheet guide (src/app/guide): Part 1 and Q3 a–c here; `?guide=STEP` opens a step.
+mountGuide(
+  { into: byId('side') },
+  pongGuideHost({
+    watch: () => start('watch'),
+    debug: (on) => on !== debugOpen && toggleDebug(),
+    showDemo: (n) => (
+      announcer.say(session.showDemo(n)),
+      loop.pause('step'),
+      syncDebug(),
+      syncScreens()
+    ),
+  }),
+);

@@ -7,15 +7,19 @@ import { byId } from '../dom';
 import { installGlobalErrorHandler } from '../notice';
 import { parseWorksheetUrl } from '../poolUrl';
 import { startPoolPage } from '../pool/page';
-import { exercisesFor } from '../../student/exercises';
-import { lazyStudentCode } from '../studentLoader';
+import { attachPoolStudentCode } from '../pool/studentCode';
 import { offerOffline } from '../offline';
+import { mountGuide } from '../guide/mount';
+import { poolGuideHost } from '../guide/poolHost';
+import { mountTypedPanel } from '../pool/typedPanel';
 
 offerOffline();
+// Read before the page writes its scene into the address (history.replaceState).
+const search = location.search;
 
 installGlobalErrorHandler();
 
-startPoolPage(
+const pool = startPoolPage(
   document,
   {
     canvas: byId<HTMLCanvasElement>('canvas'),
@@ -39,20 +43,19 @@ startPoolPage(
       help: byId('help'),
     },
   },
-  parseWorksheetUrl(location.search),
+  parseWorksheetUrl(search),
 );
 
-// Student code (issue 11): the "Your code" box under the scene, loaded on demand, with the
-// worksheet's Wall2D, Ball2D and Table2D exercises checked in the code worker. (Playing the
-// worksheet scene on the student's functions is not wired yet: the switch is not shown.)
+// Student code (issue 11): the "Your code" box under the scene, loaded on demand; "Use my code"
+// plays the worksheet scene on the student's functions (src/app/pool/studentCode.ts).
 const main = document.querySelector('main');
 const studentCode = main
-  ? lazyStudentCode(main, {
-      scene: 'worksheet',
-      exercises: exercisesFor('worksheet'),
-      canPlay: false,
-      onUse: () => undefined,
+  ? attachPoolStudentCode({
+      worksheet: pool.worksheet,
+      after: main,
       pause: () => window.ricochet?.pause(),
+      scene: () => pool.scene(),
+      stage: document.getElementById('stage'),
     })
   : null;
 if (window.ricochet && studentCode) {
@@ -61,3 +64,8 @@ if (window.ricochet && studentCode) {
   hook.studentCode = studentCode.automation;
   hook.state = () => ({ ...(state() as object), code: studentCode.inUse() });
 }
+
+// Type the numbers, save a PNG, print (issue 14, item 5), under the live numbers.
+mountTypedPanel(byId('typed-host'), pool);
+// The Worksheet guide (src/app/guide, issue 14): Q4 and Q5 here; `?guide=STEP` opens a step.
+mountGuide({ into: byId('guide-host') }, poolGuideHost(pool), search);
