@@ -121,7 +121,7 @@ describe('engine Pong', () => {
     }
   });
 
-  it('the engine demos show their effect: speed drift and tunnelling, with the why', async () => {
+  it('the engine demos show their effect: speed drift, tunnelling, trapped on the wall, the speed cap', async () => {
     const opened = await openPage(browser, url('?seed=4'));
     const { page } = opened;
     try {
@@ -150,6 +150,34 @@ describe('engine Pong', () => {
       s = await snap(page);
       expect(s.score[1]).toBe(before[1] + 1); // through the left paddle into its goal
       expect(s.lastContact).toBeNull();
+      // Trapped: after its wall contact the ball stays on the wall, flat, step after step.
+      await demo('Trapped flat on the wall');
+      await expect.poll(async () => (await snap(page)).demo).toBe('trapped');
+      await page.evaluate(() => window.ricochet!.step(60)); // reaches the wall (0.3 at 0.6/s)
+      const wallY = s.field.height / 2 - s.ball.radius;
+      const track = await page.evaluate(() => {
+        const out: { y: number; vy: number }[] = [];
+        for (let i = 0; i < 120; i++) {
+          window.ricochet!.step(1);
+          const b = (window.ricochet!.state() as Snap).ball;
+          out.push({ y: b.position.y, vy: b.velocity.y });
+        }
+        return out;
+      });
+      for (const t of track) {
+        expect(Math.abs(t.y - wallY)).toBeLessThan(0.01);
+        expect(t.vy).toBe(0);
+      }
+
+      // Speed cap: 400 units/s moves 2 units a step (maxTranslation), not 3.33.
+      await demo('Speed cap per step (maxTranslation)');
+      await expect.poll(async () => (await snap(page)).demo).toBe('speedCap');
+      const x0 = (await snap(page)).ball.position.x;
+      await page.evaluate(() => window.ricochet!.step(1));
+      s = await snap(page);
+      expect(s.ball.position.x - x0).toBeCloseTo(2, 6);
+      expect(Math.hypot(s.ball.velocity.x, s.ball.velocity.y)).toBeCloseTo(240, 4);
+
       // Resume brings the menu's game and its physics back.
       await page.click('#resume');
       await expect.poll(async () => (await snap(page)).demo).toBeNull();
