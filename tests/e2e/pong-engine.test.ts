@@ -17,6 +17,7 @@ type Snap = {
   demo: string | null;
   score: [number, number];
   hits: number;
+  steps: number;
   ball: { position: Vec; velocity: Vec; radius: number };
   field: { width: number; height: number };
   lastContact: { kind: string } | null;
@@ -69,6 +70,31 @@ describe('engine Pong', () => {
       expect(await bad.page.locator('#physics').inputValue()).toBe('hand-written');
     } finally {
       await bad.close();
+    }
+  });
+
+  it('an engine that will not load: a notice, and the game stays hand-written and playable', async () => {
+    const opened = await openPage(browser, url('?seed=6'));
+    const { page } = opened;
+    try {
+      await waitForHook(page);
+      await page.route(/\/assets\/engine-[^/]*\.js$/, (r) => r.abort('failed'));
+      const got = await page.evaluate(() =>
+        (window.ricochet as unknown as { setPhysics(p: string): Promise<string> }).setPhysics(
+          'engine',
+        ),
+      );
+      expect(got).toBe('hand-written');
+      await expect
+        .poll(() => page.locator('#notices').innerText())
+        .toMatch(/could not load.*stays on the hand-written physics/s);
+      expect(await page.locator('#physics').inputValue()).toBe('hand-written');
+      expect(await page.locator('#physics').isDisabled()).toBe(false);
+      const before = (await snap(page)).steps;
+      await expect.poll(async () => (await snap(page)).steps).toBeGreaterThan(before);
+      expect(opened.pageErrors).toEqual([]);
+    } finally {
+      await opened.close();
     }
   });
 
