@@ -6,6 +6,7 @@
 import { DEFAULT_TABLE, DEFAULT_WORKSHEET_SPEC, createWorksheet } from '../../sim/worksheet';
 import { ALL_WORKSHEET_LAYERS, type WorksheetLayers } from '../../render/pool/worksheetRender';
 import type { PoolPage } from '../pool/page';
+import { el } from '../dom';
 import type { GuideHost } from './host';
 import { mountPredictForm } from './predictForm';
 import type { GuideStep, PoolSetup } from './steps';
@@ -73,7 +74,14 @@ export function poolGuideHost(page: PoolPage): GuideHost {
       concealed: page.worksheet.concealed,
     }),
     extras(step, into) {
-      if (step.setup.page !== 'pool' || !step.setup.predict) return;
+      if (step.setup.page !== 'pool') return;
+      into.append(
+        el('p', {
+          className: 'guide-note muted',
+          text: 'While the guide is open it picks the overlays; Close gives yours back.',
+        }),
+      );
+      if (!step.setup.predict) return;
       mountPredictForm(into, {
         state: () => page.worksheet.state,
         reveal() {

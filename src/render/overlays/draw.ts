@@ -5,9 +5,13 @@
  */
 import type { Vec2 } from '../../physics';
 import type { View } from '../canvas';
+import { type Box, type Segment, placeLabels } from './placeLabels';
 
 /** A label's box on screen, CSS px. */
-export type LabelBox = Readonly<{ x: number; y: number; w: number; h: number }>;
+export type LabelBox = Box;
+
+/** A label waiting for flushLabels: its preferred box and how to draw it. */
+export type QueuedLabel = Readonly<{ box: LabelBox; text: string; options: LabelOptions }>;
 
 /**
  * What every layer draws with: a 2D context in CSS pixels and the scene's view. `placed`, when
@@ -21,6 +25,16 @@ export type Draw = Readonly<{
   placed?: LabelBox[];
   /** When given, labels are queued here and drawn by flushLabels at the end, above everything. */
   deferred?: (() => void)[];
+  /**
+   * When given, labels are queued here and placed all together by flushLabels (placeLabels.ts):
+   * off each other, off `placed` (obstacles: the ball, handles, power meter), off `segments`,
+   * inside `bounds`. Takes precedence over `deferred` for labels.
+   */
+  labels?: QueuedLabel[];
+  /** Screen segments of the arrows and lines drawn so far, which queued labels keep off. */
+  segments?: Segment[];
+  /** Where queued labels must stay (CSS px); default the whole canvas. */
+  bounds?: LabelBox;
   /**
    * Names only, no numbers ("vi", not "vi (5.90, 1.11)"): for a small canvas (a phone, a
    * projector's corner), where the numbers crowd the ball; the side panel lists them.
@@ -76,6 +90,7 @@ export function line(d: Draw, a: Vec2, b: Vec2, style: LineStyle): void {
   const { ctx, view } = d;
   const p = view.worldToScreen(a);
   const q = view.worldToScreen(b);
+  d.segments?.push({ a: p, b: q });
   ctx.save();
   ctx.strokeStyle = style.color;
   ctx.lineWidth = style.width ?? 3;
@@ -95,6 +110,7 @@ export function arrow(d: Draw, a: Vec2, b: Vec2, style: LineStyle & { head?: num
   const q = view.worldToScreen(b);
   const len = Math.hypot(q.x - p.x, q.y - p.y);
   if (!(len > 0.5)) return;
+  d.segments?.push({ a: p, b: q });
   const head = Math.min(style.head ?? 16, len * 0.6);
   const ux = (q.x - p.x) / len;
   const uy = (q.y - p.y) / len;
@@ -146,6 +162,14 @@ export function label(d: Draw, at: Vec2, full: string, options: LabelOptions = {
   const p = d.view.worldToScreen(at);
   const size = options.size ?? d.font;
   let spot = { x: p.x + (options.dx ?? 0), y: p.y + (options.dy ?? 0) };
+  if (d.labels) {
+    d.labels.push({
+      box: labelBox(d.ctx, spot, text, { ...options, size }),
+      text,
+      options: { ...options, size },
+    });
+    return;
+  }
   if (d.placed) {
     d.ctx.save();
     d.ctx.font = `${options.bold === false ? 500 : 700} ${size}px system-ui, sans-serif`;
@@ -167,8 +191,46 @@ export function label(d: Draw, at: Vec2, full: string, options: LabelOptions = {
   else labelScreen(d.ctx, spot, text, { ...options, size });
 }
 
-/** Draws the labels queued in `d.deferred`, so they sit above balls, walls and arrows. */
+/** The box a label's text takes at `spot` (its align; baseline middle), CSS px, halo included. */
+export function labelBox(
+  ctx: CanvasRenderingContext2D,
+  spot: Vec2,
+  text: string,
+  options: LabelOptions & { size: number },
+): LabelBox {
+  ctx.save();
+  ctx.font = `${options.bold === false ? 500 : 700} ${options.size}px system-ui, sans-serif`;
+  const w = ctx.measureText(text).width + 4;
+  ctx.restore();
+  const h = options.size * 1.3;
+  const align = options.align ?? 'left';
+  const left = align === 'center' ? spot.x - w / 2 : align === 'right' ? spot.x - w : spot.x;
+  return { x: left, y: spot.y - h / 2, w, h };
+}
+
+/**
+ * Draws the queued labels above balls, walls and arrows: `d.labels` placed together by
+ * placeLabels (none covering another, an obstacle or a drawn line where there is room, all
+ * inside the bounds), then `d.deferred`.
+ */
 export function flushLabels(d: Draw): void {
+  if (d.labels && d.labels.length > 0) {
+    const cw = d.ctx.canvas.clientWidth || d.ctx.canvas.width;
+    const ch = d.ctx.canvas.clientHeight || d.ctx.canvas.height;
+    const boxes = placeLabels(
+      d.labels.map((l) => l.box),
+      {
+        bounds: d.bounds ?? { x: 0, y: 0, w: cw, h: ch },
+        obstacles: d.placed ?? [],
+        segments: d.segments ?? [],
+      },
+    );
+    d.labels.forEach((l, i) => {
+      const b = boxes[i]!;
+      labelScreen(d.ctx, { x: b.x + 2, y: b.y + b.h / 2 }, l.text, { ...l.options, align: 'left' });
+    });
+    d.labels.splice(0);
+  }
   for (const draw of d.deferred ?? []) draw();
   d.deferred?.splice(0);
 }

@@ -11,6 +11,7 @@ import {
   capsule,
   circle,
   dot,
+  flushLabels,
   fmt,
   fmtVec,
   label,
@@ -200,7 +201,23 @@ export function bounceInsetLayer(
     toScreenLength: (l: number) => l,
     toWorldLength: (l: number) => l,
   };
-  const d: Draw = { ctx, view, font };
+  // Labels are placed together at the end (placeLabels.ts): off each other, the arrows, the
+  // title and the contact dot, inside the box (−vi used to touch vi, and P was cut by an arrow).
+  const titleBox = { x: box.x, y: box.y, w: box.width, h: font * 1.8 };
+  const d: Draw = {
+    ctx,
+    view,
+    font,
+    placed: [titleBox],
+    labels: [],
+    segments: [],
+    bounds: {
+      x: box.x + 4,
+      y: box.y + font * 1.8,
+      w: box.width - 8,
+      h: box.height - font * 1.8 - 4,
+    },
+  };
   ctx.save();
   ctx.fillStyle = 'rgba(10, 17, 28, 0.9)';
   ctx.strokeStyle = '#2c3d5e';
@@ -233,13 +250,13 @@ export function bounceInsetLayer(
   ctx.restore();
   const nTip = { x: o.x + v(b.normal).x * font * 2.2, y: o.y + v(b.normal).y * font * 2.2 };
   arrow(d, o, nTip, { color: COLORS.normal, width: 3, head: 10 });
-  labelScreen(ctx, { x: nTip.x + 6, y: nTip.y }, 'n', { size: font, color: COLORS.normal });
+  label(d, nTip, 'n', { size: font, color: COLORS.normal, dx: 6 });
   const viTail = at(mul(b.vi, -1));
   const viGhost = at(b.vi);
   const pTip = at(b.projection);
   const vfTip = at(b.vf);
   const tag = (p: Vec2, text: string, color: string, align: CanvasTextAlign = 'center'): void =>
-    labelScreen(ctx, p, text, { size: font, color, align });
+    label(d, p, text, { size: font, color, align });
   if (b.show.vi) {
     arrow(d, viTail, o, { color: COLORS.vi, width: 5 });
     // Beside the middle of the incoming arrow, on the side away from the normal.
@@ -292,6 +309,8 @@ export function bounceInsetLayer(
     tag({ x: vfTip.x, y: vfTip.y - font * 0.9 }, `vf ${fmtVec(b.vf)}`, COLORS.vf);
   }
   dot(d, o, 5, COLORS.danger);
+  d.placed!.push({ x: o.x - 7, y: o.y - 7, w: 14, h: 14 });
+  flushLabels(d);
 }
 
 export type ContactMark = Readonly<{ point: Vec2; normal: Vec2; age: number }>;

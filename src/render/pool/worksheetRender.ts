@@ -15,6 +15,7 @@ import {
   fmt,
   flushLabels,
   label,
+  labelBox,
   labelScreen,
   line,
 } from '../overlays/draw';
@@ -133,6 +134,8 @@ export function drawCue(d: Draw, cue: CueDrawing): void {
   ctx.lineWidth = 1.5;
   ctx.strokeRect(p.x + 20, p.y + 16, w, h);
   ctx.restore();
+  // Labels keep off the meter and its line (on a phone they covered it).
+  d.placed?.push({ x: p.x + 18, y: p.y + 14, w: Math.max(w + 4, 200), h: h + 4 + d.font * 1.6 });
   labelScreen(
     ctx,
     { x: p.x + 20, y: p.y + 16 + h + d.font * 0.8 },
@@ -220,6 +223,8 @@ export function drawWorksheet(ctx: CanvasRenderingContext2D, f: WorksheetFrame):
     font: f.font,
     placed: worksheetObstacles(f),
     deferred: [],
+    labels: [],
+    segments: [],
     terse: f.size.width < TERSE_BELOW_PX,
   };
   drawWorksheetLayers(ctx, f, d);
@@ -257,12 +262,16 @@ function drawWorksheetLayers(ctx: CanvasRenderingContext2D, f: WorksheetFrame, d
   ctx.strokeStyle = 'rgba(255, 255, 255, 0.45)';
   ctx.strokeRect(tl.x + 1, tl.y + 1, br.x - tl.x - 2, br.y - tl.y - 2);
   ctx.restore();
-  if (f.size.width >= 560)
-    labelScreen(ctx, { x: br.x - 10, y: br.y - 14 }, 'edge: past here the ball goes back', {
-      size: Math.max(12, Math.round(f.font * 0.7)),
+  if (f.size.width >= 560) {
+    const edge = 'edge: past here the ball goes back';
+    const size = Math.max(12, Math.round(f.font * 0.7));
+    labelScreen(ctx, { x: br.x - 10, y: br.y - 14 }, edge, {
+      size,
       color: 'rgba(255, 255, 255, 0.7)',
       align: 'right',
     });
+    d.placed?.push(labelBox(ctx, { x: br.x - 10, y: br.y - 14 }, edge, { size, align: 'right' }));
+  }
 
   if (L.trails) trailsLayer(d, f.trails);
   if (L.capsule && f.capsule) capsuleLayer(d, [f.capsule]);
@@ -330,10 +339,17 @@ function drawWorksheetLayers(ctx: CanvasRenderingContext2D, f: WorksheetFrame, d
   if (f.mark) markLayer(d, f.mark);
   if (f.cue) drawCue(d, f.cue);
   if (f.colliding) {
+    const size = Math.round(f.font * 1.6);
     labelScreen(ctx, { x: f.size.width / 2, y: 34 }, 'collision detected', {
-      size: Math.round(f.font * 1.6),
+      size,
       color: COLORS.danger,
       align: 'center',
     });
+    d.placed?.push(
+      labelBox(ctx, { x: f.size.width / 2, y: 34 }, 'collision detected', {
+        size,
+        align: 'center',
+      }),
+    );
   }
 }
