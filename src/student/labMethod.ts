@@ -28,6 +28,9 @@ export { type YourCodeRow, type YourCodeScene, YOUR_CODE_DT, YOUR_CODE_SCENES, Y
 import { isStudentFault } from './worksheetPlay';
 
 export const YOUR_CODE_DURATION_SCALE = 0.5;
+/** How long the cost is timed for (ms of the clock), and the most runs timed. */
+const TIMED_MS = 40;
+const MAX_RUNS = 2000;
 
 type Hooks = Required<Pick<WorksheetHooks, 'isCollidingWith' | 'collisionResponse'>>;
 
@@ -79,11 +82,17 @@ export function measureYourCode(
     rec.observe(sim.balls(), null);
   }
   const m = rec.result();
-  // The cost: a second run on its own, without the metrics.
-  const timed = yourCodeSimulation(scene, hooks);
+  // The cost: runs on their own, without the metrics, repeated until they span TIMED_MS of the
+  // clock (a worker's clock may tick in 0.1 ms; one short run would read as 0), at most MAX_RUNS.
+  let runs = 0;
   const t0 = now();
-  for (let k = 0; k < steps; k++) timed.step(dt);
-  const ms = now() - t0;
+  let ms = 0;
+  while (runs < MAX_RUNS && ms < TIMED_MS) {
+    const timed = yourCodeSimulation(scene, hooks);
+    for (let k = 0; k < steps; k++) timed.step(dt);
+    runs++;
+    ms = now() - t0;
+  }
   return {
     scene: id,
     speed,
@@ -92,7 +101,7 @@ export function measureYourCode(
     failure: m.nonFinite ? 'energy' : classifyFailure(m),
     tunnels: m.tunnels,
     contacts: sim.stats().contacts ?? 0,
-    nsPerSimSecond: (ms * 1e6) / (steps * dt),
+    nsPerSimSecond: (ms * 1e6) / (runs * steps * dt),
   };
 }
 
