@@ -317,15 +317,27 @@ describe('guide links on pong.html', () => {
     }
   });
 
-  it('q3a and part1: computer vs computer running, debugger open', async () => {
-    for (const path of ['pong.html?guide=q3a', 'pong.html?physics=engine&guide=part1']) {
+  it('q3a and part1: computer vs computer running on the step’s physics, debugger open', async () => {
+    // part1 without physics=engine in the address: the guide switches the page to the engine.
+    for (const path of [
+      'pong.html?guide=q3a',
+      'pong.html?physics=engine&guide=part1',
+      'pong.html?guide=part1',
+    ]) {
       const o = await open(path);
       try {
         const id = path.endsWith('part1') ? 'part1' : 'q3a';
         expect(await guideStep(o.page)).toBe(id);
-        const s = await snap<{ paused: boolean; mode: string; demo: string | null }>(o.page);
-        expect(s.paused).toBe(false);
-        expect(s.demo).toBeNull();
+        type S = { paused: boolean; demo: string | null; physics: string };
+        const want = id === 'part1' ? 'engine' : 'hand-written';
+        // The engine loads on demand: poll until the step's physics is in force and playing.
+        await expect
+          .poll(() => snap<S>(o.page), { timeout: 20_000 })
+          .toMatchObject({ paused: false, demo: null, physics: want });
+        // The "open it on the other physics" note is hidden once the physics match.
+        await expect
+          .poll(() => o.page.locator('#side .guide-extras .guide-elsewhere').isVisible())
+          .toBe(false);
         expect(await o.page.locator('#side .guide-title').textContent()).toMatch(
           id === 'part1' ? /physics engine/ : /HandleBoundaryCollision/,
         );

@@ -29,26 +29,37 @@ export function pongGuideHost(actions: PongGuideActions): GuideHost {
     apply(step: GuideStep) {
       const s = step.setup;
       if (s.page !== 'pong') return;
-      actions.debug(s.debug);
-      if (s.demo) actions.showDemo(s.demo);
-      else actions.watch();
+      const go = (): void => {
+        actions.debug(s.debug);
+        if (s.demo) actions.showDemo(s.demo);
+        else actions.watch();
+      };
+      // The step's physics first (the page's `setPhysics`, when it has one), then its scene.
+      const set = (window.ricochet as unknown as { setPhysics?: unknown } | undefined)?.setPhysics;
+      if (physicsNow() !== s.physics && typeof set === 'function')
+        void Promise.resolve((set as (p: string) => unknown)(s.physics)).then(go, go);
+      else go();
     },
     release() {},
     extras(step, into) {
       const s = step.setup;
-      if (s.page !== 'pong' || physicsNow() === s.physics) return;
-      into.append(
-        el('p', { className: 'guide-elsewhere' }, [
-          s.physics === 'engine'
-            ? 'This step is about Pong on the engine: '
-            : 'This step is about the hand-written physics: ',
-          el('a', {
-            text: s.physics === 'engine' ? 'open Pong on the engine' : 'open the hand-written Pong',
-            attrs: { href: `./${stepHref(step)}` },
-          }),
-          '.',
-        ]),
-      );
+      if (s.page !== 'pong') return;
+      // Shown while the page runs the other physics (it may still be switching): a link that
+      // opens the step on the physics it is about.
+      const note = el('p', { className: 'guide-elsewhere', attrs: { hidden: '' } }, [
+        s.physics === 'engine'
+          ? 'This step is about Pong on the engine: '
+          : 'This step is about the hand-written physics: ',
+        el('a', {
+          text: s.physics === 'engine' ? 'open Pong on the engine' : 'open the hand-written Pong',
+          attrs: { href: `./${stepHref(step)}` },
+        }),
+        '.',
+      ]);
+      into.append(note);
+      const sync = (): void => void (note.hidden = physicsNow() === s.physics);
+      sync();
+      const timer = setInterval(() => (note.isConnected ? sync() : clearInterval(timer)), 500);
     },
   };
 }

@@ -13,6 +13,21 @@ import { offerOffline } from '../offline';
 offerOffline();
 installGlobalErrorHandler();
 
+const NAMES: Record<string, string> = {
+  wallVec: 'wallVec',
+  perp: 'perp',
+  wallCentre: 'the centre',
+  normal: 'n',
+  distance: 'the distance',
+  vi: 'vi',
+  negVi: '−vi',
+  projection: 'P',
+  twoP: '2P',
+  vf: 'vf',
+  contacts: 'the contact point',
+};
+const names = (keys: readonly string[]): string => keys.map((k) => NAMES[k] ?? k).join(', ');
+
 const setupText = (id: string): string => {
   const s = stepById(id)?.setup;
   if (!s) return '';
@@ -22,8 +37,8 @@ const setupText = (id: string): string => {
       : `Pong${s.physics === 'engine' ? ' on the engine' : ''}, computer vs computer, debugger open`;
   if (s.predict)
     return 'Pool: the ball about to bounce, n, P and vf hidden for the class to predict';
-  if (s.toBounce) return `Pool: just after a bounce, showing ${s.layers.join(', ')}`;
-  return `Pool: the ball at rest, paused, showing ${s.layers.join(', ')}`;
+  if (s.toBounce) return `Pool: just after a bounce, showing ${names(s.layers)}`;
+  return `Pool: the ball at rest, paused, showing ${names(s.layers)}`;
 };
 
 for (const a of document.querySelectorAll<HTMLAnchorElement>('a[data-step]')) {
@@ -43,12 +58,19 @@ byId('step-links').replaceChildren(
 );
 
 const pong = describePongModel(createPongConfig());
+const engine = describePongModel(createPongConfig(), 'engine');
 const models = [
   {
     title: 'Pong (hand-written)',
     shapes: pong.shapes,
     effects: pong.effects,
     not: pong.notModelled,
+  },
+  {
+    title: 'Pong on the engine (?physics=engine)',
+    shapes: engine.shapes,
+    effects: [engine.method, ...engine.effects],
+    not: engine.notModelled,
   },
   {
     title: 'Pool: the worksheet wall',

@@ -22,8 +22,11 @@ import { POOL_SETTINGS_KEY, openPoolSettings } from './settings';
 import { createSidePanel } from './sidePanel';
 import { createRunner } from './runner';
 import { createTableController } from './tableController';
-import { type WorksheetController, createWorksheetController } from './worksheetController';
+import { createWorksheetController } from './worksheetController';
 import { copyLink, linkWriter } from './links';
+import type { PoolPage } from './pageApi';
+
+export type { PoolPage };
 
 export type PoolPageElements = Readonly<{
   canvas: HTMLCanvasElement;
@@ -36,20 +39,6 @@ export type PoolPageElements = Readonly<{
   projector: HTMLButtonElement;
   fullscreen: HTMLButtonElement;
   side: Parameters<typeof createSidePanel>[0];
-}>;
-
-/** What the guide and the typed-values panel (src/app/guide, ./typedPanel.ts) work the page with. */
-export type PoolPage = Readonly<{
-  worksheet: WorksheetController;
-  scene(): PoolScene;
-  setScene(next: PoolScene): void;
-  readonly loop: ReturnType<typeof createRunner>['loop'];
-  /** Overlays chosen by a guide step, over the saved ones (null: the saved ones). */
-  setLayers(override: Partial<WorksheetLayers> | null): void;
-  /** Redraws and rewrites the address after a change made from outside. */
-  changed(): void;
-  canvas: HTMLCanvasElement;
-  inset: HTMLCanvasElement;
 }>;
 
 export function startPoolPage(doc: Document, els: PoolPageElements, link: ParsedPoolUrl): PoolPage {
@@ -396,10 +385,7 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
     get loop() {
       return runner.loop;
     },
-    setLayers(override) {
-      guideLayers = override;
-      draw();
-    },
+    setLayers: (override) => void ((guideLayers = override), draw()),
     changed() {
       panel.sync();
       side.show(active());
