@@ -17,6 +17,7 @@ type Snap = {
   demo: string | null;
   score: [number, number];
   hits: number;
+  steps: number;
   ball: { position: Vec; velocity: Vec; radius: number };
   field: { width: number; height: number };
   lastContact: { kind: string } | null;
@@ -72,6 +73,31 @@ describe('engine Pong', () => {
     }
   });
 
+  it('an engine that will not load: a notice, and the game stays hand-written and playable', async () => {
+    const opened = await openPage(browser, url('?seed=6'));
+    const { page } = opened;
+    try {
+      await waitForHook(page);
+      await page.route(/\/assets\/engine-[^/]*\.js$/, (r) => r.abort('failed'));
+      const got = await page.evaluate(() =>
+        (window.ricochet as unknown as { setPhysics(p: string): Promise<string> }).setPhysics(
+          'engine',
+        ),
+      );
+      expect(got).toBe('hand-written');
+      await expect
+        .poll(() => page.locator('#notices').innerText())
+        .toMatch(/could not load.*stays on the hand-written physics/s);
+      expect(await page.locator('#physics').inputValue()).toBe('hand-written');
+      expect(await page.locator('#physics').isDisabled()).toBe(false);
+      const before = (await snap(page)).steps;
+      await expect.poll(async () => (await snap(page)).steps).toBeGreaterThan(before);
+      expect(opened.pageErrors).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+
   it('plays a whole AI-vs-AI match to 11 on the engine with no escape from the field', async () => {
     const opened = await openPage(browser, url('?physics=engine&seed=11'));
     const { page } = opened;
@@ -121,7 +147,7 @@ describe('engine Pong', () => {
     }
   });
 
-  it('the engine demos show their effect: speed drift and tunnelling, with the why', async () => {
+  it('the engine demos show their effect: speed drift, tunnelling, trapped on the wall, the speed cap', async () => {
     const opened = await openPage(browser, url('?seed=4'));
     const { page } = opened;
     try {
@@ -150,6 +176,34 @@ describe('engine Pong', () => {
       s = await snap(page);
       expect(s.score[1]).toBe(before[1] + 1); // through the left paddle into its goal
       expect(s.lastContact).toBeNull();
+      // Trapped: after its wall contact the ball stays on the wall, flat, step after step.
+      await demo('Trapped flat on the wall');
+      await expect.poll(async () => (await snap(page)).demo).toBe('trapped');
+      await page.evaluate(() => window.ricochet!.step(60)); // reaches the wall (0.3 at 0.6/s)
+      const wallY = s.field.height / 2 - s.ball.radius;
+      const track = await page.evaluate(() => {
+        const out: { y: number; vy: number }[] = [];
+        for (let i = 0; i < 120; i++) {
+          window.ricochet!.step(1);
+          const b = (window.ricochet!.state() as Snap).ball;
+          out.push({ y: b.position.y, vy: b.velocity.y });
+        }
+        return out;
+      });
+      for (const t of track) {
+        expect(Math.abs(t.y - wallY)).toBeLessThan(0.01);
+        expect(t.vy).toBe(0);
+      }
+
+      // Speed cap: 400 units/s moves 2 units a step (maxTranslation), not 3.33.
+      await demo('Speed cap per step (maxTranslation)');
+      await expect.poll(async () => (await snap(page)).demo).toBe('speedCap');
+      const x0 = (await snap(page)).ball.position.x;
+      await page.evaluate(() => window.ricochet!.step(1));
+      s = await snap(page);
+      expect(s.ball.position.x - x0).toBeCloseTo(2, 6);
+      expect(Math.hypot(s.ball.velocity.x, s.ball.velocity.y)).toBeCloseTo(240, 4);
+
       // Resume brings the menu's game and its physics back.
       await page.click('#resume');
       await expect.poll(async () => (await snap(page)).demo).toBeNull();
@@ -221,4 +275,93 @@ describe('engine Pong', () => {
       }
     });
   }
+
+  it('side by side: the shallow serve diverges measurably, counted and drawn, on a phone and a projector', async () => {
+    type Run = {
+      physics: string;
+      ball: { position: Vec };
+      speedDrift: number;
+      missedHits: number;
+      steps: number;
+      pathPoints: number;
+    };
+    type CompareState = { open: boolean; runs: (Run | null)[] };
+    type Compare = {
+      open(s: string): Promise<void>;
+      hold(on?: boolean): void;
+      step(n: number): void;
+      state(): CompareState;
+      close(): void;
+    };
+    for (const viewport of [
+      { width: 390, height: 844 },
+      { width: 1024, height: 768 },
+    ]) {
+      const opened = await openPage(browser, url('?seed=5'), { viewport });
+      const { page } = opened;
+      try {
+        await waitForHook(page);
+        await page.click('#btn-compare');
+        await expect.poll(() => page.locator('#compare').isVisible()).toBe(true);
+        expect(await page.locator('#layout').isVisible()).toBe(false);
+        expect(await page.evaluate(() => window.ricochet!.paused)).toBe(true);
+        const cmp = (): Promise<CompareState> =>
+          page.evaluate(() => (window.ricochet as unknown as { compare: Compare }).compare.state());
+        await page.selectOption('#compare-serve', 'shallow');
+        await expect.poll(async () => (await cmp()).runs[1] !== null).toBe(true);
+        // Hold it, start again from the serve, and step both runs together.
+        const runs = await page.evaluate(async () => {
+          const c = (window.ricochet as unknown as { compare: Compare }).compare;
+          c.hold(true);
+          await c.open('shallow');
+          c.step(240);
+          return c.state().runs;
+        });
+        const [hand, engine] = runs as [Run, Run];
+        expect(hand.steps).toBe(240);
+        expect(engine.steps).toBe(240);
+        const apart = Math.hypot(
+          hand.ball.position.x - engine.ball.position.x,
+          hand.ball.position.y - engine.ball.position.y,
+        );
+        expect(apart).toBeGreaterThan(0.5);
+        expect(Math.abs(hand.speedDrift)).toBeLessThan(1e-9);
+        expect(engine.speedDrift).toBeCloseTo(7 - Math.hypot(7, 0.8), 4);
+        expect(engine.pathPoints).toBeGreaterThan(100); // the trajectory is kept and drawn
+        // The counters read on the page, and both fields are on screen side by side or stacked.
+        await expect
+          .poll(() => page.locator('#compare-stat-engine').innerText())
+          .toMatch(/speed drift -0\.046/);
+        await expect
+          .poll(() => page.locator('#compare-stat-hand').innerText())
+          .toMatch(/speed drift 0\.000.*missed hits 0/);
+        const boxes = await page.evaluate(() =>
+          ['#compare-hand', '#compare-engine'].map((s) => {
+            const r = document.querySelector(s)!.getBoundingClientRect();
+            return {
+              left: r.left,
+              right: r.right,
+              top: r.top,
+              bottom: r.bottom,
+              w: r.width,
+              h: r.height,
+            };
+          }),
+        );
+        for (const b of boxes) {
+          expect(b.left).toBeGreaterThanOrEqual(0);
+          expect(b.right).toBeLessThanOrEqual(viewport.width);
+          expect(b.w).toBeGreaterThan(viewport.width < 500 ? 300 : 400);
+          expect(b.h).toBeGreaterThan(b.w * 0.4);
+        }
+        if (viewport.width < 500) expect(boxes[1]!.top).toBeGreaterThanOrEqual(boxes[0]!.bottom);
+        else expect(boxes[1]!.left).toBeGreaterThanOrEqual(boxes[0]!.right);
+        await page.click('#compare-close');
+        await expect.poll(() => page.locator('#layout').isVisible()).toBe(true);
+        expect(opened.problems()).toEqual([]);
+      } finally {
+        await opened.close();
+      }
+    }
+  });
 });
