@@ -85,7 +85,11 @@ export class ScalingChart {
         animation: false,
         layout: { padding: { top: 12, right: 16 } },
         scales: {
-          x: { type: 'logarithmic', title: { display: true, text: 'number of balls n' } },
+          x: {
+            type: 'logarithmic',
+            title: { display: true, text: 'number of balls n' },
+            ticks: { callback: (v) => (powerOfTen(v) ? String(Number(v)) : '') },
+          },
           y: {
             type: 'logarithmic',
             title: { display: true, text: 'ns per simulated second' },
