@@ -49,7 +49,10 @@ export const MAPS_OVER_SCENE: Readonly<Record<SceneId, number>> = {
   'pool-break': 23.4,
 };
 
-/** Full's work over the sum of every scene's Maps work (derived, not measured: see above). */
+/**
+ * Full's work over the sum of every scene's Maps work: derived (see above), 5.04; checked on
+ * pong alone afterwards, where Full took 31.9 CPU s against Maps' 5.77 (5.5).
+ */
 export const FULL_OVER_MAPS = (7 / 5) * 2 * ((7 + 2) / (3 + 2));
 
 export type GridKindOf = 'scene' | 'quick' | 'maps' | 'full';
