@@ -170,7 +170,7 @@ export const GUIDE_STEPS: readonly GuideStep[] = [
   {
     id: 'q5-1',
     where: 'Part 4 · Q5, step 1',
-    title: 'Step 1: perp, the perpendicular to the wall',
+    title: 'perp, the perpendicular to the wall',
     todo: [
       'The ball has just bounced. The long dashed arrow is perp = Perpendicular(wallVec).',
       'Press Next to normalise it.',
@@ -182,7 +182,7 @@ export const GUIDE_STEPS: readonly GuideStep[] = [
   {
     id: 'q5-2',
     where: 'Part 4 · Q5, step 2',
-    title: 'Step 2: n, perp normalised',
+    title: 'n, perp normalised',
     todo: ['n has the direction of perp and length 1. Press Next to project −vi onto it.'],
     why: 'Projecting onto n gives the right length only when |n| = 1: proj(v, n) = (v·n / n·n) n, and with a unit n that is just (v·n) n.',
     exercise: 'response',
@@ -191,7 +191,7 @@ export const GUIDE_STEPS: readonly GuideStep[] = [
   {
     id: 'q5-3',
     where: 'Part 4 · Q5, step 3',
-    title: 'Step 3: P = proj(−vi, n)',
+    title: 'P = proj(−vi, n)',
     todo: [
       '−vi points back the way the ball came; P is its part along n (the dotted drop shows the projection).',
       'Press Next to add 2P to vi.',
@@ -203,7 +203,7 @@ export const GUIDE_STEPS: readonly GuideStep[] = [
   {
     id: 'q5-4',
     where: 'Part 4 · Q5, step 4',
-    title: 'Step 4: vf = vi + 2P',
+    title: 'vf = vi + 2P',
     todo: [
       'Adding P once stops the motion into the wall (the ball would slide along it); adding it twice sends it back out.',
       'Check |vi| → |vf| in the numbers: the speed is the same.',
