@@ -40,63 +40,8 @@ export function advanceBalls(
   dt: number,
   options: BallsOptions,
 ): BallsResult {
-  if (!Array.isArray(balls)) throw new RangeError('balls must be an array of balls');
-  const index = isWallIndex(walls) ? walls : createWallIndex(walls as readonly Segment[]);
-  for (let i = 0; i < balls.length; i++) {
-    const b = balls[i];
-    // Fast path: finite checks only; the messages are built on failure.
-    if (
-      b &&
-      b.position &&
-      b.velocity &&
-      Number.isFinite(b.position.x) &&
-      Number.isFinite(b.position.y) &&
-      Number.isFinite(b.velocity.x) &&
-      Number.isFinite(b.velocity.y) &&
-      b.radius >= 0 &&
-      Number.isFinite(b.radius)
-    ) {
-      continue;
-    }
-    if (typeof b !== 'object' || b === null) throw new RangeError(`balls[${i}] must be a ball`);
-    requireVec(`balls[${i}].position`, b.position);
-    requireVec(`balls[${i}].velocity`, b.velocity);
-    requireNonNegative(`balls[${i}].radius`, b.radius);
-  }
   const method: Method = options?.method;
-  validateOne({ position: { x: 0, y: 0 }, velocity: { x: 0, y: 0 }, radius: 0 }, [], dt, {
-    method,
-    substeps: options.substeps,
-    restitution: options.restitution,
-  });
-  const ballE =
-    options.ballRestitution === undefined
-      ? 1
-      : requireNonNegative('options.ballRestitution', options.ballRestitution);
-  const maxEvents =
-    options.maxEvents === undefined
-      ? DEFAULT_MAX_EVENTS_PER_BALL * Math.max(1, balls.length)
-      : requireInteger('options.maxEvents', options.maxEvents, 1);
-  const sensors = options.sensors ?? [];
-  if (!Array.isArray(sensors)) throw new RangeError('options.sensors must be an array of segments');
-  for (let i = 0; i < sensors.length; i++) {
-    const s = sensors[i];
-    // Fast path: four finite checks; the messages (template strings) are built only on failure.
-    if (
-      s &&
-      s.a &&
-      s.b &&
-      Number.isFinite(s.a.x) &&
-      Number.isFinite(s.a.y) &&
-      Number.isFinite(s.b.x) &&
-      Number.isFinite(s.b.y)
-    ) {
-      continue;
-    }
-    requireVec(`options.sensors[${i}].a`, s?.a);
-    requireVec(`options.sensors[${i}].b`, s?.b);
-  }
-
+  const { index, ballE, maxEvents, sensors } = checkBallsInput(balls, walls, dt, options);
   const bodies = toBodies(balls);
   separateCoincident(bodies);
   const wallE = options.restitution ?? 1;
@@ -195,4 +140,75 @@ export function separateCoincident(b: Bodies): void {
       b.py[j] = b.py[j]! - ny * half;
     }
   }
+}
+
+/**
+ * The checks advanceBalls and createBallWorld share, RangeError naming the field: the balls (a
+ * fast path of finite checks, the messages built only on failure), the walls (an array or a
+ * WallIndex), dt and the options through advanceBall's own validation, the ball restitution, the
+ * event cap and the sensors. Returns what both read from them.
+ */
+export function checkBallsInput(
+  balls: readonly Ball[],
+  walls: readonly Segment[] | WallIndex,
+  dt: number,
+  options: BallsOptions,
+): { index: WallIndex; ballE: number; maxEvents: number; sensors: readonly Segment[] } {
+  if (!Array.isArray(balls)) throw new RangeError('balls must be an array of balls');
+  const index = isWallIndex(walls) ? walls : createWallIndex(walls as readonly Segment[]);
+  for (let i = 0; i < balls.length; i++) {
+    const b = balls[i];
+    // Fast path: finite checks only; the messages are built on failure.
+    if (
+      b &&
+      b.position &&
+      b.velocity &&
+      Number.isFinite(b.position.x) &&
+      Number.isFinite(b.position.y) &&
+      Number.isFinite(b.velocity.x) &&
+      Number.isFinite(b.velocity.y) &&
+      b.radius >= 0 &&
+      Number.isFinite(b.radius)
+    ) {
+      continue;
+    }
+    if (typeof b !== 'object' || b === null) throw new RangeError(`balls[${i}] must be a ball`);
+    requireVec(`balls[${i}].position`, b.position);
+    requireVec(`balls[${i}].velocity`, b.velocity);
+    requireNonNegative(`balls[${i}].radius`, b.radius);
+  }
+  validateOne({ position: { x: 0, y: 0 }, velocity: { x: 0, y: 0 }, radius: 0 }, [], dt, {
+    method: options?.method,
+    substeps: options.substeps,
+    restitution: options.restitution,
+  });
+  const ballE =
+    options.ballRestitution === undefined
+      ? 1
+      : requireNonNegative('options.ballRestitution', options.ballRestitution);
+  const maxEvents =
+    options.maxEvents === undefined
+      ? DEFAULT_MAX_EVENTS_PER_BALL * Math.max(1, balls.length)
+      : requireInteger('options.maxEvents', options.maxEvents, 1);
+  const sensors = options.sensors ?? [];
+  if (!Array.isArray(sensors)) throw new RangeError('options.sensors must be an array of segments');
+  for (let i = 0; i < sensors.length; i++) {
+    const s = sensors[i];
+    // Fast path: four finite checks; the messages (template strings) are built only on failure.
+    if (
+      s &&
+      s.a &&
+      s.b &&
+      Number.isFinite(s.a.x) &&
+      Number.isFinite(s.a.y) &&
+      Number.isFinite(s.b.x) &&
+      Number.isFinite(s.b.y)
+    ) {
+      continue;
+    }
+    requireVec(`options.sensors[${i}].a`, s?.a);
+    requireVec(`options.sensors[${i}].b`, s?.b);
+  }
+
+  return { index, ballE, maxEvents, sensors };
 }

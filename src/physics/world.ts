@@ -19,14 +19,14 @@
  * next to their round-off). The grid drops its stale entries (BallGrid.compact) when they
  * outgrow 8 per ball.
  */
-import { type Ball, validate as validateOne } from './advance';
-import { DEFAULT_MAX_EVENTS_PER_BALL, separateCoincident } from './balls';
+import type { Ball } from './advance';
+import { checkBallsInput, separateCoincident } from './balls';
 import type { BallsOptions, BallsResult, Bodies } from './ballsTypes';
 import { SweptSolver } from './events';
 import type { Segment } from './shapes';
-import { requireInteger, requireNonNegative, requireVec } from './validate';
+import { requireInteger, requireNonNegative } from './validate';
 import { boxPad } from './wallContacts';
-import { createWallIndex, isWallIndex, type WallIndex } from './wallIndex';
+import type { WallIndex } from './wallIndex';
 
 export type BallWorldOptions = Readonly<
   Omit<BallsOptions, 'method' | 'substeps'> & {
@@ -56,33 +56,12 @@ export function createBallWorld(
   walls: readonly Segment[] | WallIndex,
   options: BallWorldOptions = {},
 ): BallWorld {
-  if (!Array.isArray(balls)) throw new RangeError('balls must be an array of balls');
-  const index = isWallIndex(walls) ? walls : createWallIndex(walls as readonly Segment[]);
-  balls.forEach((b, i) => {
-    if (typeof b !== 'object' || b === null) throw new RangeError(`balls[${i}] must be a ball`);
-    requireVec(`balls[${i}].position`, b.position);
-    requireVec(`balls[${i}].velocity`, b.velocity);
-    requireNonNegative(`balls[${i}].radius`, b.radius);
-  });
-  validateOne({ position: { x: 0, y: 0 }, velocity: { x: 0, y: 0 }, radius: 0 }, [], 0, {
-    method: 'swept',
-    restitution: options.restitution,
-  });
+  const checked = checkBallsInput(balls, walls, 0, { ...options, method: 'swept' });
+  const { index, ballE, maxEvents } = checked;
+  const sensors = checked.sensors.slice(); // the world keeps them: a later push is not seen
   const wallE = options.restitution ?? 1;
-  const ballE =
-    options.ballRestitution === undefined
-      ? 1
-      : requireNonNegative('options.ballRestitution', options.ballRestitution);
-  const maxEvents =
-    options.maxEvents === undefined
-      ? DEFAULT_MAX_EVENTS_PER_BALL * Math.max(1, balls.length)
-      : requireInteger('options.maxEvents', options.maxEvents, 1);
   const lookahead =
     options.lookahead === undefined ? 4 : requireInteger('options.lookahead', options.lookahead, 0);
-  const sensors = (options.sensors ?? []).map((s, i) => ({
-    a: requireVec(`options.sensors[${i}].a`, s?.a),
-    b: requireVec(`options.sensors[${i}].b`, s?.b),
-  }));
 
   const n = balls.length;
   const b: Bodies = { n, px: [], py: [], vx: [], vy: [], r: [], live: [] };
