@@ -129,6 +129,11 @@ export class BallGrid {
     this.rx1[i] = cx1;
     this.ry0[i] = cy0;
     this.ry1[i] = cy1;
+    this.link(i, g, cx0, cx1, cy0, cy1);
+  }
+
+  /** Puts ball i (generation g) at the head of the list of every cell in [cx0, cx1] × [cy0, cy1]. */
+  private link(i: number, g: number, cx0: number, cx1: number, cy0: number, cy1: number): void {
     this.reserve((cx1 - cx0 + 1) * (cy1 - cy0 + 1));
     const { head, next, entryBall, entryGen } = this;
     for (let cy = cy0; cy <= cy1; cy++) {
@@ -158,18 +163,7 @@ export class BallGrid {
       const cy0 = this.ry0[i]!;
       const cy1 = this.ry1[i]!;
       if (cx1 < cx0 || cy1 < cy0) continue;
-      this.reserve((cx1 - cx0 + 1) * (cy1 - cy0 + 1));
-      const { head, next, entryBall, entryGen } = this;
-      for (let cy = cy0; cy <= cy1; cy++) {
-        for (let cx = cx0; cx <= cx1; cx++) {
-          const e = this.top++;
-          const c = cy * this.nx + cx;
-          entryBall[e] = i;
-          entryGen[e] = g;
-          next[e] = head[c]!;
-          head[c] = e;
-        }
-      }
+      this.link(i, g, cx0, cx1, cy0, cy1);
     }
   }
 
