@@ -3,7 +3,7 @@
  * shows within a few steps (the unit tests use the same set-ups, with and without the switch).
  */
 import { type BugName, type PongBugs, type PongConfig, NO_BUGS, createPongConfig } from './config';
-import { type PongState, createPongState, paddleBox, paddleX } from './state';
+import { type PongState, demoState, paddleX } from './state';
 
 export type BugDemo = Readonly<{
   /** The switches the demo turns on (a bug may need another safeguard gone to show). */
@@ -51,16 +51,9 @@ export function bugDemo(name: BugName, config: PongConfig): BugDemo {
       break;
   }
   const cfg = createPongConfig({ ...config, bugs });
-  const base = createPongState({ config: cfg, seed: 1, firstServer: 'left' });
   return {
     bugs,
     watch,
-    state: {
-      ...base,
-      phase: 'play',
-      countdown: 0,
-      ball: { position, velocity, radius: r },
-      paddles: [paddleBox(cfg, 'left', 0), paddleBox(cfg, 'right', 0)],
-    },
+    state: demoState(cfg, { position, velocity, radius: r }),
   };
 }

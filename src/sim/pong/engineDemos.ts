@@ -7,7 +7,7 @@
  */
 import type { Vec2 } from '../../physics';
 import { type PongConfig, createPongConfig } from './config';
-import { type PongState, createPongState, paddleBox, paddleX } from './state';
+import { type PongState, demoState, paddleX } from './state';
 
 export type EngineDemoName = 'threshold' | 'trapped' | 'tunnel' | 'speedCap';
 
@@ -103,17 +103,10 @@ export function engineDemo(name: EngineDemoName, config: PongConfig): EngineDemo
         'Step: each step the engine moves the ball 2.00 units (240 units/s); at 400 units/s it should be 3.33.';
       break;
   }
-  const base = createPongState({ config: cfg, seed: 1, firstServer: 'left' });
   return {
     name,
     engine,
     watch,
-    state: {
-      ...base,
-      phase: 'play',
-      countdown: 0,
-      ball: { position, velocity, radius: r },
-      paddles: [paddleBox(cfg, 'left', 0), paddleBox(cfg, 'right', 0)],
-    },
+    state: demoState(cfg, { position, velocity, radius: r }),
   };
 }

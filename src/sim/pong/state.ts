@@ -202,3 +202,18 @@ export function createPongState(options: CreatePongOptions = {}): PongState {
     lastContact: null,
   };
 }
+
+/**
+ * The start of a "Show me" demo (bugDemos, engineDemos): seed 1, the left to serve, already in
+ * play with no countdown, the ball where the demo puts it and both paddles centred.
+ */
+export function demoState(config: PongConfig, ball: Ball): PongState {
+  const base = createPongState({ config, seed: 1, firstServer: 'left' });
+  return {
+    ...base,
+    phase: 'play',
+    countdown: 0,
+    ball,
+    paddles: [paddleBox(config, 'left', 0), paddleBox(config, 'right', 0)],
+  };
+}
