@@ -9,8 +9,7 @@ import { parseWorksheetUrl } from '../poolUrl';
 import { startPoolPage } from '../pool/page';
 import { attachPoolStudentCode } from '../pool/studentCode';
 import { offerOffline } from '../offline';
-import { mountGuide } from '../guide/mount';
-import { poolGuideHost } from '../guide/poolHost';
+import { mountGuideOnDemand } from '../guide/onDemand';
 import { mountTypedPanel } from '../pool/typedPanel';
 
 offerOffline();
@@ -58,14 +57,20 @@ const studentCode = main
       stage: document.getElementById('stage'),
     })
   : null;
-if (window.ricochet && studentCode) {
-  const hook = window.ricochet as unknown as Record<string, unknown>;
-  const state = window.ricochet.state.bind(window.ricochet);
-  hook.studentCode = studentCode.automation;
-  hook.state = () => ({ ...(state() as object), code: studentCode.inUse() });
-}
+if (studentCode) pool.attachStudentCode(studentCode);
 
 // Type the numbers, save a PNG, print (issue 14, item 5), under the live numbers.
 mountTypedPanel(byId('typed-host'), pool);
 // The Worksheet guide (src/app/guide, issue 14): Q4 and Q5 here; `?guide=STEP` opens a step.
-mountGuide({ into: byId('guide-host') }, poolGuideHost(pool), search);
+// Fetched on demand (src/app/guide/onDemand.ts): on Open, or at once for `?guide=`.
+mountGuideOnDemand(
+  byId('guide-host'),
+  async () => {
+    const [mount, { poolGuideHost }] = await Promise.all([
+      import('../guide/mount'),
+      import('../guide/poolHost'),
+    ]);
+    return [mount, poolGuideHost(pool)] as const;
+  },
+  search,
+);

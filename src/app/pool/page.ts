@@ -3,13 +3,11 @@
  * exist (settings, sound → scene controllers → loops → canvas, panels → pointer, keys, hook),
  * started last. Callbacks from the loops reach only listener lists (see runner.ts).
  */
-import type { Vec2 } from '../../physics';
 import { aimCue, createWorksheet } from '../../sim/worksheet';
 import { rackBreak } from '../../sim/pool';
 import { createSoundBank, playCues } from '../../audio';
 import { type View, createCrispCanvas, fitView } from '../../render/canvas';
 import type { CueDrawing, WorksheetLayers } from '../../render/pool/worksheetRender';
-import { hookForLoop, installRicochet } from '../automation';
 import { attachPointer, keyBelongsToControl } from '../input';
 import { stepInChunks } from '../loop';
 import { showNotice } from '../notice';
@@ -18,7 +16,8 @@ import { prefersReducedMotion } from '../reducedMotion';
 import { type SceneController, frameAround } from './controller';
 import * as gestures from './gestures';
 import { type Framing, createPanel } from './panel';
-import { POOL_SETTINGS_KEY, openPoolSettings } from './settings';
+import { openPoolSettings } from './settings';
+import { installPoolHook } from './hook';
 import { createSidePanel } from './sidePanel';
 import { createRunner } from './runner';
 import { createTableController } from './tableController';
@@ -338,28 +337,16 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
         .catch(() => notify('This browser refused full screen.'));
   });
 
-  // 6. The automation hook, then go.
-  const pageOffset = (): Vec2 => {
-    const r = els.canvas.getBoundingClientRect();
-    return { x: r.left, y: r.top };
-  };
-  installRicochet(
-    hookForLoop(() => runner.loop, {
-      scene: () => runner.scene,
-      state: () => JSON.parse(JSON.stringify(active().snapshot(runner.paused))) as unknown,
-      worldToScreen: (p) => {
-        const q = view().worldToScreen(p);
-        const o = pageOffset();
-        return { x: q.x + o.x, y: q.y + o.y };
-      },
-      screenToWorld: (p) => {
-        const o = pageOffset();
-        return view().screenToWorld({ x: p.x - o.x, y: p.y - o.y });
-      },
-      settingsKey: POOL_SETTINGS_KEY,
-      extra: { setScene },
-    }),
-  );
+  // 6. The automation hook (./hook.ts), then go.
+  const hook = installPoolHook({
+    loop: () => runner.loop,
+    scene: () => runner.scene,
+    active,
+    paused: () => runner.paused,
+    view,
+    canvas: els.canvas,
+    setScene,
+  });
   applyProjector();
   showScene();
   runner.start(doc);
@@ -394,5 +381,6 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
     },
     canvas: els.canvas,
     inset: els.inset,
+    attachStudentCode: hook.attachStudent,
   };
 }

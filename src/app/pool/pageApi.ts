@@ -2,6 +2,7 @@
 import type { WorksheetLayers } from '../../render/pool/worksheetRender';
 import type { Loop } from '../loop';
 import type { PoolScene } from '../poolUrl';
+import type { StudentHookPart } from './hook';
 import type { WorksheetController } from './worksheetController';
 
 /** What the guide and the typed-values panel (src/app/guide, ./typedPanel.ts) work the page with. */
@@ -16,4 +17,6 @@ export type PoolPage = Readonly<{
   changed(): void;
   canvas: HTMLCanvasElement;
   inset: HTMLCanvasElement;
+  /** Gives window.ricochet the "Your code" part: `studentCode`, and `code` in state(). */
+  attachStudentCode(part: StudentHookPart): void;
 }>;
