@@ -154,6 +154,7 @@ export function createTableController(initial: TableState, deps: ControllerDeps)
         view: f.view,
         size: f.size,
         table: state.table,
+        pockets: state.rules.pockets,
         balls: state.balls,
         trails: [...history.trails.values()],
         contacts: history.fading(state.time, c.markLife),

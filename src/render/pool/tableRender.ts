@@ -43,6 +43,8 @@ export type TableFrame = Readonly<{
   view: View;
   size: Readonly<{ width: number; height: number }>;
   table: TableGeometry;
+  /** False under rules with the pockets closed (the lab's table): no holes, and each mouth drawn as the cushion it is. */
+  pockets: boolean;
   balls: readonly PoolBall[];
   trails: readonly (readonly Vec2[])[];
   contacts: readonly ContactMark[];
@@ -135,14 +137,16 @@ function drawTableLayers(ctx: CanvasRenderingContext2D, f: TableFrame, d: Draw):
     '#1f6e43',
   );
   const jaws = t.cushions.slice(6);
-  for (const p of t.pockets) {
+  for (const p of f.pockets ? t.pockets : []) {
     // The jaw leaving the mouth's a end runs a → outward; the one at its b end runs outward → b.
     const j1 = jaws.find((j) => j.a.x === p.mouth.a.x && j.a.y === p.mouth.a.y);
     const j2 = jaws.find((j) => j.b.x === p.mouth.b.x && j.b.y === p.mouth.b.y);
     if (j1 && j2) polygon(d, [j1.a, j1.b, j2.a, j2.b], '#1f6e43');
   }
-  for (const p of t.pockets)
-    circle(d, p.center, p.holeRadius, { fill: '#050505', stroke: '#2a2a2a', width: 2 });
+  if (f.pockets) {
+    for (const p of t.pockets)
+      circle(d, p.center, p.holeRadius, { fill: '#050505', stroke: '#2a2a2a', width: 2 });
+  }
   // Diamonds on the rails (sights) and the head string.
   for (let i = 1; i < 8; i++) {
     if (i === 4) continue;
@@ -166,6 +170,8 @@ function drawTableLayers(ctx: CanvasRenderingContext2D, f: TableFrame, d: Draw):
   t.cushions.forEach((c, i) => {
     line(d, c.a, c.b, { color: t.cushionKinds[i] === 'jaw' ? '#7fe0a8' : '#3fa86b', width: 3 });
   });
+  if (!f.pockets)
+    for (const p of t.pockets) line(d, p.mouth.a, p.mouth.b, { color: '#3fa86b', width: 3 });
 
   if (f.layers.trails) trailsLayer(d, f.trails, 'rgba(255, 209, 102, 0.8)');
   if (f.layers.capsule) capsuleLayer(d, f.capsules);
