@@ -125,6 +125,26 @@ describe('guide links on pool.html', () => {
     }
   });
 
+  it('without ?guide= the guide is fetched only on Open, then opens on this page’s first step', async () => {
+    // The guide loads on demand (src/app/guide/onDemand.ts) to keep the page's first download
+    // light: before Open no guide step code has arrived and step() is null; Open brings it.
+    const o = await open('pool.html?paused=1');
+    try {
+      const fetched: string[] = [];
+      o.page.on('request', (r) => {
+        if (/\/assets\/(steps|mount)-/.test(r.url())) fetched.push(r.url());
+      });
+      expect(await guideStep(o.page)).toBeNull();
+      expect(await o.page.locator('.guide-select').count()).toBe(0);
+      await o.page.locator('.guide .guide-head button', { hasText: 'Open' }).click();
+      await expect.poll(() => guideStep(o.page)).toBe('q4a');
+      expect(fetched.length).toBeGreaterThan(0);
+      await expect.poll(() => o.page.locator('.guide-select').count()).toBe(1);
+    } finally {
+      await o.close();
+    }
+  });
+
   it('an unknown step: a notice and the first step (Part 1, on Pong: a link to it)', async () => {
     const o = await open('pool.html?guide=q99');
     try {

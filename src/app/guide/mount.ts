@@ -1,15 +1,16 @@
 /**
- * Mounts the Worksheet guide on a page (issue 14, item 3): the panel before `before` (or at the
- * start of `into`), opened on the `?guide=STEP` step when the address has one (an unknown id: a
+ * Mounts the Worksheet guide on a page (issue 14, item 3), fetched on demand by ./onDemand.ts: the
+ * panel at the start of `into`, after `after` or in place of `replace`, opened on the `?guide=STEP` step when the address has one (an unknown id: a
  * notice and the first step). Adds `window.ricochet.guide` (docs/architecture.md).
  */
 import { showNotice } from '../notice';
 import type { GuideHost } from './host';
 import { type GuidePanel, createGuidePanel } from './panel';
 import { readGuideLink } from './url';
-import './guide.css';
 
-export type GuidePlace = Readonly<{ into: HTMLElement } | { after: HTMLElement }>;
+export type GuidePlace = Readonly<
+  { into: HTMLElement } | { after: HTMLElement } | { replace: HTMLElement }
+>;
 
 export function mountGuide(
   place: GuidePlace,
@@ -18,7 +19,8 @@ export function mountGuide(
 ): GuidePanel {
   const panel = createGuidePanel(host);
   if ('into' in place) place.into.prepend(panel.element);
-  else place.after.after(panel.element);
+  else if ('after' in place) place.after.after(panel.element);
+  else place.replace.replaceWith(panel.element);
   const link = readGuideLink(search);
   if (link.notice) showNotice(link.notice, { kind: 'warning' });
   if (link.step) panel.open(link.step);

@@ -13,6 +13,8 @@ export type GuidePanel = Readonly<{
   /** Opens the panel on a step (and sets the scene up when the step is this page's). */
   open(step: GuideStep): void;
   close(): void;
+  /** Opens the panel on this page's first step (what its Open button does). */
+  openFirst(): void;
   /** The step shown, or null while the guide is closed. */
   step(): string | null;
   readonly element: HTMLElement;
@@ -129,10 +131,8 @@ export function createGuidePanel(host: GuideHost, doc: Document = document): Gui
     if (s) show(s, true);
   };
 
-  toggle.addEventListener('click', () => {
-    if (current) close();
-    else show(GUIDE_STEPS.find(here) ?? GUIDE_STEPS[0]!, true);
-  });
+  const openFirst = (): void => show(GUIDE_STEPS.find(here) ?? GUIDE_STEPS[0]!, true);
+  toggle.addEventListener('click', () => (current ? close() : openFirst()));
   select.addEventListener('change', () => {
     const s = GUIDE_STEPS.find((g) => g.id === select.value);
     if (s) show(s, true);
@@ -152,6 +152,7 @@ export function createGuidePanel(host: GuideHost, doc: Document = document): Gui
   return {
     open: (s) => show(s, true),
     close,
+    openFirst,
     step: () => current?.id ?? null,
     element: root,
   };

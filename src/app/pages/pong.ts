@@ -30,10 +30,11 @@ import { attachPhysicsSwitch, demoNote, physicsSentence } from '../pong/physics'
 import { attachCompare } from '../pong/compare';
 import { attachMenuChoices } from '../pong/menuChoices';
 import { offerOffline } from '../offline';
-import { mountGuide } from '../guide/mount';
-import { pongGuideHost } from '../guide/pongHost';
+import { mountGuideOnDemand } from '../guide/onDemand';
 
 offerOffline();
+// Read before the page can rewrite its address (the physics switch does).
+const search = location.search;
 
 installGlobalErrorHandler();
 
@@ -373,16 +374,25 @@ start('demo');
 pauseWhenHidden(loop, document);
 loop.start();
 // The Worksheet guide (src/app/guide): Part 1 and Q3 a–c here; `?guide=STEP` opens a step.
-mountGuide(
-  { into: byId('side') },
-  pongGuideHost({
-    watch: () => start('watch'),
-    debug: (on) => on !== debugOpen && toggleDebug(),
-    showDemo: (n) => (
-      announcer.say(session.showDemo(n)),
-      loop.pause('step'),
-      syncDebug(),
-      syncScreens()
-    ),
-  }),
+// Fetched on demand (src/app/guide/onDemand.ts): on Open, or at once for `?guide=`.
+mountGuideOnDemand(
+  byId('side'),
+  async () => {
+    const [mount, { pongGuideHost }] = await Promise.all([
+      import('../guide/mount'),
+      import('../guide/pongHost'),
+    ]);
+    const host = pongGuideHost({
+      watch: () => start('watch'),
+      debug: (on) => on !== debugOpen && toggleDebug(),
+      showDemo: (n) => (
+        announcer.say(session.showDemo(n)),
+        loop.pause('step'),
+        syncDebug(),
+        syncScreens()
+      ),
+    });
+    return [mount, host] as const;
+  },
+  search,
 );

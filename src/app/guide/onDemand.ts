@@ -1,0 +1,63 @@
+/**
+ * The Worksheet guide, fetched when it is first wanted (a dynamic import of ./mount.ts and the
+ * page's host): on "Open", or at once when the address has `?guide=STEP`. Until then the page
+ * shows only the guide's closed header, so a page's first download stays within its budget
+ * (tests/e2e/weight.test.ts) and nothing of the guide's steps is fetched by a student who never
+ * opens it. `window.ricochet.guide` exists from the start (step() null while closed); once the
+ * panel is mounted, mount.ts replaces it with the panel's own. A fetch that fails (a class network
+ * dropping a file) says so in a notice; the page works on without the guide.
+ */
+import { el } from '../dom';
+import { showNotice } from '../notice';
+import type { GuideHost } from './host';
+import './guide.css';
+
+type Mount = typeof import('./mount');
+
+export function mountGuideOnDemand(
+  into: HTMLElement,
+  load: () => Promise<readonly [Mount, GuideHost]>,
+  search: string,
+): void {
+  const open = el('button', {
+    className: 'primary',
+    text: 'Open',
+    attrs: { type: 'button', 'aria-expanded': 'false' },
+  });
+  const stub = el(
+    'section',
+    { className: 'panel guide', attrs: { 'data-open': 'false', 'aria-label': 'Worksheet guide' } },
+    [el('div', { className: 'guide-head' }, [el('h2', { text: 'Worksheet guide' }), open])],
+  );
+  into.prepend(stub);
+  const hook = window.ricochet as unknown as Record<string, unknown> | undefined;
+  const wanted = new URLSearchParams(search).has('guide');
+  if (hook && !wanted) hook.guide = { step: () => null, setup: () => null };
+
+  let loading = false;
+  const fetchGuide = (openFirst: boolean): void => {
+    if (loading) return;
+    loading = true;
+    open.disabled = true;
+    open.textContent = 'Loading…';
+    load().then(
+      ([{ mountGuide }, host]) => {
+        const panel = mountGuide({ replace: stub }, host, search);
+        if (openFirst && panel.step() === null) panel.openFirst();
+        if (openFirst) panel.element.querySelector('button')?.focus(); // the Open pressed is gone
+      },
+      (e: unknown) => {
+        loading = false;
+        open.disabled = false;
+        open.textContent = 'Open';
+        const why = e instanceof Error ? e.message : String(e);
+        showNotice(
+          `The worksheet guide could not be loaded (${why}). The page works without it; press Open to try again.`,
+          { kind: 'warning' },
+        );
+      },
+    );
+  };
+  open.addEventListener('click', () => fetchGuide(true));
+  if (wanted) fetchGuide(false);
+}
