@@ -146,10 +146,21 @@ describe('pong.html', () => {
       await waitForHook(page);
       await page.click('#start-1p');
       await page.evaluate(() => window.ricochet!.pause());
+      // A notice shown while the game ran (under load: "Can't keep up") moves the field down a
+      // line after the click; in CI that moved the pointer 0.36 units off its target. So wait two
+      // frames for the layout, and after pressing, move again to the target in the layout as it is.
+      const settle = () =>
+        page.evaluate(
+          () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))),
+        );
+      await settle();
       // Press on the field's left half at world y = 2.5 and step: the paddle heads there.
       const at = await page.evaluate(() => window.ricochet!.worldToScreen({ x: -3, y: 2.5 }));
       await page.mouse.move(at.x, at.y);
       await page.mouse.down();
+      await settle();
+      const again = await page.evaluate(() => window.ricochet!.worldToScreen({ x: -3, y: 2.5 }));
+      await page.mouse.move(again.x, again.y);
       await page.evaluate(() => window.ricochet!.step(60));
       expect(paddleY(await snap(page), 0)).toBeCloseTo(2.5, 6);
       const low = await page.evaluate(() => window.ricochet!.worldToScreen({ x: -3, y: -1 }));
