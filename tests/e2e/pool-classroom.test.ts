@@ -2,11 +2,11 @@
  * The classroom pass on pool.html (issue 10): the potted count (6), the worksheet's edge (10),
  * both distances (16), short walls and a second button (24), projector mode and layouts that fit.
  */
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { type Browser, frames, launchBrowser, openPage, pageUrl, waitForHook } from './harness';
-import { type V, snap, toScreen } from './pool-helpers';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { type Browser, frames, launchBrowser, openPage, waitForHook } from './harness';
+import { type V, snap, toScreen, poolUrl, type PoolBall } from './pool-helpers';
 
-type Ball = { id: number; position: V; velocity: V; pocketed: boolean };
+type Ball = PoolBall;
 type Pocket = { index: number; center: V };
 type PoolSnap = { phase: string; potted: number; balls: Ball[]; pockets: Pocket[] };
 type WsSnap = {
@@ -24,7 +24,7 @@ afterAll(async () => {
   await browser?.close();
 });
 
-const url = (search = '') => pageUrl(inject('baseUrl'), `pool.html${search}`);
+const url = poolUrl;
 
 describe('the contact log', () => {
   // The bug: "potted 0 this shot" after a shot that potted two balls in earlier steps.

@@ -1,7 +1,13 @@
 /** Small helpers shared by the pool page's browser tests. */
-import type { Page } from './harness';
+import { inject } from 'vitest';
+import { type Page, pageUrl } from './harness';
 
 export type V = { x: number; y: number };
+/** A table ball as the pool snapshot gives it. */
+export type PoolBall = { id: number; position: V; velocity: V; pocketed: boolean };
+
+/** pool.html with `search` (e.g. '?scene=pool&paused=1') on the test server. */
+export const poolUrl = (search = ''): string => pageUrl(inject('baseUrl'), `pool.html${search}`);
 
 export function snap<T>(page: Page): Promise<T> {
   return page.evaluate(() => window.ricochet!.state()) as Promise<T>;

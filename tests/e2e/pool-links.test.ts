@@ -4,16 +4,16 @@
  * `mark=KIND,x,y` draws the failure and frames the view on it; a lab pool-break cell opens the
  * table with the lab's rules at the step before it failed.
  */
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { caseHref } from '../../src/app/lab/maps';
 import { debuggerCase, failingBall } from '../../src/lab/caseLink';
 import { runGrid, type Row } from '../../src/lab/run';
 import { buildScene } from '../../src/lab/scenes';
 import { LAB_TABLE_RULES } from '../../src/sim/pool';
-import { type Browser, frames, launchBrowser, openPage, pageUrl, waitForHook } from './harness';
-import { type V, dragWorld, snap, toScreen } from './pool-helpers';
+import { type Browser, frames, launchBrowser, openPage, waitForHook } from './harness';
+import { type V, dragWorld, snap, toScreen, poolUrl, type PoolBall } from './pool-helpers';
 
-type Ball = { id: number; position: V; velocity: V; pocketed: boolean };
+type Ball = PoolBall;
 type PoolSnap = {
   scene: string;
   paused: boolean;
@@ -32,7 +32,7 @@ afterAll(async () => {
   await browser?.close();
 });
 
-const url = (search = '') => pageUrl(inject('baseUrl'), `pool.html${search}`);
+const url = poolUrl;
 
 describe('the full table link', () => {
   // The bug: the address held only scene, method and substeps, so a reload gave a new rack.

@@ -2,16 +2,9 @@
  * pool.html under hostile timing: opened in a background tab, and opened with a link whose dt
  * or method makes every frame ask for far more steps than a frame can run.
  */
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import {
-  type Browser,
-  type Page,
-  frames,
-  launchBrowser,
-  openPage,
-  pageUrl,
-  waitForHook,
-} from './harness';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { type Browser, type Page, frames, launchBrowser, openPage, waitForHook } from './harness';
+import { poolUrl } from './pool-helpers';
 
 let browser: Browser;
 beforeAll(async () => {
@@ -21,7 +14,7 @@ afterAll(async () => {
   await browser?.close();
 });
 
-const url = (search = '') => pageUrl(inject('baseUrl'), `pool.html${search}`);
+const url = poolUrl;
 
 /** Makes the document report itself hidden from the first script on (a background tab). */
 function hiddenTab(): void {

@@ -4,18 +4,10 @@
  * `colliding`; a cue drag shoots the ball into the wall and the bounce's vf matches
  * vi + 2·proj(−vi, n); a broken URL shows a message and the default scene; the table tab works.
  */
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import {
-  type Browser,
-  type Page,
-  frames,
-  launchBrowser,
-  openPage,
-  pageUrl,
-  waitForHook,
-} from './harness';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { type Browser, type Page, frames, launchBrowser, openPage, waitForHook } from './harness';
+import { type V, poolUrl } from './pool-helpers';
 
-type V = { x: number; y: number };
 type WorksheetSnap = {
   scene: string;
   paused: boolean;
@@ -50,7 +42,7 @@ afterAll(async () => {
   await browser?.close();
 });
 
-const url = (search = '') => pageUrl(inject('baseUrl'), `pool.html${search}`);
+const url = poolUrl;
 
 function snap<T>(page: Page): Promise<T> {
   return page.evaluate(() => window.ricochet!.state()) as Promise<T>;
