@@ -34,6 +34,7 @@ import {
 } from '../sim/worksheet';
 import { DEFAULT_TABLE_DT, DEFAULT_TABLE_RULES } from '../sim/pool';
 import type { TableRules, TableState } from '../sim/pool';
+import { type GuideStepId, readGuideParam } from './guide/ids';
 import { ParamReader, parseNumber } from './params';
 import { decodeTable, num, parseRules, tableParams } from './pool/tableLink';
 
@@ -76,6 +77,11 @@ export type ParsedPoolUrl = Readonly<{
   steps: number;
   /** The table's rules (`rules=`; src/app/pool/tableLink.ts): the default table without it. */
   rules: TableRules;
+  /**
+   * The guide step `guide=` opens (src/app/guide/ids.ts; an unknown id: the first step), kept in
+   * the address while the guide loads and then while it shows a step; null without `guide`.
+   */
+  guide: GuideStepId | null;
 }>;
 
 function extrasParams(extras: LinkExtras): string[] {
@@ -263,7 +269,8 @@ export function parseWorksheetUrl(search: string): ParsedPoolUrl {
       );
     }
   }
-  p.has('guide'); // read by src/app/guide/url.ts
+  p.has('guide'); // its notice is the guide's own (src/app/guide/url.ts)
+  const guide = readGuideParam(search)?.id ?? null;
   p.reportUnknown();
   const problems = [...p.problems];
 
@@ -306,5 +313,6 @@ export function parseWorksheetUrl(search: string): ParsedPoolUrl {
     mark,
     steps,
     rules,
+    guide,
   };
 }

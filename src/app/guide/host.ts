@@ -10,6 +10,11 @@ export type GuideHost = Readonly<{
   release(): void;
   /** What the page set up, for `window.ricochet.guide.setup()` (tests, the console). */
   describe?(): unknown;
+  /**
+   * The panel now shows step `id` (of this page or another), or was closed (null): the pool page
+   * keeps it in its address as `guide=`, so "Copy link" reopens the step.
+   */
+  shown?(id: string | null): void;
   /** Extra controls for a step (the pool page's predict form), or nothing. */
   extras?(step: GuideStep, into: HTMLElement): void;
 }>;

@@ -77,6 +77,7 @@ export function createGuidePanel(host: GuideHost, doc: Document = document): Gui
   const here = (s: GuideStep): boolean => s.setup.page === host.page;
   const show = (s: GuideStep, setUp: boolean): void => {
     current = s;
+    host.shown?.(s.id);
     root.dataset.open = 'true';
     root.dataset.step = s.id;
     body.hidden = false;
@@ -124,6 +125,7 @@ export function createGuidePanel(host: GuideHost, doc: Document = document): Gui
     toggle.setAttribute('aria-expanded', 'false');
     extras.replaceChildren();
     host.release();
+    host.shown?.(null);
   };
   const go = (delta: number): void => {
     const i = current ? GUIDE_STEPS.indexOf(current) : -1;

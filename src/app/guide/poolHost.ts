@@ -62,6 +62,7 @@ export function poolGuideHost(page: PoolPage): GuideHost {
     apply(step: GuideStep) {
       if (step.setup.page === 'pool') load(step.setup);
     },
+    shown: (id) => page.setGuideStep(id),
     release() {
       page.worksheet.concealed = false;
       show(null);

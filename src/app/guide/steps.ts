@@ -8,6 +8,7 @@ import type { BugName } from '../../sim/pong';
 import type { WorksheetSpec } from '../../sim/worksheet';
 import type { WorksheetLayers } from '../../render/pool/worksheetRender';
 import type { Exercise } from '../../student/exercises';
+import type { GuideStepId } from './ids';
 
 export type GuidePage = 'pool' | 'pong';
 
@@ -35,7 +36,8 @@ export type PongSetup = Readonly<{
 }>;
 
 export type GuideStep = Readonly<{
-  id: string;
+  /** The `?guide=` value (./ids.ts keeps the list, for pages that read it before this file loads). */
+  id: GuideStepId;
   /** Where it is in the worksheet: "Part 2 · Q3c". */
   where: string;
   title: string;

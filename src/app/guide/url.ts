@@ -1,7 +1,9 @@
 /**
- * `?guide=STEP` (issue 14, item 3): which guide step a link opens. Parsed here, not in the pages'
- * own parameter readers (they only mark the name as known). DOM-free.
+ * `?guide=STEP` (issue 14, item 3): which guide step a link opens. Parsed here (through
+ * ./ids.ts `readGuideParam`, which the pool page also uses to keep the step in its address), not
+ * in the pages' own parameter readers (they only mark the name as known). DOM-free.
  */
+import { readGuideParam } from './ids';
 import { GUIDE_STEPS, type GuideStep, stepById } from './steps';
 
 export type GuideLink = Readonly<{
@@ -12,16 +14,14 @@ export type GuideLink = Readonly<{
 }>;
 
 export function readGuideLink(search: string): GuideLink {
-  const params = new URLSearchParams(search);
-  if (!params.has('guide')) return { step: null, notice: null };
-  const all = params.getAll('guide');
-  const id = (all[all.length - 1] ?? '').trim();
-  const step = stepById(id);
-  if (step) return { step, notice: null };
-  const first = GUIDE_STEPS[0]!;
+  const param = readGuideParam(search);
+  if (!param) return { step: null, notice: null };
+  const step = stepById(param.id) ?? GUIDE_STEPS[0]!;
+  if (param.bad === null) return { step, notice: null };
+  const id = param.bad;
   const shown = id.length > 24 ? `${id.slice(0, 24)}…` : id;
   return {
-    step: first,
-    notice: `There is no guide step ${JSON.stringify(shown)}; showing the first step (“${first.title}”). Steps: ${GUIDE_STEPS.map((s) => s.id).join(', ')}.`,
+    step,
+    notice: `There is no guide step ${JSON.stringify(shown)}; showing the first step (“${step.title}”). Steps: ${GUIDE_STEPS.map((s) => s.id).join(', ')}.`,
   };
 }

@@ -66,11 +66,16 @@ mountTypedPanel(byId('typed-host'), pool);
 mountGuideOnDemand(
   byId('guide-host'),
   async () => {
-    const [mount, { poolGuideHost }] = await Promise.all([
-      import('../guide/mount'),
-      import('../guide/poolHost'),
-    ]);
-    return [mount, poolGuideHost(pool)] as const;
+    try {
+      const [mount, { poolGuideHost }] = await Promise.all([
+        import('../guide/mount'),
+        import('../guide/poolHost'),
+      ]);
+      return [mount, poolGuideHost(pool)] as const;
+    } catch (e) {
+      pool.setGuideStep(null); // not shown, so not in the address (the notice says why)
+      throw e;
+    }
   },
   search,
 );

@@ -126,10 +126,14 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
     };
   };
   const side = createSidePanel(els.side);
+  // The guide step shown (or, while the guide is fetched, the one the address asked for): kept
+  // in the address so "Copy link" reopens it; the guide reports changes through setGuideStep.
+  let guideStep: string | null = link.guide;
   const links = linkWriter(() => {
     const c = active();
     const m = markFor(c);
-    return c.url(runner.paused) + (m ? `&mark=${markText(m)}` : '');
+    const g = guideStep ? `&guide=${encodeURIComponent(guideStep)}` : '';
+    return c.url(runner.paused) + (m ? `&mark=${markText(m)}` : '') + g;
   });
   const draw = (): void => {
     const c = active();
@@ -373,6 +377,10 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
       return runner.loop;
     },
     setLayers: (override) => void ((guideLayers = override), draw()),
+    setGuideStep(id) {
+      guideStep = id;
+      links.write(true);
+    },
     changed() {
       panel.sync();
       side.show(active());

@@ -13,6 +13,8 @@ export type PoolPage = Readonly<{
   readonly loop: Loop;
   /** Overlays chosen by a guide step, over the saved ones (null: the saved ones). */
   setLayers(override: Partial<WorksheetLayers> | null): void;
+  /** The guide step shown (null: the guide is closed), written into the address as `guide=`. */
+  setGuideStep(id: string | null): void;
   /** Redraws and rewrites the address after a change made from outside. */
   changed(): void;
   canvas: HTMLCanvasElement;

@@ -7,6 +7,8 @@ import { describe, expect, it } from 'vitest';
 import { EXERCISE_INFO } from '../../../src/student/exercises';
 import { GUIDE_STEPS, stepById, stepHref } from '../../../src/app/guide/steps';
 import { readGuideLink } from '../../../src/app/guide/url';
+import { GUIDE_STEP_IDS, readGuideParam } from '../../../src/app/guide/ids';
+import { parseWorksheetUrl } from '../../../src/app/poolUrl';
 
 describe('guide steps', () => {
   it('follow the worksheet: Part 1, Q3 a–c, Q4, Q5 steps 1–4, then the prediction', () => {
@@ -93,4 +95,39 @@ describe('readGuideLink', () => {
       expect(r.notice!.length).toBeLessThan(400);
     },
   );
+});
+
+describe('readGuideParam (the step a page keeps in its address before the guide loads)', () => {
+  it('names the same steps, in the same order, as GUIDE_STEPS', () => {
+    expect([...GUIDE_STEP_IDS]).toEqual(GUIDE_STEPS.map((s) => s.id));
+  });
+  it('agrees with readGuideLink on every step, on repeats and on bad values', () => {
+    for (const search of [
+      '',
+      '?scene=pool',
+      ...GUIDE_STEPS.map((s) => `?guide=${s.id}`),
+      '?guide=q3a&guide=q4b',
+      '?guide=%20q5-2%20',
+      '?guide=Q4A',
+      '?guide=nope',
+      '?guide=',
+    ]) {
+      expect(readGuideParam(search)?.id ?? null, search).toBe(
+        readGuideLink(search).step?.id ?? null,
+      );
+    }
+  });
+  it('keeps a bad value only to report it; the id to open is the first step', () => {
+    expect(readGuideParam('?guide=q99')).toEqual({ id: 'part1', bad: 'q99' });
+    expect(readGuideParam('?guide=')).toEqual({ id: 'part1', bad: '' });
+    expect(readGuideParam('?guide=q4c')).toEqual({ id: 'q4c', bad: null });
+    expect(readGuideParam('?paused=1')).toBeNull();
+  });
+  it('the pool page reads it with its own parameters, without a notice of its own', () => {
+    expect(parseWorksheetUrl('?guide=q5-3&paused=1').guide).toBe('q5-3');
+    const bad = parseWorksheetUrl('?guide=%3Cscript%3E');
+    expect(bad.guide).toBe('part1');
+    expect(bad.problems).toEqual([]); // the guide's own notice says it (mount.ts)
+    expect(parseWorksheetUrl('?paused=1').guide).toBeNull();
+  });
 });
