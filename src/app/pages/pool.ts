@@ -11,12 +11,17 @@ import { attachPoolStudentCode } from '../pool/studentCode';
 import { offerOffline } from '../offline';
 import { mountGuideOnDemand } from '../guide/onDemand';
 import { mountTypedPanel } from '../pool/typedPanel';
+import { placeInset } from '../pool/insetPlace';
+import { attachPrintTitle } from '../pool/printTitle';
 
 offerOffline();
 // Read before the page writes its scene into the address (history.replaceState).
 const search = location.search;
 
 installGlobalErrorHandler();
+// The construction inset: under the scene on a 4:3 projector, under the guide on wide screens
+// (src/app/pool/insetPlace.ts); placed before the page sizes its canvases.
+placeInset({ inset: byId('inset-stage'), under: byId('pool-main'), after: byId('guide-host') });
 
 const pool = startPoolPage(
   document,
@@ -58,6 +63,19 @@ const studentCode = main
     })
   : null;
 if (studentCode) pool.attachStudentCode(studentCode);
+
+// The printed page's heading: the scene, the guide step and the address that reopens them.
+attachPrintTitle({
+  title: byId('print-title'),
+  link: byId('print-link'),
+  what: () => {
+    const step = (
+      window.ricochet as unknown as { guide?: { step(): string | null } }
+    ).guide?.step();
+    const scene = pool.scene() === 'worksheet' ? 'the worksheet wall' : 'the full table';
+    return step ? `${scene}, guide step ${step}` : scene;
+  },
+});
 
 // Type the numbers, save a PNG, print (issue 14, item 5), under the live numbers.
 mountTypedPanel(byId('typed-host'), pool);

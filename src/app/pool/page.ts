@@ -152,7 +152,9 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
     });
     if (c.scene === 'worksheet') {
       inset.clear('#0a111c');
-      worksheet.drawInset(inset.ctx, inset.size, layers());
+      // `data-empty`: no bounce yet, so pool.css may fold the inset to a line beside the guide.
+      const empty = String(!worksheet.drawInset(inset.ctx, inset.size, layers()));
+      if (els.insetStage.dataset.empty !== empty) els.insetStage.dataset.empty = empty;
     }
     side.update(c);
     links.write(false);

@@ -63,12 +63,15 @@ export type WorksheetController = SceneController & {
    * (false, nothing changes) when the scene changed since `from`: a drag, shot or reset wins.
    */
   applyStep(from: WorksheetState, to: WorksheetState, steps: readonly SteppedElsewhere[]): boolean;
-  /** Draws the lecture slide's construction of the last bounce on its own canvas. */
+  /**
+   * Draws the lecture slide's construction of the last bounce on its own canvas; false when
+   * there is no bounce to draw (the inset says "No bounce yet").
+   */
   drawInset(
     ctx: CanvasRenderingContext2D,
     size: { width: number; height: number },
     layers: DrawInputs['layers'],
-  ): void;
+  ): boolean;
 };
 
 export function createWorksheetController(
@@ -211,6 +214,7 @@ export function createWorksheetController(
         table: state.table,
       });
       drawBounceInset(ctx, size, bounce, size.width >= 460 ? 18 : 15);
+      return bounce !== null;
     },
     status() {
       const colliding = worksheetSnapshot(state, false, c.hooks).colliding;
