@@ -245,3 +245,28 @@ export async function frames(page: Page, n = 2): Promise<void> {
     n,
   );
 }
+
+/** Pixels of `id`'s canvas within 12 of `rgb` on each channel. */
+export function colourPixels(
+  page: Page,
+  id: string,
+  rgb: [number, number, number],
+): Promise<number> {
+  return page.evaluate(
+    ({ id, rgb }) => {
+      const c = document.getElementById(id) as HTMLCanvasElement;
+      const data = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+      let n = 0;
+      for (let i = 0; i < data.length; i += 4) {
+        if (
+          Math.abs(data[i]! - rgb[0]) < 12 &&
+          Math.abs(data[i + 1]! - rgb[1]) < 12 &&
+          Math.abs(data[i + 2]! - rgb[2]) < 12
+        )
+          n++;
+      }
+      return n;
+    },
+    { id, rgb },
+  );
+}

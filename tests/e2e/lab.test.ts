@@ -11,7 +11,15 @@ import type {} from '../../src/app/lab/hook'; // window.ricochetLab
 import { parseWorksheetUrl } from '../../src/app/poolUrl';
 import { ALL_METHODS } from '../../src/lab/plans';
 import { buildScene } from '../../src/lab/scenes';
-import { launchBrowser, openPage, pageUrl, waitForHook, type Browser, type Page } from './harness';
+import {
+  colourPixels,
+  launchBrowser,
+  openPage,
+  pageUrl,
+  waitForHook,
+  type Browser,
+  type Page,
+} from './harness';
 
 let browser: Browser;
 beforeAll(async () => {
@@ -33,27 +41,6 @@ async function runToEnd(page: Page, timeout = 150_000): Promise<string | undefin
     { timeout },
   );
   return page.evaluate(() => document.body.dataset.labState);
-}
-
-/** Pixels of the canvas within 12 of an RGB colour. */
-function colourPixels(page: Page, id: string, rgb: [number, number, number]): Promise<number> {
-  return page.evaluate(
-    ({ id, rgb }) => {
-      const c = document.getElementById(id) as HTMLCanvasElement;
-      const data = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
-      let n = 0;
-      for (let i = 0; i < data.length; i += 4) {
-        if (
-          Math.abs(data[i]! - rgb[0]) < 12 &&
-          Math.abs(data[i + 1]! - rgb[1]) < 12 &&
-          Math.abs(data[i + 2]! - rgb[2]) < 12
-        )
-          n++;
-      }
-      return n;
-    },
-    { id, rgb },
-  );
 }
 
 describe('lab.html', () => {

@@ -1,10 +1,18 @@
 /**
  * "Your code" on lab.html in real Chromium: the student's IsCollidingWith and response, saved on
  * the pool page, are measured on the lab's single-ball scenes in the code worker and shown as
- * rows labelled "your code"; a NaN response is reported with the function's name, not a crash.
+ * rows labelled "your code" and as "your code" points on the cost-against-error chart; a NaN response is reported with the function's name, not a crash.
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { type Browser, type Page, launchBrowser, openPage, pageUrl, waitForHook } from './harness';
+import {
+  type Browser,
+  type Page,
+  colourPixels,
+  launchBrowser,
+  openPage,
+  pageUrl,
+  waitForHook,
+} from './harness';
 
 const IS_COLLIDING = `function isCollidingWith(ball, wall) {
   const ab = { x: wall.b.x - wall.a.x, y: wall.b.y - wall.a.y };
@@ -53,7 +61,7 @@ const yourRows = (page: Page) =>
     .evaluateAll((trs) => trs.map((tr) => [...tr.children].map((c) => c.textContent ?? '')));
 
 describe('your code on the lab page', () => {
-  it('measures the saved functions on the single-ball scenes, as rows labelled "your code"', async () => {
+  it('measures the saved functions on the single-ball scenes, as rows labelled "your code" and as points on the chart', async () => {
     const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
     const { page } = opened;
     try {
@@ -74,6 +82,64 @@ describe('your code on the lab page', () => {
         rows.find((r) => scene.test(r[0]!) && r[1] === speed)!;
       expect(cell(/bounce/i, '30')[3]).toBe('none');
       expect(cell(/paper/i, '3000')[3]).toBe('tunnel');
+
+      // Item 4: on the cost-against-error chart. The page opened on Pong, which your code does
+      // not run: no "your code" point there, and the chart stays empty (the lab has not run).
+      const yourPoints = () =>
+        page.evaluate(
+          () =>
+            window.ricochetLab!.chart.layout()?.points.filter((p) => p.method === 'your code')
+              .length ?? 0,
+        );
+      expect(await page.inputValue('#scene')).toBe('pong');
+      expect(await yourPoints()).toBe(0);
+      // A scene's name in the table shows that scene on the chart: its two cases, as ▼ points
+      // (Chart.js loads on demand for them, with no lab rows at all).
+      await page
+        .locator('#your-code-table tr.your-code td button', { hasText: /paper/i })
+        .first()
+        .click();
+      expect(await page.inputValue('#scene')).toBe('paper-wall');
+      await expect.poll(yourPoints, { timeout: 20_000 }).toBe(2);
+      expect(
+        await page
+          .locator('#chart-legend button', { hasText: 'your code' })
+          .getAttribute('aria-pressed'),
+      ).toBe('true');
+      // The points table (for keyboard and screen-reader users) holds them too.
+      expect(
+        await page
+          .locator('#chart-table tbody tr')
+          .evaluateAll(
+            (trs) => trs.filter((tr) => tr.children[0]?.textContent === 'your code').length,
+          ),
+      ).toBe(2);
+      // The chart's ▼ colour (#ff5cd6) is on the canvas, inside the plot.
+      await expect
+        .poll(() => colourPixels(page, 'chart', [255, 92, 214]), { timeout: 10_000 })
+        .toBeGreaterThan(20);
+      const layout = (await page.evaluate(() => window.ricochetLab!.chart.layout()))!;
+      for (const p of layout.points) {
+        expect(p.x).toBeGreaterThan(layout.area.left);
+        expect(p.x).toBeLessThan(layout.area.right);
+        expect(p.y).toBeGreaterThan(layout.area.top);
+        expect(p.y).toBeLessThan(layout.area.bottom);
+      }
+      // The tooltip of the tunnelling case names the method and its failure.
+      const tips: string[] = [];
+      for (let i = 0; i < layout.points.length; i++) {
+        await page.evaluate((k) => window.ricochetLab!.chart.hoverPoint(k), i);
+        await page.waitForSelector('#chart-tip:not([hidden])');
+        tips.push((await page.textContent('#chart-tip')) ?? '');
+      }
+      expect(tips.some((t) => /^your code/.test(t) && /went through a wall/.test(t))).toBe(true);
+      // Hiding the series takes its points off the chart; choosing Pong again, too.
+      await page.locator('#chart-legend button', { hasText: 'your code' }).click();
+      await expect.poll(yourPoints).toBe(0);
+      await page.locator('#chart-legend button', { hasText: 'your code' }).click();
+      await expect.poll(yourPoints).toBe(2);
+      await page.selectOption('#scene', 'pong');
+      await expect.poll(yourPoints).toBe(0);
       expect(problems(opened.problems())).toEqual([]);
     } finally {
       await opened.close();

@@ -1,17 +1,37 @@
 /**
  * The cost-against-error chart's data, without Chart.js (so the page can show every result
- * before, or without, the chart module): the points per method, the Pareto front, log-axis
- * bounds and labels, each point's description, and the points as an HTML table. DOM-light:
- * only drawPointsTable touches the page.
+ * before, or without, the chart module): the points per series (each lab method, and "your
+ * code": the student's functions measured in the code worker, src/app/lab/yourCode.ts), the
+ * Pareto front, log-axis bounds and labels, each point's description, and the points as an HTML
+ * table. DOM-light: only drawPointsTable touches the page.
  */
-import type { MethodName } from '../../lab/names';
 import type { Row } from '../../lab/run';
-import { dtLabel, FAILURE_STYLE, fmt } from './format';
+import type { YourCodeRow } from '../../student/protocol';
+import { dtLabel, FAILURE_STYLE, fmt, type Series, YOUR_CODE } from './format';
+
+/** What a point needs of a measured case: a lab row, or a "your code" row (yourCodePointRow). */
+export type PointRow = Readonly<
+  Pick<Row, 'speed' | 'dt' | 'nsPerSimSecond' | 'positionError' | 'failure' | 'outcome'> & {
+    method: Series;
+  }
+>;
+
+/** A "your code" measurement as a chart row: the same fields, under the series YOUR_CODE. */
+export function yourCodePointRow(r: YourCodeRow): PointRow {
+  return {
+    method: YOUR_CODE,
+    speed: r.speed,
+    dt: r.dt,
+    nsPerSimSecond: r.nsPerSimSecond,
+    positionError: r.positionError,
+    failure: r.failure,
+  };
+}
 
 /** Errors of 0 cannot sit on a log axis: they are drawn at this floor. */
 export const ERROR_FLOOR = 1e-16;
 
-export type ChartPoint = { x: number; y: number; row: Row };
+export type ChartPoint = { x: number; y: number; row: PointRow };
 
 /** Log-axis labels at powers of ten only, as 1e-12 … 1e6; other ticks stay unlabelled. */
 export function powerOfTen(value: number | string): string {
@@ -45,24 +65,29 @@ export function paretoFront<T extends { x: number; y: number }>(points: readonly
   return front;
 }
 
+/** The case's failure as the chart marks it (a hollow point when it is not `fine`). */
+export function failureOf(row: PointRow): NonNullable<Row['outcome']> {
+  return row.outcome ?? row.failure;
+}
+
 /** The lines a point's tooltip shows (also the points table's cells). */
-export function describePoint(row: Row): { title: string; lines: string[] } {
-  const f = FAILURE_STYLE[row.outcome ?? row.failure];
+export function describePoint(row: PointRow): { title: string; lines: string[] } {
+  const f = FAILURE_STYLE[failureOf(row)];
   return {
     title: row.method,
     lines: [
       `speed ${fmt(row.speed)} r/s`,
       `step ${dtLabel(row.dt)} (${fmt(row.speed * row.dt)} radii per step)`,
-      `failure: ${(row.outcome ?? row.failure) === 'fine' ? 'none' : f.plain}`,
+      `failure: ${failureOf(row) === 'fine' ? 'none' : f.plain}`,
       `cost ${fmt(row.nsPerSimSecond)} ns per simulated second`,
       `error ${fmt(row.positionError)} radii`,
     ],
   };
 }
 
-/** The drawable points of `rows` per method: a positive cost and a finite error (0 → the floor). */
-export function chartPoints(rows: readonly Row[]): Map<MethodName, ChartPoint[]> {
-  const out = new Map<MethodName, ChartPoint[]>();
+/** The drawable points of `rows` per series: a positive cost and a finite error (0 → the floor). */
+export function chartPoints(rows: readonly PointRow[]): Map<Series, ChartPoint[]> {
+  const out = new Map<Series, ChartPoint[]>();
   for (const r of rows) {
     if (!(r.nsPerSimSecond > 0) || !Number.isFinite(r.positionError)) continue;
     let pts = out.get(r.method);
@@ -86,7 +111,7 @@ export function drawPointsTable(
       `${fmt(r.speed)} r/s`,
       dtLabel(r.dt),
       fmt(r.speed * r.dt),
-      (r.outcome ?? r.failure) === 'fine' ? 'none' : FAILURE_STYLE[r.outcome ?? r.failure].plain,
+      failureOf(r) === 'fine' ? 'none' : FAILURE_STYLE[failureOf(r)].plain,
       fmt(r.nsPerSimSecond),
       fmt(r.positionError),
     ]) {

@@ -1,5 +1,6 @@
 /**
- * The cost-against-error chart (Chart.js, log–log): one series per method, the Pareto front as a
+ * The cost-against-error chart (Chart.js, log–log): one series per method and one for "your
+ * code" (the student's functions, drawn on top as ▼), failed cases hollow, the Pareto front as a
  * dashed line, a legend of buttons outside the canvas (so no point ever sits under it, and it
  * wraps on a phone), and an HTML tooltip that says each point's speed, step and failure. The
  * axes are fitted to the data with a margin, so no point is clipped at an edge. The same points
@@ -19,16 +20,17 @@ import {
   type TooltipModel,
 } from 'chart.js';
 import { ALL_METHODS } from '../../lab/plans';
-import type { Row } from '../../lab/run';
 import {
   chartPoints,
   describePoint,
+  failureOf,
   logBounds,
   paretoFront,
   powerOfTen,
   type ChartPoint,
+  type PointRow,
 } from './chartData';
-import { METHOD_STYLE } from './format';
+import { type Series, SERIES_STYLE, YOUR_CODE } from './format';
 import { themeCharts } from './scalingChart';
 import { el } from '../dom';
 
@@ -44,6 +46,14 @@ Chart.register(
 themeCharts();
 
 const POINT_RADIUS = 7;
+/** A failed case's fill: none (the point's outline keeps its series' colour). */
+const HOLLOW = 'rgba(0, 0, 0, 0)';
+
+/** The legend's text symbol for a series' point style (▼ for a triangle turned over). */
+function shapeText(st: { point: unknown; rotation?: number }): string {
+  if (st.point === 'triangle' && st.rotation === 180) return '▼';
+  return SHAPE_TEXT[String(st.point)] ?? '●';
+}
 
 const SHAPE_TEXT: Record<string, string> = {
   circle: '●',
@@ -98,26 +108,36 @@ export class CostChart {
     });
   }
 
-  /** Draws the points of `rows` (one scene's cases). */
-  draw(rows: readonly Row[]): void {
+  /**
+   * Draws the points of `rows` (one scene's cases: the lab's rows, and "your code" rows as
+   * yourCodePointRow makes them). A case that failed is drawn hollow: its error is then the
+   * failure's, and the maps below the chart say which failure it was.
+   */
+  draw(rows: readonly PointRow[]): void {
     const all: ChartPoint[] = [];
     const datasets: ChartDataset<'scatter' | 'line', ChartPoint[]>[] = [];
-    const byMethod = chartPoints(rows);
-    for (const m of ALL_METHODS) {
-      const pts = byMethod.get(m) ?? [];
+    const bySeries = chartPoints(rows);
+    for (const m of [...ALL_METHODS, YOUR_CODE] as const) {
+      const pts = bySeries.get(m) ?? [];
       if (pts.length === 0) continue;
       all.push(...pts);
-      const st = METHOD_STYLE[m];
+      const st = SERIES_STYLE[m];
+      const mine = m === YOUR_CODE;
       datasets.push({
         type: 'scatter',
         label: m,
         data: pts,
         hidden: this.hidden.has(m),
         backgroundColor: st.color,
+        pointBackgroundColor: pts.map((p) => (failureOf(p.row) === 'fine' ? st.color : HOLLOW)),
         borderColor: st.color,
+        pointBorderWidth: 2,
         pointStyle: st.point,
-        pointRadius: POINT_RADIUS,
-        pointHoverRadius: 10,
+        pointRotation: st.rotation ?? 0,
+        pointRadius: mine ? POINT_RADIUS + 2 : POINT_RADIUS,
+        pointHoverRadius: mine ? 12 : 10,
+        // Chart.js draws a lower `order` later, so the student's points are never under others.
+        order: mine ? -1 : 0,
       });
     }
     if (all.length > 1) {
@@ -220,13 +240,11 @@ export class CostChart {
     datasets.forEach((ds, i) => {
       const label = ds.label ?? '';
       const isFront = ds.type === 'line';
-      const st = isFront
-        ? { color: '#ffd166', point: 'circle' }
-        : METHOD_STYLE[label as keyof typeof METHOD_STYLE];
+      const st = isFront ? { color: '#ffd166', point: 'circle' } : SERIES_STYLE[label as Series];
       const shown = !this.hidden.has(label);
       const swatch = el('span', {
         className: 'swatch',
-        text: isFront ? '◌' : (SHAPE_TEXT[String(st.point)] ?? '●'),
+        text: isFront ? '◌' : shapeText(st),
         attrs: { 'aria-hidden': 'true' },
       });
       swatch.style.color = st.color;

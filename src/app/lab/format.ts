@@ -22,6 +22,19 @@ export const METHOD_STYLE: Record<MethodName, { color: string; point: PointStyle
   'planck-bullet': { color: '#ffc078', point: 'rectRounded' },
 };
 
+/** The student's method's series name on the chart, its legend and its tables (issue 11, item 4). */
+export const YOUR_CODE = 'your code';
+
+/** A series on the cost-against-error chart: one of the lab's methods, or the student's. */
+export type Series = MethodName | typeof YOUR_CODE;
+
+/**
+ * Every series' style. "Your code" takes a colour no method uses and the one shape turned
+ * upside down (▼, `rotation` in degrees), so a student finds their points at a glance.
+ */
+export const SERIES_STYLE: Record<Series, { color: string; point: PointStyle; rotation?: number }> =
+  { ...METHOD_STYLE, [YOUR_CODE]: { color: '#ff5cd6', point: 'triangle', rotation: 180 } };
+
 export type FailureKind = RowFailure;
 
 /** Okabe–Ito colours (safe for colour-blind readers) plus a letter, so no cell relies on colour. */

@@ -6,9 +6,8 @@
  * chunk cannot be loaded (offline on a first visit, a blocked file) the box says that, opens the
  * table, and the maps and goals work as before.
  */
-import type { Row } from '../../lab/run';
 import { el } from '../dom';
-import { chartPoints, drawPointsTable } from './chartData';
+import { chartPoints, drawPointsTable, type PointRow } from './chartData';
 import type { CostChart } from './costChart';
 import type { ScalingChart, ScalingRow } from './scalingChart';
 
@@ -36,7 +35,7 @@ function failText(err: unknown, where: string): string {
 export class LazyCostChart {
   state: ChartState = 'idle';
   private chart: CostChart | null = null;
-  private rows: readonly Row[] = [];
+  private rows: readonly PointRow[] = [];
 
   constructor(
     private readonly els: CostChartElements,
@@ -46,8 +45,8 @@ export class LazyCostChart {
     this.message(NO_RESULTS);
   }
 
-  /** Draws one scene's rows: the table at once, the chart once Chart.js is here. */
-  draw(rows: readonly Row[]): void {
+  /** Draws one scene's rows (the lab's and "your code"): the table at once, the chart once Chart.js is here. */
+  draw(rows: readonly PointRow[]): void {
     this.rows = rows;
     const points = [...chartPoints(rows).values()].flat();
     drawPointsTable(this.els.table, points);

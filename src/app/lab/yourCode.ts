@@ -4,7 +4,9 @@
  * single-ball scenes (bounce house, paper wall, grazing; the Quick grid's 30 and 3000 r/s at
  * dt 1/60) in the code worker (src/student/labMethod.ts; the lab's own workers refuse student
  * code), shown as rows labelled "your code" beside the lab's discrete and swept rows for the same
- * cases when the lab has run them. The editor's worker code loads only when the button is pressed.
+ * cases when the lab has run them, and as "your code" points (▼) on the cost-against-error chart
+ * when its scene is chosen (chartData.ts yourCodePointRow). The editor's worker code loads only
+ * when the button is pressed.
  */
 import type { Row } from '../../lab/run';
 import { buildScene } from '../../lab/scenes';
@@ -17,6 +19,7 @@ import {
 } from '../../student/protocol';
 import { el } from '../dom';
 import { pageStorage } from '../storage';
+import { type PointRow, yourCodePointRow } from './chartData';
 
 const USE: readonly Exercise[] = ['isColliding', 'response'];
 const COMPARE = ['discrete', 'swept'] as const;
@@ -26,8 +29,18 @@ const fmtError = (x: number): string =>
 const fmtCost = (ns: number): string =>
   ns >= 1e6 ? `${(ns / 1e6).toPrecision(3)} ms` : `${(ns / 1e3).toPrecision(3)} µs`;
 
-/** The "your code" section, after `after`; `builtIn` gives the lab's rows measured so far. */
-export function mountYourCode(after: Element, builtIn: () => readonly Row[]) {
+export type YourCodeWiring = Readonly<{
+  /** The lab's rows measured so far. */
+  builtIn: () => readonly Row[];
+  /** Called when a measurement arrives or the results are cleared (the page redraws its chart). */
+  changed: () => void;
+  /** Shows `scene` on the chart (the page's scene select), for the table's scene buttons. */
+  show: (scene: YourCodeRow['scene']) => void;
+}>;
+
+/** The "your code" section, after `after`. */
+export function mountYourCode(after: Element, wiring: YourCodeWiring) {
+  const { builtIn, changed, show } = wiring;
   const status = el('p', { className: 'muted', attrs: { 'aria-live': 'polite' } });
   const body = el('tbody');
   const run = el('button', {
@@ -44,7 +57,9 @@ export function mountYourCode(after: Element, builtIn: () => readonly Row[]) {
         text:
           'Your IsCollidingWith and collision response (saved from the Your-code panel on the Pool page) ' +
           'as a method: move, then check each wall and respond, as in Table2D.Update. It runs in the ' +
-          'code worker, beside the lab’s discrete and swept rows for the same cases (run the lab first to fill those).',
+          'code worker. Its cases appear as ▼ points on the chart above when their scene is chosen ' +
+          '(press a scene’s name below), and here beside the lab’s discrete and swept rows for the same ' +
+          'cases (run the lab on that scene first to fill those).',
       }),
       run,
       status,
@@ -77,13 +92,25 @@ export function mountYourCode(after: Element, builtIn: () => readonly Row[]) {
     mine: boolean,
   ) =>
     el('tr', { className: mine ? 'your-code' : '' }, [
-      el('td', { text: buildScene(scene as (typeof YOUR_CODE_SCENES)[number], 0).title }),
+      el('td', {}, [mine ? sceneButton(scene) : sceneTitle(scene)]),
       el('td', { text: String(speed) }),
       el('th', { text: method, attrs: { scope: 'row' } }),
       el('td', { text: failure === 'fine' ? 'none' : failure }),
       el('td', { text: fmtError(error) }),
       el('td', { text: ns === null ? '—' : fmtCost(ns) }),
     ]);
+
+  const sceneTitle = (scene: string): string =>
+    buildScene(scene as (typeof YOUR_CODE_SCENES)[number], 0).title;
+  const sceneButton = (scene: string): HTMLButtonElement => {
+    const b = el('button', {
+      className: 'link-button',
+      text: sceneTitle(scene),
+      attrs: { type: 'button', title: 'Show this scene on the chart' },
+    }) as HTMLButtonElement;
+    b.addEventListener('click', () => show(scene as YourCodeRow['scene']));
+    return b;
+  };
 
   const results: YourCodeRow[] = [];
   const redraw = (): void => {
@@ -117,7 +144,7 @@ export function mountYourCode(after: Element, builtIn: () => readonly Row[]) {
     void (async () => {
       run.disabled = true;
       results.length = 0;
-      redraw();
+      changed();
       status.textContent = 'Loading your code…';
       const storage = pageStorage();
       const { loadCode } = await import('../student/store');
@@ -148,7 +175,7 @@ export function mountYourCode(after: Element, builtIn: () => readonly Row[]) {
               return;
             }
             if (r.row) results.push(r.row);
-            redraw();
+            changed();
           }
         }
         status.textContent =
@@ -165,5 +192,11 @@ export function mountYourCode(after: Element, builtIn: () => readonly Row[]) {
     })();
   });
 
-  return { redraw, results: (): readonly YourCodeRow[] => results };
+  return {
+    redraw,
+    results: (): readonly YourCodeRow[] => results,
+    /** The measured cases of `scene` as chart rows (none until Measure your code has run). */
+    pointRows: (scene: string): PointRow[] =>
+      results.filter((r) => r.scene === scene).map(yourCodePointRow),
+  };
 }

@@ -95,14 +95,22 @@ const rows = new Map<string, Row>();
 const keyOf = (r: Row) => `${r.scene}|${r.method}|${r.speed}|${r.dt}`;
 // Your code (issue 11): the student's IsCollidingWith and response as a lab method, measured in
 // the code worker, beside the lab's rows (src/app/lab/yourCode.ts).
-const yourCode = mountYourCode(byId('chart').closest('section')!, () => [...rows.values()]);
 const scene = (): SceneId => sceneSelect.value as SceneId;
+const yourCode = mountYourCode(byId('chart').closest('section')!, {
+  builtIn: () => [...rows.values()],
+  changed: () => redraw(),
+  show: (id) => {
+    sceneSelect.value = id;
+    redraw();
+    byId('chart').closest('section')!.scrollIntoView({ block: 'start' });
+  },
+});
 
 function redraw(): void {
   const s = buildScene(scene(), 0);
   byId('scene-about').textContent = `${s.title}. Models: ${s.models} Leaves out: ${s.notModelled}`;
   const mine = [...rows.values()].filter((r) => r.scene === scene());
-  chart.draw(mine);
+  chart.draw([...mine, ...yourCode.pointRows(scene())]);
   drawMaps(byId('maps'), mine);
   drawTargets(byId('targets'), [...rows.values()]);
   panel.label(scene());
