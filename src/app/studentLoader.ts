@@ -3,21 +3,32 @@
  * the TypeScript stripper are about 700 KB (210 KB compressed), more than a whole page may
  * weigh before the player touches anything, so a page shows a small "Your code" box and
  * fetches the panel when the student opens it — or at once when the address carries shared
- * code (`#code=…`), so a link's code is shown as promised. `window.ricochet.studentCode` works
+ * code (`#code=…`), so a link's code is shown as promised, or asks for the student's own saved
+ * code to play the scene (`#use=mine`, src/app/student/useMine.ts). `window.ricochet.studentCode` works
  * before the panel is loaded: its calls load it first.
  */
 import { el } from './dom';
+import { showNotice } from './notice';
+import { asksForMine, carriesCode } from './student/useMine';
 import './studentBox.css';
 import type { MountHost, Report, StudentCodeAutomation, Fault } from './student';
 import type { Exercise } from '../student/exercises';
 
 type Mounted = Awaited<ReturnType<typeof load>>;
 
+/**
+ * The address hash as the page was opened, read when this module is first evaluated: before the
+ * page's own code runs. The pool page writes its scene into the address (src/app/pool/links.ts,
+ * `history.replaceState` with a query only), which drops the hash, so a shared `#code=…` link
+ * or `#use=mine` read later was lost there (regression test: tests/e2e/student-lab.test.ts).
+ */
+const OPENED_HASH = globalThis.location?.hash ?? '';
+
 async function load(box: HTMLElement, host: MountHost, prepare?: () => Promise<void>) {
   await prepare?.();
   const { mountStudentCode } = await import('./student');
   box.replaceChildren();
-  return mountStudentCode(box, host);
+  return mountStudentCode(box, { ...host, hash: host.hash ?? OPENED_HASH });
 }
 
 export type LazyStudentCode = Readonly<{
@@ -79,7 +90,21 @@ export function lazyStudentCode(
   button.addEventListener('click', () => {
     open().catch(() => undefined);
   });
-  if (/(?:^#|&)code=/.test(globalThis.location?.hash ?? '')) open().catch(() => undefined);
+  const hash = host.hash ?? OPENED_HASH;
+  if (carriesCode(hash)) {
+    open().catch(() => undefined);
+    // A link's own code never plays before Run, even when the link also asks for "your code".
+    if (asksForMine(hash))
+      showNotice(
+        'This link carries code: it is shown in the editor and runs only when you press Run. Then choose Use my code to play it.',
+        { kind: 'info' },
+      );
+  } else if (asksForMine(hash)) {
+    // From the lab's "your code" rows: the scene plays on the student's saved functions.
+    open()
+      .then((m) => m.automation.use(true))
+      .catch(() => undefined);
+  }
 
   return {
     automation: {

@@ -102,6 +102,8 @@ export function measureYourCode(
     tunnels: m.tunnels,
     contacts: sim.stats().contacts ?? 0,
     nsPerSimSecond: (ms * 1e6) / (runs * steps * dt),
+    failureBall: m.firstFailure?.balls[0] ?? null,
+    failureStep: m.firstFailure?.step ?? null,
   };
 }
 

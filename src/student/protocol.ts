@@ -4,7 +4,7 @@
  * endless loop can be named by its case when the page stops the worker after 1 s.
  */
 import type { PongInput, PongState, PongEvent } from '../sim/pong';
-import type { Segment, Vec2 } from '../physics';
+import type { Ball, Segment, Vec2 } from '../physics';
 import type { WorksheetEvent, WorksheetState } from '../sim/worksheet';
 import type { ExerciseReport } from './check';
 import type { Exercise } from './exercises';
@@ -81,6 +81,13 @@ export type YourCodeRow = Readonly<{
   tunnels: number;
   contacts: number;
   nsPerSimSecond: number;
+  /**
+   * The ball just before the first failing step (MetricsRecorder's firstFailure: a tunnel,
+   * escape or stick) and that step's index, so the page can open the case on the pool page at
+   * that moment with the student's code playing it; null when nothing geometric failed.
+   */
+  failureBall: Ball | null;
+  failureStep: number | null;
 }>;
 
 /** One lab cell on the student's isCollidingWith and collisionResponse (labMethod.ts). */

@@ -13,6 +13,8 @@ import {
   pageUrl,
   waitForHook,
 } from './harness';
+import { snap, type V } from './pool-helpers';
+import { shareHash } from '../../src/app/student/store';
 
 const IS_COLLIDING = `function isCollidingWith(ball, wall) {
   const ab = { x: wall.b.x - wall.a.x, y: wall.b.y - wall.a.y };
@@ -145,6 +147,95 @@ describe('your code on the lab page', () => {
       await opened.close();
     }
   }, 180_000);
+
+  it('"see it fail" opens the tunnelling case on Pool, paused before the step, and your code plays it through the wall', async () => {
+    type Ws = {
+      scene: string;
+      steps: number;
+      paused: boolean;
+      code: string[] | null;
+      ball: { position: V; velocity: V };
+      wall: { a: V; b: V };
+    };
+    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
+    const { page } = opened;
+    try {
+      await saveOnPool(page, RESPONSE);
+      await page.goto(pageUrl(inject('baseUrl'), 'lab.html'));
+      await page.getByRole('button', { name: 'Measure your code' }).click();
+      await expect
+        .poll(() => page.locator('#your-code-title + p + button + p').textContent(), {
+          timeout: 60_000,
+        })
+        .toMatch(/Measured 6 cases\./);
+      const link = page
+        .locator('#your-code-table tr.your-code', { hasText: /paper/i })
+        .filter({ hasText: '3000' })
+        .getByRole('link', { name: 'see it fail' });
+      const href = await link.getAttribute('href');
+      expect(href).toMatch(/^\.\/pool\.html\?scene=worksheet&.*paused=1.*#use=mine$/);
+      await page.goto(new URL(href!, page.url()).href);
+      await waitForHook(page);
+      // The page plays the student's code as "Use my code" does: the two functions the lab
+      // measured, which make the step, and the starters' wallVector and normalVector (they
+      // return zero vectors, which only the overlay draws).
+      await expect
+        .poll(() => snap<Ws>(page).then((s) => s.code), { timeout: 30_000 })
+        .toEqual(['wallVector', 'normalVector', 'isColliding', 'response']);
+      const before = await snap<Ws>(page);
+      expect(before.scene).toBe('worksheet');
+      expect(before.paused).toBe(true);
+      // The ball's side of the marked wall: one step of your code later it is on the other side.
+      const side = (s: Ws) => {
+        const { a, b } = s.wall;
+        const p = s.ball.position;
+        return Math.sign((b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x));
+      };
+      expect(side(before)).not.toBe(0);
+      await page.evaluate(() => window.ricochet!.step(1));
+      await expect.poll(() => snap<Ws>(page).then((s) => s.steps)).toBe(before.steps + 1);
+      const after = await snap<Ws>(page);
+      expect(side(after)).toBe(-side(before));
+      expect(after.ball.velocity).toEqual(before.ball.velocity);
+      expect(problems(opened.problems())).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  }, 180_000);
+
+  it('a link that carries code and asks for "your code" shows the code and never plays it before Run', async () => {
+    const hostile = 'function collisionResponse(vi, wall) {\n  return { x: NaN, y: NaN };\n}';
+    const opened = await openPage(
+      browser,
+      pageUrl(
+        inject('baseUrl'),
+        `pool.html?scene=worksheet&paused=1${shareHash({ response: hostile })}&use=mine`,
+      ),
+    );
+    const { page } = opened;
+    try {
+      await waitForHook(page);
+      await expect
+        .poll(() => page.locator('.notice').allTextContents(), { timeout: 20_000 })
+        .toContainEqual(
+          expect.stringMatching(/This link carries code: .* runs only when you press Run/),
+        );
+      // The panel is open with the link's code in it (the pool page's own address rewrite used
+      // to drop the hash before the panel read it: a shared link's code never reached Pool), and
+      // the scene still plays the built-in code.
+      await expect
+        .poll(() => page.locator('.code-panel').textContent(), { timeout: 20_000 })
+        .toMatch(/came from a link.*runs only when you press Run/);
+      await page.getByRole('tab', { name: /response/i }).click();
+      await expect
+        .poll(() => page.locator('.code-editor:visible .cm-content').textContent())
+        .toContain('return { x: NaN, y: NaN };');
+      expect((await snap<{ code: string[] | null }>(page)).code).toBeNull();
+      expect(problems(opened.problems())).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  }, 120_000);
 
   it('a NaN response is reported with the function and the case, and the page carries on', async () => {
     const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));

@@ -48,6 +48,24 @@ describe('your code on the lab scenes', () => {
     ).toBe('tunnel');
   });
 
+  it('a failing case keeps the ball before the failing step, as the lab keeps its own (to open it on Pool)', () => {
+    const mine = measureYourCode('paper-wall', 3000, YOUR_CODE_DT, right, () => performance.now());
+    const built = buildScene('paper-wall', 3000);
+    const scene = { ...built, duration: built.duration * YOUR_CODE_DURATION_SCALE };
+    const lab = measureCase('discrete', scene, solveReference(scene), YOUR_CODE_DT).failure!;
+    expect(mine.failureStep).toBe(lab.step);
+    expect(mine.failureBall).toEqual(lab.before[0]);
+    // One worksheet step from that ball (move by v·dt) crosses the wall: the tunnel is that step.
+    const b = mine.failureBall!;
+    const wall = scene.walls.find((w) => w.a.x === w.b.x)!;
+    const side = (x: number) => Math.sign(x - wall.a.x);
+    expect(side(b.position.x + b.velocity.x * YOUR_CODE_DT)).toBe(-side(b.position.x));
+    // A case that does not fail has none.
+    const fine = measureYourCode('paper-wall', 30, YOUR_CODE_DT, right, () => performance.now());
+    expect(fine.failure).toBe('fine');
+    expect([fine.failureBall, fine.failureStep]).toEqual([null, null]);
+  });
+
   it('a response that keeps vf = vi lets the ball out of the bounce house', () => {
     const same = studentHooks(
       { isColliding: load('isColliding', SOLUTIONS.isColliding), response: (vi: unknown) => vi },

@@ -8,6 +8,7 @@
  * when its scene is chosen (chartData.ts yourCodePointRow). The editor's worker code loads only
  * when the button is pressed.
  */
+import { debuggerCase } from '../../lab/caseLink';
 import type { Row } from '../../lab/run';
 import { buildScene } from '../../lab/scenes';
 import type { Exercise } from '../../student/exercises';
@@ -19,7 +20,10 @@ import {
 } from '../../student/protocol';
 import { el } from '../dom';
 import { pageStorage } from '../storage';
+import { encodeWorksheetUrl } from '../poolUrl';
+import { USE_MINE_HASH } from '../student/useMine';
 import { type PointRow, yourCodePointRow } from './chartData';
+import { caseHref } from './maps';
 
 const USE: readonly Exercise[] = ['isColliding', 'response'];
 const COMPARE = ['discrete', 'swept'] as const;
@@ -37,6 +41,26 @@ export type YourCodeWiring = Readonly<{
   /** Shows `scene` on the chart (the page's scene select), for the table's scene buttons. */
   show: (scene: YourCodeRow['scene']) => void;
 }>;
+
+/**
+ * The pool.html link that opens a "your code" case as the lab's map cells open theirs
+ * (src/lab/caseLink.ts): the scene's ball and walls, paused at the step before the first
+ * failure (the start, for a case that did not fail), with the failure marked, and `#use=mine`
+ * so the pool page plays it on the student's saved functions. The mark is where the worksheet's
+ * move (the lab's `discrete`, whose move the student's method shares) crosses or leaves a wall.
+ */
+export function yourCodeHref(r: YourCodeRow): string {
+  const c = debuggerCase({
+    scene: r.scene,
+    method: 'discrete',
+    speed: r.speed,
+    dt: r.dt,
+    failure: r.failure,
+    failureBalls: r.failureBall ? [r.failureBall] : null,
+  });
+  if (c.scene !== 'worksheet') throw new RangeError(`${r.scene} is not a single-ball scene`);
+  return `./pool.html${encodeWorksheetUrl(c.spec, c.mark ? { mark: c.mark } : {})}${USE_MINE_HASH}`;
+}
 
 /** The "your code" section, after `after`. */
 export function mountYourCode(after: Element, wiring: YourCodeWiring) {
@@ -73,6 +97,7 @@ export function mountYourCode(after: Element, wiring: YourCodeWiring) {
               el('th', { text: 'failure', attrs: { scope: 'col' } }),
               el('th', { text: 'max error (radii)', attrs: { scope: 'col' } }),
               el('th', { text: 'cost per simulated second', attrs: { scope: 'col' } }),
+              el('th', { text: 'see it', attrs: { scope: 'col' } }),
             ]),
           ]),
           body,
@@ -90,6 +115,7 @@ export function mountYourCode(after: Element, wiring: YourCodeWiring) {
     error: number,
     ns: number | null,
     mine: boolean,
+    href: string,
   ) =>
     el('tr', { className: mine ? 'your-code' : '' }, [
       el('td', {}, [mine ? sceneButton(scene) : sceneTitle(scene)]),
@@ -98,7 +124,20 @@ export function mountYourCode(after: Element, wiring: YourCodeWiring) {
       el('td', { text: failure === 'fine' ? 'none' : failure }),
       el('td', { text: fmtError(error) }),
       el('td', { text: ns === null ? '—' : fmtCost(ns) }),
+      el('td', {}, [seeIt(href, mine, failure !== 'fine')]),
     ]);
+  const seeIt = (href: string, mine: boolean, failed: boolean): HTMLAnchorElement => {
+    const a = el('a', { text: failed ? 'see it fail' : 'open' }) as HTMLAnchorElement;
+    a.href = href;
+    a.target = '_blank';
+    a.rel = 'noopener';
+    a.title =
+      (failed
+        ? 'Opens this case on the Pool page, paused at the step before it failed, with the failure marked'
+        : 'Opens this case on the Pool page, paused at the start') +
+      (mine ? ', played by your code.' : ', played by the built-in method.');
+    return a;
+  };
 
   const sceneTitle = (scene: string): string =>
     buildScene(scene as (typeof YOUR_CODE_SCENES)[number], 0).title;
@@ -117,7 +156,16 @@ export function mountYourCode(after: Element, wiring: YourCodeWiring) {
     const lab = builtIn();
     body.replaceChildren(
       ...results.flatMap((r) => [
-        rowOf(r.scene, r.speed, 'your code', r.failure, r.positionError, r.nsPerSimSecond, true),
+        rowOf(
+          r.scene,
+          r.speed,
+          'your code',
+          r.failure,
+          r.positionError,
+          r.nsPerSimSecond,
+          true,
+          yourCodeHref(r),
+        ),
         ...COMPARE.flatMap((m) => {
           const b = lab.find(
             (x) => x.scene === r.scene && x.speed === r.speed && x.dt === r.dt && x.method === m,
@@ -132,6 +180,7 @@ export function mountYourCode(after: Element, wiring: YourCodeWiring) {
                   b.positionError,
                   b.nsPerSimSecond,
                   false,
+                  caseHref(b),
                 ),
               ]
             : [];

@@ -26,6 +26,8 @@ export type MountHost = Readonly<{
   pause(reason: string): void;
   storage?: SafeStorage;
   canPlay?: boolean;
+  /** The address hash the page was opened with (studentLoader.ts reads it before any rewrite). */
+  hash?: string;
 }>;
 
 export function mountStudentCode(
