@@ -18,6 +18,28 @@ export const COLORS = {
   bg: '#0f1724',
 };
 
+export type Palette = typeof COLORS;
+
+/**
+ * The printed report's colours: white paper, dark lines, and the screen's green, orange and blue
+ * darkened until each reads on white (4.5:1 or more), so a report costs little ink.
+ */
+export const PRINT_COLORS: Palette = {
+  wall: '#222222',
+  input: '#5c6470',
+  expected: '#00795a',
+  got: '#b34700',
+  ball: '#00668f',
+  bg: '#ffffff',
+};
+
+/** `color` (one of COLORS) in `palette`; a colour not in COLORS is kept. */
+function paint(color: string, palette: Palette): string {
+  for (const k of Object.keys(COLORS) as (keyof Palette)[])
+    if (COLORS[k] === color) return palette[k];
+  return color;
+}
+
 type Shape =
   | { kind: 'segment'; a: Vec2; b: Vec2; color: string; width: number; dash?: boolean }
   | { kind: 'arrow'; from: Vec2; v: Vec2; color: string; label: string }
@@ -232,6 +254,7 @@ export function drawCase(
   r: CaseResult,
   w = 280,
   h = 170,
+  palette: Palette = COLORS,
 ): void {
   const dpr = Math.min(3, globalThis.devicePixelRatio || 1);
   canvas.width = Math.round(w * dpr);
@@ -241,7 +264,7 @@ export function drawCase(
   const ctx = canvas.getContext('2d');
   if (!ctx) return;
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-  ctx.fillStyle = COLORS.bg;
+  ctx.fillStyle = palette.bg;
   ctx.fillRect(0, 0, w, h);
   const shapes = sceneOf(exercise, r);
   const labelRows =
@@ -263,7 +286,7 @@ export function drawCase(
     if (sh.kind === 'segment') {
       const a = px(sh.a);
       const b = px(sh.b);
-      ctx.strokeStyle = sh.color;
+      ctx.strokeStyle = paint(sh.color, palette);
       ctx.lineWidth = sh.width;
       ctx.beginPath();
       ctx.moveTo(a.x, a.y);
@@ -271,7 +294,7 @@ export function drawCase(
       ctx.stroke();
     } else if (sh.kind === 'circle') {
       const c = px(sh.c);
-      ctx.strokeStyle = sh.color;
+      ctx.strokeStyle = paint(sh.color, palette);
       ctx.lineWidth = 2;
       ctx.beginPath();
       ctx.arc(c.x, c.y, Math.max(2, sh.r * s), 0, Math.PI * 2);
@@ -279,7 +302,7 @@ export function drawCase(
     } else {
       const a = px(sh.from);
       const b = px(add(sh.from, sh.v));
-      ctx.strokeStyle = ctx.fillStyle = sh.color;
+      ctx.strokeStyle = ctx.fillStyle = paint(sh.color, palette);
       ctx.lineWidth = 3;
       ctx.beginPath();
       ctx.moveTo(a.x, a.y);
@@ -304,11 +327,11 @@ export function drawCase(
     const q = closestPointOnSegment(b.position, r.args[1] as StudentWall);
     const d = Math.hypot(b.position.x - q.x, b.position.y - q.y);
     ctx.font = '13px system-ui, sans-serif';
-    ctx.fillStyle = COLORS.expected;
+    ctx.fillStyle = palette.expected;
     ctx.fillText(`right: ${r.expected ? 'colliding' : 'not colliding'}`, 8, 18);
-    ctx.fillStyle = COLORS.got;
+    ctx.fillStyle = palette.got;
     ctx.fillText(`yours: ${r.got === null ? '—' : r.got ? 'colliding' : 'not colliding'}`, 8, 34);
-    ctx.fillStyle = COLORS.wall;
+    ctx.fillStyle = palette.wall;
     ctx.fillText(`to the wall ${fmt(d)} ${d <= b.radius ? '≤' : '>'} r ${fmt(b.radius)}`, 8, 50);
   }
 }

@@ -6,7 +6,7 @@
 import type { CaseResult, ExerciseReport } from '../../student/check';
 import { EXERCISE_INFO, type Exercise } from '../../student/exercises';
 import { el } from '../dom';
-import { drawCase } from './pictures';
+import { drawCase, PRINT_COLORS } from './pictures';
 
 /** "Boundary: 12 of 15 passed" (or the error). */
 export function summaryLine(r: ExerciseReport): string {
@@ -21,8 +21,10 @@ function caseItem(exercise: Exercise, c: CaseResult, asImage: boolean): HTMLElem
     className: 'code-case-picture',
     attrs: { role: 'img', 'aria-label': label },
   });
-  drawCase(canvas, exercise, c);
-  // The printable report uses images, which survive being copied for printing.
+  // The printable report uses images, which survive being copied for printing, drawn in ink-light
+  // colours on white (it is printed to be handed in).
+  if (asImage) drawCase(canvas, exercise, c, 280, 170, PRINT_COLORS);
+  else drawCase(canvas, exercise, c);
   const picture = asImage
     ? el('img', {
         className: 'code-case-picture',
