@@ -92,12 +92,15 @@ export function mountYourCode(after: Element, wiring: YourCodeWiring) {
           el('thead', {}, [
             el('tr', {}, [
               el('th', { text: 'scene', attrs: { scope: 'col' } }),
-              el('th', { text: 'speed (r/s)', attrs: { scope: 'col' } }),
+              el('th', {
+                text: 'r/s',
+                attrs: { scope: 'col', title: 'ball speed, radii per second' },
+              }),
               el('th', { text: 'method', attrs: { scope: 'col' } }),
               el('th', { text: 'failure', attrs: { scope: 'col' } }),
+              el('th', { text: 'see it', attrs: { scope: 'col' } }),
               el('th', { text: 'max error (radii)', attrs: { scope: 'col' } }),
               el('th', { text: 'cost per simulated second', attrs: { scope: 'col' } }),
-              el('th', { text: 'see it', attrs: { scope: 'col' } }),
             ]),
           ]),
           body,
@@ -122,9 +125,9 @@ export function mountYourCode(after: Element, wiring: YourCodeWiring) {
       el('td', { text: String(speed) }),
       el('th', { text: method, attrs: { scope: 'row' } }),
       el('td', { text: failure === 'fine' ? 'none' : failure }),
+      el('td', {}, [seeIt(href, mine, failure !== 'fine')]),
       el('td', { text: fmtError(error) }),
       el('td', { text: ns === null ? '—' : fmtCost(ns) }),
-      el('td', {}, [seeIt(href, mine, failure !== 'fine')]),
     ]);
   const seeIt = (href: string, mine: boolean, failed: boolean): HTMLAnchorElement => {
     const a = el('a', { text: failed ? 'see it fail' : 'open' }) as HTMLAnchorElement;
