@@ -237,6 +237,33 @@ describe('your code on the lab page', () => {
     }
   }, 120_000);
 
+  it('corrupt saved code: the starter is measured and the status says the saved text was unreadable and is kept', async () => {
+    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'lab.html'), {
+      initScript: () => {
+        if (!localStorage.getItem('ricochet:code:isColliding:unreadable'))
+          localStorage.setItem('ricochet:code:isColliding', '{"version": 1, "source": 4');
+      },
+    });
+    const { page } = opened;
+    try {
+      await page.getByRole('button', { name: 'Measure your code' }).click();
+      await expect
+        .poll(() => page.locator('#your-code-title + p + button + p').textContent(), {
+          timeout: 60_000,
+        })
+        .toMatch(
+          /Measured \d+ cases\. No saved code for IsCollidingWith or the response: the starter was used .* Some saved code could not be read/,
+        );
+      // The unreadable text is kept aside, not lost.
+      expect(
+        await page.evaluate(() => localStorage.getItem('ricochet:code:isColliding:unreadable')),
+      ).toBe('{"version": 1, "source": 4');
+      expect(problems(opened.problems())).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  }, 120_000);
+
   it('a NaN response is reported with the function and the case, and the page carries on', async () => {
     const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
     const { page } = opened;

@@ -204,11 +204,13 @@ export function mountYourCode(after: Element, wiring: YourCodeWiring) {
       const { CodeRunner } = await import('../student/runner');
       const sources: Partial<Record<Exercise, string>> = {};
       const starters: string[] = [];
+      let unreadable = false;
       for (const ex of USE) {
-        const saved = loadCode(storage, ex).source;
-        sources[ex] = saved ?? STARTERS[ex];
-        if (saved === null)
+        const saved = loadCode(storage, ex);
+        sources[ex] = saved.source ?? STARTERS[ex];
+        if (saved.source === null)
           starters.push(ex === 'isColliding' ? 'IsCollidingWith' : 'the response');
+        if (saved.notice) unreadable = true;
       }
       const runner = new CodeRunner();
       try {
@@ -234,6 +236,9 @@ export function mountYourCode(after: Element, wiring: YourCodeWiring) {
           `Measured ${results.length} cases.` +
           (starters.length > 0
             ? ` No saved code for ${starters.join(' or ')}: the starter was used (write yours on the Pool page).`
+            : '') +
+          (unreadable
+            ? ' Some saved code could not be read; the Pool page’s code panel keeps its text and offers it back.'
             : '');
       } catch (err) {
         status.textContent = err instanceof Error ? err.message : String(err);
