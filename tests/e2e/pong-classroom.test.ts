@@ -300,6 +300,69 @@ describe('pong.html in a classroom', () => {
     }
   });
 
+  // Regression (review of issue 14): a guide step's set-up opens the debugger, and it used to do
+  // so through the D key's toggle, which also SAVES `debug: true`; the next plain visit then
+  // opened in debug mode. A step's set-up is for this visit only: what the user saved stays.
+  it('a guide step (by link or from the panel) changes nothing the user saved', async () => {
+    const saved = JSON.stringify({
+      version: 1,
+      value: {
+        muted: true,
+        volume: 0.35,
+        music: false,
+        difficulty: 'hard',
+        target: 5,
+        debug: false,
+      },
+    });
+    const opened = await openPage(browser, url('?guide=q3c'), {
+      initScript: `if (!sessionStorage.getItem('seeded')) {
+        sessionStorage.setItem('seeded', '1');
+        localStorage.setItem('ricochet:pong:settings', ${JSON.stringify(saved)});
+      }`,
+    });
+    const { page } = opened;
+    const stored = () => page.evaluate(() => localStorage.getItem('ricochet:pong:settings'));
+    try {
+      await waitForHook(page);
+      // The step is set up: its demo loaded, paused, the debugger open.
+      await expect
+        .poll(async () => (await snap(page)).demo, { timeout: 15_000 })
+        .toBe('checkBeforeMove');
+      await expect.poll(() => page.locator('#side').isVisible()).toBe(true);
+      expect(await stored()).toBe(saved);
+      // A plain visit in the same browser: the user's settings, the debugger closed.
+      await page.goto(url());
+      await waitForHook(page);
+      expect(await stored()).toBe(saved);
+      expect(await page.locator('#side').isVisible()).toBe(false);
+      expect(await page.locator('[data-difficulty="hard"]').getAttribute('aria-pressed')).toBe(
+        'true',
+      );
+      // From the guide panel (it sits in the debugger; `?debug=1` opens that for this visit
+      // only): Open, then a step of this page.
+      await page.goto(url('?debug=1'));
+      await waitForHook(page);
+      await page.locator('#side .guide button.primary', { hasText: 'Open' }).click();
+      await expect.poll(() => page.locator('#guide-step').count(), { timeout: 15_000 }).toBe(1);
+      await page.selectOption('#guide-step', 'q3b');
+      await expect.poll(async () => (await snap(page)).demo).toBe('noPositionCorrection');
+      await expect.poll(() => page.locator('#side').isVisible()).toBe(true);
+      expect(await stored()).toBe(saved);
+      await page.goto(url());
+      await waitForHook(page);
+      expect(await stored()).toBe(saved);
+      expect(await page.locator('#side').isVisible()).toBe(false);
+      // The user's own D still saves (the fix must not turn saving off).
+      await page.keyboard.press('KeyD');
+      await expect.poll(async () => JSON.parse((await stored()) ?? '{}').value?.debug).toBe(true);
+      // Each goto aborts what the last page still had on its way (the favicon, a sound).
+      expect(opened.problems().filter((p) => !/ERR_ABORTED/.test(p))).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+
   it('items 18 and 19: newer settings kept, URL parameters not saved, target saved, one short notice', async () => {
     const newer = '{"version":2,"value":{"brandNew":true}}';
     const opened = await openPage(browser, url(), {

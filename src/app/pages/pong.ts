@@ -30,7 +30,7 @@ import { attachPhysicsSwitch, demoNote, physicsSentence } from '../pong/physics'
 import { attachCompare } from '../pong/compare';
 import { attachMenuChoices } from '../pong/menuChoices';
 import { offerOffline } from '../offline';
-import { mountGuideOnDemand } from '../guide/onDemand';
+import { attachPongGuide } from '../pong/guide';
 
 offerOffline();
 // Read before the page can rewrite its address (the physics switch does).
@@ -272,9 +272,15 @@ function togglePause(): void {
     announcer.say('Paused');
   }
 }
+/** The D key and button: the user's choice, so it is saved. */
 function toggleDebug(): void {
-  debugOpen = !debugOpen;
+  showDebug(!debugOpen);
   save({ debug: debugOpen });
+}
+/** Opens or closes the debugger for this visit (a guide step's set-up: never saved). */
+function showDebug(open: boolean): void {
+  if (open === debugOpen) return;
+  debugOpen = open;
   // Opening the debugger mid-rally pauses it, so no point is lost while the panel opens
   // (issue 10, item 1: at projector widths the field used to vanish while the game ran on).
   if (debugOpen && session.screen === 'game' && session.game.phase === 'play' && !loop.paused) {
@@ -373,26 +379,16 @@ installPongHook({
 start('demo');
 pauseWhenHidden(loop, document);
 loop.start();
-// The Worksheet guide (src/app/guide): Part 1 and Q3 a–c here; `?guide=STEP` opens a step.
-// Fetched on demand (src/app/guide/onDemand.ts): on Open, or at once for `?guide=`.
-mountGuideOnDemand(
-  byId('side'),
-  async () => {
-    const [mount, { pongGuideHost }] = await Promise.all([
-      import('../guide/mount'),
-      import('../guide/pongHost'),
-    ]);
-    const host = pongGuideHost({
-      watch: () => start('watch'),
-      debug: (on) => on !== debugOpen && toggleDebug(),
-      showDemo: (n) => (
-        announcer.say(session.showDemo(n)),
-        loop.pause('step'),
-        syncDebug(),
-        syncScreens()
-      ),
-    });
-    return [mount, host] as const;
-  },
+// The Worksheet guide (src/app/pong/guide.ts): a step's set-up is never saved.
+attachPongGuide({
+  into: byId('side'),
   search,
-);
+  watch: () => start('watch'),
+  showDebug,
+  showDemo: (n) => {
+    announcer.say(session.showDemo(n));
+    loop.pause('step');
+    syncDebug();
+    syncScreens();
+  },
+});
