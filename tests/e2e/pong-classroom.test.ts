@@ -23,6 +23,7 @@ type Snap = {
   bugs: Record<string, boolean>;
   demo: string | null;
   paddles: [{ min: { y: number }; max: { y: number } }, unknown];
+  physics: string;
 };
 const snap = (page: Page): Promise<Snap> => page.evaluate(() => window.ricochet!.state() as never);
 const url = (q = ''): string => pageUrl(inject('baseUrl'), `pong.html${q}`);
@@ -299,6 +300,81 @@ describe('pong.html in a classroom', () => {
       await opened.close();
     }
   });
+
+  // Review of issue 14: on a 390 px phone the Physics select cut "engine (Box2D via planck.js)"
+  // short. A <select> does not report its text overflowing (scrollWidth = clientWidth), so each
+  // select is measured against a copy of itself sized to its widest option (`width: auto`, the
+  // same parent and rules): the real one must be at least that wide. Buttons: scrollWidth.
+  for (const viewport of [
+    { width: 390, height: 844 },
+    { width: 1024, height: 768 },
+  ]) {
+    it(`every control reads whole at ${viewport.width}×${viewport.height}, the game's and side by side's`, async () => {
+      const phone = viewport.width < 500;
+      const context = await browser.newContext({
+        viewport,
+        hasTouch: phone,
+        isMobile: phone,
+        serviceWorkers: 'block',
+      });
+      const page = await context.newPage();
+      const errors: string[] = [];
+      page.on('pageerror', (e) => errors.push(e.message));
+      const cut = () =>
+        page.evaluate(() =>
+          [...document.querySelectorAll<HTMLElement>('select, button')]
+            .filter((e) => e.checkVisibility())
+            .flatMap((e) => {
+              const r = e.getBoundingClientRect();
+              let need = e.scrollWidth;
+              let has = e.clientWidth;
+              if (e instanceof HTMLSelectElement) {
+                const copy = e.cloneNode(true) as HTMLSelectElement;
+                copy.style.cssText =
+                  'position:absolute;visibility:hidden;width:auto;min-width:0;max-width:none;flex:none';
+                e.parentElement!.append(copy);
+                need = copy.offsetWidth;
+                copy.remove();
+                has = e.offsetWidth;
+              }
+              const name = e.id || e.textContent!.trim().slice(0, 24);
+              const out: string[] = [];
+              if (need > has + 0.5) out.push(`${name}: needs ${need} px, has ${has}`);
+              if (r.left < -0.5 || r.right > innerWidth + 0.5) out.push(`${name}: off screen`);
+              return out;
+            }),
+        );
+      try {
+        await page.goto(url('?physics=engine'));
+        await waitForHook(page);
+        await expect
+          .poll(async () => (await snap(page)).physics, { timeout: 20_000 })
+          .toBe('engine');
+        expect(await page.locator('#physics option:checked').textContent()).toBe('engine (Box2D)');
+        expect(await cut()).toEqual([]);
+        // The full name is beside the short option (a phone's header has no room: it stays the
+        // select's description for a screen reader).
+        const note = page.locator('#physics-note');
+        expect(await note.textContent()).toMatch(/Box2D via planck\.js/);
+        expect(await note.isVisible()).toBe(!phone);
+        expect(await page.getAttribute('#physics', 'aria-describedby')).toBe('physics-note');
+        await page.selectOption('#physics', 'hand-written');
+        await expect.poll(() => note.textContent()).toMatch(/worksheet’s maths/);
+        // The debugger's controls, then the side-by-side bar with its longest serve.
+        await page.evaluate(() => window.ricochet!.pause());
+        await page.click('#btn-debug');
+        await expect.poll(() => page.locator('#side').isVisible()).toBe(true);
+        expect(await cut()).toEqual([]);
+        await page.click('#btn-compare');
+        await expect.poll(() => page.locator('#compare').isVisible()).toBe(true);
+        // (The copy is as wide as the widest option, so this covers every serve's name.)
+        expect(await cut()).toEqual([]);
+        expect(errors).toEqual([]);
+      } finally {
+        await context.close();
+      }
+    });
+  }
 
   // Regression (review of issue 14): a guide step's set-up opens the debugger, and it used to do
   // so through the D key's toggle, which also SAVES `debug: true`; the next plain visit then

@@ -348,14 +348,29 @@ describe('engine Pong', () => {
             };
           }),
         );
+        // Both whole in the viewport, side by side, with no scrolling (review of issue 14: on a
+        // phone the fields were stacked and the engine's was below the fold). On an upright
+        // phone each field is turned a quarter, tall in its column, and the page says so.
+        const phone = viewport.width < 500;
         for (const b of boxes) {
           expect(b.left).toBeGreaterThanOrEqual(0);
           expect(b.right).toBeLessThanOrEqual(viewport.width);
-          expect(b.w).toBeGreaterThan(viewport.width < 500 ? 300 : 400);
-          expect(b.h).toBeGreaterThan(b.w * 0.4);
+          expect(b.top).toBeGreaterThanOrEqual(0);
+          expect(b.bottom).toBeLessThanOrEqual(viewport.height);
+          expect(b.w).toBeGreaterThan(phone ? 150 : 400);
+          if (phone) expect(b.h).toBeGreaterThan(b.w * 1.4);
+          else expect(b.h).toBeGreaterThan(b.w * 0.4);
         }
-        if (viewport.width < 500) expect(boxes[1]!.top).toBeGreaterThanOrEqual(boxes[0]!.bottom);
-        else expect(boxes[1]!.left).toBeGreaterThanOrEqual(boxes[0]!.right);
+        expect(boxes[1]!.left).toBeGreaterThanOrEqual(boxes[0]!.right);
+        expect(Math.abs(boxes[1]!.top - boxes[0]!.top)).toBeLessThan(1); // lined up
+        expect(await page.evaluate(() => document.scrollingElement!.scrollTop)).toBe(0);
+        expect(await page.locator('#compare').evaluate((e) => e.scrollTop)).toBe(0);
+        // The look-for text names the walls as the game has them: turned fields need a note.
+        if (phone)
+          await expect
+            .poll(() => page.locator('#compare-look').innerText())
+            .toMatch(/turned a quarter.*top wall is on the left/);
+        else expect(await page.locator('#compare-look').innerText()).not.toMatch(/turned/);
         await page.click('#compare-close');
         await expect.poll(() => page.locator('#layout').isVisible()).toBe(true);
         expect(opened.problems()).toEqual([]);

@@ -223,6 +223,7 @@ const warn = (text: string): void => void showNotice(text, { kind: 'warning' });
 const physics = attachPhysicsSwitch({
   session,
   select: byId<HTMLSelectElement>('physics'),
+  note: byId('physics-note'),
   notice: warn,
   changed: (p) => {
     announcer.say(physicsSentence(p));

@@ -43,6 +43,13 @@ export function statText(run: CompareRun | null): string {
   return `speed drift ${fmt(run.speedDrift, 3)} units/s · missed hits ${run.missedHits} · paddle hits ${run.paddleHits}${end}`;
 }
 
+/**
+ * Said under the serve's text when the fields are turned (pongView turns a field a quarter on a
+ * tall stage: world +y goes to the screen's left, world +x up).
+ */
+export const TURNED_NOTE =
+  'Here each field is turned a quarter to fit: the top wall is on the left, the left player at the bottom.';
+
 export function attachCompare(h: CompareHooks) {
   const section = byId('compare');
   const button = byId<HTMLButtonElement>('btn-compare');
@@ -73,7 +80,15 @@ export function attachCompare(h: CompareHooks) {
   let acc = 0;
   let ticket = 0;
 
+  let lookText = '';
+  let turned: boolean | null = null;
   const render = (): void => {
+    // The look-for text names walls as the game has them; a turned field needs saying so.
+    const rotated = pongView(h.config(), sides.hand.crisp.size, 8).rotated;
+    if (rotated !== turned) {
+      turned = rotated;
+      look.textContent = rotated ? `${lookText} ${TURNED_NOTE}` : lookText;
+    }
     for (const [key, run] of [
       ['hand', hand],
       ['engine', engine],
@@ -81,7 +96,8 @@ export function attachCompare(h: CompareHooks) {
       const s = sides[key];
       s.crisp.clear('#0a111c');
       if (run) {
-        const v = pongView(run.state.config, s.crisp.size, 8, false);
+        // Turned a quarter when the stage is tall (two columns on an upright phone), as the game.
+        const v = pongView(run.state.config, s.crisp.size, 8);
         const font = Math.round(Math.max(13, Math.min(18, s.crisp.size.width / 40)));
         drawCompareSide(s.crisp.ctx, v, run, key === 'hand' ? 'hand-written' : 'engine', font);
       }
@@ -114,7 +130,8 @@ export function attachCompare(h: CompareHooks) {
     const mine = ++ticket;
     serve = id;
     serveSelect.value = id;
-    look.textContent = `One serve, both physics, the same computer players. ${COMPARE_SERVES.find((s) => s.id === id)?.look ?? ''}`;
+    lookText = `One serve, both physics, the same computer players. ${COMPARE_SERVES.find((s) => s.id === id)?.look ?? ''}`;
+    turned = null; // the next render writes the text, with the note if the fields are turned
     const st = compareStart(id, h.config());
     hand = createCompareRun(st.state);
     engine = null;

@@ -1,5 +1,5 @@
 /**
- * The physics switch: "hand-written" or "engine (Box2D via planck.js)". The engine's code
+ * The physics switch: "hand-written" or "engine (Box2D)", the full name beside it. The engine's code
  * (src/sim/pong/engine.ts, which imports planck) is loaded on demand with a dynamic import the
  * first time it is wanted, so Pong's default download does not grow (tests/e2e/weight.test.ts).
  * If it cannot load, the page says so and stays hand-written (never a dead game).
@@ -39,11 +39,22 @@ export type PhysicsSwitch = Readonly<{
 export type PhysicsHooks = Readonly<{
   session: PongSession;
   select: HTMLSelectElement;
+  /** Where the full name of the physics in force is written (beside the select). */
+  note?: HTMLElement;
   /** A problem to tell the player (the engine did not load). */
   notice(text: string): void;
   /** After each change of physics. */
   changed(physics: Physics): void;
 }>;
+
+/**
+ * The full name of each physics, shown beside the select (its options are short, so they read
+ * whole in a phone's header: "engine (Box2D)").
+ */
+export const PHYSICS_NOTE: Readonly<Record<Physics, string>> = {
+  'hand-written': 'the worksheet’s maths, Part 2',
+  engine: 'Box2D via planck.js, Part 1',
+};
 
 /** Wires the switch (a <select> of 'hand-written' / 'engine') to the session. */
 export function attachPhysicsSwitch(h: PhysicsHooks): PhysicsSwitch {
@@ -51,6 +62,7 @@ export function attachPhysicsSwitch(h: PhysicsHooks): PhysicsSwitch {
   const sync = (): void => {
     h.select.value = h.session.physics;
     h.select.disabled = false;
+    if (h.note) h.note.textContent = PHYSICS_NOTE[h.session.physics];
   };
   const set = async (physics: Physics): Promise<Physics> => {
     const ticket = ++want;
