@@ -447,9 +447,10 @@ describe('pong.html in a classroom', () => {
     const { page } = opened;
     try {
       await waitForHook(page);
+      // (Any notice: under load "Can't keep up" may come too.)
       await expect
-        .poll(() => page.locator('.notice').first().textContent())
-        .toMatch(/newer version/);
+        .poll(() => page.locator('.notice').allTextContents())
+        .toContainEqual(expect.stringMatching(/newer version/));
       await page.click('[data-difficulty="hard"]');
       await page.keyboard.press('KeyM');
       expect(await page.evaluate(() => localStorage.getItem('ricochet:pong:settings'))).toBe(newer);
@@ -483,6 +484,25 @@ describe('pong.html in a classroom', () => {
       );
       expect(notices).toHaveLength(1);
       expect(notices[0]!.length).toBeLessThan(300);
+      // The field stays up under the address's notice. Flaky under load 9–18: the loop fell
+      // behind and added "Can't keep up", the two filled the notice region to its cap
+      // (min(9.5em, 30vh)) and the canvas sat at 300.08 px. That notice is the machine's, not
+      // the address's: pausing clears it (src/app/loop.ts: a paused loop is never behind), and
+      // any other notice not about the address (a sound that timed out) is dismissed as a user
+      // would, until only the address's notice is left. Then the field is measured.
+      await p.evaluate(() => window.ricochet!.pause());
+      await expect
+        .poll(() =>
+          p.evaluate(() => {
+            const all = () => [...document.querySelectorAll<HTMLElement>('.notice')];
+            for (const n of all()) {
+              if (!/parameter/.test(n.textContent ?? ''))
+                n.querySelector<HTMLButtonElement>('.notice-close')?.click();
+            }
+            return all().length;
+          }),
+        )
+        .toBe(1);
       expect((await rect(p, '#canvas')).top).toBeLessThan(300);
       // Navigating away mid-load aborts the sound requests still on their way; nothing else.
       expect(second.problems().filter((p) => !/ERR_ABORTED/.test(p))).toEqual([]);

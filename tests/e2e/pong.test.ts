@@ -146,25 +146,27 @@ describe('pong.html', () => {
       await waitForHook(page);
       await page.click('#start-1p');
       await page.evaluate(() => window.ricochet!.pause());
-      // A notice shown while the game ran (under load: "Can't keep up") moves the field down a
-      // line after the click; in CI that moved the pointer 0.36 units off its target. So wait two
-      // frames for the layout, and after pressing, move again to the target in the layout as it is.
-      const settle = () =>
-        page.evaluate(
-          () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))),
-        );
-      await settle();
+      // Under load the layout can move between reading where a world point is on screen and the
+      // pointer getting there: a notice ("Can't keep up", a sound that timed out) or the header's
+      // sound status moves the field (in CI once 0.36 units off the target). So aim, then read
+      // the point again: the move counts only if the layout did not change around it, else aim
+      // again (the pointermove handler stores the world point under the pointer at that moment).
+      const aim = (w: { x: number; y: number }) =>
+        expect
+          .poll(async () => {
+            const at = await page.evaluate((p) => window.ricochet!.worldToScreen(p), w);
+            await page.mouse.move(at.x, at.y);
+            const now = await page.evaluate((p) => window.ricochet!.worldToScreen(p), w);
+            return Math.hypot(now.x - at.x, now.y - at.y);
+          })
+          .toBe(0);
       // Press on the field's left half at world y = 2.5 and step: the paddle heads there.
-      const at = await page.evaluate(() => window.ricochet!.worldToScreen({ x: -3, y: 2.5 }));
-      await page.mouse.move(at.x, at.y);
+      await aim({ x: -3, y: 2.5 });
       await page.mouse.down();
-      await settle();
-      const again = await page.evaluate(() => window.ricochet!.worldToScreen({ x: -3, y: 2.5 }));
-      await page.mouse.move(again.x, again.y);
+      await aim({ x: -3, y: 2.5 });
       await page.evaluate(() => window.ricochet!.step(60));
       expect(paddleY(await snap(page), 0)).toBeCloseTo(2.5, 6);
-      const low = await page.evaluate(() => window.ricochet!.worldToScreen({ x: -3, y: -1 }));
-      await page.mouse.move(low.x, low.y);
+      await aim({ x: -3, y: -1 });
       await page.evaluate(() => window.ricochet!.step(60));
       expect(paddleY(await snap(page), 0)).toBeCloseTo(-1, 6);
       await page.mouse.up();
