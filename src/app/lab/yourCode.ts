@@ -4,8 +4,11 @@
  * single-ball scenes (bounce house, paper wall, grazing; the Quick grid's 30 and 3000 r/s at
  * dt 1/60) in the code worker (src/student/labMethod.ts; the lab's own workers refuse student
  * code), shown as rows labelled "your code" beside the lab's discrete and swept rows for the same
- * cases when the lab has run them. The editor's worker code loads only when the button is pressed.
+ * cases when the lab has run them, and as "your code" points (▼) on the cost-against-error chart
+ * when its scene is chosen (chartData.ts yourCodePointRow). The editor's worker code loads only
+ * when the button is pressed.
  */
+import { debuggerCase } from '../../lab/caseLink';
 import type { Row } from '../../lab/run';
 import { buildScene } from '../../lab/scenes';
 import type { Exercise } from '../../student/exercises';
@@ -17,6 +20,10 @@ import {
 } from '../../student/protocol';
 import { el } from '../dom';
 import { pageStorage } from '../storage';
+import { encodeWorksheetUrl } from '../poolUrl';
+import { USE_MINE_HASH } from '../student/useMine';
+import { type PointRow, yourCodePointRow } from './chartData';
+import { caseHref } from './maps';
 
 const USE: readonly Exercise[] = ['isColliding', 'response'];
 const COMPARE = ['discrete', 'swept'] as const;
@@ -26,8 +33,38 @@ const fmtError = (x: number): string =>
 const fmtCost = (ns: number): string =>
   ns >= 1e6 ? `${(ns / 1e6).toPrecision(3)} ms` : `${(ns / 1e3).toPrecision(3)} µs`;
 
-/** The "your code" section, after `after`; `builtIn` gives the lab's rows measured so far. */
-export function mountYourCode(after: Element, builtIn: () => readonly Row[]) {
+export type YourCodeWiring = Readonly<{
+  /** The lab's rows measured so far. */
+  builtIn: () => readonly Row[];
+  /** Called when a measurement arrives or the results are cleared (the page redraws its chart). */
+  changed: () => void;
+  /** Shows `scene` on the chart (the page's scene select), for the table's scene buttons. */
+  show: (scene: YourCodeRow['scene']) => void;
+}>;
+
+/**
+ * The pool.html link that opens a "your code" case as the lab's map cells open theirs
+ * (src/lab/caseLink.ts): the scene's ball and walls, paused at the step before the first
+ * failure (the start, for a case that did not fail), with the failure marked, and `#use=mine`
+ * so the pool page plays it on the student's saved functions. The mark is where the worksheet's
+ * move (the lab's `discrete`, whose move the student's method shares) crosses or leaves a wall.
+ */
+export function yourCodeHref(r: YourCodeRow): string {
+  const c = debuggerCase({
+    scene: r.scene,
+    method: 'discrete',
+    speed: r.speed,
+    dt: r.dt,
+    failure: r.failure,
+    failureBalls: r.failureBall ? [r.failureBall] : null,
+  });
+  if (c.scene !== 'worksheet') throw new RangeError(`${r.scene} is not a single-ball scene`);
+  return `./pool.html${encodeWorksheetUrl(c.spec, c.mark ? { mark: c.mark } : {})}${USE_MINE_HASH}`;
+}
+
+/** The "your code" section, after `after`. */
+export function mountYourCode(after: Element, wiring: YourCodeWiring) {
+  const { builtIn, changed, show } = wiring;
   const status = el('p', { className: 'muted', attrs: { 'aria-live': 'polite' } });
   const body = el('tbody');
   const run = el('button', {
@@ -44,7 +81,9 @@ export function mountYourCode(after: Element, builtIn: () => readonly Row[]) {
         text:
           'Your IsCollidingWith and collision response (saved from the Your-code panel on the Pool page) ' +
           'as a method: move, then check each wall and respond, as in Table2D.Update. It runs in the ' +
-          'code worker, beside the lab’s discrete and swept rows for the same cases (run the lab first to fill those).',
+          'code worker. Its cases appear as ▼ points on the chart above when their scene is chosen ' +
+          '(press a scene’s name below), and here beside the lab’s discrete and swept rows for the same ' +
+          'cases (run the lab on that scene first to fill those).',
       }),
       run,
       status,
@@ -58,6 +97,7 @@ export function mountYourCode(after: Element, builtIn: () => readonly Row[]) {
               el('th', { text: 'failure', attrs: { scope: 'col' } }),
               el('th', { text: 'max error (radii)', attrs: { scope: 'col' } }),
               el('th', { text: 'cost per simulated second', attrs: { scope: 'col' } }),
+              el('th', { text: 'see it', attrs: { scope: 'col' } }),
             ]),
           ]),
           body,
@@ -75,22 +115,57 @@ export function mountYourCode(after: Element, builtIn: () => readonly Row[]) {
     error: number,
     ns: number | null,
     mine: boolean,
+    href: string,
   ) =>
     el('tr', { className: mine ? 'your-code' : '' }, [
-      el('td', { text: buildScene(scene as (typeof YOUR_CODE_SCENES)[number], 0).title }),
+      el('td', {}, [mine ? sceneButton(scene) : sceneTitle(scene)]),
       el('td', { text: String(speed) }),
       el('th', { text: method, attrs: { scope: 'row' } }),
       el('td', { text: failure === 'fine' ? 'none' : failure }),
       el('td', { text: fmtError(error) }),
       el('td', { text: ns === null ? '—' : fmtCost(ns) }),
+      el('td', {}, [seeIt(href, mine, failure !== 'fine')]),
     ]);
+  const seeIt = (href: string, mine: boolean, failed: boolean): HTMLAnchorElement => {
+    const a = el('a', { text: failed ? 'see it fail' : 'open' }) as HTMLAnchorElement;
+    a.href = href;
+    a.target = '_blank';
+    a.rel = 'noopener';
+    a.title =
+      (failed
+        ? 'Opens this case on the Pool page, paused at the step before it failed, with the failure marked'
+        : 'Opens this case on the Pool page, paused at the start') +
+      (mine ? ', played by your code.' : ', played by the built-in method.');
+    return a;
+  };
+
+  const sceneTitle = (scene: string): string =>
+    buildScene(scene as (typeof YOUR_CODE_SCENES)[number], 0).title;
+  const sceneButton = (scene: string): HTMLButtonElement => {
+    const b = el('button', {
+      className: 'link-button',
+      text: sceneTitle(scene),
+      attrs: { type: 'button', title: 'Show this scene on the chart' },
+    }) as HTMLButtonElement;
+    b.addEventListener('click', () => show(scene as YourCodeRow['scene']));
+    return b;
+  };
 
   const results: YourCodeRow[] = [];
   const redraw = (): void => {
     const lab = builtIn();
     body.replaceChildren(
       ...results.flatMap((r) => [
-        rowOf(r.scene, r.speed, 'your code', r.failure, r.positionError, r.nsPerSimSecond, true),
+        rowOf(
+          r.scene,
+          r.speed,
+          'your code',
+          r.failure,
+          r.positionError,
+          r.nsPerSimSecond,
+          true,
+          yourCodeHref(r),
+        ),
         ...COMPARE.flatMap((m) => {
           const b = lab.find(
             (x) => x.scene === r.scene && x.speed === r.speed && x.dt === r.dt && x.method === m,
@@ -105,6 +180,7 @@ export function mountYourCode(after: Element, builtIn: () => readonly Row[]) {
                   b.positionError,
                   b.nsPerSimSecond,
                   false,
+                  caseHref(b),
                 ),
               ]
             : [];
@@ -117,7 +193,7 @@ export function mountYourCode(after: Element, builtIn: () => readonly Row[]) {
     void (async () => {
       run.disabled = true;
       results.length = 0;
-      redraw();
+      changed();
       status.textContent = 'Loading your code…';
       const storage = pageStorage();
       const { loadCode } = await import('../student/store');
@@ -148,7 +224,7 @@ export function mountYourCode(after: Element, builtIn: () => readonly Row[]) {
               return;
             }
             if (r.row) results.push(r.row);
-            redraw();
+            changed();
           }
         }
         status.textContent =
@@ -165,5 +241,11 @@ export function mountYourCode(after: Element, builtIn: () => readonly Row[]) {
     })();
   });
 
-  return { redraw, results: (): readonly YourCodeRow[] => results };
+  return {
+    redraw,
+    results: (): readonly YourCodeRow[] => results,
+    /** The measured cases of `scene` as chart rows (none until Measure your code has run). */
+    pointRows: (scene: string): PointRow[] =>
+      results.filter((r) => r.scene === scene).map(yourCodePointRow),
+  };
 }
