@@ -23,6 +23,7 @@ type Snap = {
   bugs: Record<string, boolean>;
   demo: string | null;
   paddles: [{ min: { y: number }; max: { y: number } }, unknown];
+  physics: string;
 };
 const snap = (page: Page): Promise<Snap> => page.evaluate(() => window.ricochet!.state() as never);
 const url = (q = ''): string => pageUrl(inject('baseUrl'), `pong.html${q}`);
@@ -300,6 +301,144 @@ describe('pong.html in a classroom', () => {
     }
   });
 
+  // Review of issue 14: on a 390 px phone the Physics select cut "engine (Box2D via planck.js)"
+  // short. A <select> does not report its text overflowing (scrollWidth = clientWidth), so each
+  // select is measured against a copy of itself sized to its widest option (`width: auto`, the
+  // same parent and rules): the real one must be at least that wide. Buttons: scrollWidth.
+  for (const viewport of [
+    { width: 390, height: 844 },
+    { width: 1024, height: 768 },
+  ]) {
+    it(`every control reads whole at ${viewport.width}×${viewport.height}, the game's and side by side's`, async () => {
+      const phone = viewport.width < 500;
+      const context = await browser.newContext({
+        viewport,
+        hasTouch: phone,
+        isMobile: phone,
+        serviceWorkers: 'block',
+      });
+      const page = await context.newPage();
+      const errors: string[] = [];
+      page.on('pageerror', (e) => errors.push(e.message));
+      const cut = () =>
+        page.evaluate(() =>
+          [...document.querySelectorAll<HTMLElement>('select, button')]
+            .filter((e) => e.checkVisibility())
+            .flatMap((e) => {
+              const r = e.getBoundingClientRect();
+              let need = e.scrollWidth;
+              let has = e.clientWidth;
+              if (e instanceof HTMLSelectElement) {
+                const copy = e.cloneNode(true) as HTMLSelectElement;
+                copy.style.cssText =
+                  'position:absolute;visibility:hidden;width:auto;min-width:0;max-width:none;flex:none';
+                e.parentElement!.append(copy);
+                need = copy.offsetWidth;
+                copy.remove();
+                has = e.offsetWidth;
+              }
+              const name = e.id || e.textContent!.trim().slice(0, 24);
+              const out: string[] = [];
+              if (need > has + 0.5) out.push(`${name}: needs ${need} px, has ${has}`);
+              if (r.left < -0.5 || r.right > innerWidth + 0.5) out.push(`${name}: off screen`);
+              return out;
+            }),
+        );
+      try {
+        await page.goto(url('?physics=engine'));
+        await waitForHook(page);
+        await expect
+          .poll(async () => (await snap(page)).physics, { timeout: 20_000 })
+          .toBe('engine');
+        expect(await page.locator('#physics option:checked').textContent()).toBe('engine (Box2D)');
+        expect(await cut()).toEqual([]);
+        // The full name is beside the short option (a phone's header has no room: it stays the
+        // select's description for a screen reader).
+        const note = page.locator('#physics-note');
+        expect(await note.textContent()).toMatch(/Box2D via planck\.js/);
+        expect(await note.isVisible()).toBe(!phone);
+        expect(await page.getAttribute('#physics', 'aria-describedby')).toBe('physics-note');
+        await page.selectOption('#physics', 'hand-written');
+        await expect.poll(() => note.textContent()).toMatch(/worksheet’s maths/);
+        // The debugger's controls, then the side-by-side bar with its longest serve.
+        await page.evaluate(() => window.ricochet!.pause());
+        await page.click('#btn-debug');
+        await expect.poll(() => page.locator('#side').isVisible()).toBe(true);
+        expect(await cut()).toEqual([]);
+        await page.click('#btn-compare');
+        await expect.poll(() => page.locator('#compare').isVisible()).toBe(true);
+        // (The copy is as wide as the widest option, so this covers every serve's name.)
+        expect(await cut()).toEqual([]);
+        expect(errors).toEqual([]);
+      } finally {
+        await context.close();
+      }
+    });
+  }
+
+  // Regression (review of issue 14): a guide step's set-up opens the debugger, and it used to do
+  // so through the D key's toggle, which also SAVES `debug: true`; the next plain visit then
+  // opened in debug mode. A step's set-up is for this visit only: what the user saved stays.
+  it('a guide step (by link or from the panel) changes nothing the user saved', async () => {
+    const saved = JSON.stringify({
+      version: 1,
+      value: {
+        muted: true,
+        volume: 0.35,
+        music: false,
+        difficulty: 'hard',
+        target: 5,
+        debug: false,
+      },
+    });
+    const opened = await openPage(browser, url('?guide=q3c'), {
+      initScript: `if (!sessionStorage.getItem('seeded')) {
+        sessionStorage.setItem('seeded', '1');
+        localStorage.setItem('ricochet:pong:settings', ${JSON.stringify(saved)});
+      }`,
+    });
+    const { page } = opened;
+    const stored = () => page.evaluate(() => localStorage.getItem('ricochet:pong:settings'));
+    try {
+      await waitForHook(page);
+      // The step is set up: its demo loaded, paused, the debugger open.
+      await expect
+        .poll(async () => (await snap(page)).demo, { timeout: 15_000 })
+        .toBe('checkBeforeMove');
+      await expect.poll(() => page.locator('#side').isVisible()).toBe(true);
+      expect(await stored()).toBe(saved);
+      // A plain visit in the same browser: the user's settings, the debugger closed.
+      await page.goto(url());
+      await waitForHook(page);
+      expect(await stored()).toBe(saved);
+      expect(await page.locator('#side').isVisible()).toBe(false);
+      expect(await page.locator('[data-difficulty="hard"]').getAttribute('aria-pressed')).toBe(
+        'true',
+      );
+      // From the guide panel (it sits in the debugger; `?debug=1` opens that for this visit
+      // only): Open, then a step of this page.
+      await page.goto(url('?debug=1'));
+      await waitForHook(page);
+      await page.locator('#side .guide button.primary', { hasText: 'Open' }).click();
+      await expect.poll(() => page.locator('#guide-step').count(), { timeout: 15_000 }).toBe(1);
+      await page.selectOption('#guide-step', 'q3b');
+      await expect.poll(async () => (await snap(page)).demo).toBe('noPositionCorrection');
+      await expect.poll(() => page.locator('#side').isVisible()).toBe(true);
+      expect(await stored()).toBe(saved);
+      await page.goto(url());
+      await waitForHook(page);
+      expect(await stored()).toBe(saved);
+      expect(await page.locator('#side').isVisible()).toBe(false);
+      // The user's own D still saves (the fix must not turn saving off).
+      await page.keyboard.press('KeyD');
+      await expect.poll(async () => JSON.parse((await stored()) ?? '{}').value?.debug).toBe(true);
+      // Each goto aborts what the last page still had on its way (the favicon, a sound).
+      expect(opened.problems().filter((p) => !/ERR_ABORTED/.test(p))).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+
   it('items 18 and 19: newer settings kept, URL parameters not saved, target saved, one short notice', async () => {
     const newer = '{"version":2,"value":{"brandNew":true}}';
     const opened = await openPage(browser, url(), {
@@ -308,9 +447,10 @@ describe('pong.html in a classroom', () => {
     const { page } = opened;
     try {
       await waitForHook(page);
+      // (Any notice: under load "Can't keep up" may come too.)
       await expect
-        .poll(() => page.locator('.notice').first().textContent())
-        .toMatch(/newer version/);
+        .poll(() => page.locator('.notice').allTextContents())
+        .toContainEqual(expect.stringMatching(/newer version/));
       await page.click('[data-difficulty="hard"]');
       await page.keyboard.press('KeyM');
       expect(await page.evaluate(() => localStorage.getItem('ricochet:pong:settings'))).toBe(newer);
@@ -344,6 +484,25 @@ describe('pong.html in a classroom', () => {
       );
       expect(notices).toHaveLength(1);
       expect(notices[0]!.length).toBeLessThan(300);
+      // The field stays up under the address's notice. Flaky under load 9–18: the loop fell
+      // behind and added "Can't keep up", the two filled the notice region to its cap
+      // (min(9.5em, 30vh)) and the canvas sat at 300.08 px. That notice is the machine's, not
+      // the address's: pausing clears it (src/app/loop.ts: a paused loop is never behind), and
+      // any other notice not about the address (a sound that timed out) is dismissed as a user
+      // would, until only the address's notice is left. Then the field is measured.
+      await p.evaluate(() => window.ricochet!.pause());
+      await expect
+        .poll(() =>
+          p.evaluate(() => {
+            const all = () => [...document.querySelectorAll<HTMLElement>('.notice')];
+            for (const n of all()) {
+              if (!/parameter/.test(n.textContent ?? ''))
+                n.querySelector<HTMLButtonElement>('.notice-close')?.click();
+            }
+            return all().length;
+          }),
+        )
+        .toBe(1);
       expect((await rect(p, '#canvas')).top).toBeLessThan(300);
       // Navigating away mid-load aborts the sound requests still on their way; nothing else.
       expect(second.problems().filter((p) => !/ERR_ABORTED/.test(p))).toEqual([]);
