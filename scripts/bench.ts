@@ -16,6 +16,11 @@
  *                                          table (scripts/benchPoolBreak.ts), optionally side by
  *                                          side with another checkout's src/sim/pool/index.ts;
  *                                          prints a Markdown table
+ *   --world [--against PATH] [--ns 100,1000,5000] [--repeats N]
+ *                                          only the multi-ball swept world's contacts per
+ *                                          CPU-second on the gas (scripts/benchWorld.ts),
+ *                                          optionally side by side with another checkout's
+ *                                          src/lab/methods.ts, final balls compared to the bit
  *   --jobs N                               run independent cases on N worker threads (results the
  *                                          same as one job but for the timings; wall clock only)
  * A bad --out is refused before anything runs.
@@ -35,6 +40,7 @@ import { summarise, type Summary } from '../src/lab/summary';
 import { checkOut, parseBenchArgs } from './benchArgs';
 import { clockOf, runJobs } from './benchJobs';
 import { printScaling, runScaling, type ScalingReport } from './benchScaling';
+import { runWorld, worldTable } from './benchWorld';
 
 function fmt(x: number, digits = 2): string {
   if (!Number.isFinite(x)) return String(x);
@@ -182,6 +188,17 @@ async function main(): Promise<void> {
     });
     console.log(poolBreakTable(report));
     writeFileSync(out, `${JSON.stringify({ date, poolBreak: report }, null, 1)}\n`);
+    console.log(`\nWrote ${out}`);
+    return;
+  }
+  if (args.world) {
+    const report = await runWorld({
+      against: args.against,
+      ns: args.ns,
+      repeats: args.repeats ?? (args.quick ? 1 : 3),
+    });
+    console.log(worldTable(report));
+    writeFileSync(out, `${JSON.stringify({ date, world: report }, null, 1)}\n`);
     console.log(`\nWrote ${out}`);
     return;
   }

@@ -12,9 +12,14 @@ import { SCENE_IDS } from '../src/lab/scenes';
 export type BenchArgs = {
   poolTable: boolean;
   poolBreak: boolean;
-  /** --pool-break: another checkout's src/sim/pool/index.ts, timed side by side. */
+  /** --world: the multi-ball swept world's contacts per CPU-second (scripts/benchWorld.ts). */
+  world: boolean;
+  /**
+   * --pool-break: another checkout's src/sim/pool/index.ts; --world: its src/lab/methods.ts;
+   * timed side by side.
+   */
   against: string | null;
-  /** --pool-break: interleaved repeats of every step (the minimum is kept). */
+  /** --pool-break: interleaved repeats of every step; --world: of every case (minimum kept). */
   repeats: number | null;
   scaling: boolean;
   quick: boolean;
@@ -36,6 +41,7 @@ export function parseBenchArgs(argv: readonly string[]): BenchArgs {
   const args: BenchArgs = {
     poolTable: false,
     poolBreak: false,
+    world: false,
     against: null,
     repeats: null,
     scaling: false,
@@ -58,6 +64,7 @@ export function parseBenchArgs(argv: readonly string[]): BenchArgs {
     else if (a === '--pool-table') args.poolTable = true;
     else if (a === '--scaling') args.scaling = true;
     else if (a === '--pool-break') args.poolBreak = true;
+    else if (a === '--world') args.world = true;
     else if (a === '--against') args.against = value();
     else if (a === '--repeats') {
       const n = Number(value());
@@ -88,9 +95,10 @@ export function parseBenchArgs(argv: readonly string[]): BenchArgs {
       args.jobs = n;
     } else throw new Error(`unknown option ${a} (see the comment at the top of scripts/bench.ts)`);
   }
-  if ((args.against !== null || args.repeats !== null) && !args.poolBreak) {
-    throw new Error('--against and --repeats go with --pool-break');
+  if ((args.against !== null || args.repeats !== null) && !args.poolBreak && !args.world) {
+    throw new Error('--against and --repeats go with --pool-break or --world');
   }
+  if (args.poolBreak && args.world) throw new Error('--pool-break and --world run one at a time');
   for (const s of args.scenes ?? []) {
     if (!(SCENE_IDS as readonly string[]).includes(s))
       throw new Error(`unknown scene ${s} (${SCENE_IDS.join(', ')})`);

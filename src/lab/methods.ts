@@ -75,9 +75,9 @@ function ballsStep(
   });
 }
 
-/** Each ball's centre at every contact of a multi-ball step, in time order. */
-function ballPaths(result: BallsResult): Vec2[][] {
-  const paths: Vec2[][] = result.balls.map(() => []);
+/** Each of the n balls' centre at every contact of a multi-ball step, in time order. */
+function ballPaths(n: number, result: Pick<BallsResult, 'hits'>): Vec2[][] {
+  const paths: Vec2[][] = Array.from({ length: n }, () => []);
   for (const h of result.hits) {
     paths[h.ball]!.push(h.position);
     if (h.kind === 'ball') paths[h.index]!.push(h.otherPosition!);
@@ -121,7 +121,8 @@ function createRicochet(
   let paths: Vec2[][] | null = null;
   const caps = new CapCounter();
   // Several balls, swept: one persistent world (the event queue kept between steps), with
-  // advanceBalls' restitutions and cap.
+  // advanceBalls' restitutions and cap. Its balls are read from it only when asked for (the
+  // world builds them lazily: the gas benches read them twice a run, not every step).
   const world =
     !single && options.method === 'swept'
       ? createBallWorld(balls, walls, {
@@ -139,17 +140,16 @@ function createRicochet(
         if (record) paths = [contactCentres(result)];
       } else if (world !== null) {
         const result = world.step(dt);
-        balls = result.balls;
         caps.add(result);
-        if (record) paths = ballPaths(result);
+        if (record) paths = ballPaths(balls.length, result);
       } else {
         const result = ballsStep(scene, walls, balls, dt, options);
         balls = result.balls;
         caps.add(result);
-        if (record) paths = ballPaths(result);
+        if (record) paths = ballPaths(balls.length, result);
       }
     },
-    balls: () => balls,
+    balls: () => (world !== null ? world.balls() : balls),
     paths: () => paths,
     stats: () => ({
       contacts: caps.contacts,
@@ -241,7 +241,7 @@ function createAuto(scene: LabScene, sim: SimulationOptions = {}): Simulation {
         const result = ballsStep(scene, walls, balls, dt, swept);
         balls = result.balls;
         caps.add(result);
-        paths = record ? ballPaths(result) : null;
+        paths = record ? ballPaths(balls.length, result) : null;
         wallBudget = NaN;
         pairBudget = NaN;
         sweptSteps++;

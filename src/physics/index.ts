@@ -68,5 +68,10 @@ export { type WallIndex, createWallIndex, isWallIndex, queryWalls } from './wall
 export { chain, capHidden } from './joints';
 export { type BallsOptions, type BallsResult, type BallHit, type Capture } from './ballsTypes';
 export { advanceBalls, DEFAULT_MAX_EVENTS_PER_BALL } from './balls';
-export { type BallWorld, type BallWorldOptions, createBallWorld } from './world';
+export {
+  type BallWorld,
+  type BallWorldOptions,
+  type BallWorldStep,
+  createBallWorld,
+} from './world';
 export { sensorCrossing } from './sensors';

@@ -13,6 +13,18 @@
  * event rounds differently from one made at this step's start. A world is deterministic (the
  * same balls and steps give the same bits everywhere).
  *
+ * Output without garbage: a step returns only its contacts; the balls are read from two flat
+ * arrays (positions(), velocities(): x0, y0, x1, y1, …), filled when first asked for after a
+ * step and reused, or as objects from balls(), built when first asked for. A gas of 5000 made
+ * 15 000 objects a step for its snapshot, about 30 % of the step's time went to collecting them,
+ * and the lab reads the balls once in a run.
+ *
+ * Renewal without a scan: the balls are also kept by window end (windowEnds.ts, one group per
+ * step, since a step gives every window it renews or an event touches the same end), so a step
+ * takes the groups ending within it instead of looking at every ball. They are renewed in ball
+ * order, as the scan did, so the predictions, and with them every bit of every result, are the
+ * scan's.
+ *
  * Bookkeeping: times are measured from the last rebuild (an epoch). The world rebuilds (every
  * ball moved to now, queue and grid emptied, every ball predicted again) on its first step,
  * after a capped step, and when the epoch grows past REBUILD_STEPS steps (so times stay small
@@ -25,6 +37,7 @@ import type { BallsOptions, BallsResult, Bodies } from './ballsTypes';
 import { SweptSolver } from './events';
 import type { Segment } from './shapes';
 import { requireInteger, requireNonNegative } from './validate';
+import { WindowEnds } from './windowEnds';
 import { boxPad } from './wallContacts';
 import type { WallIndex } from './wallIndex';
 
@@ -35,11 +48,21 @@ export type BallWorldOptions = Readonly<
   }
 >;
 
+/** What a world's step returns: advanceBalls' result without the balls (read them from the world). */
+export type BallWorldStep = Omit<BallsResult, 'balls'>;
+
 export type BallWorld = {
   /** Advances every ball by dt seconds (swept); hits' times are seconds into this step. */
-  step(dt: number): BallsResult;
-  /** The balls now. */
+  step(dt: number): BallWorldStep;
+  /** The balls now, as objects (built on the first call after a step, then the same array). */
   balls(): BallsResult['balls'];
+  /**
+   * The centres now, x0, y0, x1, y1, … (2n numbers; a captured ball where it crossed). The same
+   * array every call, overwritten by the first call after the next step: copy it to keep it.
+   */
+  positions(): Float64Array;
+  /** The velocities now, laid out as positions() and reused the same way. */
+  velocities(): Float64Array;
   /** Counters: steps, full rebuilds, predictions made (one ball against its neighbours and walls). */
   stats(): { steps: number; rebuilds: number; predictions: number };
 };
@@ -76,6 +99,7 @@ export function createBallWorld(
   separateCoincident(b);
   const solver = new SweptSolver();
   solver.reset(b, index, wallE, ballE, sensors);
+  const ends = new WindowEnds(); // the balls by window end (see the module comment)
   let now = 0; // time since the epoch
   let epochSteps = 0;
   let needRebuild = true;
@@ -107,7 +131,11 @@ export function createBallWorld(
     }
     const pad = boxPad(rmax, Math.abs(minX) + Math.abs(minY) + Math.abs(maxX) + Math.abs(maxY));
     solver.layGrid(minX - pad, minY - pad, maxX + pad, maxY + pad, 2 * rmax);
-    for (let i = 0; i < n; i++) solver.until[i] = until;
+    ends.reset(n);
+    for (let i = 0; i < n; i++) {
+      solver.until[i] = until;
+      if (b.live[i]) ends.add(i, until);
+    }
     for (let i = 0; i < n; i++) if (b.live[i]) solver.place(i, 0);
     for (let i = 0; i < n; i++) {
       if (b.live[i]) {
@@ -119,23 +147,46 @@ export function createBallWorld(
     needRebuild = false;
   };
 
-  const snapshot = (at: number): BallsResult['balls'] => {
-    const out = [];
-    for (let i = 0; i < n; i++) {
-      const h = b.live[i] ? at - solver.tl[i]! : 0;
-      out.push({
-        position: { x: b.px[i]! + b.vx[i]! * h, y: b.py[i]! + b.vy[i]! * h },
-        velocity: { x: b.vx[i]!, y: b.vy[i]! },
-        radius: b.r[i]!,
-      });
+  /**
+   * Renews the windows that end within [start, end) (they are at least `start`: see events.ts),
+   * in ball order, as a scan over every ball would (windowEnds.ts).
+   */
+  const renew = (start: number, end: number, window: number) => {
+    const list = ends.takeBefore(end, solver.until, b.live);
+    for (let m = 0; m < list.length; m++) {
+      const i = list[m]!;
+      solver.moveTo(i, start);
+      solver.until[i] = window;
+      ends.add(i, window);
+      solver.count[i]!++; // its old predictions are superseded by the new ones
+      solver.place(i, start);
+      solver.predict(i, start, -1, false);
     }
-    return out;
+    predictions += list.length;
   };
 
-  let last: BallsResult['balls'] = snapshot(0);
+  // The balls now, filled when first asked for after a step (`version` counts the steps seen).
+  let version = 0;
+  const pos = new Float64Array(2 * n);
+  const vel = new Float64Array(2 * n);
+  let flatAt = -1;
+  let objectsAt = -1;
+  let objects: BallsResult['balls'] = [];
+  const fill = () => {
+    if (flatAt === version) return;
+    for (let i = 0; i < n; i++) {
+      // A ball moves in a straight line from its last event (events.ts): p + v·(now − tl).
+      const h = b.live[i] ? now - solver.tl[i]! : 0;
+      pos[2 * i] = b.px[i]! + b.vx[i]! * h;
+      pos[2 * i + 1] = b.py[i]! + b.vy[i]! * h;
+      vel[2 * i] = b.vx[i]!;
+      vel[2 * i + 1] = b.vy[i]!;
+    }
+    flatAt = version;
+  };
 
   return {
-    step(dt: number): BallsResult {
+    step(dt: number): BallWorldStep {
       requireNonNegative('dt', dt);
       steps++;
       if (epochSteps >= REBUILD_STEPS) needRebuild = true;
@@ -145,20 +196,14 @@ export function createBallWorld(
       const start = now;
       const end = now + dt;
       const window = start + horizon;
-      // Renew the windows that end within this step (they are at least `start`: see events.ts).
-      for (let i = 0; i < n; i++) {
-        if (b.live[i] && solver.until[i]! < end) {
-          solver.moveTo(i, start);
-          solver.until[i] = window;
-          solver.count[i]!++; // its old predictions are superseded by the new ones
-          solver.place(i, start);
-          solver.predict(i, start, -1, false);
-          predictions++;
-        }
-      }
+      renew(start, end, window);
       const result = solver.run(start, end, end, window, maxEvents);
-      // Each contact predicts one or two balls again.
-      for (const h of result.hits) predictions += h.kind === 'ball' ? 2 : 1;
+      // Each contact predicts one or two balls again, whose windows now end at `window`.
+      for (const h of result.hits) {
+        ends.add(h.ball, window);
+        if (h.kind === 'ball') ends.add(h.index, window);
+        predictions += h.kind === 'ball' ? 2 : 1;
+      }
       epochSteps++;
       if (result.capped) {
         // The balls wait where they were at the contact the cap stopped at (as advanceBalls):
@@ -167,16 +212,38 @@ export function createBallWorld(
         needRebuild = true;
       }
       now = end;
-      last = snapshot(end);
+      version++;
       return {
-        balls: last,
         hits: result.hits,
         captured: result.captured,
         capped: result.capped,
         timeLeft: result.timeLeft,
       };
     },
-    balls: () => last,
+    balls() {
+      if (objectsAt !== version) {
+        fill();
+        const out = [];
+        for (let i = 0; i < n; i++) {
+          out.push({
+            position: { x: pos[2 * i]!, y: pos[2 * i + 1]! },
+            velocity: { x: vel[2 * i]!, y: vel[2 * i + 1]! },
+            radius: b.r[i]!,
+          });
+        }
+        objects = out;
+        objectsAt = version;
+      }
+      return objects;
+    },
+    positions() {
+      fill();
+      return pos;
+    },
+    velocities() {
+      fill();
+      return vel;
+    },
     stats: () => ({ steps, rebuilds, predictions }),
   };
 }

@@ -44,9 +44,27 @@ describe('bench arguments', () => {
       21,
     ]);
     expect(parseBenchArgs(['--pool-break']).repeats).toBeNull();
-    expect(() => parseBenchArgs(['--against', 'x.ts'])).toThrow(/go with --pool-break/);
+    expect(() => parseBenchArgs(['--against', 'x.ts'])).toThrow(/go with --pool-break or --world/);
     expect(() => parseBenchArgs(['--pool-break', '--repeats', '0'])).toThrow(/--repeats/);
     expect(() => parseBenchArgs(['--pool-break', '--repeats', '2.5'])).toThrow(/--repeats/);
+  });
+
+  it('--world takes --against PATH, --ns and --repeats, and does not run with --pool-break', () => {
+    const a = parseBenchArgs([
+      '--world',
+      '--against',
+      '/tmp/main/src/lab/methods.ts',
+      '--ns',
+      '100',
+    ]);
+    expect([a.world, a.poolBreak, a.against, a.ns]).toEqual([
+      true,
+      false,
+      '/tmp/main/src/lab/methods.ts',
+      [100],
+    ]);
+    expect(parseBenchArgs(['--world', '--repeats', '4']).repeats).toBe(4);
+    expect(() => parseBenchArgs(['--world', '--pool-break'])).toThrow(/one at a time/);
   });
 });
 

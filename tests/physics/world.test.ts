@@ -12,6 +12,7 @@ import {
   createWallIndex,
 } from '../../src/physics';
 import { gasScene } from '../../src/lab/scaling';
+import { hashState } from '../../src/sim/determinism';
 import '../matchers';
 
 const ball = (x: number, y: number, vx: number, vy: number, radius = 1): Ball => ({
@@ -65,6 +66,31 @@ describe('createBallWorld', () => {
     expect(Math.abs(energy(w.balls()) - e0) / e0).toBeLessThan(1e-13);
   });
 
+  it('steps of changing length, zero among them, still give advanceBalls’ contacts', () => {
+    // A shorter step hands out window ends before those of the step before it (windowEnds.ts
+    // must still find them), and a zero step renews nothing and may resolve contacts due now.
+    const scene = gasScene(200, 8);
+    const walls = createWallIndex(scene.walls);
+    const w = createBallWorld(scene.balls, walls);
+    let balls: readonly Ball[] = scene.balls;
+    const dts = [1 / 30, 1 / 240, 0, 1 / 60, 1 / 500, 1 / 20, 0, 1 / 120];
+    let contacts = 0;
+    for (let k = 0; k < 120; k++) {
+      const dt = dts[k % dts.length]!;
+      const r = advanceBalls(balls, walls, dt, { method: 'swept' });
+      balls = r.balls;
+      contacts += r.hits.length;
+      expect(w.step(dt).hits.length).toBe(r.hits.length);
+    }
+    expect(contacts).toBeGreaterThan(50);
+    let worst = 0;
+    w.balls().forEach((x, i) => {
+      const y = balls[i]!;
+      worst = Math.max(worst, Math.hypot(x.position.x - y.position.x, x.position.y - y.position.y));
+    });
+    expect(worst).toBeLessThan(1e-8);
+  });
+
   it('re-predicts only the balls an event touched and those whose window ends', () => {
     // advanceBalls predicts every ball every step: 60 × n. With windows of 5 steps each ball is
     // renewed about once per 5 steps (60n / 5), plus 2 per contact: well under half of 60n.
@@ -90,7 +116,7 @@ describe('createBallWorld', () => {
     expect(first.hits).toHaveLength(3);
     expect(first.capped).toBe(true);
     expect(first.timeLeft).toBeCloseTo(0.65, 12);
-    expect(first.balls[0]!.position.y).toBeCloseTo(1, 12); // waiting at the 4th contact
+    expect(w.balls()[0]!.position.y).toBeCloseTo(1, 12); // waiting at the 4th contact
     // From y = 1 the ball reaches the top contact (y = 2) 0.1 s later: a 0.05 s step holds
     // only the bottom contact it waited at, resolved at once.
     const second = w.step(0.05);
@@ -105,7 +131,8 @@ describe('createBallWorld', () => {
     const w = createBallWorld([ball(2, 0, -4, 0), ball(-2, 4, 4, 0)], [], { sensors });
     const r = w.step(1);
     expect(r.captured).toEqual([{ ball: 0, sensor: 0, time: 0.5, position: { x: 0, y: 0 } }]);
-    expect(w.step(1).balls[0]!.position).toBeVec(0, 0); // a captured ball stays where it crossed
+    w.step(1);
+    expect(w.balls()[0]!.position).toBeVec(0, 0); // a captured ball stays where it crossed
   });
 
   it('degenerate starts resolve as in advanceBalls: coincident balls part, a centre on a wall leaves', () => {
@@ -115,15 +142,78 @@ describe('createBallWorld', () => {
     const w = createBallWorld([ball(0, 0, 1, 0), ball(0, 0, -1, 0)], [], { maxEvents: 50 });
     const r = w.step(0.5);
     expect(r.capped).toBe(false);
-    expect(r.balls[0]!.position).toBeVec(-1.5, 0);
-    expect(r.balls[1]!.position).toBeVec(1.5, 0);
+    expect(w.balls()[0]!.position).toBeVec(-1.5, 0);
+    expect(w.balls()[1]!.position).toBeVec(1.5, 0);
     const floor: Segment[] = [{ a: { x: -10, y: 0 }, b: { x: 10, y: 0 } }];
     const on = createBallWorld([ball(0, 0, 0, -2)], floor, { maxEvents: 50 });
     const s = on.step(0.5);
     expect(s.capped).toBe(false);
     expect(s.hits).toHaveLength(1);
-    expect(s.balls[0]!.velocity).toEqual({ x: 0, y: 2 });
-    expect(s.balls[0]!.position.y).toBeCloseTo(1 + 2 * 0.5, 12);
+    expect(on.balls()[0]!.velocity).toEqual({ x: 0, y: 2 });
+    expect(on.balls()[0]!.position.y).toBeCloseTo(1 + 2 * 0.5, 12);
+  });
+
+  it('renews windows from its queue of window ends with the very bits of the scan it replaced', () => {
+    // Until this change every step looked at every ball for a window ending within it; now the
+    // ends wait in a priority queue and are renewed in ball order, as the scan did. These hashes
+    // of every step's contacts, captures and caps and the final balls were computed with the
+    // scan (commit 9d4e2ce's world.ts): a gas over a forced rebuild (300 > 256 steps), balls
+    // captured by a sensor (their stale entries stay queued), and a cap of 4 contacts a step
+    // with windows of 3 steps (a rebuild after almost every step).
+    const trace = (n: number, seed: number, steps: number, options: object) => {
+      const scene = gasScene(n, seed);
+      const w = createBallWorld(scene.balls, scene.walls, options);
+      const out: unknown[] = [];
+      for (let k = 0; k < steps; k++) {
+        const r = w.step(1 / 60);
+        out.push(
+          r.hits.map((h) => [h.time, h.ball, h.index, h.position, h.after]),
+          r.captured,
+          r.capped,
+          r.timeLeft,
+        );
+      }
+      out.push(w.balls(), w.stats());
+      return hashState(out);
+    };
+    const sensors: Segment[] = [{ a: { x: 0, y: -20 }, b: { x: 0, y: 20 } }];
+    expect(trace(400, 5, 300, {})).toBe('3282cfbb');
+    expect(trace(60, 2, 200, { sensors })).toBe('223dd387');
+    expect(trace(200, 3, 40, { maxEvents: 4, lookahead: 2 })).toBe('4386c767');
+  });
+
+  it('gives the balls as flat arrays, reused, equal to balls() to the bit', () => {
+    const scene = gasScene(50, 6);
+    const w = createBallWorld(scene.balls, scene.walls);
+    const flat = (balls: readonly Ball[], key: 'position' | 'velocity') =>
+      balls.flatMap((b) => [b[key].x, b[key].y]);
+    // Before any step: the balls given (none coincide, so none was moved apart).
+    expect([...w.positions()]).toEqual(flat(scene.balls, 'position'));
+    expect([...w.velocities()]).toEqual(flat(scene.balls, 'velocity'));
+    const p = w.positions();
+    const first = w.balls();
+    let contacts = 0;
+    for (let k = 0; k < 30; k++) contacts += w.step(1 / 60).hits.length;
+    expect(contacts).toBeGreaterThan(0);
+    expect(w.positions()).toBe(p); // the same array, overwritten
+    expect(w.balls()).not.toBe(first);
+    expect(w.balls()).toBe(w.balls()); // built once per step
+    expect([...w.positions()]).toEqual(flat(w.balls(), 'position'));
+    expect([...w.velocities()]).toEqual(flat(w.balls(), 'velocity'));
+    // Free flight from the last contact: a ball untouched for a step moved by exactly v·dt
+    // from where it was (p + v·(t − tl) with the same tl gives the same bits as the objects).
+    const before = Float64Array.from(w.positions());
+    const hit = new Set<number>();
+    for (const h of w.step(1 / 60).hits) {
+      hit.add(h.ball);
+      if (h.kind === 'ball') hit.add(h.index);
+    }
+    for (let i = 0; i < 50; i++) {
+      if (hit.has(i)) continue;
+      const v = w.balls()[i]!.velocity;
+      expect(w.positions()[2 * i]).toBeCloseTo(before[2 * i]! + v.x / 60, 12);
+      expect(w.positions()[2 * i + 1]).toBeCloseTo(before[2 * i + 1]! + v.y / 60, 12);
+    }
   });
 
   it('refuses bad input by name', () => {
