@@ -5,7 +5,8 @@
  *   guide's box, the status and the inset were taller than the side column). Now the table, the
  *   guide (with its Back / Next row) and the inset all lie inside the screen and apart.
  * - 1024×768: the small table left a large empty space under it. Now the side column is
- *   narrower (a wider table) and the inset fills the room under the table.
+ *   narrower (a wider table) and the inset fills the room under the table (on the full table,
+ *   which has no inset, the Contacts log does).
  * - 390×844: one column, nothing wider than the phone, the guide's row of buttons on one line.
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -188,6 +189,37 @@ describe('pool layout with the guide open', () => {
       expect(b.stage.width).toBeGreaterThan(620);
       expect(b.inset.y).toBeGreaterThan(b.stage.y + b.stage.height);
       expect(b.h - (b.inset.y + b.inset.height)).toBeLessThan(30);
+    } finally {
+      await o.close();
+    }
+  });
+
+  it('1024×768, the full table (no inset): the Contacts log fills the room; back on the wall, the inset', async () => {
+    const o = await open('?scene=pool&paused=1', 1024, 768);
+    try {
+      const { page } = o;
+      const read = () =>
+        page.evaluate(() => {
+          const r = (s: string) => document.querySelector(s)!.getBoundingClientRect();
+          const stage = r('#stage');
+          const log = r('#log-panel');
+          return {
+            logParent: document.getElementById('log-panel')!.parentElement!.id,
+            insetParent: document.getElementById('inset-stage')!.parentElement!.id,
+            logBelowStage: log.y > stage.y + stage.height,
+            gapUnder: innerHeight - (log.y + log.height),
+            logHeight: log.height,
+          };
+        });
+      await expect.poll(read).toMatchObject({ logParent: 'pool-main', logBelowStage: true });
+      const t = await read();
+      expect(t.gapUnder).toBeLessThan(30);
+      expect(t.logHeight).toBeGreaterThan(140);
+      await page.locator('#tab-worksheet').click();
+      await expect.poll(read).toMatchObject({ logParent: 'pool-side', insetParent: 'pool-main' });
+      await page.locator('#tab-pool').click();
+      await expect.poll(read).toMatchObject({ logParent: 'pool-main', insetParent: 'pool-side' });
+      expect(o.problems()).toEqual([]);
     } finally {
       await o.close();
     }

@@ -11,7 +11,7 @@ import { attachPoolStudentCode } from '../pool/studentCode';
 import { offerOffline } from '../offline';
 import { mountGuideOnDemand } from '../guide/onDemand';
 import { mountTypedPanel } from '../pool/typedPanel';
-import { placeInset } from '../pool/insetPlace';
+import { placeUnderScene } from '../pool/underScene';
 import { attachPrintTitle } from '../pool/printTitle';
 
 offerOffline();
@@ -19,9 +19,17 @@ offerOffline();
 const search = location.search;
 
 installGlobalErrorHandler();
-// The construction inset: under the scene on a 4:3 projector, under the guide on wide screens
-// (src/app/pool/insetPlace.ts); placed before the page sizes its canvases.
-placeInset({ inset: byId('inset-stage'), under: byId('pool-main'), after: byId('guide-host') });
+// On a 4:3 projector the room under the scene takes the inset (or, on the full table, the
+// Contacts log); on wide screens they stay in the side column (src/app/pool/underScene.ts).
+// Placed before the page sizes its canvases.
+placeUnderScene({
+  stage: byId('stage'),
+  under: byId('pool-main'),
+  inset: byId('inset-stage'),
+  insetAfter: byId('guide-host'),
+  log: byId('log-panel'),
+  logAfter: byId('gui'),
+});
 
 const pool = startPoolPage(
   document,
