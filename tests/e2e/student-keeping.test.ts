@@ -31,6 +31,19 @@ const shown = (page: Page): Promise<string> =>
     return [...(box?.querySelectorAll('.cm-line') ?? [])].map((l) => l.textContent).join('\n');
   });
 
+/** Puts `source` into the Response tab through `window.ricochet.studentCode` (checks it, saves it). */
+async function setResponse(page: Page, source: string): Promise<void> {
+  await page.evaluate(
+    (s) =>
+      (
+        window.ricochet as unknown as {
+          studentCode: { set(e: string, s: string): Promise<unknown> };
+        }
+      ).studentCode.set('response', s),
+    source,
+  );
+}
+
 async function openResponse(page: Page): Promise<void> {
   await waitForHook(page);
   await page.getByRole('button', { name: 'Open the code editor' }).click();
@@ -43,15 +56,7 @@ describe('keeping your code on the Pool page', () => {
     const { page } = opened;
     try {
       await openResponse(page);
-      await page.evaluate(
-        (s) =>
-          (
-            window.ricochet as unknown as {
-              studentCode: { set(e: string, s: string): Promise<unknown> };
-            }
-          ).studentCode.set('response', s),
-        RESPONSE,
-      );
+      await setResponse(page, RESPONSE);
       await expect.poll(() => shown(page)).toBe(RESPONSE);
 
       // Download: the file is the editor's text, named after the worksheet's function.
@@ -103,15 +108,7 @@ describe('keeping your code on the Pool page', () => {
     let url: string;
     try {
       await openResponse(first.page);
-      await first.page.evaluate(
-        (s) =>
-          (
-            window.ricochet as unknown as {
-              studentCode: { set(e: string, s: string): Promise<unknown> };
-            }
-          ).studentCode.set('response', s),
-        SAME,
-      );
+      await setResponse(first.page, SAME);
       await first.page.getByRole('button', { name: 'Share link' }).click();
       url = await first.page.getByRole('textbox', { name: 'Share link' }).inputValue();
       expect(url).toMatch(/\/pool\.html\?.*#code=/);
@@ -160,15 +157,7 @@ describe('keeping your code on the Pool page', () => {
     const { page } = opened;
     try {
       await openResponse(page);
-      await page.evaluate(
-        (s) =>
-          (
-            window.ricochet as unknown as {
-              studentCode: { set(e: string, s: string): Promise<unknown> };
-            }
-          ).studentCode.set('response', s),
-        SAME,
-      );
+      await setResponse(page, SAME);
       await page.getByRole('button', { name: 'Report' }).click();
       const report = page.getByRole('region', { name: 'Report' });
       await expect.poll(() => report.isVisible()).toBe(true);

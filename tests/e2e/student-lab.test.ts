@@ -57,6 +57,16 @@ async function saveOnPool(page: Page, response: string): Promise<void> {
   }
 }
 
+/** Presses "Measure your code" and waits for the status line to match `status`. */
+async function measure(page: Page, status: RegExp): Promise<void> {
+  await page.getByRole('button', { name: 'Measure your code' }).click();
+  await expect
+    .poll(() => page.locator('#your-code-title + p + button + p').textContent(), {
+      timeout: 60_000,
+    })
+    .toMatch(status);
+}
+
 const yourRows = (page: Page) =>
   page
     .locator('#your-code-table tbody tr.your-code')
@@ -69,12 +79,7 @@ describe('your code on the lab page', () => {
     try {
       await saveOnPool(page, RESPONSE);
       await page.goto(pageUrl(inject('baseUrl'), 'lab.html'));
-      await page.getByRole('button', { name: 'Measure your code' }).click();
-      await expect
-        .poll(() => page.locator('#your-code-title + p + button + p').textContent(), {
-          timeout: 60_000,
-        })
-        .toMatch(/Measured 6 cases\./);
+      await measure(page, /Measured 6 cases\./);
       const rows = await yourRows(page);
       expect(rows).toHaveLength(6);
       for (const r of rows) expect(r[2]).toBe('your code');
@@ -162,12 +167,7 @@ describe('your code on the lab page', () => {
     try {
       await saveOnPool(page, RESPONSE);
       await page.goto(pageUrl(inject('baseUrl'), 'lab.html'));
-      await page.getByRole('button', { name: 'Measure your code' }).click();
-      await expect
-        .poll(() => page.locator('#your-code-title + p + button + p').textContent(), {
-          timeout: 60_000,
-        })
-        .toMatch(/Measured 6 cases\./);
+      await measure(page, /Measured 6 cases\./);
       const link = page
         .locator('#your-code-table tr.your-code', { hasText: /paper/i })
         .filter({ hasText: '3000' })
@@ -246,14 +246,10 @@ describe('your code on the lab page', () => {
     });
     const { page } = opened;
     try {
-      await page.getByRole('button', { name: 'Measure your code' }).click();
-      await expect
-        .poll(() => page.locator('#your-code-title + p + button + p').textContent(), {
-          timeout: 60_000,
-        })
-        .toMatch(
-          /Measured \d+ cases\. No saved code for IsCollidingWith or the response: the starter was used .* Some saved code could not be read/,
-        );
+      await measure(
+        page,
+        /Measured \d+ cases\. No saved code for IsCollidingWith or the response: the starter was used .* Some saved code could not be read/,
+      );
       // The unreadable text is kept aside, not lost.
       expect(
         await page.evaluate(() => localStorage.getItem('ricochet:code:isColliding:unreadable')),
@@ -273,14 +269,10 @@ describe('your code on the lab page', () => {
         'function collisionResponse(vi, wall) {\n  return { x: NaN, y: 0 };\n}',
       );
       await page.goto(pageUrl(inject('baseUrl'), 'lab.html'));
-      await page.getByRole('button', { name: 'Measure your code' }).click();
-      await expect
-        .poll(() => page.locator('#your-code-title + p + button + p').textContent(), {
-          timeout: 60_000,
-        })
-        .toMatch(
-          /collisionResponse\(vi, wall\): collisionResponse's result\.x is NaN — on bounce-house at 30 r\/s/,
-        );
+      await measure(
+        page,
+        /collisionResponse\(vi, wall\): collisionResponse's result\.x is NaN — on bounce-house at 30 r\/s/,
+      );
       expect(await page.getByRole('button', { name: 'Measure your code' }).isEnabled()).toBe(true);
       expect(problems(opened.problems())).toEqual([]);
     } finally {
