@@ -203,6 +203,79 @@ describe('your code on the lab page', () => {
     }
   }, 180_000);
 
+  it("the opened case draws no text over another, even with the starter's zero wallVec", async () => {
+    // The frame "see it fail" opened for the starter code (paper wall, 3000 r/s): its wallVec
+    // (0, 0) and missing normal put the wallVec label in the bottom-right corner, and it was
+    // drawn across the cloth edge's hint there (src/render/pool/worksheetRender.ts edgeHint).
+    const url =
+      'pool.html?scene=worksheet&ball=-0.4172191328381061,16.445761512731046' +
+      '&v=2974.9668520297137,386.7456907638628&r=1&wall=0,-60,0,60' +
+      '&walls=-100,-100,100,-100;100,-100,100,100;100,100,-100,100;-100,100,-100,-100' +
+      '&method=discrete&dt=0.016666666666666666&paused=1&table=-102,-102,102,102' +
+      '&mark=tunnel,0,16.5#use=mine';
+    const opened = await openPage(browser, pageUrl(inject('baseUrl'), url));
+    const { page } = opened;
+    try {
+      await waitForHook(page);
+      await expect
+        .poll(() => snap<{ code: string[] | null }>(page).then((s) => s.code), {
+          timeout: 30_000,
+        })
+        .not.toBeNull();
+      // The starter's wallVec (0, 0) is what the scene draws once the worker's probe is in.
+      const frameTexts = () =>
+        page.evaluate(
+          () =>
+            new Promise<{ text: string; x: number; y: number; w: number; h: number }[]>((done) => {
+              const out: { text: string; x: number; y: number; w: number; h: number }[] = [];
+              const proto = CanvasRenderingContext2D.prototype;
+              const original = proto.fillText;
+              proto.fillText = function (text: string, x: number, y: number) {
+                if (this.canvas.id === 'canvas') {
+                  const w = this.measureText(text).width;
+                  const h = Number(/(\d+)px/.exec(this.font)?.[1] ?? 16) * 1.3;
+                  const left =
+                    this.textAlign === 'right'
+                      ? x - w
+                      : this.textAlign === 'center'
+                        ? x - w / 2
+                        : x;
+                  out.push({ text, x: left, y: y - h / 2, w, h });
+                }
+                original.call(this, text, x, y);
+              };
+              // One whole frame: from the start of one animation frame to the next.
+              requestAnimationFrame(() => {
+                out.length = 0;
+                requestAnimationFrame(() => {
+                  proto.fillText = original;
+                  done(out);
+                });
+              });
+            }),
+        );
+      await expect
+        .poll(async () => (await frameTexts()).some((t) => t.text.includes('(0.00, 0.00)')), {
+          timeout: 20_000,
+        })
+        .toBe(true);
+      const texts = await frameTexts();
+      const unique = texts.filter(
+        (t, i) => texts.findIndex((u) => u.text === t.text && u.x === t.x && u.y === t.y) === i,
+      );
+      expect(unique.length).toBeGreaterThan(3);
+      for (let i = 0; i < unique.length; i++)
+        for (let j = i + 1; j < unique.length; j++) {
+          const [p, q] = [unique[i]!, unique[j]!];
+          const overlap = p.x < q.x + q.w && q.x < p.x + p.w && p.y < q.y + q.h && q.y < p.y + p.h;
+          expect(overlap, `"${p.text}" over "${q.text}"`).toBe(false);
+        }
+      expect(problems(opened.problems())).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  }, 120_000);
+
   it('a link that carries code and asks for "your code" shows the code and never plays it before Run', async () => {
     const hostile = 'function collisionResponse(vi, wall) {\n  return { x: NaN, y: NaN };\n}';
     const opened = await openPage(

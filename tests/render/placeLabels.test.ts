@@ -240,3 +240,46 @@ describe('the crowded drawings', () => {
     },
   );
 });
+
+describe('the cloth-edge hint', () => {
+  // "edge: past here the ball goes back" names the table's bottom-right corner. A lab case opens
+  // with the view framed on the ball, the corner far off the canvas; labelScreen then pulled the
+  // hint in to the canvas's corner, where it named nothing and lay across the wall's labels.
+  const table = { min: { x: -102, y: -102 }, max: { x: 102, y: 102 } };
+  const s = createWorksheet({
+    ball: { x: -0.4172, y: 16.4458 },
+    velocity: { x: 2975, y: 386.7 },
+    radius: 1,
+    wall: { a: { x: 0, y: -60 }, b: { x: 0, y: 60 } },
+    table,
+  });
+  const hintIn = (viewed: { min: { x: number; y: number }; max: { x: number; y: number } }) => {
+    const { ctx, texts } = recorder(844, 475);
+    drawWorksheet(ctx, {
+      view: fitView(viewed, { width: 844, height: 475 }, { yUp: true, margin: 0 }),
+      size: { width: 844, height: 475 },
+      table,
+      ball: s.ball,
+      wall: s.wall,
+      walls: [],
+      colliding: false,
+      overlay: worksheetOverlay(s),
+      lastBounceCenter: null,
+      trails: [],
+      contacts: [],
+      capsule: null,
+      cue: null,
+      hoverHandle: null,
+      dragging: null,
+      layers: ALL_WORKSHEET_LAYERS,
+      font: 15,
+      mark: null,
+    });
+    return texts.some((t) => t.text.startsWith('edge'));
+  };
+
+  it('is drawn when the corner is on the canvas, and not when the view is framed away from it', () => {
+    expect(hintIn({ min: { x: -110, y: -110 }, max: { x: 110, y: 110 } })).toBe(true);
+    expect(hintIn({ min: { x: -16.63, y: 10.75 }, max: { x: 15.01, y: 28.56 } })).toBe(false);
+  });
+});

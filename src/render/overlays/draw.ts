@@ -211,9 +211,10 @@ export function labelBox(
 /**
  * Draws the queued labels above balls, walls and arrows: `d.labels` placed together by
  * placeLabels (none covering another, an obstacle or a drawn line where there is room, all
- * inside the bounds), then `d.deferred`.
+ * inside the bounds), then `d.deferred`. Returns the boxes the placed labels took.
  */
-export function flushLabels(d: Draw): void {
+export function flushLabels(d: Draw): readonly LabelBox[] {
+  let placed: readonly LabelBox[] = [];
   if (d.labels && d.labels.length > 0) {
     const cw = d.ctx.canvas.clientWidth || d.ctx.canvas.width;
     const ch = d.ctx.canvas.clientHeight || d.ctx.canvas.height;
@@ -230,9 +231,11 @@ export function flushLabels(d: Draw): void {
       labelScreen(d.ctx, { x: b.x + 2, y: b.y + b.h / 2 }, l.text, { ...l.options, align: 'left' });
     });
     d.labels.splice(0);
+    placed = boxes;
   }
   for (const draw of d.deferred ?? []) draw();
   d.deferred?.splice(0);
+  return placed;
 }
 
 /** Text at a screen point (CSS px), with a dark halo. */

@@ -19,6 +19,7 @@ import {
   labelScreen,
   line,
 } from '../overlays/draw';
+import { boxesOverlap } from '../overlays/placeLabels';
 import {
   type BounceData,
   type Capsule,
@@ -228,7 +229,36 @@ export function drawWorksheet(ctx: CanvasRenderingContext2D, f: WorksheetFrame):
     terse: f.size.width < TERSE_BELOW_PX,
   };
   drawWorksheetLayers(ctx, f, d);
-  flushLabels(d); // labels last, above everything, none covering another
+  const labels = flushLabels(d); // labels last, above everything, none covering another
+  edgeHint(ctx, f, [...labels, ...(d.placed ?? [])]);
+}
+
+/**
+ * The cloth edge's hint, "edge: past here the ball goes back", in the table's bottom-right
+ * corner, drawn only where it covers no label: it is a hint, not a measurement, so it gives way.
+ * It used to be drawn first as an obstacle, and in a crowded corner (a lab case framed tight on
+ * a wall, a student's zero wallVec pulling its label down there) placeLabels fell back to the
+ * least overlap and drew a label across it; and with the corner off the canvas it was pulled
+ * in to the canvas's corner (regression tests: tests/e2e/student-lab.test.ts and
+ * tests/render/placeLabels.test.ts).
+ */
+function edgeHint(
+  ctx: CanvasRenderingContext2D,
+  f: WorksheetFrame,
+  taken: readonly LabelBox[],
+): void {
+  if (f.size.width < 560) return;
+  const br = f.view.worldToScreen({ x: f.table.max.x, y: f.table.min.y });
+  const edge = 'edge: past here the ball goes back';
+  const size = Math.max(12, Math.round(f.font * 0.7));
+  const at = { x: br.x - 10, y: br.y - 14 };
+  const box = labelBox(ctx, at, edge, { size, align: 'right' });
+  // Where the corner is off the canvas (a view framed on a lab case) the edge it names is not in
+  // sight: no hint (labelScreen would pull it in to the canvas's corner, naming nothing there).
+  const onCanvas =
+    box.x >= 0 && box.y >= 0 && box.x + box.w <= f.size.width && box.y + box.h <= f.size.height;
+  if (!onCanvas || taken.some((b) => boxesOverlap(b, box))) return;
+  labelScreen(ctx, at, edge, { size, color: 'rgba(255, 255, 255, 0.7)', align: 'right' });
 }
 
 /** Canvases narrower than this show label names without their numbers (see `terseLabel`). */
@@ -262,16 +292,6 @@ function drawWorksheetLayers(ctx: CanvasRenderingContext2D, f: WorksheetFrame, d
   ctx.strokeStyle = 'rgba(255, 255, 255, 0.45)';
   ctx.strokeRect(tl.x + 1, tl.y + 1, br.x - tl.x - 2, br.y - tl.y - 2);
   ctx.restore();
-  if (f.size.width >= 560) {
-    const edge = 'edge: past here the ball goes back';
-    const size = Math.max(12, Math.round(f.font * 0.7));
-    labelScreen(ctx, { x: br.x - 10, y: br.y - 14 }, edge, {
-      size,
-      color: 'rgba(255, 255, 255, 0.7)',
-      align: 'right',
-    });
-    d.placed?.push(labelBox(ctx, { x: br.x - 10, y: br.y - 14 }, edge, { size, align: 'right' }));
-  }
 
   if (L.trails) trailsLayer(d, f.trails);
   if (L.capsule && f.capsule) capsuleLayer(d, [f.capsule]);
