@@ -341,12 +341,40 @@ describe('pong.html in a classroom', () => {
               const out: string[] = [];
               if (need > has + 0.5) out.push(`${name}: needs ${need} px, has ${has}`);
               if (r.left < -0.5 || r.right > innerWidth + 0.5) out.push(`${name}: off screen`);
+              // Nor cut by a box that clips (the menu in projector type once cut "Beginner").
+              for (let a = e.parentElement; a; a = a.parentElement) {
+                if (getComputedStyle(a).overflowX === 'visible') continue;
+                const b = a.getBoundingClientRect();
+                if (r.left < b.left - 0.5 || r.right > b.right + 0.5)
+                  out.push(`${name}: cut by ${a.id || a.className}`);
+              }
               return out;
             }),
         );
       try {
         await page.goto(url('?physics=engine'));
         await waitForHook(page);
+        // The menu, in the page's type and (not on a phone) in projector type beside the
+        // debugger, where the field is narrowest.
+        expect(await cut()).toEqual([]);
+        if (!phone) {
+          await page.click('#btn-debug');
+          await expect.poll(() => page.locator('#side').isVisible()).toBe(true);
+          await page.click('#btn-projector');
+          await expect
+            .poll(() =>
+              page.evaluate(() => document.documentElement.classList.contains('projector')),
+            )
+            .toBe(true);
+          expect(await cut()).toEqual([]);
+          await page.click('#btn-projector');
+          await expect
+            .poll(() =>
+              page.evaluate(() => document.documentElement.classList.contains('projector')),
+            )
+            .toBe(false);
+          await page.click('#btn-debug');
+        }
         await expect
           .poll(async () => (await snap(page)).physics, { timeout: 20_000 })
           .toBe('engine');
