@@ -467,6 +467,49 @@ describe('pong.html in a classroom', () => {
     }
   });
 
+  // The header's buttons sat right-aligned before the sound status, so the status changing as
+  // the sound unlocked and loaded ("Sound starts after a click or key", "Loading sound…", then
+  // nothing) moved every button sideways; under load that landed between a test's press and
+  // release on "Debug" (pong-engine's demos test: the debugger never opened).
+  it('the header buttons stay put while the sound status changes', async () => {
+    const opened = await openPage(browser, url());
+    const { page } = opened;
+    const boxes = () =>
+      page.evaluate(() =>
+        ['btn-pause', 'btn-debug', 'btn-mute', 'btn-music', 'btn-projector', 'volume'].map((id) => {
+          const r = document.getElementById(id)!.getBoundingClientRect();
+          return `${id} ${r.left.toFixed(1)},${r.top.toFixed(1)}`;
+        }),
+      );
+    try {
+      await waitForHook(page);
+      const status = page.locator('#sound-status');
+      // This browser has no autoplay: the sound waits for a gesture, and says so.
+      const first = await status.textContent();
+      expect(first).toMatch(/after a click or key/);
+      const before = await boxes();
+      await page.keyboard.press('KeyX'); // a gesture that does nothing else: sound may start
+      await expect.poll(() => status.textContent(), { timeout: 15_000 }).not.toBe(first);
+      expect(await boxes()).toEqual(before);
+      await expect
+        .poll(
+          async () =>
+            (
+              await page.evaluate(() =>
+                (window.ricochet as unknown as { sound(): { status: string } }).sound(),
+              )
+            ).status,
+          { timeout: 15_000 },
+        )
+        .toBe('ready');
+      await expect.poll(() => status.textContent()).toBe('');
+      expect(await boxes()).toEqual(before);
+      expect(opened.problems()).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+
   it('items 18 and 19: newer settings kept, URL parameters not saved, target saved, one short notice', async () => {
     const newer = '{"version":2,"value":{"brandNew":true}}';
     const opened = await openPage(browser, url(), {

@@ -16,12 +16,20 @@ const WORLD_MARGIN = 0.35;
  * Fits a field `width` × `height` into `size` (CSS pixels) with `margin` pixels each side. It is
  * turned when that makes it at least 15 % larger (so a square-ish window does not flip back and
  * forth as it is resized by a pixel).
+ *
+ * `reserveBottom` (CSS px) is room wanted under the field for something drawn over the canvas's
+ * foot (the pause bar): when the fitted field leaves spare height, the field moves up by as much
+ * of that spare as the reserve needs, never more than half of it (so it stays inside its top
+ * margin), and the scale never changes. With the field centred, the gap under it is
+ * spare/2 + margin; moving up by d makes it spare/2 + d + margin, so d = reserve − spare/2 −
+ * margin, clamped to [0, spare/2].
  */
 export function pongView(
   field: Readonly<{ width: number; height: number }>,
   size: Readonly<{ width: number; height: number }>,
   margin = 12,
   allowRotate = true,
+  reserveBottom = 0,
 ): PongView {
   const W = field.width + 2 * WORLD_MARGIN;
   const H = field.height + 2 * WORLD_MARGIN;
@@ -33,7 +41,10 @@ export function pongView(
   let s = rotated ? turned : flat;
   if (!Number.isFinite(s) || s <= 0) s = 1;
   const cx = size.width / 2;
-  const cy = size.height / 2;
+  const spare = Math.max(0, ah - (rotated ? W : H) * s);
+  const reserve = Number.isFinite(reserveBottom) ? reserveBottom : 0;
+  const up = Math.min(spare / 2, Math.max(0, reserve - spare / 2 - margin));
+  const cy = size.height / 2 - up;
   return {
     scale: s,
     yUp: true,
