@@ -11,12 +11,25 @@ import { attachPoolStudentCode } from '../pool/studentCode';
 import { offerOffline } from '../offline';
 import { mountGuideOnDemand } from '../guide/onDemand';
 import { mountTypedPanel } from '../pool/typedPanel';
+import { placeUnderScene } from '../pool/underScene';
+import { attachPrintTitle } from '../pool/printTitle';
 
 offerOffline();
 // Read before the page writes its scene into the address (history.replaceState).
 const search = location.search;
 
 installGlobalErrorHandler();
+// On a 4:3 projector the room under the scene takes the inset (or, on the full table, the
+// Contacts log); on wide screens they stay in the side column (src/app/pool/underScene.ts).
+// Placed before the page sizes its canvases.
+placeUnderScene({
+  stage: byId('stage'),
+  under: byId('pool-main'),
+  inset: byId('inset-stage'),
+  insetAfter: byId('guide-host'),
+  log: byId('log-panel'),
+  logAfter: byId('gui'),
+});
 
 const pool = startPoolPage(
   document,
@@ -58,6 +71,19 @@ const studentCode = main
     })
   : null;
 if (studentCode) pool.attachStudentCode(studentCode);
+
+// The printed page's heading: the scene, the guide step and the address that reopens them.
+attachPrintTitle({
+  title: byId('print-title'),
+  link: byId('print-link'),
+  what: () => {
+    const step = (
+      window.ricochet as unknown as { guide?: { step(): string | null } }
+    ).guide?.step();
+    const scene = pool.scene() === 'worksheet' ? 'the worksheet wall' : 'the full table';
+    return step ? `${scene}, guide step ${step}` : scene;
+  },
+});
 
 // Type the numbers, save a PNG, print (issue 14, item 5), under the live numbers.
 mountTypedPanel(byId('typed-host'), pool);
