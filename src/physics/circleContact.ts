@@ -52,6 +52,25 @@ export function rayEntersCircle(
   return t > 1 ? Infinity : t;
 }
 
+/**
+ * True only when circlesContact (below) is certain to return −1 for f = a − b, relative motion
+ * u = ma − mb and R = ra + rb, each computed by the caller exactly as circlesContact computes
+ * them (so the same bits): apart now (|f|² − R² > 0, circlesContact's "not touching") and
+ * moving apart (f·u ≥ 0, rayEntersCircle's "no hit"); or apart by more than the relative motion
+ * can close, |f| > R + |u|, since |f + t·u| ≥ |f| − t·|u| for t in [0, 1]. That second bound
+ * carries a margin (1e-12 relative, far above the few ulp of these sums, and 1e-150 absolute for
+ * squares that underflow), so round-off can only make it keep a pair, never drop one that
+ * touches. The event loop's broad phase: it replaced a bound on |va| + |vb| by Math.hypot,
+ * which boxes its arguments and was slower than this whole test.
+ */
+export function cannotTouch(fx: number, fy: number, ux: number, uy: number, R: number): boolean {
+  const ff = fx * fx + fy * fy;
+  if (!(ff - R * R > 0)) return false;
+  if (fx * ux + fy * uy >= 0) return true;
+  const reach = (R + Math.sqrt(ux * ux + uy * uy)) * (1 + 1e-12) + 1e-150;
+  return ff > reach * reach;
+}
+
 export type CircleContact = { nx: number; ny: number; px: number; py: number };
 
 /**

@@ -35,7 +35,7 @@ import { BallGrid } from './ballGrid';
 import { type BallHit, type Bodies, type Capture, bouncePair } from './ballsTypes';
 import { sensorCrossing } from './sensors';
 import type { Segment } from './shapes';
-import { type CircleContact, circlesContact } from './circleContact';
+import { type CircleContact, cannotTouch, circlesContact } from './circleContact';
 import { sweepCircles } from './sweep';
 
 /** Where circlesContact leaves a pair's contact (read at once, before the next call). */
@@ -186,7 +186,6 @@ export class SweptSolver {
     if (!this.useGrid) return;
     const cands = this.grid.query(i, this.cands, onlyAbove);
     const tl = this.tl;
-    const speed = Math.hypot(vx, vy);
     for (let c = 0; c < cands.length; c++) {
       const j = cands[c]!;
       if (j === skip || !b.live[j]) continue;
@@ -196,16 +195,13 @@ export class SweptSolver {
       const h = now - tl[j]!;
       const qx = b.px[j]! + wx * h;
       const qy = b.py[j]! + wy * h;
-      // Cheap reject: too far apart to meet within the time left.
-      const reach = r + b.r[j]! + (speed + Math.hypot(wx, wy)) * left;
-      const dx = px - qx;
-      const dy = py - qy;
-      if (dx * dx + dy * dy > reach * reach) continue;
-      // sweepCircles without its objects (its check is done: bodies are finite); the sum
-      // check guards the one case it still refuses, coordinates whose sum overflows.
       const rj = b.r[j]!;
       const mjx = wx * left;
       const mjy = wy * left;
+      // A cheap reject on circlesContact's own first quantities (circleContact.ts).
+      if (cannotTouch(px - qx, py - qy, mx - mjx, my - mjy, r + rj)) continue;
+      // sweepCircles without its objects (its check is done: bodies are finite); the sum
+      // check guards the one case it still refuses, coordinates whose sum overflows.
       if (!Number.isFinite(px + py + qx + qy + mx + my + mjx + mjy + r + rj)) {
         sweepCircles(
           { center: { x: px, y: py }, radius: r },
