@@ -4,7 +4,7 @@
  */
 import type { Method } from './advance';
 import type { Segment } from './shapes';
-import { bounce, type Vec2 } from './vec2';
+import type { Vec2 } from './vec2';
 
 export type BallsOptions = Readonly<{
   method: Method;
@@ -94,9 +94,11 @@ export function bouncePair(b: Bodies, i: number, j: number, nx: number, ny: numb
   const wx = b.vx[i]! - b.vx[j]!;
   const wy = b.vy[i]! - b.vy[j]!;
   if (!(wx * nx + wy * ny < 0)) return false;
-  const w1 = bounce({ x: wx, y: wy }, { x: nx, y: ny }, e);
-  const hx = (w1.x - wx) / 2;
-  const hy = (w1.y - wy) / 2;
+  // bounce(w, n, e) written out, the same operations in the same order (so the same bits),
+  // without its three objects per contact.
+  const k = (1 + e) * (wx * nx + wy * ny);
+  const hx = (wx - k * nx - wx) / 2;
+  const hy = (wy - k * ny - wy) / 2;
   b.vx[i] = b.vx[i]! + hx;
   b.vy[i] = b.vy[i]! + hy;
   b.vx[j] = b.vx[j]! - hx;
