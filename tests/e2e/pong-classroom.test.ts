@@ -341,12 +341,40 @@ describe('pong.html in a classroom', () => {
               const out: string[] = [];
               if (need > has + 0.5) out.push(`${name}: needs ${need} px, has ${has}`);
               if (r.left < -0.5 || r.right > innerWidth + 0.5) out.push(`${name}: off screen`);
+              // Nor cut by a box that clips (the menu in projector type once cut "Beginner").
+              for (let a = e.parentElement; a; a = a.parentElement) {
+                if (getComputedStyle(a).overflowX === 'visible') continue;
+                const b = a.getBoundingClientRect();
+                if (r.left < b.left - 0.5 || r.right > b.right + 0.5)
+                  out.push(`${name}: cut by ${a.id || a.className}`);
+              }
               return out;
             }),
         );
       try {
         await page.goto(url('?physics=engine'));
         await waitForHook(page);
+        // The menu, in the page's type and (not on a phone) in projector type beside the
+        // debugger, where the field is narrowest.
+        expect(await cut()).toEqual([]);
+        if (!phone) {
+          await page.click('#btn-debug');
+          await expect.poll(() => page.locator('#side').isVisible()).toBe(true);
+          await page.click('#btn-projector');
+          await expect
+            .poll(() =>
+              page.evaluate(() => document.documentElement.classList.contains('projector')),
+            )
+            .toBe(true);
+          expect(await cut()).toEqual([]);
+          await page.click('#btn-projector');
+          await expect
+            .poll(() =>
+              page.evaluate(() => document.documentElement.classList.contains('projector')),
+            )
+            .toBe(false);
+          await page.click('#btn-debug');
+        }
         await expect
           .poll(async () => (await snap(page)).physics, { timeout: 20_000 })
           .toBe('engine');
@@ -434,6 +462,49 @@ describe('pong.html in a classroom', () => {
       await expect.poll(async () => JSON.parse((await stored()) ?? '{}').value?.debug).toBe(true);
       // Each goto aborts what the last page still had on its way (the favicon, a sound).
       expect(opened.problems().filter((p) => !/ERR_ABORTED/.test(p))).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+
+  // The header's buttons sat right-aligned before the sound status, so the status changing as
+  // the sound unlocked and loaded ("Sound starts after a click or key", "Loading sound…", then
+  // nothing) moved every button sideways; under load that landed between a test's press and
+  // release on "Debug" (pong-engine's demos test: the debugger never opened).
+  it('the header buttons stay put while the sound status changes', async () => {
+    const opened = await openPage(browser, url());
+    const { page } = opened;
+    const boxes = () =>
+      page.evaluate(() =>
+        ['btn-pause', 'btn-debug', 'btn-mute', 'btn-music', 'btn-projector', 'volume'].map((id) => {
+          const r = document.getElementById(id)!.getBoundingClientRect();
+          return `${id} ${r.left.toFixed(1)},${r.top.toFixed(1)}`;
+        }),
+      );
+    try {
+      await waitForHook(page);
+      const status = page.locator('#sound-status');
+      // This browser has no autoplay: the sound waits for a gesture, and says so.
+      const first = await status.textContent();
+      expect(first).toMatch(/after a click or key/);
+      const before = await boxes();
+      await page.keyboard.press('KeyX'); // a gesture that does nothing else: sound may start
+      await expect.poll(() => status.textContent(), { timeout: 15_000 }).not.toBe(first);
+      expect(await boxes()).toEqual(before);
+      await expect
+        .poll(
+          async () =>
+            (
+              await page.evaluate(() =>
+                (window.ricochet as unknown as { sound(): { status: string } }).sound(),
+              )
+            ).status,
+          { timeout: 15_000 },
+        )
+        .toBe('ready');
+      await expect.poll(() => status.textContent()).toBe('');
+      expect(await boxes()).toEqual(before);
+      expect(opened.problems()).toEqual([]);
     } finally {
       await opened.close();
     }
