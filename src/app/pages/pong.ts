@@ -72,9 +72,9 @@ const announcer = createAnnouncer(byId('announce'));
 const sound = createSoundControls(settings.value, (choice) => save(choice));
 const canvas = byId<HTMLCanvasElement>('canvas');
 const crisp = createCrispCanvas(canvas, { container: byId('stage') });
-// Room under the field for the pause bar (about its height, 1–2 lines and buttons), used only
-// when the stage has spare height: a paused rally's lower wall is then not under the bar.
-const view = (): PongView => pongView(session.game.config, crisp.size, 12, true, 112);
+// Room under the field for the pause bar, used only when the stage has spare height: a paused
+// rally's lower wall is then not under the bar.
+const view = (): PongView => pongView(session.game.config, crisp.size, 12, true, screens.barRoom());
 let pauseNote: string | null = null;
 const frameListeners = new Set<(paused: boolean) => void>();
 let hideBehind: (() => void) | null = null;

@@ -58,7 +58,14 @@ export function screenModel(s: ScreenInputs): ScreenModel {
   return { menu: !inGame, win, paused, loopPaused: s.paused, debug: s.debug };
 }
 
-export type Screens = Readonly<{ sync(model: ScreenModel): void }>;
+export type Screens = Readonly<{
+  sync(model: ScreenModel): void;
+  /**
+   * Room to keep under the field for the pause bar (CSS px): its height and its 8 px offset as
+   * last shown (it wraps to more lines in a narrow stage), or 112 before it was first shown.
+   */
+  barRoom(): number;
+}>;
 
 function setText(node: HTMLElement, text: string): void {
   if (node.textContent !== text) node.textContent = text;
@@ -76,7 +83,9 @@ export function createScreens(doc: Document = document): Screens {
   const btnDebug = byId<HTMLButtonElement>('btn-debug', doc);
   const side = byId('side', doc);
   const layout = byId('layout', doc);
+  let room = 112;
   return {
+    barRoom: () => room,
     sync(m) {
       menu.hidden = !m.menu;
       win.hidden = m.win === null;
@@ -85,7 +94,10 @@ export function createScreens(doc: Document = document): Screens {
         setText(winScore, m.win.score);
       }
       paused.hidden = m.paused === null;
-      if (m.paused !== null) setText(pausedWhy, m.paused);
+      if (m.paused !== null) {
+        setText(pausedWhy, m.paused);
+        if (paused.offsetHeight > 0) room = paused.offsetHeight + 8;
+      }
       const label = m.loopPaused ? 'Resume ' : 'Pause ';
       if (btnPause.firstChild && btnPause.firstChild.textContent !== label) {
         btnPause.firstChild.textContent = label;
