@@ -92,12 +92,15 @@ export function mountYourCode(after: Element, wiring: YourCodeWiring) {
           el('thead', {}, [
             el('tr', {}, [
               el('th', { text: 'scene', attrs: { scope: 'col' } }),
-              el('th', { text: 'speed (r/s)', attrs: { scope: 'col' } }),
+              el('th', {
+                text: 'r/s',
+                attrs: { scope: 'col', title: 'ball speed, radii per second' },
+              }),
               el('th', { text: 'method', attrs: { scope: 'col' } }),
               el('th', { text: 'failure', attrs: { scope: 'col' } }),
+              el('th', { text: 'see it', attrs: { scope: 'col' } }),
               el('th', { text: 'max error (radii)', attrs: { scope: 'col' } }),
               el('th', { text: 'cost per simulated second', attrs: { scope: 'col' } }),
-              el('th', { text: 'see it', attrs: { scope: 'col' } }),
             ]),
           ]),
           body,
@@ -122,9 +125,9 @@ export function mountYourCode(after: Element, wiring: YourCodeWiring) {
       el('td', { text: String(speed) }),
       el('th', { text: method, attrs: { scope: 'row' } }),
       el('td', { text: failure === 'fine' ? 'none' : failure }),
+      el('td', {}, [seeIt(href, mine, failure !== 'fine')]),
       el('td', { text: fmtError(error) }),
       el('td', { text: ns === null ? '—' : fmtCost(ns) }),
-      el('td', {}, [seeIt(href, mine, failure !== 'fine')]),
     ]);
   const seeIt = (href: string, mine: boolean, failed: boolean): HTMLAnchorElement => {
     const a = el('a', { text: failed ? 'see it fail' : 'open' }) as HTMLAnchorElement;
@@ -201,11 +204,13 @@ export function mountYourCode(after: Element, wiring: YourCodeWiring) {
       const { CodeRunner } = await import('../student/runner');
       const sources: Partial<Record<Exercise, string>> = {};
       const starters: string[] = [];
+      let unreadable = false;
       for (const ex of USE) {
-        const saved = loadCode(storage, ex).source;
-        sources[ex] = saved ?? STARTERS[ex];
-        if (saved === null)
+        const saved = loadCode(storage, ex);
+        sources[ex] = saved.source ?? STARTERS[ex];
+        if (saved.source === null)
           starters.push(ex === 'isColliding' ? 'IsCollidingWith' : 'the response');
+        if (saved.notice) unreadable = true;
       }
       const runner = new CodeRunner();
       try {
@@ -231,6 +236,9 @@ export function mountYourCode(after: Element, wiring: YourCodeWiring) {
           `Measured ${results.length} cases.` +
           (starters.length > 0
             ? ` No saved code for ${starters.join(' or ')}: the starter was used (write yours on the Pool page).`
+            : '') +
+          (unreadable
+            ? ' Some saved code could not be read; the Pool page’s code panel keeps its text and offers it back.'
             : '');
       } catch (err) {
         status.textContent = err instanceof Error ? err.message : String(err);

@@ -126,10 +126,14 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
     };
   };
   const side = createSidePanel(els.side);
+  // The guide step shown (or, while the guide is fetched, the one the address asked for): kept
+  // in the address so "Copy link" reopens it; the guide reports changes through setGuideStep.
+  let guideStep: string | null = link.guide;
   const links = linkWriter(() => {
     const c = active();
     const m = markFor(c);
-    return c.url(runner.paused) + (m ? `&mark=${markText(m)}` : '');
+    const g = guideStep ? `&guide=${encodeURIComponent(guideStep)}` : '';
+    return c.url(runner.paused) + (m ? `&mark=${markText(m)}` : '') + g;
   });
   const draw = (): void => {
     const c = active();
@@ -148,7 +152,9 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
     });
     if (c.scene === 'worksheet') {
       inset.clear('#0a111c');
-      worksheet.drawInset(inset.ctx, inset.size, layers());
+      // `data-empty`: no bounce yet, so pool.css may fold the inset to a line beside the guide.
+      const empty = String(!worksheet.drawInset(inset.ctx, inset.size, layers()));
+      if (els.insetStage.dataset.empty !== empty) els.insetStage.dataset.empty = empty;
     }
     side.update(c);
     links.write(false);
@@ -373,6 +379,10 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
       return runner.loop;
     },
     setLayers: (override) => void ((guideLayers = override), draw()),
+    setGuideStep(id) {
+      guideStep = id;
+      links.write(true);
+    },
     changed() {
       panel.sync();
       side.show(active());
