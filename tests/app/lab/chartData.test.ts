@@ -25,6 +25,8 @@ const mine = (over: Partial<YourCodeRow>): YourCodeRow => ({
   tunnels: 1,
   contacts: 0,
   nsPerSimSecond: 2.5e4,
+  failureBall: null,
+  failureStep: null,
   ...over,
 });
 
