@@ -6,7 +6,15 @@
  * overlay's labels stay inside the field and apart (issue 10, item 7), at a phone's width too.
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { type Browser, type Page, launchBrowser, openPage, pageUrl, waitForHook } from './harness';
+import {
+  type Browser,
+  type Page,
+  frames,
+  launchBrowser,
+  openPage,
+  pageUrl,
+  waitForHook,
+} from './harness';
 
 type Vec = { x: number; y: number };
 type Snap = {
@@ -70,6 +78,41 @@ describe('engine Pong', () => {
       expect(await bad.page.locator('#physics').inputValue()).toBe('hand-written');
     } finally {
       await bad.close();
+    }
+  });
+
+  it('a guide step for the hand-written physics wins over ?physics=engine still loading', async () => {
+    // `pong.html?guide=q3c&physics=engine`: the address starts the engine's download, the step
+    // (about the hand-written physics) is applied while it is still on its way, and the load
+    // used to finish last and switch the page to the engine under a hand-written step.
+    const opened = await openPage(browser, url('?seed=3'));
+    const { page } = opened;
+    try {
+      let release: () => void = () => undefined;
+      const held = new Promise<void>((r) => (release = r));
+      await page.route(/\/assets\/engine-[^/]*\.js$/, async (route) => {
+        await held;
+        await route.continue();
+      });
+      await page.goto(url('?guide=q3c&physics=engine'));
+      await waitForHook(page);
+      // The step is set up (its demo loaded) while the engine is held back.
+      await expect
+        .poll(async () => (await snap(page)).demo, { timeout: 20_000 })
+        .toBe('checkBeforeMove');
+      const arrived = page.waitForResponse(/\/assets\/engine-[^/]*\.js$/);
+      release();
+      await arrived;
+      // Let the engine's module evaluate and any late switch land.
+      await frames(page, 10);
+      expect((await snap(page)).physics).toBe('hand-written');
+      expect((await snap(page)).demo).toBe('checkBeforeMove');
+      expect(await page.locator('#physics').inputValue()).toBe('hand-written');
+      expect(await page.locator('#physics').isDisabled()).toBe(false);
+      expect(page.url()).not.toContain('physics=engine');
+      expect(opened.pageErrors).toEqual([]);
+    } finally {
+      await opened.close();
     }
   });
 

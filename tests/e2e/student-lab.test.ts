@@ -67,6 +67,13 @@ async function measure(page: Page, status: RegExp): Promise<void> {
     .toMatch(status);
 }
 
+/** Saves right answers on Pool, then measures them on the lab page (all six cases). */
+async function measureRightAnswers(page: Page): Promise<void> {
+  await saveOnPool(page, RESPONSE);
+  await page.goto(pageUrl(inject('baseUrl'), 'lab.html'));
+  await measure(page, /Measured 6 cases\./);
+}
+
 const yourRows = (page: Page) =>
   page
     .locator('#your-code-table tbody tr.your-code')
@@ -77,9 +84,7 @@ describe('your code on the lab page', () => {
     const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
     const { page } = opened;
     try {
-      await saveOnPool(page, RESPONSE);
-      await page.goto(pageUrl(inject('baseUrl'), 'lab.html'));
-      await measure(page, /Measured 6 cases\./);
+      await measureRightAnswers(page);
       const rows = await yourRows(page);
       expect(rows).toHaveLength(6);
       for (const r of rows) expect(r[2]).toBe('your code');
@@ -165,9 +170,7 @@ describe('your code on the lab page', () => {
     const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
     const { page } = opened;
     try {
-      await saveOnPool(page, RESPONSE);
-      await page.goto(pageUrl(inject('baseUrl'), 'lab.html'));
-      await measure(page, /Measured 6 cases\./);
+      await measureRightAnswers(page);
       const link = page
         .locator('#your-code-table tr.your-code', { hasText: /paper/i })
         .filter({ hasText: '3000' })

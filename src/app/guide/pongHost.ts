@@ -36,7 +36,9 @@ export function pongGuideHost(actions: PongGuideActions): GuideHost {
       };
       // The step's physics first (the page's `setPhysics`, when it has one), then its scene.
       const set = (window.ricochet as unknown as { setPhysics?: unknown } | undefined)?.setPhysics;
-      if (physicsNow() !== s.physics && typeof set === 'function')
+      // Asked every time, not only when it differs: with `?physics=engine` the engine may still
+      // be loading (the page reads hand-written), and only a request cancels that switch.
+      if (typeof set === 'function')
         void Promise.resolve((set as (p: string) => unknown)(s.physics)).then(go, go);
       else go();
     },

@@ -59,28 +59,41 @@ export const PHYSICS_NOTE: Readonly<Record<Physics, string>> = {
 /** Wires the switch (a <select> of 'hand-written' / 'engine') to the session. */
 export function attachPhysicsSwitch(h: PhysicsHooks): PhysicsSwitch {
   let want = 0;
+  /** An engine load in flight (the select is disabled meanwhile). */
+  let loadingEngine = false;
   const sync = (): void => {
     h.select.value = h.session.physics;
     h.select.disabled = false;
     if (h.note) h.note.textContent = PHYSICS_NOTE[h.session.physics];
   };
   const set = async (physics: Physics): Promise<Physics> => {
+    // Asking for the physics in force, with no switch under way, changes nothing (the guide asks
+    // for its step's physics every time, so this must not reset or announce anything).
+    if (physics === h.session.physics && !loadingEngine) return physics;
     const ticket = ++want;
     if (physics === 'hand-written') {
       h.session.setPhysics(null);
     } else {
       h.select.disabled = true;
+      loadingEngine = true;
       try {
         const mover = await engineMover();
-        // A later choice wins over a load that finished after it.
-        if (ticket === want) h.session.setPhysics(mover);
+        // A later choice wins over a load that finished after it: `?guide=q3c&physics=engine`
+        // asked for hand-written while the engine was loading, and the load then switched the
+        // page to the engine under a hand-written step (regression test: pong-engine.test.ts).
+        if (ticket !== want) return h.session.physics;
+        h.session.setPhysics(mover);
       } catch (e) {
+        if (ticket !== want) return h.session.physics;
         h.notice(
           `The physics engine (planck.js) could not load (${e instanceof Error ? e.message : String(e)}); Pong stays on the hand-written physics.`,
         );
         h.session.setPhysics(null);
+      } finally {
+        if (ticket === want) loadingEngine = false;
       }
     }
+    if (physics === 'hand-written') loadingEngine = false;
     sync();
     // The address reproduces the choice (a copied link opens the same physics).
     history.replaceState(history.state, '', addressWithPhysics(location.href, h.session.physics));
