@@ -12,7 +12,7 @@
  */
 import { loadavg } from 'node:os';
 import { performance } from 'node:perf_hooks';
-import { pathToFileURL } from 'node:url';
+import { loadAgainst } from './benchAgainst';
 import * as ours from '../src/sim/pool';
 
 /** The part of src/sim/pool the bench needs (so an older checkout's module fits). */
@@ -128,16 +128,8 @@ export function poolBreakTable(report: PoolBreakReport): string {
 }
 
 /** Loads `path` (another checkout's src/sim/pool/index.ts) for --against. */
-export async function loadPool(path: string): Promise<PoolModule> {
-  const mod = (await import(pathToFileURL(path).href)) as Partial<PoolModule>;
-  if (
-    typeof mod.rackBreak !== 'function' ||
-    typeof mod.stepTable !== 'function' ||
-    typeof mod.isSettled !== 'function'
-  ) {
-    throw new Error(`--against ${path} does not export rackBreak, stepTable and isSettled`);
-  }
-  return mod as PoolModule;
+export function loadPool(path: string): Promise<PoolModule> {
+  return loadAgainst<PoolModule>(path, ['rackBreak', 'stepTable', 'isSettled']);
 }
 
 export async function runPoolBreak(options: {

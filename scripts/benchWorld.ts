@@ -11,7 +11,7 @@
  * the bit (`same bits`), so a speed-up that changed a result shows. Prints a Markdown table.
  */
 import { loadavg } from 'node:os';
-import { pathToFileURL } from 'node:url';
+import { loadAgainst } from './benchAgainst';
 import { methodSpec as ourSpec } from '../src/lab/methods';
 import { GAS_DT, gasScene } from '../src/lab/scaling';
 import type { LabScene } from '../src/lab/scenes';
@@ -116,15 +116,6 @@ export function worldTable(report: WorldReport): string {
   return lines.join('\n');
 }
 
-/** Loads `path` (another checkout's src/lab/methods.ts) for --against. */
-async function loadMethods(path: string): Promise<MethodsModule> {
-  const mod = (await import(pathToFileURL(path).href)) as Partial<MethodsModule>;
-  if (typeof mod.methodSpec !== 'function') {
-    throw new Error(`--against ${path} does not export methodSpec`);
-  }
-  return mod as MethodsModule;
-}
-
 export async function runWorld(options: {
   against: string | null;
   ns: readonly number[] | null;
@@ -134,7 +125,10 @@ export async function runWorld(options: {
     { label: 'this branch', spec: { methodSpec: ourSpec } as MethodsModule },
   ];
   if (options.against !== null) {
-    modules.push({ label: `--against`, spec: await loadMethods(options.against) });
+    modules.push({
+      label: `--against`,
+      spec: await loadAgainst<MethodsModule>(options.against, ['methodSpec']),
+    });
   }
   return timeWorld(modules, options.ns ?? [100, 1000, 5000], options.repeats);
 }

@@ -222,7 +222,7 @@ export class CostChart {
       }),
       ...d.lines.map((line) => el('span', { text: line })),
     );
-    this.tip.dataset.failure = row.outcome ?? row.failure;
+    this.tip.dataset.failure = failureOf(row);
     this.tip.hidden = false;
     // Keep the box inside the chart: flip it to the left of the point near the right edge.
     const box = this.canvas.parentElement!.getBoundingClientRect();

@@ -7,11 +7,12 @@ import { debuggerCase } from '../../lab/caseLink';
 import { ALL_METHODS } from '../../lab/plans';
 import type { Row } from '../../lab/run';
 import { encodeTableUrl, encodeWorksheetUrl } from '../poolUrl';
+import { failureOf } from './chartData';
 import { dtLabel, FAILURE_STYLE, fmt } from './format';
 import { el } from '../dom';
 
 /** The pool.html link that opens `row`'s case (relative, so it works from any sub-path). */
-export function caseHref(row: Row): string {
+export function caseHref(row: Parameters<typeof debuggerCase>[0]): string {
   const c = debuggerCase(row);
   const extras = c.mark ? { mark: c.mark } : {};
   if (c.scene === 'pool')
@@ -56,13 +57,13 @@ export function drawMaps(box: HTMLElement, rows: readonly Row[]): void {
           td.textContent = '·';
           continue;
         }
-        const f = FAILURE_STYLE[row.outcome ?? row.failure];
+        const f = FAILURE_STYLE[failureOf(row)];
         const a = el('a', { className: 'cell', text: f.mark });
         a.style.background = f.color;
         a.href = caseHref(row);
         a.target = '_blank';
         a.rel = 'noopener';
-        a.dataset.failure = row.outcome ?? row.failure;
+        a.dataset.failure = failureOf(row);
         const where =
           row.scene === 'pool-break'
             ? "the pool page's table, with the lab's rules"

@@ -8,7 +8,6 @@
  * when its scene is chosen (chartData.ts yourCodePointRow). The editor's worker code loads only
  * when the button is pressed.
  */
-import { debuggerCase } from '../../lab/caseLink';
 import type { Row } from '../../lab/run';
 import { buildScene } from '../../lab/scenes';
 import type { Exercise } from '../../student/exercises';
@@ -20,7 +19,6 @@ import {
 } from '../../student/protocol';
 import { el } from '../dom';
 import { pageStorage } from '../storage';
-import { encodeWorksheetUrl } from '../poolUrl';
 import { USE_MINE_HASH } from '../student/useMine';
 import { type PointRow, yourCodePointRow } from './chartData';
 import { caseHref } from './maps';
@@ -50,16 +48,16 @@ export type YourCodeWiring = Readonly<{
  * move (the lab's `discrete`, whose move the student's method shares) crosses or leaves a wall.
  */
 export function yourCodeHref(r: YourCodeRow): string {
-  const c = debuggerCase({
-    scene: r.scene,
-    method: 'discrete',
-    speed: r.speed,
-    dt: r.dt,
-    failure: r.failure,
-    failureBalls: r.failureBall ? [r.failureBall] : null,
-  });
-  if (c.scene !== 'worksheet') throw new RangeError(`${r.scene} is not a single-ball scene`);
-  return `./pool.html${encodeWorksheetUrl(c.spec, c.mark ? { mark: c.mark } : {})}${USE_MINE_HASH}`;
+  return (
+    caseHref({
+      scene: r.scene,
+      method: 'discrete',
+      speed: r.speed,
+      dt: r.dt,
+      failure: r.failure,
+      failureBalls: r.failureBall ? [r.failureBall] : null,
+    }) + USE_MINE_HASH
+  );
 }
 
 /** The "your code" section, after `after`. */

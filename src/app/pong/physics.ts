@@ -58,9 +58,9 @@ export const PHYSICS_NOTE: Readonly<Record<Physics, string>> = {
 
 /** Wires the switch (a <select> of 'hand-written' / 'engine') to the session. */
 export function attachPhysicsSwitch(h: PhysicsHooks): PhysicsSwitch {
+  /** The latest request, and the request whose outcome is in force (they differ mid-load). */
   let want = 0;
-  /** An engine load in flight (the select is disabled meanwhile). */
-  let loadingEngine = false;
+  let settled = 0;
   const sync = (): void => {
     h.select.value = h.session.physics;
     h.select.disabled = false;
@@ -69,13 +69,12 @@ export function attachPhysicsSwitch(h: PhysicsHooks): PhysicsSwitch {
   const set = async (physics: Physics): Promise<Physics> => {
     // Asking for the physics in force, with no switch under way, changes nothing (the guide asks
     // for its step's physics every time, so this must not reset or announce anything).
-    if (physics === h.session.physics && !loadingEngine) return physics;
+    if (physics === h.session.physics && settled === want) return physics;
     const ticket = ++want;
     if (physics === 'hand-written') {
       h.session.setPhysics(null);
     } else {
       h.select.disabled = true;
-      loadingEngine = true;
       try {
         const mover = await engineMover();
         // A later choice wins over a load that finished after it: `?guide=q3c&physics=engine`
@@ -89,11 +88,9 @@ export function attachPhysicsSwitch(h: PhysicsHooks): PhysicsSwitch {
           `The physics engine (planck.js) could not load (${e instanceof Error ? e.message : String(e)}); Pong stays on the hand-written physics.`,
         );
         h.session.setPhysics(null);
-      } finally {
-        if (ticket === want) loadingEngine = false;
       }
     }
-    if (physics === 'hand-written') loadingEngine = false;
+    settled = ticket;
     sync();
     // The address reproduces the choice (a copied link opens the same physics).
     history.replaceState(history.state, '', addressWithPhysics(location.href, h.session.physics));
