@@ -140,8 +140,9 @@ export function mountYourCode(after: Element, wiring: YourCodeWiring) {
     return a;
   };
 
-  const sceneTitle = (scene: string): string =>
-    buildScene(scene as (typeof YOUR_CODE_SCENES)[number], 0).title;
+  // The table is redrawn as the lab's rows arrive: the three titles are built once, not per cell.
+  const titles = new Map(YOUR_CODE_SCENES.map((id) => [id as string, buildScene(id, 0).title]));
+  const sceneTitle = (scene: string): string => titles.get(scene) ?? scene;
   const sceneButton = (scene: string): HTMLButtonElement => {
     const b = el('button', {
       className: 'link-button',
