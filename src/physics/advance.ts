@@ -2,21 +2,19 @@
  * advanceBall: one time step of a ball among walls, by one of four collision methods, from the
  * worksheet's naive check to a continuous sweep that never tunnels.
  */
+import { DEFAULT_CONTACT_DURATION } from './ballsTypes';
+import { HIT_MOVER, LOG_NORMAL, LOG_POINT } from './hitLog';
+import { type Ball, type Method, DEFAULT_SUBSTEPS, METHODS } from './methods';
+import { type Mover, checkMovers } from './movers';
 import type { Segment } from './shapes';
 import type { Hit } from './sweep';
+import type { SweptScene } from './resolve';
+import { loadOneStep, release, runOneStep } from './sweptStep';
 import { requireInteger, requireNonNegative, requireVec } from './validate';
-import { bounce, type Vec2 } from './vec2';
-import { type Probe, discreteWall, earliestWall, wallsNear } from './wallContacts';
+import { type Probe, discreteWall, wallsNear } from './wallContacts';
 import { isWallIndex, type WallIndex } from './wallIndex';
 
-/** A moving ball: centre position, velocity (world units per second) and radius. */
-export type Ball = Readonly<{ position: Vec2; velocity: Vec2; radius: number }>;
-/** The four collision methods (see advanceBall). */
-export type Method = 'discrete' | 'pushout' | 'substep' | 'swept';
-/** Every method, in order from cheapest and least safe to continuous. */
-export const METHODS: readonly Method[] = ['discrete', 'pushout', 'substep', 'swept'];
-/** Default number of sub-steps for 'substep'. */
-export const DEFAULT_SUBSTEPS = 4;
+export { type Ball, type Method, DEFAULT_SUBSTEPS, METHODS } from './methods';
 /** Default cap on bounces within one step for 'swept'. */
 export const DEFAULT_MAX_BOUNCES = 32;
 
@@ -28,16 +26,38 @@ export type StepOptions = Readonly<{
   restitution?: number;
   /** 'swept' only; default 32. */
   maxBounces?: number;
+  /** 'swept' only: kinematic boxes the ball meets at their times of impact (movers.ts). */
+  movers?: readonly Mover[];
+  /** 'swept' only: the TC model's contact duration (BallsOptions.contactDuration). */
+  contactDuration?: number;
 }>;
+
+/**
+ * A contact of advanceBall: a sweep's Hit (t the fraction of dt at which it was resolved, the
+ * point, the unit normal toward the centre) and what it was with: a wall, by its index in the
+ * walls given, or a mover. (The velocity between two contacts is constant: before contact k it
+ * is the one after contact k − 1, the ball's own for the first, and after the last it is the
+ * ball's at the end of the step. The centre at a contact is point + r·normal.)
+ */
+export type StepHit = Readonly<
+  Hit & {
+    kind: 'wall' | 'mover';
+    /** The wall's index, or -1 for a mover. */
+    wall: number;
+    /** The mover's index, or -1 for a wall. */
+    mover: number;
+  }
+>;
 
 /**
  * The ball after the step and every contact it made, in order. A hit's t is the fraction of dt
  * at which it was resolved. `capped` is true when 'swept' stopped at maxBounces with `timeLeft`
- * seconds of the step not simulated (the ball waits at its last contact); otherwise false and 0.
+ * seconds of the step not simulated (the ball waits where it meets the contact it could not
+ * resolve); otherwise false and 0.
  */
 export type StepResult = Readonly<{
   ball: Ball;
-  hits: readonly Hit[];
+  hits: readonly StepHit[];
   capped: boolean;
   timeLeft: number;
 }>;
@@ -49,14 +69,15 @@ export type StepResult = Readonly<{
  *   overlaps and approaches; the position stays where it is (so a long step tunnels).
  * - `pushout`: discrete, and also move the ball out along the normal until it just touches.
  * - `substep`: discrete done `substeps` times with dt / substeps.
- * - `swept`: continuous — move to the earliest time of impact over all walls, bounce, repeat with
- *   the time left, at most `maxBounces` times (then stay at the last contact for the rest of the
- *   step: `capped`, with `timeLeft`). Never tunnels and never ends a step overlapping a wall it
- *   approached.
+ * - `swept`: continuous — move to the earliest time of impact over all walls (and movers),
+ *   bounce, repeat with the time left, at most `maxBounces` times (then the ball waits where it
+ *   meets the next contact, for the rest of the step: `capped`, with `timeLeft`). Never tunnels
+ *   and never ends a step overlapping a wall it approached. This is the event loop of
+ *   advanceBalls and a BallWorld with one ball (events.ts), so all of them agree.
  * Bounces use vec2's bounce, v' = v − (1 + e)(v·n)n. Bad input throws a RangeError naming the
  * field. A centre exactly on a wall (or on a zero-length wall) under 'swept' bounces off the
  * face that faces against its motion and is then moved out along that normal until it just
- * touches, so it cannot bounce there again and again (see sweptStep).
+ * touches, so it cannot bounce there again and again (resolve.ts).
  */
 export function advanceBall(
   ball: Ball,
@@ -67,6 +88,7 @@ export function advanceBall(
   const index = isWallIndex(walls) ? walls : null;
   const list = index === null ? (walls as readonly Segment[]) : index.walls;
   validate(ball, index === null ? list : [], dt, options);
+  const movers = checkMovers(options.movers);
   const e = options.restitution ?? 1;
   switch (options.method) {
     case 'discrete':
@@ -76,7 +98,7 @@ export function advanceBall(
     case 'substep':
       return discreteSteps(ball, list, index, dt, options.substeps ?? DEFAULT_SUBSTEPS, e, false);
     case 'swept':
-      return sweptStep(ball, list, index, dt, e, options.maxBounces ?? DEFAULT_MAX_BOUNCES);
+      return sweptStep(ball, list, index, movers, dt, e, options);
   }
 }
 
@@ -114,7 +136,7 @@ export function validate(
   if (typeof options !== 'object' || options === null) {
     throw new RangeError('options must be an object with a method');
   }
-  if (!['discrete', 'pushout', 'substep', 'swept'].includes(options.method)) {
+  if (!METHODS.includes(options.method)) {
     throw new RangeError(
       `options.method must be one of discrete, pushout, substep, swept (got ${String(options.method)})`,
     );
@@ -124,6 +146,9 @@ export function validate(
     requireNonNegative('options.restitution', options.restitution);
   }
   if (options.maxBounces !== undefined) requireInteger('options.maxBounces', options.maxBounces, 1);
+  if (options.contactDuration !== undefined) {
+    requireNonNegative('options.contactDuration', options.contactDuration);
+  }
 }
 
 /**
@@ -147,17 +172,24 @@ function discreteSteps(
     r: ball.radius,
   };
   const h = dt / count;
-  const hits: Hit[] = [];
+  const hits: StepHit[] = [];
   const scratch: number[] = [];
   for (let k = 0; k < count; k++) {
     b.px += b.vx * h;
     b.py += b.vy * h;
-    const near = wallsNear(walls, index, b, scratch);
+    const near = wallsNear(index, b, scratch);
     const m = near === null ? walls.length : near.length;
     for (let c = 0; c < m; c++) {
       const contact = discreteWall(walls, index, near === null ? c : near[c]!, b, e, pushOut);
       if (contact !== null) {
-        hits.push({ t: (k + 1) / count, point: contact.point, normal: contact.normal });
+        hits.push({
+          t: (k + 1) / count,
+          point: contact.point,
+          normal: contact.normal,
+          kind: 'wall',
+          wall: contact.wall,
+          mover: -1,
+        });
       }
     }
   }
@@ -169,67 +201,64 @@ function toBall(b: Probe): Ball {
 }
 
 /**
- * Continuous collision: repeatedly take the earliest time of impact over all walls within the
- * time left (earliestWall), move there, bounce, and go on with what remains. A sweep ignores
- * walls the ball is touching but leaving, so a fresh bounce is not hit again.
- *
- * Degenerate start: when the centre is exactly on the wall at the contact (distance 0 to the
- * contact point: a centre on a segment, or on a zero-length wall), the sweep's normal is the
- * face facing against the motion, which flips with every bounce, so the ball would bounce at
- * t = 0 until the cap. The rule: after that bounce the centre moves out along the normal to
- * point + r·n (just touching), which the next sweep sees as leaving. Bounded: one move per
- * such contact.
+ * Continuous collision: the swept event loop (events.ts) with this one ball, its walls, its
+ * movers and a cap of maxBounces contacts; its hit log read back as StepHits.
  */
 function sweptStep(
   ball: Ball,
   walls: readonly Segment[],
   index: WallIndex | null,
+  movers: readonly Mover[],
   dt: number,
   e: number,
-  maxBounces: number,
+  options: StepOptions,
 ): StepResult {
-  const r = ball.radius;
-  let px = ball.position.x;
-  let py = ball.position.y;
-  let vx = ball.velocity.x;
-  let vy = ball.velocity.y;
-  let elapsed = 0;
-  const hits: Hit[] = [];
-  const scratch: number[] = [];
-  let capped = false;
-  for (;;) {
-    const left = dt - elapsed;
-    if (!(left > 0)) break;
-    if (hits.length >= maxBounces) {
-      capped = true;
-      break;
+  const maxBounces = options.maxBounces ?? DEFAULT_MAX_BOUNCES;
+  const scene = oneBallScene;
+  scene.walls = walls;
+  scene.index = index;
+  scene.movers = movers;
+  scene.wallE = e;
+  scene.contactDuration = options.contactDuration ?? DEFAULT_CONTACT_DURATION;
+  const s = loadOneStep(ball, scene);
+  try {
+    runOneStep(s, dt, maxBounces);
+    const log = s.log;
+    const hits: StepHit[] = [];
+    for (let h = 0; h < log.length; h++) {
+      const mover = log.kind(h) === HIT_MOVER;
+      hits.push({
+        t: dt > 0 ? log.time(h) / dt : 0,
+        point: { x: log.x(h, LOG_POINT), y: log.y(h, LOG_POINT) },
+        normal: { x: log.x(h, LOG_NORMAL), y: log.y(h, LOG_NORMAL) },
+        kind: mover ? 'mover' : 'wall',
+        wall: mover ? -1 : log.index(h),
+        mover: mover ? log.index(h) : -1,
+      });
     }
-    const mx = vx * left;
-    const my = vy * left;
-    const found = earliestWall(walls, index, px, py, r, mx, my, scratch);
-    if (found === null) {
-      px += mx;
-      py += my;
-      break;
-    }
-    const best = found.hit;
-    px += mx * best.t;
-    py += my * best.t;
-    elapsed += left * best.t;
-    const v = bounce({ x: vx, y: vy }, best.normal, e);
-    vx = v.x;
-    vy = v.y;
-    if (px === best.point.x && py === best.point.y) {
-      px = best.point.x + best.normal.x * r;
-      py = best.point.y + best.normal.y * r;
-    }
-    hits.push({ t: dt > 0 ? elapsed / dt : 0, point: best.point, normal: best.normal });
+    const b = s.b;
+    return {
+      ball: {
+        position: { x: b.px[0]!, y: b.py[0]! },
+        velocity: { x: b.vx[0]!, y: b.vy[0]! },
+        radius: b.r[0]!,
+      },
+      hits,
+      capped: s.capped,
+      timeLeft: s.capped ? dt - s.stoppedAt : 0,
+    };
+  } finally {
+    release(s);
   }
-  // After maxBounces the ball stays at its last contact for the rest of the step.
-  return {
-    ball: { position: { x: px, y: py }, velocity: { x: vx, y: vy }, radius: r },
-    hits,
-    capped,
-    timeLeft: capped ? dt - elapsed : 0,
-  };
 }
+
+/** The one-ball scene advanceBall fills in for each call (no object per call; see release). */
+const oneBallScene: { -readonly [K in keyof SweptScene]: SweptScene[K] } = {
+  walls: [],
+  index: null,
+  sensors: [],
+  movers: [],
+  wallE: 1,
+  ballE: 1,
+  contactDuration: 0,
+};

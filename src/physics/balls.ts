@@ -16,17 +16,29 @@
  * A centre exactly on a wall is handled by each family (see there). Bad input: RangeError
  * naming the field.
  */
-import { type Ball, type Method, validate as validateOne, DEFAULT_SUBSTEPS } from './advance';
+import { validate as validateOne } from './advance';
 import { BallGrid } from './ballGrid';
-import { type Bodies, type BallsOptions, type BallsResult, coincidentNormal } from './ballsTypes';
+import {
+  type BallsOptions,
+  type BallsResult,
+  Bodies,
+  DEFAULT_CONTACT_DURATION,
+  coincidentNormal,
+} from './ballsTypes';
 import { discreteBalls } from './discreteBalls';
-import { sweptBalls } from './events';
+import { type Ball, type Method, DEFAULT_SUBSTEPS } from './methods';
+import type { SweptScene } from './resolve';
 import type { Segment } from './shapes';
+import { loadOneStep, release, runOneStep } from './sweptStep';
+import { TINY_CELL } from './tolerance';
 import { requireInteger, requireNonNegative, requireVec } from './validate';
 import { createWallIndex, isWallIndex, type WallIndex } from './wallIndex';
 
 /** Default cap on contacts per ball per 'swept' step (as advanceBall's maxBounces). */
 export const DEFAULT_MAX_EVENTS_PER_BALL = 32;
+
+/** The working copy the discrete family steps (reused call after call; calls never overlap). */
+const discreteBodies = new Bodies();
 
 /**
  * Advances `balls` by `dt` seconds among `walls` (an array, or a WallIndex) with
@@ -41,47 +53,38 @@ export function advanceBalls(
   options: BallsOptions,
 ): BallsResult {
   const method: Method = options?.method;
-  const { index, ballE, maxEvents, sensors } = checkBallsInput(balls, walls, dt, options);
-  const bodies = toBodies(balls);
+  const checked = checkBallsInput(balls, walls, dt, options);
+  if (method === 'swept') {
+    const s = loadOneStep(balls, checked.scene);
+    try {
+      separateCoincident(s.b);
+      runOneStep(s, dt, checked.maxEvents);
+      return {
+        balls: s.b.toBalls(),
+        hits: s.log.ballHits(0),
+        captured: s.captures.slice(),
+        capped: s.capped,
+        timeLeft: s.capped ? dt - s.stoppedAt : 0,
+      };
+    } finally {
+      release(s);
+    }
+  }
+  const bodies = discreteBodies;
+  bodies.load(balls);
   separateCoincident(bodies);
-  const wallE = options.restitution ?? 1;
-  const result =
-    method === 'swept'
-      ? sweptBalls(bodies, index, dt, wallE, ballE, maxEvents, sensors)
-      : discreteBalls(
-          bodies,
-          index,
-          dt,
-          method === 'substep' ? (options.substeps ?? DEFAULT_SUBSTEPS) : 1,
-          wallE,
-          ballE,
-          method === 'pushout',
-          sensors,
-        );
-  const out = [];
-  for (let i = 0; i < bodies.n; i++) {
-    out.push({
-      position: { x: bodies.px[i]!, y: bodies.py[i]! },
-      velocity: { x: bodies.vx[i]!, y: bodies.vy[i]! },
-      radius: bodies.r[i]!,
-    });
-  }
-  return { balls: out, ...result };
-}
-
-function toBodies(balls: readonly Ball[]): Bodies {
-  const n = balls.length;
-  const b: Bodies = { n, px: [], py: [], vx: [], vy: [], r: [], live: [] };
-  for (let i = 0; i < n; i++) {
-    const ball = balls[i]!;
-    b.px.push(ball.position.x);
-    b.py.push(ball.position.y);
-    b.vx.push(ball.velocity.x);
-    b.vy.push(ball.velocity.y);
-    b.r.push(ball.radius);
-    b.live.push(1);
-  }
-  return b;
+  const { scene } = checked;
+  const result = discreteBalls(
+    bodies,
+    scene.index!,
+    dt,
+    method === 'substep' ? (options.substeps ?? DEFAULT_SUBSTEPS) : 1,
+    scene.wallE,
+    scene.ballE,
+    method === 'pushout',
+    scene.sensors,
+  );
+  return { balls: bodies.toBalls(), ...result };
 }
 
 /**
@@ -108,7 +111,7 @@ export function separateCoincident(b: Bodies): void {
       }
     }
   } else {
-    const xs = Float64Array.from(b.px).sort();
+    const xs = b.px.slice(0, b.n).sort();
     for (let k = 1; k < xs.length && !shared; k++) shared = xs[k] === xs[k - 1];
   }
   if (!shared) return;
@@ -124,7 +127,7 @@ export function separateCoincident(b: Bodies): void {
     maxY = Math.max(maxY, b.py[i]!);
     rmax = Math.max(rmax, b.r[i]!);
   }
-  const grid = new BallGrid(b.n, minX, minY, maxX, maxY, Math.max(rmax, 1e-300));
+  const grid = new BallGrid(b.n, minX, minY, maxX, maxY, Math.max(rmax, TINY_CELL));
   for (let i = 0; i < b.n; i++) grid.insert(i, b.px[i]!, b.py[i]!, b.px[i]!, b.py[i]!);
   const cands: number[] = [];
   for (let i = 0; i < b.n; i++) {
@@ -153,7 +156,7 @@ export function checkBallsInput(
   walls: readonly Segment[] | WallIndex,
   dt: number,
   options: BallsOptions,
-): { index: WallIndex; ballE: number; maxEvents: number; sensors: readonly Segment[] } {
+): { scene: SweptScene; maxEvents: number } {
   if (!Array.isArray(balls)) throw new RangeError('balls must be an array of balls');
   const index = isWallIndex(walls) ? walls : createWallIndex(walls as readonly Segment[]);
   for (let i = 0; i < balls.length; i++) {
@@ -186,6 +189,10 @@ export function checkBallsInput(
     options.ballRestitution === undefined
       ? 1
       : requireNonNegative('options.ballRestitution', options.ballRestitution);
+  const contactDuration =
+    options.contactDuration === undefined
+      ? DEFAULT_CONTACT_DURATION
+      : requireNonNegative('options.contactDuration', options.contactDuration);
   const maxEvents =
     options.maxEvents === undefined
       ? DEFAULT_MAX_EVENTS_PER_BALL * Math.max(1, balls.length)
@@ -210,5 +217,14 @@ export function checkBallsInput(
     requireVec(`options.sensors[${i}].b`, s?.b);
   }
 
-  return { index, ballE, maxEvents, sensors };
+  const scene: SweptScene = {
+    walls: index.walls,
+    index,
+    sensors,
+    movers: [],
+    wallE: options.restitution ?? 1,
+    ballE,
+    contactDuration,
+  };
+  return { scene, maxEvents };
 }

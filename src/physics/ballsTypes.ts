@@ -2,7 +2,7 @@
  * Types and shared pieces of advanceBalls (balls.ts), its swept solver (events.ts) and its
  * discrete family (discreteBalls.ts): the options, the result, and the bounce of two balls.
  */
-import type { Method } from './advance';
+import type { Method } from './methods';
 import type { Segment } from './shapes';
 import type { Vec2 } from './vec2';
 
@@ -16,6 +16,14 @@ export type BallsOptions = Readonly<{
   ballRestitution?: number;
   /** 'swept' only: the most contacts resolved in one step; default 32 per ball. */
   maxEvents?: number;
+  /**
+   * 'swept' only: the contact duration t_c of the TC model (Luding & McNamara, "How to handle
+   * the inelastic collapse of a dissipative hard-sphere gas with the TC model", Granular Matter
+   * 1, 113–128, 1998), seconds: a contact within t_c of either ball's previous contact is
+   * elastic (restitution 1), so a cluster cannot meet infinitely often in finite time (inelastic
+   * collapse). Default DEFAULT_CONTACT_DURATION; 0 turns the model off.
+   */
+  contactDuration?: number;
   /**
    * Segments a ball's centre may cross only from their left side (cross(b − a, p − a) ≥ 0) to
    * their right: a ball that does is captured there (it stops taking part in the step and is
@@ -67,19 +75,79 @@ export type BallsResult = Readonly<{
 }>;
 
 /**
- * The mutable working copy of the balls for one step: flat arrays, so the inner loops allocate
- * nothing. `live` is 0 for a captured ball. (Plain arrays: for the few dozen balls of a table,
- * allocating typed arrays every step cost more than the step's maths.)
+ * The mutable working copy of the balls: flat typed arrays, so the inner loops allocate nothing
+ * and the collector has nothing to scan. Kept and reused call after call (grown by doubling
+ * only when more balls come), so a step allocates none of them. `live` is 0 for a captured ball.
  */
-export type Bodies = {
-  n: number;
-  px: number[];
-  py: number[];
-  vx: number[];
-  vy: number[];
-  r: number[];
-  live: number[];
-};
+export class Bodies {
+  n = 0;
+  px = new Float64Array(0);
+  py = new Float64Array(0);
+  vx = new Float64Array(0);
+  vy = new Float64Array(0);
+  r = new Float64Array(0);
+  live = new Uint8Array(0);
+
+  /** Room for n balls (the contents are kept only when no growth was needed). */
+  reserve(n: number): void {
+    if (this.px.length < n) {
+      const size = Math.max(n, 2 * this.px.length, 16);
+      this.px = new Float64Array(size);
+      this.py = new Float64Array(size);
+      this.vx = new Float64Array(size);
+      this.vy = new Float64Array(size);
+      this.r = new Float64Array(size);
+      this.live = new Uint8Array(size);
+    }
+  }
+
+  /** Copies `balls` in (all live). */
+  load(balls: readonly Readonly<{ position: Vec2; velocity: Vec2; radius: number }>[]): void {
+    const n = balls.length;
+    this.reserve(n);
+    this.n = n;
+    for (let i = 0; i < n; i++) {
+      const b = balls[i]!;
+      this.px[i] = b.position.x;
+      this.py[i] = b.position.y;
+      this.vx[i] = b.velocity.x;
+      this.vy[i] = b.velocity.y;
+      this.r[i] = b.radius;
+      this.live[i] = 1;
+    }
+  }
+
+  /** Copies the one ball `ball` in (live). */
+  loadOne(ball: Readonly<{ position: Vec2; velocity: Vec2; radius: number }>): void {
+    this.reserve(1);
+    this.n = 1;
+    this.px[0] = ball.position.x;
+    this.py[0] = ball.position.y;
+    this.vx[0] = ball.velocity.x;
+    this.vy[0] = ball.velocity.y;
+    this.r[0] = ball.radius;
+    this.live[0] = 1;
+  }
+
+  /** The balls as objects (positions and velocities as they are now). */
+  toBalls(): { position: Vec2; velocity: Vec2; radius: number }[] {
+    const out = [];
+    for (let i = 0; i < this.n; i++) {
+      out.push({
+        position: { x: this.px[i]!, y: this.py[i]! },
+        velocity: { x: this.vx[i]!, y: this.vy[i]! },
+        radius: this.r[i]!,
+      });
+    }
+    return out;
+  }
+}
+
+/**
+ * The TC model's default contact duration (BallsOptions.contactDuration), seconds. See the
+ * option; chosen in docs/architecture.md ("Inelastic collapse").
+ */
+export const DEFAULT_CONTACT_DURATION = 1e-6;
 
 /**
  * Equal-mass bounce of balls i and j along unit n (from j toward i) with restitution e: the

@@ -3,7 +3,7 @@
  * every round end and sweepCircles) and the event loop (circlesContact, events.ts).
  */
 import { ddDiscriminant } from './doubleDouble';
-import { NEAR_TANGENT_RATIO } from './tolerance';
+import { BROAD_PHASE_MARGIN, NEAR_TANGENT_RATIO, SQUARED_LENGTH_FLOOR } from './tolerance';
 
 /**
  * The time t ∈ [0, 1] at which a point p moving by ma first enters the circle about q of radius
@@ -58,16 +58,17 @@ export function rayEntersCircle(
  * them (so the same bits): apart now (|f|² − R² > 0, circlesContact's "not touching") and
  * moving apart (f·u ≥ 0, rayEntersCircle's "no hit"); or apart by more than the relative motion
  * can close, |f| > R + |u|, since |f + t·u| ≥ |f| − t·|u| for t in [0, 1]. That second bound
- * carries a margin (1e-12 relative, far above the few ulp of these sums, and 1e-150 absolute for
- * squares that underflow), so round-off can only make it keep a pair, never drop one that
- * touches. The event loop's broad phase: it replaced a bound on |va| + |vb| by Math.hypot,
+ * carries a margin (BROAD_PHASE_MARGIN relative, far above the few ulp of these sums, and
+ * SQUARED_LENGTH_FLOOR absolute for squares that underflow; tolerance.ts), so round-off can
+ * only make it keep a pair, never drop one that touches. The event loop's broad phase: it replaced a bound on |va| + |vb| by Math.hypot,
  * which boxes its arguments and was slower than this whole test.
  */
 export function cannotTouch(fx: number, fy: number, ux: number, uy: number, R: number): boolean {
   const ff = fx * fx + fy * fy;
   if (!(ff - R * R > 0)) return false;
   if (fx * ux + fy * uy >= 0) return true;
-  const reach = (R + Math.sqrt(ux * ux + uy * uy)) * (1 + 1e-12) + 1e-150;
+  const reach =
+    (R + Math.sqrt(ux * ux + uy * uy)) * (1 + BROAD_PHASE_MARGIN) + SQUARED_LENGTH_FLOOR;
   return ff > reach * reach;
 }
 
@@ -77,6 +78,9 @@ export type CircleContact = { nx: number; ny: number; px: number; py: number };
  * sweepCircles' maths on plain numbers (inputs checked) for the event loop, without its four
  * objects per pair: t ∈ [0, 1] of the first touch or −1, normal and point on b in `out`; the
  * operations of sweepCircles before this split (unitOrNull written out), so the same bits.
+ * Two radius-0 balls at exactly the same point are no contact: points have no inside, so
+ * coincident points are parting whichever way they move (they meet head-on only, and are then
+ * coincident just after their bounce, which would otherwise repeat at t = 0 for ever).
  */
 export function circlesContact(
   ax: number,
@@ -106,6 +110,7 @@ export function circlesContact(
       ux = fx;
       uy = fy;
     } else {
+      if (R === 0) return -1;
       ux = -mx;
       uy = -my;
     }

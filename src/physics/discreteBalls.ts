@@ -25,7 +25,7 @@ import {
 } from './ballsTypes';
 import { sensorCrossing } from './sensors';
 import type { Segment } from './shapes';
-import { type Probe, discreteWall, wallsNear } from './wallContacts';
+import { type Probe, boxPad, discreteWall, wallsNear } from './wallContacts';
 import type { WallIndex } from './wallIndex';
 
 export function discreteBalls(
@@ -66,7 +66,7 @@ export function discreteBalls(
       probe.vx = b.vx[i]!;
       probe.vy = b.vy[i]!;
       probe.r = b.r[i]!;
-      const near = wallsNear(walls, index, probe, scratch)!;
+      const near = wallsNear(index, probe, scratch)!;
       for (let c = 0; c < near.length; c++) {
         const contact = discreteWall(walls, index, near[c]!, probe, wallE, pushOut);
         if (contact === null) continue;
@@ -137,7 +137,7 @@ function ballPairs(
   grid.reset(b.n, minX, minY, maxX, maxY, 4 * rmax);
   for (let i = 0; i < b.n; i++) {
     if (!b.live[i]) continue;
-    const pad = 2 * b.r[i]! + 1e-12 * (Math.abs(b.px[i]!) + Math.abs(b.py[i]!));
+    const pad = boxPad(2 * b.r[i]!, Math.abs(b.px[i]!) + Math.abs(b.py[i]!));
     grid.insert(i, b.px[i]! - pad, b.py[i]! - pad, b.px[i]! + pad, b.py[i]! + pad);
   }
   for (let i = 0; i < b.n; i++) {

@@ -1,17 +1,20 @@
 /**
- * advanceBalls' 'swept': an event-driven step (the classic hard-disc event loop of molecular
- * dynamics, Alder & Wainwright 1959; the invalidation by per-ball event counters is the one in
- * Sedgewick & Wayne, Algorithms 4th ed., §6.1 "event-driven simulation").
+ * The one swept time-of-impact loop: an event-driven step (the classic hard-disc event loop of
+ * molecular dynamics, Alder & Wainwright 1959; the invalidation by per-ball event counters is
+ * the one in Sedgewick & Wayne, Algorithms 4th ed., §6.1 "event-driven simulation"). advanceBall
+ * ('swept', one ball, with Pong's movers), advanceBalls ('swept') and a BallWorld all run on it,
+ * so a contact is found, decided and resolved one way for all of them.
  *
  * Each ball keeps its position at its own last event time tl[i] and moves in a straight line
  * from there, so the ball is at p + v·(t − tl) at any t until its next event. Predicted
- * contacts (ball–wall, ball–ball, ball–sensor), each with the event counters of its balls at
- * prediction time, go into a priority queue by time. The loop pops the earliest; if a counter
- * has moved on since, a later contact of that ball changed its path, so the event is stale and
- * skipped. Otherwise the balls involved are moved to the time, bounced, their counters bumped,
- * and only they are predicted again: against the walls in the cells their swept box reaches
- * (the WallIndex) and the balls in the grid cells it covers (BallGrid). Every contact is thus
- * resolved at its own time of impact (sweepCircleSegment / sweepCircles), so nothing tunnels.
+ * contacts (ball–wall, ball–ball, ball–mover, ball–sensor), each with the event counters of its
+ * balls at prediction time, go into a priority queue by time. The loop pops the earliest; if a
+ * counter has moved on since, a later contact of that ball changed its path, so the event is
+ * stale and skipped. Otherwise the balls involved are moved to the time, resolved
+ * (resolve.ts), their counters bumped, and only they are predicted again: against the walls
+ * (wallContacts.ts earliestWall: every wall of an array, or those in the cells of a WallIndex
+ * their swept box reaches), the movers, the sensors, and the balls in the grid cells it covers
+ * (BallGrid). Every contact is thus resolved at its own time of impact, so nothing tunnels.
  *
  * Each ball's predictions cover a window [its prediction time, until[i]]. advanceBalls uses one
  * step's window (until = the step's end); a BallWorld (world.ts) looks a few steps ahead and
@@ -24,83 +27,115 @@
  *
  * A step stops at maxEvents contacts: the balls wait where they are at the next contact's time
  * (`capped`, with `timeLeft`), so a trapped, Zeno-like state costs bounded work and says so.
- * Degenerate contact: a centre exactly on a wall (distance 0 to the contact point) is moved
- * out along the contact normal after its bounce, to just touching, as in advanceBall.
  *
- * The solver is a class holding every buffer (event store, queue, grid, scratch lists), so a
- * step allocates only what it returns; advanceBalls reuses one module-level solver.
+ * The solver is a class holding every buffer (bodies, event store, queue, grid, hit log), so a
+ * step allocates nothing while it runs; advanceBall and advanceBalls reuse one module-level
+ * solver (calls never overlap), a world owns its own.
  */
 import FlatQueue from 'flatqueue';
 import { BallGrid } from './ballGrid';
-import { type BallHit, type Bodies, type Capture, bouncePair } from './ballsTypes';
-import { sensorCrossing } from './sensors';
-import type { Segment } from './shapes';
 import { type CircleContact, cannotTouch, circlesContact } from './circleContact';
+import { type MoverTouch, moverTouch } from './movers';
+import { Resolver, type SweptScene } from './resolve';
+import { sensorCrossing } from './sensors';
 import { sweepCircles } from './sweep';
+import { boxPad, earliestWall, newWallTouch } from './wallContacts';
+import { WallList } from './wallIndex';
 
-/** Where circlesContact leaves a pair's contact (read at once, before the next call). */
+/** Kinds of event, stored in `other`: ≥ 0 another ball; WALL a wall; SENSOR; MOVER. */
+export const WALL = -1;
+export const SENSOR = -2;
+export const MOVER = -3;
+
 const contact: CircleContact = { nx: 0, ny: 0, px: 0, py: 0 };
-import { bounce } from './vec2';
-import { boxPad, earliestWall } from './wallContacts';
-import type { WallIndex } from './wallIndex';
+const moverHit: MoverTouch = { t: 0, qx: 0, qy: 0, nx: 0, ny: 0 };
 
-/** Kinds of event, stored in `other`: ≥ 0 another ball; WALL a wall; SENSOR a sensor. */
-const WALL = -1;
-const SENSOR = -2;
+function grown(a: Float64Array<ArrayBuffer>, n: number): Float64Array<ArrayBuffer> {
+  if (a.length >= n) return a;
+  const b = new Float64Array(Math.max(n, 2 * a.length, 16));
+  b.set(a);
+  return b;
+}
 
-export type SweptStep = { hits: BallHit[]; captured: Capture[]; capped: boolean; timeLeft: number };
+function grownInt(a: Int32Array<ArrayBuffer>, n: number): Int32Array<ArrayBuffer> {
+  if (a.length >= n) return a;
+  const b = new Int32Array(Math.max(n, 2 * a.length, 16));
+  b.set(a);
+  return b;
+}
 
-export class SweptSolver {
-  b!: Bodies;
-  index!: WallIndex;
-  walls!: readonly Segment[];
-  sensors: readonly Segment[] = [];
-  wallE = 1;
-  ballE = 1;
+export class SweptSolver extends Resolver {
   /** Each ball's last event time, and the end of its prediction window (absolute times). */
-  readonly tl: number[] = [];
-  readonly until: number[] = [];
-  readonly count: number[] = [];
-  // The event store: parallel arrays indexed by event id; the queue holds ids.
-  private readonly evTime: number[] = [];
-  private readonly evA: number[] = [];
-  private readonly evB: number[] = [];
-  private readonly evWhich: number[] = []; // the wall or sensor index
-  private readonly evCA: number[] = [];
-  private readonly evCB: number[] = [];
-  private readonly evNX: number[] = [];
-  private readonly evNY: number[] = [];
-  private readonly evQX: number[] = [];
-  private readonly evQY: number[] = [];
+  tl = new Float64Array(0);
+  until = new Float64Array(0);
+  count = new Int32Array(0);
+  // The event store: parallel typed arrays indexed by event id; the queue holds ids.
+  private evTime = new Float64Array(64);
+  private evA = new Int32Array(64);
+  private evB = new Int32Array(64);
+  private evWhich = new Int32Array(64); // the wall, sensor or mover
+  private evCA = new Int32Array(64);
+  private evCB = new Int32Array(64);
+  private evNX = new Float64Array(64);
+  private evNY = new Float64Array(64);
+  private evQX = new Float64Array(64);
+  private evQY = new Float64Array(64);
   /** Ids of popped events, reused by later pushes (a persistent queue would grow otherwise). */
-  private readonly free: number[] = [];
+  private free = new Int32Array(64);
+  private freeTop = 0;
   private evCount = 0;
   readonly queue = new FlatQueue<number>();
   readonly grid = new BallGrid(0, 0, 0, 0, 0, 1);
   useGrid = false;
-  private readonly scratch: number[] = [];
+  private readonly scratch = new WallList();
   private readonly cands: number[] = [];
+  private readonly wallHit = newWallTouch();
+  /** What the last run did: stopped by the cap, and when it stopped. */
+  capped = false;
+  stoppedAt = 0;
 
-  /** Starts over with bodies `b` (positions at time 0): empty queue, every counter 0. */
-  reset(
-    b: Bodies,
-    index: WallIndex,
-    wallE: number,
-    ballE: number,
-    sensors: readonly Segment[],
-  ): void {
-    this.b = b;
-    this.index = index;
-    this.walls = index.walls;
-    this.wallE = wallE;
-    this.ballE = ballE;
-    this.sensors = sensors;
-    const n = b.n;
-    zero(this.tl, n);
-    zero(this.until, n);
-    zero(this.count, n);
+  /**
+   * Starts over with the balls in `this.b` (positions at time 0) among `scene`: empty queue and
+   * hit log, every counter 0, no previous contact.
+   */
+  reset(scene: SweptScene): void {
+    this.scene = scene;
+    const n = this.b.n;
+    if (this.tl.length < n) {
+      this.tl = grown(this.tl, n);
+      this.until = grown(this.until, n);
+      this.last = grown(this.last, n);
+      this.count = grownInt(this.count, n);
+    }
+    const { tl, until, last, count } = this;
+    for (let i = 0; i < n; i++) {
+      tl[i] = 0;
+      until[i] = 0;
+      last[i] = -Infinity;
+      count[i] = 0;
+    }
     this.queue.clear();
-    this.free.length = 0;
+    this.freeTop = 0;
+    this.evCount = 0;
+    this.log.clear();
+    if (this.captures.length > 0) this.captures.length = 0;
+  }
+
+  /**
+   * A fresh epoch at time `now`: every live ball moved to `now`, then every time measured from
+   * there (the TC model's last contacts kept, re-based), the queue emptied. The bodies and the
+   * scene stay; the caller predicts every ball again.
+   */
+  rebase(now: number): void {
+    const n = this.b.n;
+    for (let i = 0; i < n; i++) {
+      if (this.b.live[i]) this.moveTo(i, now);
+      this.tl[i] = 0;
+      this.until[i] = 0;
+      this.last[i] = this.last[i]! - now;
+    }
+    this.queue.clear();
+    this.freeTop = 0;
     this.evCount = 0;
   }
 
@@ -123,7 +158,12 @@ export class SweptSolver {
     qx: number,
     qy: number,
   ): void {
-    const id = this.free.length > 0 ? this.free.pop()! : this.evCount++;
+    let id: number;
+    if (this.freeTop > 0) id = this.free[--this.freeTop]!;
+    else {
+      id = this.evCount++;
+      if (id >= this.evTime.length) this.growEvents();
+    }
     this.evTime[id] = t;
     this.evA[id] = a;
     this.evB[id] = other;
@@ -135,6 +175,21 @@ export class SweptSolver {
     this.evQX[id] = qx;
     this.evQY[id] = qy;
     this.queue.push(id, t);
+  }
+
+  private growEvents(): void {
+    const n = 2 * this.evTime.length;
+    this.evTime = grown(this.evTime, n);
+    this.evA = grownInt(this.evA, n);
+    this.evB = grownInt(this.evB, n);
+    this.evWhich = grownInt(this.evWhich, n);
+    this.evCA = grownInt(this.evCA, n);
+    this.evCB = grownInt(this.evCB, n);
+    this.evNX = grown(this.evNX, n);
+    this.evNY = grown(this.evNY, n);
+    this.evQX = grown(this.evQX, n);
+    this.evQY = grown(this.evQY, n);
+    this.free = grownInt(this.free, n);
   }
 
   /** Lists ball i in the grid over its straight path from `now` to until[i]. */
@@ -162,6 +217,7 @@ export class SweptSolver {
    */
   predict(i: number, now: number, skip: number, onlyAbove: boolean): void {
     const b = this.b;
+    const scene = this.scene;
     const left = this.until[i]! - now;
     if (!(left > 0)) return;
     const px = b.px[i]!;
@@ -173,14 +229,20 @@ export class SweptSolver {
     const my = vy * left;
     const moving = vx !== 0 || vy !== 0;
     if (moving) {
-      const w = earliestWall(this.walls, this.index, px, py, r, mx, my, this.scratch);
-      if (w !== null) {
-        const { t, normal, point } = w.hit;
-        this.push(now + t * left, i, WALL, w.wall, normal.x, normal.y, point.x, point.y);
-      }
-      if (this.sensors.length > 0) {
-        const c = sensorCrossing(this.sensors, px, py, mx, my);
+      const w = this.wallHit;
+      const t = earliestWall(scene.walls, scene.index, px, py, r, mx, my, this.scratch, w);
+      if (t >= 0) this.push(now + t * left, i, WALL, w.wall, w.nx, w.ny, w.qx, w.qy);
+      if (scene.sensors.length > 0) {
+        const c = sensorCrossing(scene.sensors, px, py, mx, my);
         if (c !== null) this.push(now + c.s * left, i, SENSOR, c.sensor, 0, 0, c.x, c.y);
+      }
+    }
+    for (let k = 0; k < scene.movers.length; k++) {
+      const m = scene.movers[k]!;
+      const t = moverTouch(m, px, py, r, mx, my, now, left, moverHit);
+      if (t >= 0) {
+        const h = moverHit;
+        this.push(now + t * left, i, MOVER, k, h.nx, h.ny, h.qx, h.qy);
       }
     }
     if (!this.useGrid) return;
@@ -229,34 +291,32 @@ export class SweptSolver {
   }
 
   /**
-   * Resolves every valid event with a time ≤ `limit`, at most maxEvents of them; hit and
-   * capture times are reported as seconds after `start`, and a capped step's timeLeft is
-   * `end` − the time it stopped at. An event's new predictions reach `window` (≥ end). Capped:
-   * every ball is moved to the time of the contact it stopped at (`stoppedAt`); otherwise the
-   * balls stay at their own last event times.
+   * Resolves every valid event with a time ≤ `limit`, at most maxEvents of them, into the hit
+   * log (times absolute; a caller subtracts its step's start). An event's new predictions reach
+   * `window`. Sets `capped` and `stoppedAt` (the step's `end` when not capped). Capped: every
+   * ball is moved to the time of the contact it stopped at; otherwise the balls stay at their
+   * own last event times.
    */
-  run(
-    start: number,
-    end: number,
-    limit: number,
-    window: number,
-    maxEvents: number,
-  ): SweptStep & { stoppedAt: number } {
+  run(end: number, limit: number, window: number, maxEvents: number): void {
     const b = this.b;
-    const { queue, count, evTime, evA, evB, evNX, evNY, evQX, evQY, evWhich, evCA, evCB } = this;
-    const hits: BallHit[] = [];
-    const captured: Capture[] = [];
+    const queue = this.queue;
+    // The event store is read through `this`: a prediction made below may grow (replace) it.
     let resolved = 0;
     let capped = false;
     let stoppedAt = end;
     while (queue.length > 0 && queue.peekValue()! <= limit) {
       const id = queue.pop()!;
-      this.free.push(id);
-      const a = evA[id]!;
-      const other = evB[id]!;
-      if (!b.live[a] || count[a] !== evCA[id]) continue;
-      if (other >= 0 && (!b.live[other] || count[other] !== evCB[id])) continue;
-      const t = evTime[id]!;
+      this.free[this.freeTop++] = id;
+      const a = this.evA[id]!;
+      const other = this.evB[id]!;
+      if (!b.live[a] || this.count[a] !== this.evCA[id]) continue;
+      if (other >= 0 && (!b.live[other] || this.count[other] !== this.evCB[id])) continue;
+      const t = this.evTime[id]!;
+      if (other === SENSOR) {
+        this.moveTo(a, t);
+        this.capture(a, this.evWhich[id]!, t, this.evQX[id]!, this.evQY[id]!);
+        continue;
+      }
       if (resolved >= maxEvents) {
         capped = true;
         stoppedAt = t;
@@ -264,68 +324,22 @@ export class SweptSolver {
       }
       resolved++;
       this.moveTo(a, t);
-      const before = { x: b.vx[a]!, y: b.vy[a]! };
-      const position = { x: b.px[a]!, y: b.py[a]! };
-      const nx = evNX[id]!;
-      const ny = evNY[id]!;
-      const point = { x: evQX[id]!, y: evQY[id]! };
-      if (other === SENSOR) {
-        b.live[a] = 0;
-        b.px[a] = point.x;
-        b.py[a] = point.y;
-        count[a]!++;
-        if (this.useGrid) this.grid.remove(a);
-        captured.push({ ball: a, sensor: evWhich[id]!, time: t - start, position: point });
-        continue;
-      }
-      if (other === WALL) {
-        const normal = { x: nx, y: ny };
-        const v = bounce(before, normal, this.wallE);
-        b.vx[a] = v.x;
-        b.vy[a] = v.y;
-        if (position.x === point.x && position.y === point.y) {
-          b.px[a] = point.x + nx * b.r[a]!;
-          b.py[a] = point.y + ny * b.r[a]!;
-        }
-        hits.push({
-          time: t - start,
-          ball: a,
-          kind: 'wall',
-          index: evWhich[id]!,
-          point,
-          normal,
-          position,
-          before,
-          after: v,
-          otherPosition: null,
-          otherBefore: null,
-          otherAfter: null,
-        });
-        count[a]!++;
+      const nx = this.evNX[id]!;
+      const ny = this.evNY[id]!;
+      if (other === WALL || other === MOVER) {
+        if (other === WALL)
+          this.resolveWall(a, this.evWhich[id]!, t, nx, ny, this.evQX[id]!, this.evQY[id]!);
+        else this.resolveMover(a, this.evWhich[id]!, t, nx, ny, this.evQX[id]!, this.evQY[id]!);
+        this.count[a]!++;
         this.until[a] = window;
         this.place(a, t);
         this.predict(a, t, -1, false);
         continue;
       }
       this.moveTo(other, t);
-      const otherBefore = { x: b.vx[other]!, y: b.vy[other]! };
-      bouncePair(b, a, other, nx, ny, this.ballE);
-      hits.push({
-        time: t - start,
-        ball: a,
-        kind: 'ball',
-        index: other,
-        point,
-        normal: { x: nx, y: ny },
-        position,
-        before,
-        after: { x: b.vx[a]!, y: b.vy[a]! },
-        otherPosition: { x: b.px[other]!, y: b.py[other]! },
-        otherBefore,
-        otherAfter: { x: b.vx[other]!, y: b.vy[other]! },
-      });
-      count[a]!++;
-      count[other]!++;
+      this.resolvePair(a, other, t, nx, ny, this.evQX[id]!, this.evQY[id]!);
+      this.count[a]!++;
+      this.count[other]!++;
       this.until[a] = window;
       this.until[other] = window;
       this.place(a, t);
@@ -334,62 +348,18 @@ export class SweptSolver {
       this.predict(other, t, a, false);
     }
     if (capped) for (let i = 0; i < b.n; i++) if (b.live[i]) this.moveTo(i, stoppedAt);
-    return { hits, captured, capped, timeLeft: capped ? end - stoppedAt : 0, stoppedAt };
+    this.capped = capped;
+    this.stoppedAt = stoppedAt;
+  }
+
+  /** Ball a's centre crossed sensor s at time t at (x, y): it stops taking part there. */
+  private capture(a: number, s: number, t: number, x: number, y: number): void {
+    const b = this.b;
+    b.live[a] = 0;
+    b.px[a] = x;
+    b.py[a] = y;
+    this.count[a]!++;
+    if (this.useGrid) this.grid.remove(a);
+    this.captures.push({ ball: a, sensor: s, time: t, position: { x, y } });
   }
 }
-
-function zero(a: number[], n: number): void {
-  a.length = n;
-  a.fill(0);
-}
-
-/** One solver for advanceBalls, reused call after call (calls never overlap: no re-entry). */
-const shared = new SweptSolver();
-
-/**
- * One swept step of `b` over [0, dt]: the grid spans every ball's box over the whole step, each
- * ball is predicted once (pairs with larger indices), and the events are resolved in time order.
- */
-export function sweptBalls(
-  b: Bodies,
-  index: WallIndex,
-  dt: number,
-  wallE: number,
-  ballE: number,
-  maxEvents: number,
-  sensors: readonly Segment[],
-): SweptStep {
-  const s = shared;
-  s.reset(b, index, wallE, ballE, sensors);
-  const n = b.n;
-  let minX = Infinity;
-  let minY = Infinity;
-  let maxX = -Infinity;
-  let maxY = -Infinity;
-  let rmax = 0;
-  for (let i = 0; i < n; i++) {
-    const x1 = b.px[i]! + b.vx[i]! * dt;
-    const y1 = b.py[i]! + b.vy[i]! * dt;
-    minX = Math.min(minX, b.px[i]!, x1);
-    maxX = Math.max(maxX, b.px[i]!, x1);
-    minY = Math.min(minY, b.py[i]!, y1);
-    maxY = Math.max(maxY, b.py[i]!, y1);
-    rmax = Math.max(rmax, b.r[i]!);
-  }
-  s.layGrid(minX, minY, maxX, maxY, 2 * rmax);
-  for (let i = 0; i < n; i++) s.until[i] = dt;
-  for (let i = 0; i < n; i++) if (b.live[i]) s.place(i, 0);
-  for (let i = 0; i < n; i++) if (b.live[i]) s.predict(i, 0, -1, true);
-  // No time limit: a prediction now + t·(dt − now) may round an ulp past dt, and is resolved.
-  const result = s.run(0, dt, Infinity, dt, maxEvents);
-  for (let i = 0; i < n; i++) if (b.live[i]) s.moveTo(i, result.stoppedAt);
-  s.b = EMPTY; // let the caller's bodies go
-  return {
-    hits: result.hits,
-    captured: result.captured,
-    capped: result.capped,
-    timeLeft: result.timeLeft,
-  };
-}
-
-const EMPTY: Bodies = { n: 0, px: [], py: [], vx: [], vy: [], r: [], live: [] };

@@ -51,6 +51,7 @@ export {
   type Method,
   type StepOptions,
   type StepResult,
+  type StepHit,
   METHODS,
   DEFAULT_SUBSTEPS,
   DEFAULT_MAX_BOUNCES,
@@ -66,7 +67,14 @@ export {
 export { sinDet, cosDet, atan2Det } from './trig';
 export { type WallIndex, createWallIndex, isWallIndex, queryWalls } from './wallIndex';
 export { chain, capHidden } from './joints';
-export { type BallsOptions, type BallsResult, type BallHit, type Capture } from './ballsTypes';
+export {
+  type BallsOptions,
+  type BallsResult,
+  type BallHit,
+  type Capture,
+  DEFAULT_CONTACT_DURATION,
+} from './ballsTypes';
+export { type Mover, type MoverContact } from './movers';
 export { advanceBalls, DEFAULT_MAX_EVENTS_PER_BALL } from './balls';
 export {
   type BallWorld,
@@ -75,3 +83,4 @@ export {
   createBallWorld,
 } from './world';
 export { sensorCrossing } from './sensors';
+export { gainsEnergy, measuredRestitution } from './energy';

@@ -1,136 +1,215 @@
 /**
- * Smooth joints (Box2D's chain shapes and their "ghost vertices", for plain segments): where two
- * walls share an end point V, the round cap at V only counts where it is exposed.
+ * The one contact decision: given a touch of wall k's capsule (capsule.ts), which feature of the
+ * walls it belongs to, its normal, and whether it is a hit. Smooth joints follow Box2D's chain
+ * shapes and their ghost vertices (b2CollideChainSegmentAndCircle in Box2D v3's manifold.c: a
+ * vertex is a contact only outside the neighbouring edge's region; inside it, the neighbour's
+ * face is), made exhaustive for a swept test.
  *
- * Derivation. A ball of radius r touching the cap at V has its centre at C = V + r·n. For a
- * neighbour wall from V to M, if (C − V)·(M − V) > 0 the centre projects onto the neighbour's
- * inside, so the neighbour's closest point to C is nearer than V: the neighbour is already
- * touched (or overlapped) there, and its own face decides the contact. So the cap is hidden;
- * it is exposed only when (C − V)·(M − V) ≤ 0 for every neighbour. Consequences:
- * - collinear pieces: C − V points off the line, and any component along the line points into a
- *   neighbour, so a ball sliding along never gets a cap hit (its vy stays exactly 0);
- * - a concave joint: every direction off V into the open side points into one of the two walls:
- *   the cap never counts;
- * - a convex corner: normals between the two face normals point away from both walls: the cap
- *   bounces as before.
- * The shared end points are found once, by exact equality, in createWallIndex.
+ * The rule, for a touch of the cap at wall k's end V with the centre at C (direction g = C − V;
+ * for a ball too small for C − V to have a direction, radius 0 included (capsule.ts isPoint),
+ * or a centre exactly at V, g = −m, where it came from). J is the set of walls with an end exactly at V: k and its neighbours (shared end points
+ * found by exact equality; zero-length walls join nothing). For each j ∈ J with far end W_j,
+ * p_j = g·(W_j − V):
+ * - every p_j ≤ 0: C projects onto no wall at V, so V is the closest point of all of them: the
+ *   cap is exposed and decides, normal g/|g|;
+ * - some p_j > 0: C projects onto wall j's inside, so j's face is nearer than V (in real
+ *   numbers the ball then already overlaps j: this is a ghost vertex, or the rounding of a
+ *   touch at j's end). The face of j decides, normal j's face normal on C's side (the nearest
+ *   such face, from C, when several; the lower wall index on a tie).
+ * Either way the touch is a hit exactly when the motion approaches that normal. Nothing is ever
+ * dropped: a touch the face does not claim goes to the cap (capsule.ts makes that hand-over
+ * gapless), and a cap that is hidden is decided by the face that hides it. Consequences:
+ * - collinear pieces: g points off the line, any component along it points into a neighbour,
+ *   so a ball sliding along is decided by the neighbour's face, which it does not approach;
+ * - a concave joint: every g into the open side points into one of the two walls;
+ * - a convex corner: g between the two face normals points away from both: the cap bounces;
+ * - a lone segment: J = {k}, so a cap touch that rounding put a hair inside the face's extent
+ *   is decided by the face itself, never refused (which let balls through the end).
+ * An array and a WallIndex give the same J in the same order (neighboursAt), so the same
+ * decision.
  */
-import { sweepCircleSegment, type Hit } from './sweep';
+import { type Touch, END_A, FACE, isPoint } from './capsule';
 import type { Segment } from './shapes';
-import { unitOrNull, type Vec2 } from './vec2';
+import { TINY_SQUARED_LENGTH } from './tolerance';
+import { unitOrNull } from './vec2';
 import type { WallIndex } from './wallIndex';
 
+/** A decided contact: unit normal toward the centre, point on the wall, the wall that decided. */
+export type Decided = { nx: number; ny: number; qx: number; qy: number; wall: number };
+
+export function newDecided(): Decided {
+  return { nx: 0, ny: 0, qx: 0, qy: 0, wall: -1 };
+}
+
 /**
- * True when the cap of wall `k` at end `end` is hidden for a centre at (cx, cy): some neighbour
- * at that end has (C − V)·(M − V) > 0 (see above).
+ * The walls other than k with an end exactly at wall k's end a (atA) or b, in increasing order,
+ * into `out` (cleared first): the index's joint lists, or a scan of a plain array for the same
+ * equality (zero-length walls excluded on both sides), so both give the same list.
+ */
+export function neighboursAt(
+  walls: readonly Segment[],
+  index: WallIndex | null,
+  k: number,
+  atA: boolean,
+  out: number[],
+): number[] {
+  out.length = 0;
+  if (index !== null) {
+    const list = atA ? index.jointWallsA[k]! : index.jointWallsB[k]!;
+    for (let i = 0; i < list.length; i++) out.push(list[i]!);
+    return out;
+  }
+  const w = walls[k]!;
+  if (w.a.x === w.b.x && w.a.y === w.b.y) return out;
+  const v = atA ? w.a : w.b;
+  for (let j = 0; j < walls.length; j++) {
+    if (j === k) continue;
+    const o = walls[j]!;
+    if (o.a.x === o.b.x && o.a.y === o.b.y) continue;
+    if ((o.a.x === v.x && o.a.y === v.y) || (o.b.x === v.x && o.b.y === v.y)) out.push(j);
+  }
+  return out;
+}
+
+const joined: number[] = [];
+
+/**
+ * Decides capsuleTouch's `touch` of wall k for a ball of radius r moving by (mx, my): writes the
+ * contact into `out` and returns true for a hit (approaching), false for none. See the module
+ * comment for the rule.
+ */
+export function decideTouch(
+  walls: readonly Segment[],
+  index: WallIndex | null,
+  k: number,
+  touch: Touch,
+  r: number,
+  mx: number,
+  my: number,
+  out: Decided,
+): boolean {
+  if (touch.feature === FACE) {
+    out.nx = touch.nx;
+    out.ny = touch.ny;
+    out.qx = touch.qx;
+    out.qy = touch.qy;
+    out.wall = k;
+    return touch.nx * mx + touch.ny * my < 0;
+  }
+  const vx = touch.qx;
+  const vy = touch.qy;
+  const point = isPoint(r, Math.abs(vx) + Math.abs(vy) + Math.abs(touch.cx) + Math.abs(touch.cy));
+  let gx = point ? -mx : touch.cx - vx;
+  let gy = point ? -my : touch.cy - vy;
+  if (gx === 0 && gy === 0) {
+    gx = -mx;
+    gy = -my;
+  }
+  if (gx === 0 && gy === 0) return false; // at the end point and not moving
+  const atA = touch.feature === END_A;
+  const list = neighboursAt(walls, index, k, atA, joined);
+  // The nearest face C projects onto, over J = {k} ∪ neighbours (lower index on a tie, so the
+  // order J is read in does not matter).
+  let bestWall = -1;
+  let bestDist = Infinity;
+  for (let m = -1; m < list.length; m++) {
+    const j = m < 0 ? k : list[m]!;
+    const w = walls[j]!;
+    const far = w.a.x === vx && w.a.y === vy ? w.b : w.a;
+    const ex = far.x - vx;
+    const ey = far.y - vy;
+    if (!(gx * ex + gy * ey > 0)) continue;
+    // Distance² from V + g to j's line, over |g|²: (e × g)² / |e|².
+    const c = ex * gy - ey * gx;
+    const dist = (c * c) / (ex * ex + ey * ey);
+    if (dist < bestDist || (dist === bestDist && j < bestWall)) {
+      bestDist = dist;
+      bestWall = j;
+    }
+  }
+  if (bestWall < 0) {
+    const n = unitOrNull(gx, gy);
+    if (n === null) return false;
+    out.nx = n.x;
+    out.ny = n.y;
+    out.qx = vx;
+    out.qy = vy;
+    out.wall = k;
+    return n.x * mx + n.y * my < 0;
+  }
+  return faceOf(walls[bestWall]!, bestWall, vx, vy, gx, gy, touch.cx, touch.cy, mx, my, out);
+}
+
+/**
+ * Wall j's face decides a touch at its end V = (vx, vy), the centre toward g: the face normal on
+ * g's side (computed as capsuleTouch computes a face normal, û = d/|d| turned left, so a face
+ * gives the same bits whichever way it is reached; a g along the wall's line takes the side
+ * facing against the motion), the contact point at the foot of the centre (cx, cy) on the wall.
+ */
+function faceOf(
+  w: Segment,
+  j: number,
+  vx: number,
+  vy: number,
+  gx: number,
+  gy: number,
+  cx: number,
+  cy: number,
+  mx: number,
+  my: number,
+  out: Decided,
+): boolean {
+  const dx = w.b.x - w.a.x;
+  const dy = w.b.y - w.a.y;
+  const dd = dx * dx + dy * dy;
+  const unit = dd > TINY_SQUARED_LENGTH ? null : unitOrNull(dx, dy)!;
+  const len = Math.sqrt(dd);
+  const ux = unit ? unit.x : dx / len;
+  const uy = unit ? unit.y : dy / len;
+  const s = -uy * gx + ux * gy;
+  const side = s > 0 ? 1 : s < 0 ? -1 : -uy * mx + ux * my > 0 ? -1 : 1;
+  out.nx = -side * uy;
+  out.ny = side * ux;
+  // The foot of the centre on the wall, from V along it (e = ±d away from V), within the wall.
+  const atA = w.a.x === vx && w.a.y === vy;
+  const p = atA ? (cx - vx) * dx + (cy - vy) * dy : -((cx - vx) * dx + (cy - vy) * dy);
+  const f = p > 0 ? Math.min(1, p / dd) : 0;
+  out.qx = atA ? vx + f * dx : vx - f * dx;
+  out.qy = atA ? vy + f * dy : vy - f * dy;
+  out.wall = j;
+  return out.nx * mx + out.ny * my < 0;
+}
+
+/**
+ * True when the cap of wall `k` at end `end` is hidden for a centre at (cx, cy): some other wall
+ * sharing that end has (C − V)·(M − V) > 0, M its far end (the rule above: its face, not the
+ * cap, decides a touch there). Walls as an array or a WallIndex, with the same answer.
  */
 export function capHidden(
-  index: WallIndex,
+  walls: readonly Segment[] | WallIndex,
   k: number,
   end: 'a' | 'b',
   cx: number,
   cy: number,
 ): boolean {
-  const joints = end === 'a' ? index.jointsA[k] : index.jointsB[k];
-  if (joints === undefined || joints.length === 0) return false;
-  const w = index.walls[k]!;
+  const index = Array.isArray(walls) ? null : (walls as WallIndex);
+  const list = index === null ? (walls as readonly Segment[]) : index.walls;
+  const w = list[k]!;
   const v = end === 'a' ? w.a : w.b;
-  const ox = cx - v.x;
-  const oy = cy - v.y;
-  for (const m of joints) {
-    if (ox * (m.x - v.x) + oy * (m.y - v.y) > 0) return true;
+  for (const j of neighboursAt(list, index, k, end === 'a', [])) {
+    const o = list[j]!;
+    const far = o.a.x === v.x && o.a.y === v.y ? o.b : o.a;
+    if ((cx - v.x) * (far.x - v.x) + (cy - v.y) * (far.y - v.y) > 0) return true;
   }
   return false;
 }
 
-/** Which end of `w` the point p is (exactly), or null. */
-export function endAt(w: Segment, p: Vec2): 'a' | 'b' | null {
-  if (p.x === w.a.x && p.y === w.a.y) return 'a';
-  if (p.x === w.b.x && p.y === w.b.y) return 'b';
-  return null;
-}
-
-/**
- * True when a cap contact of wall `k` at end `end`, with the centre at (cx, cy), is not a real
- * cap contact: either the centre projects onto the wall's own inside, (C − V)·(W − V) > 0 with W
- * the wall's other end (then the closest point is on the face, not at V, and the face test
- * decides; a cap "touch" there is round-off: the issue's ball sliding at exactly r got its
- * (−1.1e-8, 1) normal this way), or a neighbour hides the cap (capHidden).
- */
-export function capRejected(
-  index: WallIndex,
-  k: number,
-  end: 'a' | 'b',
-  cx: number,
-  cy: number,
-): boolean {
-  const w = index.walls[k]!;
-  const v = end === 'a' ? w.a : w.b;
-  const o = end === 'a' ? w.b : w.a;
-  if ((cx - v.x) * (o.x - v.x) + (cy - v.y) * (o.y - v.y) > 0) return true;
-  return capHidden(index, k, end, cx, cy);
-}
-
-/**
- * The face normal of wall w (unit, exact for axis-aligned walls) on the side of (ox, oy), or
- * null when (ox, oy) lies along the wall or the wall has no length.
- */
-export function faceNormalToward(w: Segment, ox: number, oy: number): Vec2 | null {
-  const u = unitOrNull(-(w.b.y - w.a.y), w.b.x - w.a.x);
-  if (u === null) return null;
-  const side = ox * u.x + oy * u.y;
-  if (side === 0) return null;
-  return side > 0 ? u : { x: -u.x, y: -u.y };
-}
-
-/**
- * sweepCircleSegment against wall `k` of the index, with smooth joints:
- * - a touch at an end that capRejected refuses is dropped, and the wall's other end is tried as
- *   a lone cap (a zero-length segment), kept only if that cap is a real, exposed one. (The face
- *   cannot be entered later in the same sweep: a line enters a convex capsule once.)
- * - a touch at t = 0 on the face (the ball starts overlapping it) takes the exact face normal
- *   rather than the direction to the computed closest point, which round-off tilts by an ulp
- *   (a ball sliding along at r − δ would otherwise be "approaching" and deflected); it is no
- *   hit when the motion does not approach that face.
- */
-export function sweepWallSmooth(
-  index: WallIndex,
-  k: number,
-  cx: number,
-  cy: number,
-  r: number,
-  mx: number,
-  my: number,
-): Hit | null {
-  const w = index.walls[k]!;
-  const circle = { center: { x: cx, y: cy }, radius: r };
-  const motion = { x: mx, y: my };
-  const hit = sweepCircleSegment(circle, motion, w);
-  if (hit === null) return null;
-  const end = endAt(w, hit.point);
-  if (end === null) {
-    if (hit.t !== 0) return hit;
-    const n = faceNormalToward(w, hit.normal.x, hit.normal.y);
-    if (n === null) return hit;
-    return n.x * mx + n.y * my < 0 ? { t: 0, point: hit.point, normal: n } : null;
-  }
-  if (!capRejected(index, k, end, cx + hit.t * mx, cy + hit.t * my)) return hit;
-  const other = end === 'a' ? w.b : w.a;
-  if (other.x === w.a.x && other.y === w.a.y && other.x === w.b.x && other.y === w.b.y) {
-    return null;
-  }
-  const alone = sweepCircleSegment(circle, motion, { a: other, b: other });
-  if (alone === null) return null;
-  const otherEnd = end === 'a' ? 'b' : 'a';
-  return capRejected(index, k, otherEnd, cx + alone.t * mx, cy + alone.t * my) ? null : alone;
-}
-
 /**
  * The segments of the polyline through `points` (closed: also from the last point back to the
- * first). Consecutive segments share their end points exactly, so createWallIndex finds the
- * joints and a ball slides smoothly along them.
+ * first). Consecutive segments share their end points exactly, so the walls' joints are found
+ * (as an array or a WallIndex alike) and a ball slides smoothly along them.
  */
-export function chain(points: readonly Vec2[], options: { closed?: boolean } = {}): Segment[] {
+export function chain(points: readonly Vec2Like[], options: { closed?: boolean } = {}): Segment[] {
   const out: Segment[] = [];
   for (let i = 0; i + 1 < points.length; i++) out.push({ a: points[i]!, b: points[i + 1]! });
   if (options.closed === true && points.length > 2) {
@@ -138,3 +217,5 @@ export function chain(points: readonly Vec2[], options: { closed?: boolean } = {
   }
   return out;
 }
+
+type Vec2Like = Segment['a'];

@@ -13,10 +13,11 @@
  * shape by the radius (its Minkowski sum with the circle) and shoot the centre as a ray at it.
  * A segment grows into a capsule, a box into a rounded box, a circle into a bigger circle.
  */
+import { capsuleTouch, newTouch } from './capsule';
 import { closestPointOnAabb } from './closest';
-import { type CircleContact, circlesContact, rayEntersCircle } from './circleContact';
+import { type CircleContact, circlesContact } from './circleContact';
+import { decideTouch, newDecided } from './joints';
 import type { Aabb, Circle, Segment } from './shapes';
-import { BROAD_PHASE_MARGIN, TINY_SQUARED_LENGTH } from './tolerance';
 import { requireNonNegative, requireVec } from './validate';
 import { type Vec2, unitOrNull } from './vec2';
 
@@ -42,6 +43,9 @@ function refuse(radii: [string, number][], vectors: [string, unknown][]): never 
  * Radius 0 is a point particle and is handled, not refused: it hits the segment where its path
  * crosses it, and one moving along the segment's own line hits the near end head-on (normal
  * −motion/|motion|). A negative or NaN radius, or a non-finite coordinate, is a RangeError.
+ *
+ * The touch is found by capsule.ts and decided by joints.ts, the very code every stepping path
+ * uses (a lone segment is a wall with no neighbours), so this sweep and advanceBall agree.
  */
 export function sweepCircleSegment(c: Circle, motion: Vec2, s: Segment): Hit | null {
   const r = c.radius;
@@ -65,102 +69,18 @@ export function sweepCircleSegment(c: Circle, motion: Vec2, s: Segment): Hit | n
     );
   }
 
-  // Broad phase: the box around the whole swept circle against the segment's box. Disjoint
-  // boxes cannot touch, and most walls are far from a ball, so this skips them in four
-  // comparisons. `pad` is r plus a margin for the round-off of the sums, so no touch is lost.
-  const pad =
-    r + BROAD_PHASE_MARGIN * (Math.abs(px) + Math.abs(py) + Math.abs(mx) + Math.abs(my) + r);
-  if (
-    (mx < 0 ? px + mx : px) - pad > (ax > bx ? ax : bx) ||
-    (mx < 0 ? px : px + mx) + pad < (ax < bx ? ax : bx) ||
-    (my < 0 ? py + my : py) - pad > (ay > by ? ay : by) ||
-    (my < 0 ? py : py + my) + pad < (ay < by ? ay : by)
-  ) {
-    return null;
-  }
-
-  const dx = bx - ax;
-  const dy = by - ay;
-  const dd = dx * dx + dy * dy;
-  // û = d/|d|; near subnormal squares take the careful unit vector. s0 = cross(û, p − a) is the
-  // signed distance from the line (positive on the left of a → b), sm its rate along the motion.
-  let ux = 0;
-  let uy = 0;
-  let s0 = 0;
-  let sm = 0;
-  if (dd > 0) {
-    const unit = dd > TINY_SQUARED_LENGTH ? null : unitOrNull(dx, dy)!;
-    const len = Math.sqrt(dd);
-    ux = unit ? unit.x : dx / len;
-    uy = unit ? unit.y : dy / len;
-    s0 = ux * (py - ay) - uy * (px - ax);
-    sm = ux * my - uy * mx;
-  }
-
-  // Starting touched or overlapped: a hit at t = 0 only if approaching. The nearest feature is
-  // found by u0 = dot(p − a, d) / dot(d, d) (Ericson §5.1.2): over the interior (0 < u0 < 1) the
-  // distance is |s0|; otherwise it is the distance to the nearer end, tested as |p − e|² − r² ≤ 0,
-  // the very expression rayEntersCircle uses, so each touch is decided by one computation only.
-  const u0 = dd > 0 ? ((px - ax) * dx + (py - ay) * dy) / dd : 0;
-  if (u0 > 0 && u0 < 1) {
-    if (Math.abs(s0) <= r) {
-      // n = ±(−uy, ux): toward the centre's side; a centre on the line takes the side it came from.
-      const side = s0 > 0 ? 1 : s0 < 0 ? -1 : sm > 0 ? -1 : 1;
-      const nx = -side * uy;
-      const ny = side * ux;
-      if (nx * mx + ny * my >= 0) return null;
-      return { t: 0, point: { x: ax + u0 * dx, y: ay + u0 * dy }, normal: { x: nx, y: ny } };
-    }
-  } else {
-    const end = u0 <= 0 ? s.a : s.b;
-    const fx = px - end.x;
-    const fy = py - end.y;
-    if (fx * fx + fy * fy - r * r <= 0) {
-      let n: Vec2 | null;
-      if (fx !== 0 || fy !== 0) n = unitOrNull(fx, fy);
-      else if (dd > 0) {
-        const side = sm > 0 ? -1 : 1;
-        n = { x: -side * uy, y: side * ux };
-      } else n = unitOrNull(-mx, -my);
-      if (n === null || n.x * mx + n.y * my >= 0) return null;
-      return { t: 0, point: end, normal: n };
-    }
-  }
-
-  if (dd > 0 && Math.abs(s0) > r) {
-    // interior: the capsule's flat sides are the lines at signed distance ±r from the wall.
-    // s0 + t·sm = side·r gives t; the touch is in the interior region when its parameter
-    // u = dot(p(t) − a, d) / dot(d, d) is in [0, 1]. Entering through a flat side is then the
-    // first touch of the whole (convex) capsule, so the ends need not be tried.
-    const side = s0 > 0 ? 1 : -1;
-    if (sm * side < 0) {
-      const t = (side * r - s0) / sm;
-      if (t <= 1) {
-        const hx = px + t * mx;
-        const hy = py + t * my;
-        const u = ((hx - ax) * dx + (hy - ay) * dy) / dd;
-        if (u >= 0 && u <= 1) {
-          return {
-            t,
-            point: { x: ax + u * dx, y: ay + u * dy },
-            normal: { x: -side * uy, y: side * ux },
-          };
-        }
-      }
-    }
-  }
-
-  // end a and end b: the capsule's round caps are circles of radius r about each end point.
-  // The first entry into the capsule is the earlier entry into either cap (Ericson §5.3.7).
-  const ta = rayEntersCircle(px, py, ax, ay, mx, my, 0, 0, r, 0);
-  const tb = dd > 0 ? rayEntersCircle(px, py, bx, by, mx, my, 0, 0, r, 0) : Infinity;
-  const t = ta <= tb ? ta : tb;
-  if (t === Infinity) return null;
-  const end = ta <= tb ? s.a : s.b;
-  const n = r > 0 ? unitOrNull(px + t * mx - end.x, py + t * my - end.y) : unitOrNull(-mx, -my);
-  if (n === null) return null;
-  return { t, point: end, normal: n };
+  const wall = [s];
+  if (capsuleTouch(px, py, r, mx, my, ax, ay, bx, by, touch) < 0) return null;
+  if (!decideTouch(wall, null, 0, touch, r, mx, my, decided)) return null;
+  return {
+    t: touch.t,
+    point: { x: decided.qx, y: decided.qy },
+    normal: { x: decided.nx, y: decided.ny },
+  };
 }
+
+const touch = newTouch();
+const decided = newDecided();
 
 /**
  * The first touch of a circle moving by `motion` with an axis-aligned box (a rounded box once

@@ -31,6 +31,9 @@ export type WallIndex = Readonly<{
    */
   jointsA: readonly (readonly Vec2[])[];
   jointsB: readonly (readonly Vec2[])[];
+  /** The same joints as wall indices, in increasing order (what the contact decision reads). */
+  jointWallsA: readonly (readonly number[])[];
+  jointWallsB: readonly (readonly number[])[];
 }>;
 
 /** Cells per axis never exceed this, so a huge, sparse layout still builds a small grid. */
@@ -102,7 +105,7 @@ export function createWallIndex(walls: readonly Segment[]): WallIndex {
     for (let j = y0; j <= y1; j++)
       for (let i = x0; i <= x1; i++) cellWalls[fill[j * nx + i]!++] = k;
   });
-  const { jointsA, jointsB } = findJoints(list);
+  const { jointsA, jointsB, jointWallsA, jointWallsB } = findJoints(list);
   return {
     kind: 'wallIndex',
     walls: list,
@@ -119,6 +122,8 @@ export function createWallIndex(walls: readonly Segment[]): WallIndex {
     wallCellY,
     jointsA,
     jointsB,
+    jointWallsA,
+    jointWallsB,
   };
 }
 
@@ -126,10 +131,16 @@ function clampCell(i: number, n: number): number {
   return i < 0 ? 0 : i >= n ? n - 1 : i;
 }
 
-/** Shared end points by exact equality (a map keyed by the coordinates' text; −0 reads as 0). */
+/**
+ * Shared end points by exact equality (a map keyed by the coordinates' text; −0 reads as 0, as
+ * === has it), each list in increasing wall order: the same lists joints.ts neighboursAt scans
+ * out of a plain array.
+ */
 function findJoints(walls: readonly Segment[]): {
   jointsA: Vec2[][];
   jointsB: Vec2[][];
+  jointWallsA: number[][];
+  jointWallsB: number[][];
 } {
   const byPoint = new Map<string, { wall: number; end: 'a' | 'b' }[]>();
   const key = (p: Vec2) => `${p.x},${p.y}`;
@@ -144,18 +155,22 @@ function findJoints(walls: readonly Segment[]): {
   });
   const jointsA: Vec2[][] = walls.map(() => []);
   const jointsB: Vec2[][] = walls.map(() => []);
+  const jointWallsA: number[][] = walls.map(() => []);
+  const jointWallsB: number[][] = walls.map(() => []);
   for (const list of byPoint.values()) {
     if (list.length < 2) continue;
     for (const me of list) {
       const out = me.end === 'a' ? jointsA[me.wall]! : jointsB[me.wall]!;
+      const ids = me.end === 'a' ? jointWallsA[me.wall]! : jointWallsB[me.wall]!;
       for (const other of list) {
         if (other.wall === me.wall) continue;
         const w = walls[other.wall]!;
         out.push(other.end === 'a' ? w.b : w.a);
+        ids.push(other.wall);
       }
     }
   }
-  return { jointsA, jointsB };
+  return { jointsA, jointsB, jointWallsA, jointWallsB };
 }
 
 /**
@@ -173,34 +188,56 @@ export function queryWalls(
   y1: number,
   out: number[],
 ): number[] {
+  const list = new WallList();
+  const m = list.query(index, x0, y0, x1, y1);
   out.length = 0;
-  if (x0 > index.maxX || x1 < index.minX || y0 > index.maxY || y1 < index.minY) return out;
-  if (!(x0 <= x1 && y0 <= y1)) return out;
-  const { minX, minY, cell, nx, ny, cellStart, cellWalls, wallCellX, wallCellY } = index;
-  const qx0 = clampCell(Math.floor((x0 - minX) / cell), nx);
-  const qx1 = clampCell(Math.floor((x1 - minX) / cell), nx);
-  const qy0 = clampCell(Math.floor((y0 - minY) / cell), ny);
-  const qy1 = clampCell(Math.floor((y1 - minY) / cell), ny);
-  for (let j = qy0; j <= qy1; j++) {
-    for (let i = qx0; i <= qx1; i++) {
-      const c = j * nx + i;
-      for (let p = cellStart[c]!; p < cellStart[c + 1]!; p++) {
-        const k = cellWalls[p]!;
-        const wx = wallCellX[k]!;
-        const wy = wallCellY[k]!;
-        if (i === (wx > qx0 ? wx : qx0) && j === (wy > qy0 ? wy : qy0)) out.push(k);
+  for (let c = 0; c < m; c++) out.push(list.ids[c]!);
+  return out;
+}
+
+/** queryWalls' answer in a reusable typed array (the solvers' hot path: no array to clear). */
+export class WallList {
+  ids = new Int32Array(16);
+
+  /** Fills `ids` with queryWalls' walls for the box and returns how many. */
+  query(index: WallIndex, x0: number, y0: number, x1: number, y1: number): number {
+    if (x0 > index.maxX || x1 < index.minX || y0 > index.maxY || y1 < index.minY) return 0;
+    if (!(x0 <= x1 && y0 <= y1)) return 0;
+    const { minX, minY, cell, nx, ny, cellStart, cellWalls, wallCellX, wallCellY } = index;
+    const qx0 = clampCell(Math.floor((x0 - minX) / cell), nx);
+    const qx1 = clampCell(Math.floor((x1 - minX) / cell), nx);
+    const qy0 = clampCell(Math.floor((y0 - minY) / cell), ny);
+    const qy1 = clampCell(Math.floor((y1 - minY) / cell), ny);
+    let ids = this.ids;
+    let m = 0;
+    for (let j = qy0; j <= qy1; j++) {
+      for (let i = qx0; i <= qx1; i++) {
+        const c = j * nx + i;
+        for (let p = cellStart[c]!; p < cellStart[c + 1]!; p++) {
+          const k = cellWalls[p]!;
+          const wx = wallCellX[k]!;
+          const wy = wallCellY[k]!;
+          if (i === (wx > qx0 ? wx : qx0) && j === (wy > qy0 ? wy : qy0)) {
+            if (m === ids.length) {
+              const grown = new Int32Array(2 * m);
+              grown.set(ids);
+              this.ids = ids = grown;
+            }
+            ids[m++] = k;
+          }
+        }
       }
     }
-  }
-  // Insertion sort: the lists are short, and wall order decides ties the way a plain array does.
-  for (let a = 1; a < out.length; a++) {
-    const v = out[a]!;
-    let b = a - 1;
-    while (b >= 0 && out[b]! > v) {
-      out[b + 1] = out[b]!;
-      b--;
+    // Insertion sort: the lists are short, and wall order decides ties the way a plain array does.
+    for (let a = 1; a < m; a++) {
+      const v = ids[a]!;
+      let b = a - 1;
+      while (b >= 0 && ids[b]! > v) {
+        ids[b + 1] = ids[b]!;
+        b--;
+      }
+      ids[b + 1] = v;
     }
-    out[b + 1] = v;
+    return m;
   }
-  return out;
 }

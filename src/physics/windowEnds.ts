@@ -58,7 +58,7 @@ export class WindowEnds {
    * Removes the groups ending before `end` and returns, sorted, each of their balls with
    * `live[i]` and `until[i] < end` once (a view, valid until the next call).
    */
-  takeBefore(end: number, until: readonly number[], live: readonly number[]): Int32Array {
+  takeBefore(end: number, until: ArrayLike<number>, live: ArrayLike<number>): Int32Array {
     const s = ++this.stamp;
     const { mark, out, ends, lists } = this;
     let k = 0;

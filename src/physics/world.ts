@@ -31,10 +31,11 @@
  * next to their round-off). The grid drops its stale entries (BallGrid.compact) when they
  * outgrow 8 per ball.
  */
-import type { Ball } from './advance';
 import { checkBallsInput, separateCoincident } from './balls';
-import type { BallsOptions, BallsResult, Bodies } from './ballsTypes';
+import type { BallsOptions, BallsResult } from './ballsTypes';
 import { SweptSolver } from './events';
+import type { Ball } from './methods';
+import { HIT_BALL } from './hitLog';
 import type { Segment } from './shapes';
 import { requireInteger, requireNonNegative } from './validate';
 import { WindowEnds } from './windowEnds';
@@ -67,7 +68,12 @@ export type BallWorld = {
   stats(): { steps: number; rebuilds: number; predictions: number };
 };
 
-/** Steps between forced rebuilds, so the epoch's times stay within a few hundred steps. */
+/**
+ * Steps between forced rebuilds, so the epoch's times stay within a few hundred steps: a step
+ * of dt from `now` then rounds by at most ulp(REBUILD_STEPS·dt)/2, 2⁻⁴⁵ of dt. A step with a dt
+ * so small that `now` exceeds REBUILD_STEPS of it starts a new epoch first for the same reason,
+ * so every step simulates the dt it is given (to that rounding), however small.
+ */
 const REBUILD_STEPS = 256;
 
 /**
@@ -80,25 +86,19 @@ export function createBallWorld(
   options: BallWorldOptions = {},
 ): BallWorld {
   const checked = checkBallsInput(balls, walls, 0, { ...options, method: 'swept' });
-  const { index, ballE, maxEvents } = checked;
-  const sensors = checked.sensors.slice(); // the world keeps them: a later push is not seen
-  const wallE = options.restitution ?? 1;
+  // The world keeps its sensors: a later push to the caller's array is not seen.
+  const scene = { ...checked.scene, sensors: checked.scene.sensors.slice() };
+  const { maxEvents } = checked;
+  const { index } = scene;
   const lookahead =
     options.lookahead === undefined ? 4 : requireInteger('options.lookahead', options.lookahead, 0);
 
   const n = balls.length;
-  const b: Bodies = { n, px: [], py: [], vx: [], vy: [], r: [], live: [] };
-  for (const ball of balls) {
-    b.px.push(ball.position.x);
-    b.py.push(ball.position.y);
-    b.vx.push(ball.velocity.x);
-    b.vy.push(ball.velocity.y);
-    b.r.push(ball.radius);
-    b.live.push(1);
-  }
-  separateCoincident(b);
   const solver = new SweptSolver();
-  solver.reset(b, index, wallE, ballE, sensors);
+  const b = solver.b;
+  b.load(balls);
+  separateCoincident(b);
+  solver.reset(scene);
   const ends = new WindowEnds(); // the balls by window end (see the module comment)
   let now = 0; // time since the epoch
   let epochSteps = 0;
@@ -109,15 +109,14 @@ export function createBallWorld(
 
   /** Every ball to `now`, then a fresh epoch at time 0 with windows to `until`. */
   const rebuild = (until: number) => {
-    for (let i = 0; i < n; i++) if (b.live[i]) solver.moveTo(i, now);
-    solver.reset(b, index, wallE, ballE, sensors);
+    solver.rebase(now);
     now = 0;
     epochSteps = 0;
     // The grid spans the walls and every ball's box over its window; later boxes are clamped.
-    let minX = index.minX;
-    let minY = index.minY;
-    let maxX = index.maxX;
-    let maxY = index.maxY;
+    let minX = index!.minX;
+    let minY = index!.minY;
+    let maxX = index!.maxX;
+    let maxY = index!.maxY;
     let rmax = 0;
     for (let i = 0; i < n; i++) {
       if (!b.live[i]) continue;
@@ -189,23 +188,27 @@ export function createBallWorld(
     step(dt: number): BallWorldStep {
       requireNonNegative('dt', dt);
       steps++;
-      if (epochSteps >= REBUILD_STEPS) needRebuild = true;
+      if (epochSteps >= REBUILD_STEPS || (dt > 0 && now > REBUILD_STEPS * dt)) needRebuild = true;
       const horizon = dt * (lookahead + 1);
       if (needRebuild) rebuild(horizon);
       else if (solver.useGrid && solver.grid.entries > 8 * n + 1024) solver.grid.compact();
       const start = now;
       const end = now + dt;
       const window = start + horizon;
+      solver.log.clear();
+      solver.captures.length = 0;
       renew(start, end, window);
-      const result = solver.run(start, end, end, window, maxEvents);
+      solver.run(end, end, window, maxEvents);
+      const log = solver.log;
       // Each contact predicts one or two balls again, whose windows now end at `window`.
-      for (const h of result.hits) {
-        ends.add(h.ball, window);
-        if (h.kind === 'ball') ends.add(h.index, window);
-        predictions += h.kind === 'ball' ? 2 : 1;
+      for (let h = 0; h < log.length; h++) {
+        ends.add(log.ball(h), window);
+        const pair = log.kind(h) === HIT_BALL;
+        if (pair) ends.add(log.index(h), window);
+        predictions += pair ? 2 : 1;
       }
       epochSteps++;
-      if (result.capped) {
+      if (solver.capped) {
         // The balls wait where they were at the contact the cap stopped at (as advanceBalls):
         // they are now at time `end` without having moved since then.
         for (let i = 0; i < n; i++) if (b.live[i]) solver.tl[i] = end;
@@ -214,10 +217,10 @@ export function createBallWorld(
       now = end;
       version++;
       return {
-        hits: result.hits,
-        captured: result.captured,
-        capped: result.capped,
-        timeLeft: result.timeLeft,
+        hits: log.ballHits(start),
+        captured: solver.captures.map((c) => ({ ...c, time: c.time - start })),
+        capped: solver.capped,
+        timeLeft: solver.capped ? end - solver.stoppedAt : 0,
       };
     },
     balls() {

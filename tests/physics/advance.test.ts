@@ -131,17 +131,21 @@ describe('advanceBall: swept (continuous)', () => {
     expect(ball.velocity).toBeVec(0, 1);
   });
 
-  it('stops at the last contact after maxBounces', () => {
-    // between two walls 2.2 apart with r = 1: bounces every 0.2 units; 100 units of travel
+  it('after maxBounces it waits where it meets the next contact, and says how long', () => {
+    // between two walls 2.2 apart with r = 1: bounces every 0.2 units; 100 units of travel.
+    // Contacts at y = 1.2 (top, t = 0.001), 1 (floor, 0.003), 1.2 (top, 0.005); the fourth,
+    // the floor at t = 0.007, is not resolved: the ball waits there, still moving down.
     const top: Segment = { a: vec2(-10, 2.2), b: vec2(10, 2.2) };
-    const { ball, hits } = advanceBall(ballAt(0, 1.1, 0, 100), [floor, top], 1, {
+    const r = advanceBall(ballAt(0, 1.1, 0, 100), [floor, top], 1, {
       method: 'swept',
       maxBounces: 3,
     });
-    expect(hits).toHaveLength(3);
-    // contacts at y = 1.2 (top), 1 (floor), 1.2 (top): ends there
-    expect(ball.position.y).toBeCloseTo(1.2, 9);
-    expect(ball.velocity).toBeVec(0, -100);
+    expect(r.hits).toHaveLength(3);
+    expect(r.hits.map((h) => h.wall)).toEqual([1, 0, 1]);
+    expect(r.capped).toBe(true);
+    expect(r.ball.position.y).toBeCloseTo(1, 9);
+    expect(r.ball.velocity).toBeVec(0, -100);
+    expect(r.timeLeft).toBeCloseTo(1 - 0.007, 12);
   });
 
   it('restitution 0 leaves the ball sliding along the wall', () => {

@@ -245,16 +245,15 @@ describe('walls meeting at a shared end point: no ghost bumps', () => {
     }
   });
 
-  it('discrete and pushout: a ball landing deep just past the seam gets a ghost bump', () => {
-    // One step lands the centre at (0.05, 0.85): the first piece's closest point is its end (0, 0),
-    // so its contact normal tilts by 3.4° and the bounce kicks the ball sideways. Swept touches at
-    // y = 1 before sinking in, where the seam's end normal is straight up.
-    for (const method of ['discrete', 'pushout'] as const) {
+  it('discrete and pushout: a ball landing deep just past the seam bounces straight up', () => {
+    // One step lands the centre at (0.05, 0.85): the first piece's closest point is its end
+    // (0, 0), whose normal tilts by 3.4°. Before the joint rule applied to plain arrays, that
+    // cap decided the contact and the bounce kicked the ball sideways (a ghost bump); now the
+    // centre projects onto the second piece, whose face decides (joints.ts), as under swept.
+    for (const method of ['discrete', 'pushout', 'swept'] as const) {
       const { ball: after } = advanceBall(ball(0, 1.05, 3, -12), floor, 1 / 60, { method });
-      expect(Math.abs(after.velocity.x - 3)).toBeGreaterThan(0.5);
+      expect(after.velocity, method).toBeVec(3, 12);
     }
-    const { ball: swept } = advanceBall(ball(0, 1.05, 3, -12), floor, 1 / 60, { method: 'swept' });
-    expect(swept.velocity).toBeVec(3, 12);
   });
 });
 

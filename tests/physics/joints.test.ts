@@ -3,6 +3,7 @@
  * is exposed (src/physics/joints.ts). The bug: a ball sliding at exactly r above the joint of two
  * collinear segments got a cap hit with normal (−1.1e-8, 1), so vy became 8.4e-7 (exact: no hit).
  */
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
   type Ball,
@@ -11,9 +12,10 @@ import {
   advanceBall,
   advanceBalls,
   chain,
+  createBallWorld,
   createWallIndex,
 } from '../../src/physics';
-import '../matchers';
+import { SEED, checkProperty } from '../matchers';
 
 const ball = (x: number, y: number, vx: number, vy: number, radius = 1): Ball => ({
   position: { x, y },
@@ -138,5 +140,63 @@ describe('chain', () => {
     const index = createWallIndex(closed);
     expect(index.jointsA[0]).toEqual([pts[2]]);
     expect(index.jointsB[0]).toEqual([pts[2]]);
+  });
+});
+
+describe(`chain() as a plain array slides as smoothly as its index (fast-check seed ${SEED})`, () => {
+  it('any angle, 2 … 40 pieces, any start within 1e-6 r of contact: |v_n| / |v| < 1e-12 at every step', () => {
+    checkProperty(
+      fc.property(
+        fc.double({ min: -Math.PI, max: Math.PI, noNaN: true }),
+        fc.integer({ min: 2, max: 40 }),
+        fc.double({ min: 0.05, max: 3, noNaN: true }),
+        fc.double({ min: -1e-6, max: 1e-6, noNaN: true }),
+        fc.double({ min: 0.5, max: 50, noNaN: true }),
+        (theta, pieces, r, delta, speed) => {
+          const L = 10;
+          const c = Math.cos(theta);
+          const s = Math.sin(theta);
+          const walls = chain(
+            Array.from({ length: pieces + 1 }, (_, k) => {
+              const t = -L + (2 * L * k) / pieces;
+              return { x: t * c, y: t * s };
+            }),
+          );
+          const n = { x: -s, y: c };
+          const h = r * (1 + delta);
+          const start: Ball = {
+            position: { x: -(L - r - 0.5) * c + h * n.x, y: -(L - r - 0.5) * s + h * n.y },
+            velocity: { x: speed * c, y: speed * s },
+            radius: r,
+          };
+          const dt = (2 * L - 2 * r - 2) / speed / 10; // ten steps stay on the floor
+          const gain = (b: Ball) =>
+            Math.abs(b.velocity.x * n.x + b.velocity.y * n.y) /
+            Math.hypot(b.velocity.x, b.velocity.y);
+          const worlds = [createBallWorld([start], walls)];
+          let one = start;
+          let withMover = start;
+          let many = start;
+          for (let k = 0; k < 10; k++) {
+            one = advanceBall(one, walls, dt, { method: 'swept' }).ball;
+            withMover = advanceBall(withMover, walls, dt, {
+              method: 'swept',
+              movers: [
+                {
+                  box: { min: { x: 1e9, y: 1e9 }, max: { x: 1e9, y: 1e9 } },
+                  velocity: { x: 0, y: 0 },
+                },
+              ],
+            }).ball;
+            many = advanceBalls([many], walls, dt, { method: 'swept' }).balls[0]!;
+            for (const w of worlds) w.step(dt);
+            for (const b of [one, withMover, many, worlds[0]!.balls()[0]!]) {
+              expect(gain(b), `step ${k}`).toBeLessThan(1e-12);
+            }
+          }
+        },
+      ),
+      300,
+    );
   });
 });

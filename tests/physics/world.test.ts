@@ -91,6 +91,19 @@ describe('createBallWorld', () => {
     expect(worst).toBeLessThan(1e-8);
   });
 
+  it("a step shorter than the rounding of the world's clock still simulates its whole dt", () => {
+    // After 200 steps of 1/60 the epoch's clock reads 3.33 s, whose ulp is 4.4e-16: a step of
+    // 1e-16 from there rounds to no step at all (now + dt === now), and the world stood still
+    // without saying so. It now starts a new epoch first whenever its clock exceeds 256 of the
+    // step, so 50 such steps move a ball at 1 unit/s by 5e-15 (to the 4.4e-16 rounding of x).
+    const w = createBallWorld([ball(0, 0, 1, 0)], []);
+    for (let k = 0; k < 200; k++) w.step(1 / 60);
+    const x0 = w.positions()[0]!;
+    expect(x0).toBeCloseTo(200 / 60, 12);
+    for (let k = 0; k < 50; k++) w.step(1e-16);
+    expect(Math.abs(w.positions()[0]! - x0 - 5e-15)).toBeLessThan(1e-15);
+  });
+
   it('re-predicts only the balls an event touched and those whose window ends', () => {
     // advanceBalls predicts every ball every step: 60 × n. With windows of 5 steps each ball is
     // renewed about once per 5 steps (60n / 5), plus 2 per contact: well under half of 60n.

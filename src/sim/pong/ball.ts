@@ -1,9 +1,9 @@
 /**
  * The ball's motion for one step among the two boundary walls and the two paddles.
  *
- * The correct path (no bug switches) is continuous: the earliest time of impact over the walls
- * (sweepCircleSegment) and the paddles (sweepCircleAabb, in each paddle's moving frame), move
- * there, respond, repeat with the time left. So no speed lets the ball pass a paddle.
+ * The correct path (no bug switches) is continuous: src/physics's one swept loop (advanceBall)
+ * with the walls, and the paddles as movers met in each paddle's moving frame; it moves to the
+ * earliest time of impact, responds, repeats with the time left. So no speed lets it pass.
  *
  * With any classic-bug switch on, the ball takes the worksheet's discrete path instead (move by
  * v·dt, then test overlaps where it landed), and each switch removes one safeguard from it; see
@@ -12,16 +12,16 @@
 import {
   type Aabb,
   type Ball,
-  type Hit,
+  type MoverContact,
   type Segment,
   type Vec2,
+  advanceBall,
+  bounce,
   closestPointOnAabb,
   closestPointOnSegment,
   cosDet,
   sinDet,
   reflect,
-  sweepCircleAabb,
-  sweepCircleSegment,
 } from '../../physics';
 import { type PongConfig, hasBugs } from './config';
 import {
@@ -96,28 +96,48 @@ export function moveBall(
     : moveBallSwept(config, ball, paddles, dt);
 }
 
-type Candidate = Readonly<{
-  hit: Hit;
-  kind: 'wall' | 'paddle';
-  wall?: WallName;
-  side?: Side;
-  /** The contact point in the world (a paddle's moves during the step). */
-  point: Vec2;
-}>;
+/**
+ * A paddle's response to a contact (the rules in moveBallSwept's comment): the hit-position
+ * return off its front while the ball heads for the goal and the return leaves the paddle,
+ * else the reflection in the paddle's frame, capped at maxSpeed.
+ */
+function paddleResponse(
+  config: PongConfig,
+  side: Side,
+  paddleVelocity: number,
+  c: MoverContact,
+): { velocity: Vec2; face: 'front' | 'edge' } {
+  const vp = { x: 0, y: paddleVelocity };
+  const n = c.normal;
+  const vel = c.velocity;
+  const sign = sideSign(side);
+  if (n.x * sign > 0 && vel.x * sign < 0) {
+    const front = paddleReturnVelocity(config, side, c.position.y, paddleCenterY(c.box), vel);
+    // Keep it only if it leaves the paddle (a fast paddle end could still be catching up).
+    if ((front.x - vp.x) * n.x + (front.y - vp.y) * n.y > 0)
+      return { velocity: front, face: 'front' };
+  }
+  const out = reflect({ x: vel.x - vp.x, y: vel.y - vp.y }, n);
+  return {
+    velocity: capSpeed({ x: out.x + vp.x, y: out.y + vp.y }, config.maxSpeed),
+    face: 'edge',
+  };
+}
 
 /**
- * The continuous path. Time τ ∈ [0, 1] is the fraction of the step done. Each round sweeps the
- * ball over what is left against each wall, and against each paddle in that paddle's own frame
- * (relative motion m_ball − m_paddle against the box where it is at τ), so a moving paddle is hit
- * exactly when it meets the ball. The response:
- * - wall: v' = reflect(v, n) = v + 2·proj(−v, n) (the worksheet's formula, restitution 1);
+ * The continuous path: src/physics's one swept loop (advanceBall 'swept', the event loop every
+ * swept step runs on) with the two boundary walls and the two paddles as movers, kinematic
+ * boxes it meets at their exact times of impact in each paddle's own moving frame. So no speed
+ * lets the ball pass a paddle. The response:
+ * - wall: v' = v − 2(v·n)n (bounce with restitution 1: the worksheet's reflection);
  * - paddle front (n has a component toward the field and the ball heads for the goal): the
  *   hit-position return above, with its speed-up;
  * - paddle end or corner otherwise: reflect the velocity relative to the paddle,
  *   v' = v_p + reflect(v − v_p, n), so a moving paddle end bats the ball away from itself.
  * The speed is capped at maxSpeed after every paddle contact. After `maxBounces` contacts the
- * ball waits at its last contact for the rest of the step (never seen in play: a paddle may not
- * close the gap between its end and a wall while the ball is in it, so it is never squeezed).
+ * ball waits where it meets the next one for the rest of the step, and the trace says how long
+ * (`timeLeft`; never seen in play: a paddle may not close the gap between its end and a wall
+ * while the ball is in it, so it is never squeezed).
  */
 export function moveBallSwept(
   config: PongConfig,
@@ -126,103 +146,78 @@ export function moveBallSwept(
   dt: number,
   options: Readonly<{ walls?: boolean }> = {},
 ): BallStep {
-  const walls = fieldWalls(config);
+  const field = fieldWalls(config);
   // walls: false leaves the top and bottom to someone else (the student's boundary, student.ts).
   const wallNames = options.walls === false ? [] : WALL_NAMES;
-  const r = ball.radius;
-  let pos = ball.position;
+  const walls = wallNames.map((name) => field[name]);
+  // What each paddle response chose, in contact order (a wall's bounce is recomputed below).
+  const faces: ('front' | 'edge')[] = [];
+  const returns: Vec2[] = [];
+  const movers = SIDES.map((side, i) => ({
+    box: paddles.start[i]!,
+    velocity: { x: 0, y: paddles.velocity[i]! },
+    respond: (c: MoverContact): Vec2 => {
+      const out = paddleResponse(config, side, paddles.velocity[i]!, c);
+      faces.push(out.face);
+      returns.push(out.velocity);
+      return out.velocity;
+    },
+  }));
+  const result = advanceBall(ball, walls, dt, {
+    method: 'swept',
+    maxBounces: config.maxBounces,
+    movers,
+  });
+  // The velocity is constant between contacts: before each, the one after the last; after a
+  // wall, its bounce with restitution 1 (the very operations advanceBall used), after a paddle,
+  // the response it returned.
   let vel = ball.velocity;
-  let tau = 0;
-  const path: Vec2[] = [pos];
-  const contacts: Contact[] = [];
-  while (contacts.length < config.maxBounces) {
-    const rem = 1 - tau;
-    if (!(rem > 0)) break;
-    const circle = { center: pos, radius: r };
-    const motion = { x: vel.x * dt * rem, y: vel.y * dt * rem };
-    let best: Candidate | null = null;
-    for (const name of wallNames) {
-      const hit = sweepCircleSegment(circle, motion, walls[name]);
-      if (hit !== null && (best === null || hit.t < best.hit.t)) {
-        best = { hit, kind: 'wall', wall: name, point: hit.point };
-      }
-    }
-    for (let i = 0; i < 2; i++) {
-      const vp = paddles.velocity[i]!;
-      const box = translateBox(paddles.start[i]!, vp * dt * tau);
-      const paddleMotion = vp * dt * rem;
-      const rel = { x: motion.x, y: motion.y - paddleMotion };
-      const hit = sweepCircleAabb(circle, rel, box);
-      if (hit !== null && (best === null || hit.t < best.hit.t)) {
-        const point = { x: hit.point.x, y: hit.point.y + paddleMotion * hit.t };
-        best = { hit, kind: 'paddle', side: SIDES[i]!, point };
-      }
-    }
-    if (best === null) {
-      pos = { x: pos.x + motion.x, y: pos.y + motion.y };
-      break;
-    }
-    const t = best.hit.t;
-    pos = { x: pos.x + motion.x * t, y: pos.y + motion.y * t };
-    tau += rem * t;
-    const n = best.hit.normal;
+  let paddle = 0;
+  const r = ball.radius;
+  const contacts: Contact[] = result.hits.map((h) => {
+    const n = h.normal;
     const before = vel;
-    if (best.kind === 'wall') {
-      const speed = -(vel.x * n.x + vel.y * n.y);
-      vel = reflect(vel, n);
-      contacts.push({
+    const center = { x: h.point.x + n.x * r, y: h.point.y + n.y * r };
+    if (h.kind === 'wall') {
+      vel = bounce(before, n, 1);
+      return {
         kind: 'wall',
-        target: best.wall!,
-        center: pos,
-        point: best.point,
+        target: wallNames[h.wall]!,
+        center,
+        point: h.point,
         normal: n,
-        speed,
-        t: tau,
+        speed: -(before.x * n.x + before.y * n.y),
+        t: h.t,
         velocityBefore: before,
         velocityAfter: vel,
-      });
-    } else {
-      const side = best.side!;
-      const i = side === 'left' ? 0 : 1;
-      const vp = { x: 0, y: paddles.velocity[i]! };
-      const paddleY = paddleCenterY(paddles.start[i]!) + vp.y * dt * tau;
-      const relV = { x: vel.x - vp.x, y: vel.y - vp.y };
-      const speed = -(relV.x * n.x + relV.y * n.y);
-      const sign = sideSign(side);
-      let face: 'front' | 'edge' = 'edge';
-      let next: Vec2 | null = null;
-      if (n.x * sign > 0 && vel.x * sign < 0) {
-        const front = paddleReturnVelocity(config, side, pos.y, paddleY, vel);
-        // Keep it only if it leaves the paddle (a fast paddle end could still be catching up).
-        if ((front.x - vp.x) * n.x + (front.y - vp.y) * n.y > 0) {
-          next = front;
-          face = 'front';
-        }
-      }
-      if (next === null) {
-        const out = reflect(relV, n);
-        next = capSpeed({ x: out.x + vp.x, y: out.y + vp.y }, config.maxSpeed);
-      }
-      vel = next;
-      contacts.push({
-        kind: 'paddle',
-        target: side,
-        center: pos,
-        point: best.point,
-        normal: n,
-        speed,
-        t: tau,
-        face,
-        velocityBefore: before,
-        velocityAfter: vel,
-      });
+      };
     }
-    path.push(pos);
-  }
-  path.push(pos);
+    const vp = paddles.velocity[h.mover]!;
+    vel = returns[paddle]!;
+    return {
+      kind: 'paddle',
+      target: SIDES[h.mover]!,
+      center,
+      point: h.point,
+      normal: n,
+      speed: -(before.x * n.x + (before.y - vp) * n.y),
+      t: h.t,
+      face: faces[paddle++]!,
+      velocityBefore: before,
+      velocityAfter: vel,
+    };
+  });
+  const to = result.ball.position;
   return {
-    ball: { position: pos, velocity: vel, radius: r },
-    trace: { method: 'swept', from: ball.position, to: pos, path, contacts },
+    ball: result.ball,
+    trace: {
+      method: 'swept',
+      from: ball.position,
+      to,
+      path: [ball.position, ...contacts.map((c) => c.center), to],
+      contacts,
+      timeLeft: result.timeLeft,
+    },
   };
 }
 

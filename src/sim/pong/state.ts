@@ -40,6 +40,11 @@ export type StepTrace = Readonly<{
   /** The centre at the start, at each contact, and at the end. */
   path: readonly Vec2[];
   contacts: readonly Contact[];
+  /**
+   * Swept only: the seconds of the step not simulated because the bounce cap stopped it (the
+   * ball waits where it meets the next contact); 0 otherwise.
+   */
+  timeLeft?: number;
   /** Engine Pong only: the contacts Box2D itself holds after the step (its points, normals). */
   engineContacts?: readonly EngineContactView[];
 }>;
