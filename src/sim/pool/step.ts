@@ -15,6 +15,8 @@ import {
   type WallIndex,
   advanceBalls,
   createWallIndex,
+  gainsEnergy,
+  measuredRestitution,
 } from '../../physics';
 import type { SweepCapsule } from '../worksheet';
 import { checkMethod, integerIn, positive } from './checks';
@@ -63,9 +65,18 @@ function prepare(table: TableGeometry, rules: TableRules): Prepared {
 
 const speed = (v: Vec2) => Math.hypot(v.x, v.y);
 
-/** A contact event from advanceBalls' hit (ids: the table ids of the balls it was given). */
-function contactOf(hit: BallHit, ids: readonly number[], time0: number): PoolContact {
+/**
+ * A contact event from advanceBalls' hit (ids: the table ids of the balls it was given; `rules`
+ * the restitutions it was given, reported on a graze, where no ratio can be measured).
+ */
+function contactOf(
+  hit: BallHit,
+  ids: readonly number[],
+  time0: number,
+  rules: TableRules,
+): PoolContact {
   const n = hit.normal;
+  const sq = (v: Vec2) => v.x * v.x + v.y * v.y;
   if (hit.kind === 'wall') {
     const vn = hit.before.x * n.x + hit.before.y * n.y;
     const vn1 = hit.after.x * n.x + hit.after.y * n.y;
@@ -79,16 +90,15 @@ function contactOf(hit: BallHit, ids: readonly number[], time0: number): PoolCon
       normal: n,
       speedIn: -vn,
       speedOut: vn1,
-      restitution: vn1 / -vn,
-      addsEnergy: speed(hit.after) > speed(hit.before) * (1 + 1e-9) + 1e-12,
+      restitution: measuredRestitution(vn, vn1, speed(hit.before), rules.cushionRestitution),
+      addsEnergy: gainsEnergy(sq(hit.before), sq(hit.after)),
     };
   }
   const ob = hit.otherBefore!;
   const oa = hit.otherAfter!;
-  const u = (hit.before.x - ob.x) * n.x + (hit.before.y - ob.y) * n.y;
+  const w = { x: hit.before.x - ob.x, y: hit.before.y - ob.y };
+  const u = w.x * n.x + w.y * n.y;
   const u1 = (hit.after.x - oa.x) * n.x + (hit.after.y - oa.y) * n.y;
-  const ke0 = speed(hit.before) ** 2 + speed(ob) ** 2;
-  const ke1 = speed(hit.after) ** 2 + speed(oa) ** 2;
   return {
     type: 'contact',
     kind: 'ball',
@@ -99,8 +109,8 @@ function contactOf(hit: BallHit, ids: readonly number[], time0: number): PoolCon
     normal: n,
     speedIn: -u,
     speedOut: u1,
-    restitution: u1 / -u,
-    addsEnergy: ke1 > ke0 * (1 + 1e-9) + 1e-15,
+    restitution: measuredRestitution(u, u1, speed(w), rules.ballRestitution),
+    addsEnergy: gainsEnergy(sq(hit.before) + sq(ob), sq(hit.after) + sq(oa)),
   };
 }
 
@@ -167,7 +177,7 @@ export function stepTable(
   });
   let escapes = state.escapes;
   let potted = state.potted;
-  let events: PoolEvent[] = result.hits.map((h) => contactOf(h, ids, state.time));
+  let events: PoolEvent[] = result.hits.map((h) => contactOf(h, ids, state.time, rules));
   if (result.captured.length > 0) {
     const timed: { time: number; event: PoolEvent }[] = result.hits.map((h, k) => ({
       time: h.time,

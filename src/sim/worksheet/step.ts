@@ -4,15 +4,15 @@
  * Table2D.Update: move by v·dt, then ask each wall IsCollidingWith and set v = response(v).
  */
 import {
-  type Hit,
-  type Segment,
+  type StepHit,
   type Vec2,
   add,
   advanceBall,
   closestPointOnSegment,
-  distanceToSegment,
   dot,
+  gainsEnergy,
   length,
+  measuredRestitution,
   scale,
 } from '../../physics';
 import { requirePositive } from '../../physics/validate';
@@ -26,20 +26,6 @@ import {
   type WorksheetState,
   allWalls,
 } from './state';
-
-/** The index of the wall a hit point lies on (the nearest one). */
-function wallOfHit(walls: readonly Segment[], point: Vec2): number {
-  let best = 0;
-  let bestD = Infinity;
-  walls.forEach((w, i) => {
-    const d = distanceToSegment(point, w);
-    if (d < bestD) {
-      bestD = d;
-      best = i;
-    }
-  });
-  return best;
-}
 
 /** A contact event and the bounce it leaves, for vi → vf at `point` with unit `normal`. */
 function contact(
@@ -67,8 +53,10 @@ function contact(
       vf,
       speedIn,
       speedOut,
-      restitution: vin !== 0 ? -vout / vin : 1,
-      addsEnergy: speedOut > speedIn * (1 + 1e-9) + 1e-12,
+      // A graze (or a student's response to a contact it did not approach) has no ratio to
+      // measure: the built-in restitution, 1, is shown.
+      restitution: measuredRestitution(vin, vout, speedIn, 1),
+      addsEnergy: gainsEnergy(speedIn * speedIn, speedOut * speedOut),
     },
     bounce: {
       time,
@@ -136,11 +124,11 @@ export function stepWorksheet(
       restitution: 1,
     });
     let v = v0;
-    result.hits.forEach((hit: Hit) => {
+    result.hits.forEach((hit: StepHit) => {
       const vf = bounceConstruction(v, hit.normal).vf;
       // A hit's t is the fraction of dt at which advanceBall resolved it.
       const time = state.time + Math.min(1, Math.max(0, hit.t)) * dt;
-      const c = contact(state, time, wallOfHit(walls, hit.point), hit.point, hit.normal, v, vf);
+      const c = contact(state, time, hit.wall, hit.point, hit.normal, v, vf);
       events.push(c.event);
       lastBounce = c.bounce;
       v = vf;
