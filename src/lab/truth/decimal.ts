@@ -6,9 +6,10 @@
 import Decimal from 'decimal.js';
 
 /**
- * 50 significant digits: the round-off of one contact is then ~1e-50 relative, so even a case
- * whose errors grow by 1e30 over the run (a chaotic break) stays within 1e-20 of the real
- * answer. The truth's tests re-solve cases at 80 digits to show the digits are enough.
+ * 40 significant digits: the round-off of one contact is then ~1e-40 relative, so even a case
+ * whose errors grow by 1e20 over its trusted span stays within 1e-20 of the real answer (and
+ * the lockstep check at 24 digits, truth/index.ts, stops the truth where growth would make it
+ * less). The truth's tests re-solve cases at 80 digits to show the digits are enough.
  */
 export const TRUTH_DIGITS = 40;
 

@@ -6,7 +6,7 @@
  * equal masses the impulse (1 + e)(vᵢ − vⱼ)·n / 2 along n (the lab's convention: every ball has
  * unit mass). Simultaneous contacts come out as successive events at the same time.
  *
- * Speed: exact solves are the cost (a 50-digit square root is ~0.1 ms), so each candidate
+ * Speed: exact solves are the cost (a 40-digit square root is ~0.1 ms), so each candidate
  * contact carries a double-precision lower bound on its time (toi.ts), and a candidate is solved
  * exactly only when its bound comes to the front; after a contact only the candidates of the
  * balls that bounced are redone. The bounds order the work and never change an answer.
@@ -35,7 +35,7 @@ export type TruthScene = Readonly<{
 }>;
 
 export type TruthOptions = Readonly<{
-  /** Significant digits (default TRUTH_DIGITS = 50). */
+  /** Significant digits (default TRUTH_DIGITS, 40). */
   digits?: number;
   /** Stop after this many contacts (default 1e6): the truth then covers [0, until] only. */
   maxEvents?: number;
@@ -345,7 +345,15 @@ export function createTruthSolver(scene: TruthScene, options: TruthOptions = {})
   return { truth: truthSoFar, step, stop };
 }
 
-/** The balls of the truth at time t ∈ [0, until], each drifted from its last contact in double-double. */
+/**
+ * The balls of the truth at time t ∈ [0, until], each drifted from its last contact. Only the
+ * contact itself is kept beyond double precision: its position as a double-double (xHi + xLo,
+ * about 32 digits of the 40-digit solve). The velocity is the double nearest the exact one and
+ * h = t − t_contact is rounded too, so the drift h·v carries about ε·|h·v| of rounding, and the
+ * position returned is a double: it is the truth to within about one rounding of itself
+ * (ε·(|x| + |h·v|)), not to 32 digits. That is below every error the lab reports except at the
+ * very floor (1e-15 … 1e-14 r on the slowest single-ball cases), where it is of the same size.
+ */
 export function truthAt(truth: Truth, t: number): TruthBall[] {
   return truth.tracks.map((tr, i) => {
     let lo = 0;
