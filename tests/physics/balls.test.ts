@@ -3,6 +3,7 @@
  * times, exchange of velocities, bounce counts between parallel walls) or from a brute-force
  * O(n²) event loop written here independently of the solver's queue and grid.
  */
+import Decimal from 'decimal.js';
 import { describe, expect, it } from 'vitest';
 import {
   type Ball,
@@ -254,5 +255,45 @@ describe('advanceBalls: every method', () => {
       /ballRestitution/,
     );
     expect(() => advanceBalls([], [], 1, { method: 'swept', maxEvents: 0 })).toThrow(/maxEvents/);
+  });
+});
+
+describe('bouncePair at a huge tangential-to-normal ratio', () => {
+  it('keeps the normal speed as well as doubles can: within 3× of the exactly rounded bounce', () => {
+    // Doubles of size |v| carry ε/2·|v| each, so after any bounce the normal speed is only known
+    // to about that over v_n: 1e12 times the normal speed gives ~1e-4 of it, for any formula.
+    // Here the exact bounce (80 digits) rounded to doubles, against advanceBalls' own.
+    const D = Decimal.clone({ precision: 80 });
+    const random = mulberry32(11);
+    let worst = 0;
+    let floor = 0;
+    for (let k = 0; k < 300; k++) {
+      const a = random() * 2 * Math.PI;
+      const n = { x: Math.cos(a), y: Math.sin(a) };
+      const t = { x: -n.y, y: n.x };
+      const big = 1e12;
+      // Ball 0 just overlapping ball 1 along n, approaching at 1 with a tangential speed of 1e12.
+      const v0 = { x: t.x * big - n.x, y: t.y * big - n.y };
+      const balls = [ball(1.999 * n.x, 1.999 * n.y, v0.x, v0.y), ball(0, 0, 0, 0)];
+      const r = advanceBalls(balls, [], 1e-30, { method: 'swept', ballRestitution: 0.9 });
+      const h = r.hits[0]!;
+      const nn = h.normal;
+      const wn = new D(v0.x).times(nn.x).plus(new D(v0.y).times(nn.y));
+      const target = wn.times(-0.9);
+      const after = (ax: number, ay: number, bx: number, by: number) =>
+        new D(ax).minus(bx).times(nn.x).plus(new D(ay).minus(by).times(nn.y));
+      const got = after(h.after.x, h.after.y, h.otherAfter!.x, h.otherAfter!.y);
+      worst = Math.max(worst, got.minus(target).abs().div(wn.abs()).toNumber());
+      const k2 = wn.times(1.9).div(2);
+      const exact = after(
+        new D(v0.x).minus(k2.times(nn.x)).toNumber(),
+        new D(v0.y).minus(k2.times(nn.y)).toNumber(),
+        k2.times(nn.x).toNumber(),
+        k2.times(nn.y).toNumber(),
+      );
+      floor = Math.max(floor, exact.minus(target).abs().div(wn.abs()).toNumber());
+    }
+    expect(floor).toBeGreaterThan(1e-5); // the floor is real: ~1e-4
+    expect(worst).toBeLessThan(3 * floor);
   });
 });
