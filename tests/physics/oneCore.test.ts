@@ -181,6 +181,31 @@ describe(`shots at every vertex of random chains and lone segments (fast-check s
     return pts;
   }
 
+  /**
+   * A ball of radius r shot at vertex v moved by (kx, ky) ulps, along dirAngle from r + gap
+   * away, travelling twice that in the step (well past the vertex); starts that overlap a wall
+   * are skipped. Every entry point must pass checkRuns.
+   */
+  function shoot(
+    walls: readonly Segment[],
+    pts: readonly Vec2[],
+    v: Vec2,
+    kx: number,
+    ky: number,
+    r: number,
+    dirAngle: number,
+    gap: number,
+  ): void {
+    const target = { x: ulps(v.x, kx), y: ulps(v.y, ky) };
+    const dir = { x: Math.cos(dirAngle), y: Math.sin(dirAngle) };
+    const reach = r + gap;
+    const start = { x: target.x - reach * dir.x, y: target.y - reach * dir.y };
+    const b = ball(start, { x: 2 * reach * dir.x, y: 2 * reach * dir.y }, r);
+    fc.pre(deepestOverlap(b, walls) < -1e-6 * (1 + r));
+    const scale = 1 + Math.max(...pts.map((p) => Math.abs(p.x) + Math.abs(p.y)));
+    checkRuns(everyEntryPoint(b, walls, 1), walls, scale);
+  }
+
   it('every entry point, arrays and indexes: the same contacts, no pass-through, no overlap at the end', () => {
     checkProperty(
       fc.property(
@@ -195,14 +220,7 @@ describe(`shots at every vertex of random chains and lone segments (fast-check s
           const pts = build(c);
           const walls = chain(pts);
           const v = pts[which % pts.length]!;
-          const target = { x: ulps(v.x, kx), y: ulps(v.y, ky) };
-          const dir = { x: Math.cos(dirAngle), y: Math.sin(dirAngle) };
-          const reach = r + gap;
-          const start = { x: target.x - reach * dir.x, y: target.y - reach * dir.y };
-          const b = ball(start, { x: 2 * reach * dir.x, y: 2 * reach * dir.y }, r);
-          fc.pre(deepestOverlap(b, walls) < -1e-6 * (1 + r));
-          const scale = 1 + Math.max(...pts.map((p) => Math.abs(p.x) + Math.abs(p.y)));
-          checkRuns(everyEntryPoint(b, walls, 1), walls, scale);
+          shoot(walls, pts, v, kx, ky, r, dirAngle, gap);
         },
       ),
       400,
@@ -223,14 +241,7 @@ describe(`shots at every vertex of random chains and lone segments (fast-check s
           const pts = build({ ...c, turns: [] });
           const walls: Segment[] = [{ a: pts[0]!, b: pts[1]! }];
           const v = atB ? pts[1]! : pts[0]!;
-          const target = { x: ulps(v.x, kx), y: ulps(v.y, ky) };
-          const dir = { x: Math.cos(dirAngle), y: Math.sin(dirAngle) };
-          const reach = r + gap;
-          const start = { x: target.x - reach * dir.x, y: target.y - reach * dir.y };
-          const b = ball(start, { x: 2 * reach * dir.x, y: 2 * reach * dir.y }, r);
-          fc.pre(deepestOverlap(b, walls) < -1e-6 * (1 + r));
-          const scale = 1 + Math.max(...pts.map((p) => Math.abs(p.x) + Math.abs(p.y)));
-          checkRuns(everyEntryPoint(b, walls, 1), walls, scale);
+          shoot(walls, pts, v, kx, ky, r, dirAngle, gap);
         },
       ),
       400,
