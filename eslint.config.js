@@ -28,5 +28,11 @@ export default tseslint.config(
       'no-restricted-properties': ['error', { object: 'Math', property: 'random' }],
     },
   },
+  {
+    // The Unity runtime for the C# exercises: plain scripts joined into one function by
+    // src/student/csharp/compile.ts, so their top-level names are shared (/* global */).
+    files: ['src/student/csharp/unity/*.js'],
+    languageOptions: { sourceType: 'script' },
+  },
   prettier,
 );
