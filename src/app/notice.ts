@@ -1,17 +1,35 @@
 /**
  * Visible, accessible messages: fallbacks ("sound is off"), ignored URL parameters, reset
- * settings and unexpected errors. Messages go in one `aria-live="polite"` region at the top of
- * the page (class `notices`, each message `.notice` with a `data-kind`), so screen readers
- * announce them and e2e tests can find them. The same message is never shown twice at once.
+ * settings and unexpected errors. Messages go in one `aria-live="polite"` region (class
+ * `notices`, each message `.notice` with a `data-kind`), so screen readers announce them and e2e
+ * tests can find them. The same message is never shown twice at once.
+ *
+ * The region is a strip fixed over the top of the window, laid over the page header (theme.css):
+ * a message never pushes the game down or resizes it under a student's hands, and the strip is
+ * never taller than the header (`--notice-room`), so it covers no part of a scene. What is only
+ * news ("info": available offline, link copied) closes itself; a warning or an error stays until
+ * its × is pressed. A timer waits while the pointer or the focus is on the message.
  */
 
 export type NoticeKind = 'info' | 'warning' | 'error';
 
 export type NoticeOptions = Readonly<{
   kind?: NoticeKind;
-  /** Hide after this many ms (default: stays until dismissed). */
+  /**
+   * Hide after this many ms. Default: `NEWS_MS` for 'info'; a warning or an error stays until
+   * dismissed. `Infinity` keeps an 'info' notice until dismissed.
+   */
   timeoutMs?: number;
 }>;
+
+/** How long a piece of news ('info') stays before it closes itself. */
+export const NEWS_MS = 8000;
+
+/** How long a notice stays, in ms, or null for "until dismissed". */
+export function noticeLifetime(kind: NoticeKind, timeoutMs?: number): number | null {
+  const ms = timeoutMs ?? (kind === 'info' ? NEWS_MS : Infinity);
+  return Number.isFinite(ms) && ms >= 0 ? ms : null;
+}
 
 const REGION_ID = 'ricochet-notices';
 
@@ -24,12 +42,20 @@ function region(doc: Document): HTMLElement {
   el.className = 'notices';
   el.setAttribute('role', 'status');
   el.setAttribute('aria-live', 'polite');
-  // Never push the page down more than a few lines (issue 10, item 19): the region scrolls.
-  el.style.maxHeight = 'min(9.5em, 30vh)';
-  el.style.overflowY = 'auto';
   const host = doc.getElementById('notices') ?? doc.body;
   host.prepend(el);
+  fitToHeader(doc, el);
   return el;
+}
+
+/** Keeps `--notice-room` (the strip's greatest height, theme.css) at the page header's height. */
+function fitToHeader(doc: Document, strip: HTMLElement): void {
+  const header = doc.querySelector<HTMLElement>('body > .page-header');
+  const view = doc.defaultView;
+  if (!header || !view || typeof view.ResizeObserver !== 'function') return;
+  const fit = (): void => strip.style.setProperty('--notice-room', `${header.offsetHeight}px`);
+  new view.ResizeObserver(fit).observe(header);
+  fit();
 }
 
 /**
@@ -72,11 +98,28 @@ export function showNotice(
   close.className = 'notice-close';
   close.setAttribute('aria-label', 'Dismiss message');
   close.textContent = '×';
-  const remove = (): void => item.remove();
+  let timer: ReturnType<typeof setTimeout> | undefined;
+  const remove = (): void => {
+    clearTimeout(timer);
+    item.remove();
+  };
   close.addEventListener('click', remove);
   item.append(text, close);
   box.append(item);
-  if (options.timeoutMs !== undefined) setTimeout(remove, options.timeoutMs);
+  const lifetime = noticeLifetime(kind, options.timeoutMs);
+  if (lifetime !== null) {
+    // A reader whose pointer or focus is on the message keeps it; the clock restarts after.
+    const arm = (): void => {
+      clearTimeout(timer);
+      timer = setTimeout(remove, lifetime);
+    };
+    const hold = (): void => clearTimeout(timer);
+    item.addEventListener('pointerenter', hold);
+    item.addEventListener('focusin', hold);
+    item.addEventListener('pointerleave', arm);
+    item.addEventListener('focusout', arm);
+    arm();
+  }
   return remove;
 }
 
@@ -109,5 +152,31 @@ export function installGlobalErrorHandler(win: Window = window): () => void {
   return () => {
     win.removeEventListener('error', onError);
     win.removeEventListener('unhandledrejection', onRejection);
+  };
+}
+
+/**
+ * A notice that lasts as long as a condition does, such as the loop's "Can't keep up": `set(true)`
+ * shows it once the condition has held for `delayMs` (a single slow frame while a page loads is
+ * not news), `set(false)` removes it at once.
+ */
+export function conditionNotice(
+  text: string,
+  options: Readonly<{ kind?: NoticeKind; delayMs?: number }> = {},
+  doc: Document = document,
+): (on: boolean) => void {
+  let pending: ReturnType<typeof setTimeout> | undefined;
+  let hide: (() => void) | null = null;
+  return (on) => {
+    clearTimeout(pending);
+    pending = undefined;
+    if (!on) {
+      hide?.();
+      hide = null;
+    } else if (!hide) {
+      pending = setTimeout(() => {
+        hide = showNotice(text, { kind: options.kind ?? 'warning', timeoutMs: Infinity }, doc);
+      }, options.delayMs ?? 1000);
+    }
   };
 }

@@ -64,7 +64,7 @@ export function offerOffline(
     update = register({
       onOfflineReady: () => {
         set('ready');
-        showNotice(OFFLINE_READY_MESSAGE, { kind: 'info', timeoutMs: 12_000 }, doc);
+        showNotice(OFFLINE_READY_MESSAGE, { kind: 'info' }, doc);
       },
       onNeedRefresh: () => {
         set('update');
@@ -83,7 +83,7 @@ export function offerOffline(
 
 /** The update notice, with a button that reloads into the new version. */
 function showUpdatePrompt(doc: Document, reload: () => void): void {
-  showNotice(UPDATE_MESSAGE, { kind: 'info' }, doc);
+  showNotice(UPDATE_MESSAGE, { kind: 'info', timeoutMs: Infinity }, doc); // it has a button
   const item = Array.from(doc.querySelectorAll<HTMLElement>('.notice')).find(
     (n) => n.dataset.message === UPDATE_MESSAGE,
   );

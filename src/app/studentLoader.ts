@@ -97,7 +97,7 @@ export function lazyStudentCode(
     if (asksForMine(hash))
       showNotice(
         'This link carries code: it is shown in the editor and runs only when you press Run. Then choose Use my code to play it.',
-        { kind: 'info' },
+        { kind: 'info', timeoutMs: Infinity },
       );
   } else if (asksForMine(hash)) {
     // From the lab's "your code" rows: the scene plays on the student's saved functions.

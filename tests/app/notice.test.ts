@@ -4,7 +4,7 @@
  * sentence, "Showing the default worksheet scene", the one that says what the page did.
  */
 import { describe, expect, it } from 'vitest';
-import { MAX_NOTICE_CHARS, shortenNotice } from '../../src/app/notice';
+import { MAX_NOTICE_CHARS, NEWS_MS, noticeLifetime, shortenNotice } from '../../src/app/notice';
 
 describe('shortenNotice', () => {
   it('leaves a notice within the limit as it is', () => {
@@ -27,5 +27,21 @@ describe('shortenNotice', () => {
 
   it('bounds a 100 KB parameter name', () => {
     expect(shortenNotice('a'.repeat(100_000)).length).toBeLessThanOrEqual(MAX_NOTICE_CHARS + 3);
+  });
+});
+
+describe('noticeLifetime', () => {
+  it('closes news by itself and keeps a warning or an error until it is dismissed', () => {
+    expect(noticeLifetime('info')).toBe(NEWS_MS);
+    expect(noticeLifetime('warning')).toBeNull();
+    expect(noticeLifetime('error')).toBeNull();
+  });
+
+  it('takes a given time over the default, and Infinity (or nonsense) as "until dismissed"', () => {
+    expect(noticeLifetime('info', 2500)).toBe(2500);
+    expect(noticeLifetime('warning', 2500)).toBe(2500);
+    expect(noticeLifetime('info', Infinity)).toBeNull();
+    expect(noticeLifetime('info', Number.NaN)).toBeNull();
+    expect(noticeLifetime('info', -1)).toBeNull();
   });
 });

@@ -114,8 +114,9 @@ describe('pool.html with a link that asks for too many steps', () => {
         await page.mouse.down();
         await page.mouse.move(pulled.x, pulled.y, { steps: 4 });
         await page.mouse.up();
-        await page.locator('#behind').waitFor({ state: 'visible', timeout: 10_000 });
-        await expect(page.locator('#behind').textContent()).resolves.toMatch(/can't keep up/i);
+        // The notice strip over the header says so (never a box over the table).
+        const behind = page.locator('.notice', { hasText: /can't keep up/i });
+        await behind.waitFor({ state: 'visible', timeout: 10_000 });
         // No frame runs more steps than the cap (a frame used to run every step it was owed).
         const perFrame = await stepsPerFrame(page, 30);
         expect(Math.max(...perFrame)).toBeLessThanOrEqual(64);
@@ -124,7 +125,7 @@ describe('pool.html with a link that asks for too many steps', () => {
         await page.locator('#canvas').focus();
         await page.keyboard.press('Space');
         await page.waitForFunction(() => window.ricochet!.paused, undefined, { timeout: 5000 });
-        await page.locator('#behind').waitFor({ state: 'hidden', timeout: 5000 });
+        await behind.waitFor({ state: 'detached', timeout: 5000 });
         expect(opened.problems()).toEqual([]);
       } finally {
         await opened.close();

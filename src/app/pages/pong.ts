@@ -13,7 +13,7 @@ import { type PongView, pongView } from '../../render/pong/pongView';
 import { byId } from '../dom';
 import { createKeyboard, keyBelongsToControl } from '../input';
 import { createLoop, pauseWhenHidden } from '../loop';
-import { installGlobalErrorHandler, showNotice } from '../notice';
+import { conditionNotice, installGlobalErrorHandler, showNotice } from '../notice';
 import { watchReducedMotion } from '../reducedMotion';
 import { pageStorage } from '../storage';
 import { createAnnouncer, startSentence } from '../pong/announcer';
@@ -77,7 +77,7 @@ const crisp = createCrispCanvas(canvas, { container: byId('stage') });
 const view = (): PongView => pongView(session.game.config, crisp.size, 12, true, screens.barRoom());
 let pauseNote: string | null = null;
 const frameListeners = new Set<(paused: boolean) => void>();
-let hideBehind: (() => void) | null = null;
+const behindNotice = conditionNotice("Can't keep up: running slower than real time.");
 let debugLabels: DebugLabel[] = [];
 
 const keyboard = createKeyboard(
@@ -147,14 +147,8 @@ const loop = createLoop({
     for (const f of frameListeners) f(loop.paused);
     syncScreens();
   },
-  onBehind(behind) {
-    // The loop caps the steps per frame; say so rather than let the game crawl unexplained.
-    if (behind) hideBehind ??= showNotice("Can't keep up: running slower.", { kind: 'warning' });
-    else {
-      hideBehind?.();
-      hideBehind = null;
-    }
-  },
+  // The loop caps the steps per frame; say so rather than let the game crawl unexplained.
+  onBehind: (behind) => behindNotice(behind),
   onPausedChange(paused) {
     if (!paused) {
       pauseNote = null;
@@ -380,6 +374,9 @@ installPongHook({
 });
 
 start('demo');
+// A guide link opens the debugger column before the first frame, not when the guide has loaded,
+// so the field is laid out once and does not shrink under the student half a second later.
+if (new URLSearchParams(search).has('guide')) showDebug(true);
 pauseWhenHidden(loop, document);
 loop.start();
 // The Worksheet guide (src/app/pong/guide.ts): a step's set-up is never saved.

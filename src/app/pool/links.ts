@@ -40,7 +40,7 @@ export function linkWriter(search: () => string): LinkWriter {
 export function copyLink(links: LinkWriter): void {
   links.write(true);
   const href = links.href();
-  const fallback = () => showNotice(`Share this link: ${href}`, { timeoutMs: 8000 });
+  const fallback = () => showNotice(`Share this link: ${href}`, { timeoutMs: Infinity });
   if (!navigator.clipboard) {
     fallback();
     return;

@@ -10,7 +10,7 @@ import { type View, createCrispCanvas, fitView } from '../../render/canvas';
 import type { CueDrawing, WorksheetLayers } from '../../render/pool/worksheetRender';
 import { attachPointer, keyBelongsToControl } from '../input';
 import { stepInChunks } from '../loop';
-import { showNotice } from '../notice';
+import { conditionNotice, showNotice } from '../notice';
 import { type ParsedPoolUrl, type PoolScene, markText } from '../poolUrl';
 import { prefersReducedMotion } from '../reducedMotion';
 import { type SceneController, frameAround } from './controller';
@@ -238,9 +238,7 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
     panel.sync();
     links.write(true);
   });
-  runner.onBehind((b) => {
-    els.behind.hidden = !b;
-  });
+  runner.onBehind(conditionNotice("Can't keep up: running slower than real time."));
   crisp.onResize(draw);
   inset.onResize(draw);
   for (const [name, tab] of Object.entries(els.tabs)) {
@@ -360,10 +358,7 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
     const run = stepInChunks(runner.loop, link.steps, {
       onProgress: (done, total) => {
         els.behind.hidden = done >= total;
-        els.behind.textContent =
-          done >= total
-            ? "Can't keep up: running slower than real time"
-            : `Advancing to step ${done} of ${total}…`;
+        els.behind.textContent = `Advancing to step ${done} of ${total}…`;
       },
     });
     void run.done.then(() => {
