@@ -88,7 +88,18 @@ export function lazyStudentCode(
     return loading;
   };
   button.addEventListener('click', () => {
-    open().catch(() => undefined);
+    open()
+      .then(() => {
+        // The pressed button is gone with the box's old content: focus the exercise shown,
+        // so a keyboard user carries on in the panel rather than from the top of the page.
+        const doc = box.ownerDocument;
+        if (doc.activeElement && doc.activeElement !== doc.body) return; // the user moved on
+        const tab =
+          box.querySelector<HTMLElement>('[role="tab"][aria-selected="true"]') ??
+          box.querySelector<HTMLElement>('[role="tab"], button');
+        tab?.focus();
+      })
+      .catch(() => undefined);
   });
   const hash = host.hash ?? OPENED_HASH;
   if (carriesCode(hash)) {

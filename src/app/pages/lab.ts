@@ -27,10 +27,12 @@ import { mountYourCode } from '../lab/yourCode';
 import { installGlobalErrorHandler, showNotice } from '../notice';
 import { ParamReader, parseNumber } from '../params';
 import { offerOffline } from '../offline';
+import { keepScrollersReachable } from '../scrollRegions';
 
 offerOffline();
 
 installGlobalErrorHandler();
+keepScrollersReachable();
 
 const params = new ParamReader(location.search);
 const firstScene = params.oneOf('scene', SCENE_IDS, 'pong');

@@ -52,6 +52,7 @@ export const TURNED_NOTE =
 
 export function attachCompare(h: CompareHooks) {
   const section = byId('compare');
+  const game = byId('layout');
   const button = byId<HTMLButtonElement>('btn-compare');
   const serveSelect = byId<HTMLSelectElement>('compare-serve');
   const speedSelect = byId<HTMLSelectElement>('compare-speed');
@@ -154,6 +155,8 @@ export function attachCompare(h: CompareHooks) {
     if (!open) {
       open = true;
       section.hidden = false;
+      // One main landmark at a time: the side-by-side view is the page's main while it is open.
+      game.hidden = true;
       document.body.classList.add('comparing');
       button.setAttribute('aria-pressed', 'true');
       h.opened();
@@ -167,6 +170,7 @@ export function attachCompare(h: CompareHooks) {
     if (!open) return;
     open = false;
     section.hidden = true;
+    game.hidden = false;
     document.body.classList.remove('comparing');
     button.setAttribute('aria-pressed', 'false');
     h.closed();

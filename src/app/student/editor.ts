@@ -100,6 +100,9 @@ export function createEditor(
         theme,
         EditorView.contentAttributes.of({
           'aria-label': label,
+          // Already in the Tab order (contenteditable); said outright so a checker that counts
+          // only tabindex sees the scrolling editor has something focusable inside (axe-core).
+          tabindex: '0',
           ...(describedBy ? { 'aria-describedby': describedBy } : {}),
         }),
         EditorView.updateListener.of((u) => {
