@@ -88,7 +88,18 @@ export function lazyStudentCode(
     return loading;
   };
   button.addEventListener('click', () => {
-    open().catch(() => undefined);
+    open()
+      .then(() => {
+        // The pressed button is gone with the box's old content: focus the exercise shown,
+        // so a keyboard user carries on in the panel rather than from the top of the page.
+        const doc = box.ownerDocument;
+        if (doc.activeElement && doc.activeElement !== doc.body) return; // the user moved on
+        const tab =
+          box.querySelector<HTMLElement>('[role="tab"][aria-selected="true"]') ??
+          box.querySelector<HTMLElement>('[role="tab"], button');
+        tab?.focus();
+      })
+      .catch(() => undefined);
   });
   const hash = host.hash ?? OPENED_HASH;
   if (carriesCode(hash)) {
@@ -97,7 +108,7 @@ export function lazyStudentCode(
     if (asksForMine(hash))
       showNotice(
         'This link carries code: it is shown in the editor and runs only when you press Run. Then choose Use my code to play it.',
-        { kind: 'info' },
+        { kind: 'info', timeoutMs: Infinity },
       );
   } else if (asksForMine(hash)) {
     // From the lab's "your code" rows: the scene plays on the student's saved functions.
