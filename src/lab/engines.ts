@@ -8,24 +8,17 @@
  *   wall extends outward by its thickness; a zero-thickness ("paper") wall becomes a 0.02-radius
  *   slab, since matter has no segments. Circles are its default polygons (20 sides at 20 px).
  *   Its warning about steps over 16.667 ms is silenced (logLevel 0) and stated here instead.
- * - planck.js 1.4 (Box2D 2.4), through the adapter engine Pong shares (src/sim/engines/planck.ts):
- *   1 radius = 0.5 m. Walls are Edge shapes (true segments), boxes
- *   Box shapes. Settings.maxTranslation (default 2 m per step, a speed clamp of 4 radii per step)
- *   is raised to 1e6 m for the run so the ball keeps the scene's speed; it is restored on dispose.
- *   Everything else is the default: velocityThreshold 1 m/s (2 radii/s, below every lab speed),
- *   8 velocity and 3 position iterations, continuous collision against static bodies.
+ * - planck.js 1.4 (Box2D 2.4), Rapier 0.21 and Box2D 2.4.1 (box2d-wasm) through the engines'
+ *   one seam (src/sim/engines/adapter.ts; each engine's settings are stated in its own file
+ *   there): 1 radius = 0.5 m, walls as true segments, boxes as boxes. planck's speed clamp
+ *   (Settings.maxTranslation, 2 m = 4 radii per step) is raised to 1e6 m for a run so the ball
+ *   keeps the scene's speed and restored on dispose; box2d-wasm's is compiled in and stays.
+ *   Rapier and Box2D are WebAssembly, loaded on demand (src/lab/engineLoad.ts).
  */
 import Matter from 'matter-js';
 import type { Ball } from '../physics/index';
-import {
-  addBall,
-  addBox,
-  addEdge,
-  createPlanckWorld,
-  overridePlanckSettings,
-  readBody,
-  recordContactPaths,
-} from '../sim/engines/planck';
+import { LAB_METRES_PER_RADIUS, type EngineAdapter } from '../sim/engines/adapter';
+import { planckEngine } from '../sim/engines/planck';
 import type { Simulation, SimulationOptions } from './simulation';
 import type { LabScene, Solid } from './scenes';
 
@@ -125,42 +118,40 @@ export function createMatterSimulation(scene: LabScene, updates: number): Simula
   };
 }
 
-const PLANCK_UNITS = { scale: 0.5 };
+/** planck at the lab's scale (1 radius = 0.5 m), its speed clamp lifted for each run. */
+export const PLANCK_LAB = planckEngine(LAB_METRES_PER_RADIUS);
 
-/** planck.js on the scene (through the shared adapter, src/sim/engines/planck.ts); `bullet`
- * marks every ball as a bullet. */
-export function createPlanckSimulation(
+/**
+ * An engine behind the seam (src/sim/engines/adapter.ts) on the scene: its walls as segments,
+ * its boxes as boxes, its balls with the scene's restitutions; `continuous` is the engine's
+ * bullet / CCD flag on every ball. If building the world throws, the world is disposed (so a
+ * global setting it changed is put back) and the error goes on.
+ */
+export function createEngineSimulation(
+  engine: EngineAdapter,
   scene: LabScene,
-  bullet: boolean,
+  continuous: boolean,
   options: SimulationOptions = {},
 ): Simulation {
-  const restore = overridePlanckSettings({ maxTranslation: 1e6 });
-  const u = PLANCK_UNITS;
-  const world = createPlanckWorld();
-  const ground = world.createBody();
-  const surface = { restitution: scene.wallRestitution };
-  for (const solid of scene.solids) {
-    if (solid.kind === 'wall') addEdge(ground, u, solid.wall, surface);
-    else addBox(ground, u, solid.box, surface);
+  const world = engine.createWorld({ recordPaths: options.recordPaths === true });
+  try {
+    for (const solid of scene.solids) {
+      if (solid.kind === 'wall') world.addSegment(solid.wall, scene.wallRestitution);
+      else world.addBox(solid.box, scene.wallRestitution);
+    }
+    for (const b of scene.balls) {
+      world.addBall(b, { continuous, restitution: scene.ballRestitution });
+    }
+  } catch (err) {
+    world.dispose();
+    throw err;
   }
-  const bodies = scene.balls.map((b) =>
-    addBall(world, u, b, { bullet, restitution: scene.ballRestitution }),
-  );
   const radii = scene.balls.map((b) => b.radius);
-  // With recordPaths, each ball's position at every contact update (see recordContactPaths).
-  const recorder = options.recordPaths ? recordContactPaths(world, u, bodies) : null;
   return {
-    step(dt) {
-      recorder?.begin();
-      world.step(dt);
-    },
-    balls(): Ball[] {
-      return bodies.map((body, i) => ({ ...readBody(u, body), radius: radii[i]! }));
-    },
-    paths: () => recorder?.paths() ?? null,
+    step: (dt) => world.step(dt),
+    balls: (): Ball[] => radii.map((radius, i) => ({ ...world.ball(i), radius })),
+    paths: () => world.paths(),
     stats: () => ({}),
-    dispose() {
-      restore();
-    },
+    dispose: () => world.dispose(),
   };
 }

@@ -16,7 +16,8 @@ import {
   type WallIndex,
 } from '../physics/index';
 import { pairClearance, wallClearance } from './auto';
-import { createMatterSimulation, createPlanckSimulation } from './engines';
+import { loadedEngine } from './engineLoad';
+import { createEngineSimulation, createMatterSimulation, PLANCK_LAB } from './engines';
 import { LAB_MAX_BOUNCES, METHOD_NAMES, type MethodName } from './names';
 import type { LabScene } from './scenes';
 import type { Simulation, SimulationOptions } from './simulation';
@@ -317,13 +318,37 @@ export const METHOD_SPECS: Readonly<Record<MethodName, MethodSpec>> = {
     name: 'planck',
     family: 'engine',
     describe: 'planck.js 1.4 (Box2D) with its defaults (8 velocity, 3 position iterations).',
-    create: (s, o) => createPlanckSimulation(s, false, o),
+    create: (s, o) => createEngineSimulation(PLANCK_LAB, s, false, o),
   },
   'planck-bullet': {
     name: 'planck-bullet',
     family: 'engine',
     describe: 'planck.js with every ball a bullet (continuous collision against moving bodies).',
-    create: (s, o) => createPlanckSimulation(s, true, o),
+    create: (s, o) => createEngineSimulation(PLANCK_LAB, s, true, o),
+  },
+  rapier: {
+    name: 'rapier',
+    family: 'engine',
+    describe: 'Rapier 0.21 (Rust, WebAssembly) with its defaults: 4 solver iterations, no CCD.',
+    create: (s, o) => createEngineSimulation(loadedEngine('rapier'), s, false, o),
+  },
+  'rapier-ccd': {
+    name: 'rapier-ccd',
+    family: 'engine',
+    describe: 'Rapier with continuous collision (CCD) on every ball.',
+    create: (s, o) => createEngineSimulation(loadedEngine('rapier'), s, true, o),
+  },
+  box2d: {
+    name: 'box2d',
+    family: 'engine',
+    describe: 'Box2D 2.4.1 itself (C++, box2d-wasm): 8 velocity, 3 position iterations.',
+    create: (s, o) => createEngineSimulation(loadedEngine('box2d'), s, false, o),
+  },
+  'box2d-bullet': {
+    name: 'box2d-bullet',
+    family: 'engine',
+    describe: 'Box2D with every ball a bullet (continuous collision against moving bodies).',
+    create: (s, o) => createEngineSimulation(loadedEngine('box2d'), s, true, o),
   },
 };
 

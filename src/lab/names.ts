@@ -18,6 +18,10 @@ export const METHOD_NAMES = [
   'matter-js-substep',
   'planck',
   'planck-bullet',
+  'rapier',
+  'rapier-ccd',
+  'box2d',
+  'box2d-bullet',
 ] as const;
 
 /** One of the lab's methods. */
@@ -27,6 +31,31 @@ export type MethodName = (typeof METHOD_NAMES)[number];
 export function isMethodName(name: unknown): name is MethodName {
   return typeof name === 'string' && (METHOD_NAMES as readonly string[]).includes(name);
 }
+
+/**
+ * The engines compiled to WebAssembly, downloaded only when one of their methods is chosen
+ * (src/lab/engineLoad.ts): their methods, by engine.
+ */
+export const ON_DEMAND_ENGINES = {
+  rapier: ['rapier', 'rapier-ccd'],
+  box2d: ['box2d', 'box2d-bullet'],
+} as const satisfies Readonly<Record<string, readonly MethodName[]>>;
+
+/** An engine that loads on demand. */
+export type OnDemandEngine = keyof typeof ON_DEMAND_ENGINES;
+
+/** The on-demand engine a method needs, or null (Ricochet's own, matter-js, planck). */
+export function onDemandEngineOf(method: MethodName): OnDemandEngine | null {
+  for (const [engine, methods] of Object.entries(ON_DEMAND_ENGINES)) {
+    if ((methods as readonly string[]).includes(method)) return engine as OnDemandEngine;
+  }
+  return null;
+}
+
+/** The methods that run without an on-demand engine: the lab's default set. */
+export const BUILT_IN_METHODS: readonly MethodName[] = METHOD_NAMES.filter(
+  (m) => onDemandEngineOf(m) === null,
+);
 
 /**
  * The lab's `swept` raises advanceBall's bounce cap from 32 to 256: the cap is a guard against

@@ -12,6 +12,7 @@ import {
   type CaseMetrics,
   type Failure,
 } from './metrics';
+import { loadEngines } from './engineLoad';
 import { methodSpec } from './methods';
 import type { MethodName } from './names';
 import { kineticEnergy, solveReference, truthReference, type Reference } from './reference';
@@ -194,6 +195,9 @@ export async function runGrid(plan: GridPlan, options: RunOptions): Promise<Grid
     string,
     { scene: LabScene; ref: Reference | Error; nudged: Reference | null }
   >();
+  // The engines compiled to WebAssembly the plan needs; one that fails to load fails its cases
+  // (their rows carry the reason as the error), not the run.
+  await loadEngines(plan.methods);
   const resolution = options.clockResolutionMs ?? clockResolution(options.now);
   warmUp(plan, options.now);
   let lastYield = options.now();
@@ -279,7 +283,13 @@ function sensitivityOf(
 /** Runs every method of the plan once on a small case, untimed, so the first timings are not cold. */
 function warmUp(plan: GridPlan, now: () => number): void {
   const scene = buildScene('pong', 600);
-  for (const m of plan.methods) timeRuns(() => methodSpec(m).create(scene), 60, 1 / 60, 1, 0, now);
+  for (const m of plan.methods) {
+    try {
+      timeRuns(() => methodSpec(m).create(scene), 60, 1 / 60, 1, 0, now);
+    } catch {
+      // An engine that could not load: its cases say so, one row each.
+    }
+  }
 }
 
 function runCase(

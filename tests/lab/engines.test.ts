@@ -54,7 +54,7 @@ describe('bad input', () => {
   });
 
   it('builds every scene with finite geometry and a ball inside its table', () => {
-    expect(METHOD_NAMES).toHaveLength(12);
+    expect(METHOD_NAMES).toHaveLength(16);
     for (const id of SCENE_IDS) {
       const s = buildScene(id, 100);
       expect(s.walls.length).toBeGreaterThan(2);

@@ -20,6 +20,10 @@ export const METHOD_STYLE: Record<MethodName, { color: string; point: PointStyle
   'matter-js-substep': { color: '#adb5bd', point: 'crossRot' },
   planck: { color: '#ff922b', point: 'rectRounded' },
   'planck-bullet': { color: '#ffc078', point: 'rectRounded' },
+  rapier: { color: '#74c0fc', point: 'line' },
+  'rapier-ccd': { color: '#a5d8ff', point: 'line' },
+  box2d: { color: '#e8590c', point: 'dash' },
+  'box2d-bullet': { color: '#ffa94d', point: 'dash' },
 };
 
 /** The student's method's series name on the chart, its legend and its tables (issue 11, item 4). */

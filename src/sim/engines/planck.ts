@@ -10,6 +10,8 @@
  * seconds in both). Box2D mixes restitution as max(a, b) and friction as √(a·b) (planck's
  * mixRestitution / mixFriction), so friction 0 on either body is none.
  *
+ * `planckEngine` puts planck behind the seam the lab's engines share (adapter.ts).
+ *
  * Importing this module loads planck: pages that do not use an engine import it on demand only
  * (`await import(...)`; tests/e2e/weight.test.ts).
  */
@@ -23,6 +25,7 @@ import {
   type Contact as PlanckContact,
 } from 'planck';
 import type { Aabb, Ball, Segment, Vec2 } from '../../physics';
+import type { EngineAdapter, EngineWorld } from './adapter';
 
 export type PlanckUnits = Readonly<{ scale: number }>;
 
@@ -197,4 +200,52 @@ export function touchingContacts(u: PlanckUnits, body: Body): EngineContact[] {
     });
   }
   return out;
+}
+
+/**
+ * planck behind the engines' seam (adapter.ts), for the lab and the bench: Box2D's defaults
+ * (8 velocity and 3 position iterations, velocityThreshold 1 m/s, linearSlop 0.005 m, continuous
+ * collision against static bodies always) except maxTranslation, its speed clamp (2 m per step),
+ * which a world lifts to `maxTranslation` while it lives so a ball keeps the scene's speed.
+ */
+export function planckEngine(scale: number, maxTranslation = 1e6): EngineAdapter {
+  const u: PlanckUnits = { scale };
+  return {
+    id: 'planck',
+    label: 'planck.js 1.4.2 (Box2D 2.4 in JavaScript)',
+    scale,
+    settings: (continuous) => [
+      `${scale} m per radius`,
+      '8 velocity, 3 position iterations',
+      'velocityThreshold 1 m/s',
+      `maxTranslation lifted to ${maxTranslation} m per step`,
+      continuous ? 'every ball a bullet' : 'continuous against static bodies only',
+    ],
+    createWorld(options = {}): EngineWorld {
+      const restore = overridePlanckSettings({ maxTranslation });
+      const world = createPlanckWorld();
+      const ground = world.createBody();
+      const bodies: Body[] = [];
+      let recorder: ReturnType<typeof recordContactPaths> | null = null;
+      return {
+        addSegment: (wall, restitution) => addEdge(ground, u, wall, { restitution }),
+        addBox: (box, restitution) => addBox(ground, u, box, { restitution }),
+        addBall(ball, o) {
+          bodies.push(
+            addBall(world, u, ball, { bullet: o.continuous, restitution: o.restitution }),
+          );
+          return bodies.length - 1;
+        },
+        step(dt) {
+          // The recorder needs the final body list: it starts on the first step.
+          if (options.recordPaths) recorder ??= recordContactPaths(world, u, bodies);
+          recorder?.begin();
+          world.step(dt);
+        },
+        ball: (i) => readBody(u, bodies[i]!),
+        paths: () => recorder?.paths() ?? null,
+        dispose: restore,
+      };
+    },
+  };
 }
