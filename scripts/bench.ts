@@ -12,7 +12,9 @@
  *                                          gas family per n and method, a ball among 10 vs 1000
  *                                          walls, the pool break's worst step; targets checked
  *   --pool-break [--against PATH] [--repeats N]
- *                                          only the pool break's worst and mean step on the real
+ *                                          only the pool break: first 100 breaks as a game plays
+ *                                          them (every step timed once, GC pauses identified),
+ *                                          then the worst and mean step (min of repeats) on the real
  *                                          table (scripts/benchPoolBreak.ts), optionally side by
  *                                          side with another checkout's src/sim/pool/index.ts;
  *                                          prints a Markdown table
@@ -21,6 +23,13 @@
  *                                          CPU-second on the gas (scripts/benchWorld.ts),
  *                                          optionally side by side with another checkout's
  *                                          src/lab/methods.ts, final balls compared to the bit
+ *   --gas [--ns 100,1000] [--fractions 0.3,0.6] [--methods swept,box2d,rapier]
+ *         [--repeats 3] [--warmup 0.5] [--seconds 2]
+ *                                          only the gas table (scripts/benchGas.ts): Ricochet's
+ *                                          world against box2d-wasm, Rapier, matter-js and planck
+ *                                          in CPU time per simulated second, interleaved, min and
+ *                                          median, with each one's overlap and energy drift;
+ *                                          prints Markdown tables (docs/lab.md "The gas table")
  *   --jobs N                               run independent cases on N worker threads (results the
  *                                          same as one job but for the timings; wall clock only)
  * A bad --out is refused before anything runs.
@@ -35,12 +44,28 @@ import type { MethodName } from '../src/lab/names';
 import { FULL_PLAN, QUICK_PLAN, runGrid, type GridPlan, type Row } from '../src/lab/run';
 import type { SceneId } from '../src/lab/scenes';
 import { runPoolTable, type PoolTableRow } from '../src/lab/poolTable';
-import { poolBreakTable, runPoolBreak } from './benchPoolBreak';
+import { playedTable, poolBreakTable, runPoolBreak } from './benchPoolBreak';
 import { summarise, type Summary } from '../src/lab/summary';
 import { checkOut, parseBenchArgs } from './benchArgs';
 import { clockOf, runJobs } from './benchJobs';
 import { printScaling, runScaling, type ScalingReport } from './benchScaling';
 import { runWorld, worldTable } from './benchWorld';
+import { GAS_CASES, GAS_METHODS, gasTables, runGas } from './benchGas';
+import { loadEngines } from '../src/lab/engineLoad';
+import { useNodeEngines } from './nodeEngines';
+
+/** The gas cases asked for: --ns × (--fractions or 0.3), or the issue's cases at --fractions. */
+function gasCases(ns: readonly number[] | null, fractions: readonly number[] | null) {
+  if (ns !== null)
+    return ns.flatMap((n) => (fractions ?? [0.3]).map((fraction) => ({ n, fraction })));
+  return GAS_CASES.filter((c) => fractions === null || fractions.includes(c.fraction));
+}
+
+/** Loads the engines compiled to WebAssembly that `methods` need; an Error if one cannot load. */
+async function loadOrFail(methods: readonly MethodName[]): Promise<void> {
+  const failures = await loadEngines(methods);
+  if (failures.length > 0) throw new Error(failures.map((f) => f.message).join('; '));
+}
 
 function fmt(x: number, digits = 2): string {
   if (!Number.isFinite(x)) return String(x);
@@ -186,8 +211,29 @@ async function main(): Promise<void> {
       repeats: args.repeats ?? (args.quick ? 5 : 15),
       quick: args.quick,
     });
-    console.log(poolBreakTable(report));
-    writeFileSync(out, `${JSON.stringify({ date, poolBreak: report }, null, 1)}\n`);
+    console.log(playedTable(report.played, report.playedLoad, report.playedLoadAfter));
+    console.log(`\n${poolBreakTable(report.repeated)}`);
+    writeFileSync(out, `${JSON.stringify(nullNumbers({ date, poolBreak: report }), null, 1)}\n`);
+    console.log(`\nWrote ${out}`);
+    return;
+  }
+  useNodeEngines();
+  if (args.gas) {
+    const methods = (args.methods as MethodName[] | null) ?? GAS_METHODS;
+    await loadOrFail(methods);
+    const cases = gasCases(args.ns, args.fractions);
+    if (cases.length === 0) throw new Error('--fractions left no gas case (give --ns too)');
+    const report = runGas({
+      cases,
+      methods,
+      repeats: args.repeats ?? (args.quick ? 1 : 3),
+      warmup: args.warmup ?? 0.5,
+      seconds: args.seconds ?? (args.quick ? 0.5 : 2),
+      seed: 1,
+      onRun: (text) => process.stderr.write(`${text}\n`),
+    });
+    console.log(gasTables(report));
+    writeFileSync(out, `${JSON.stringify(nullNumbers({ date, gas: report }), null, 1)}\n`);
     console.log(`\nWrote ${out}`);
     return;
   }
@@ -209,6 +255,7 @@ async function main(): Promise<void> {
   console.log(
     `Ricochet lab bench: ${args.scaling ? 'scaling' : args.quick ? 'quick' : 'full'}${gridRun ? ` grid, ${total} cases` : ''}, clock ${args.clock === 'cpu' ? 'process CPU time' : 'performance.now'}, ${args.jobs} job(s)`,
   );
+  await loadOrFail(plan.methods);
   const rowsRun = gridRun ? await gridRows(plan, args.jobs, args.clock) : [];
   const result = { rows: rowsRun };
   let scaling: ScalingReport | null = null;

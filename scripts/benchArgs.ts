@@ -14,12 +14,22 @@ export type BenchArgs = {
   poolBreak: boolean;
   /** --world: the multi-ball swept world's contacts per CPU-second (scripts/benchWorld.ts). */
   world: boolean;
+  /** --gas: the gas table, Ricochet's world against the engines (scripts/benchGas.ts). */
+  gas: boolean;
+  /** --gas: area fractions (with --ns: every n at each; alone: the default cases at these). */
+  fractions: number[] | null;
+  /** --gas: simulated seconds of warm-up and of timing per run. */
+  warmup: number | null;
+  seconds: number | null;
   /**
    * --pool-break: another checkout's src/sim/pool/index.ts; --world: its src/lab/methods.ts;
    * timed side by side.
    */
   against: string | null;
-  /** --pool-break: interleaved repeats of every step; --world: of every case (minimum kept). */
+  /**
+   * --pool-break: interleaved repeats of every step; --world: of every case (minimum kept);
+   * --gas: of every run (min and median kept).
+   */
   repeats: number | null;
   scaling: boolean;
   quick: boolean;
@@ -42,6 +52,10 @@ export function parseBenchArgs(argv: readonly string[]): BenchArgs {
     poolTable: false,
     poolBreak: false,
     world: false,
+    gas: false,
+    fractions: null,
+    warmup: null,
+    seconds: null,
     against: null,
     repeats: null,
     scaling: false,
@@ -65,7 +79,26 @@ export function parseBenchArgs(argv: readonly string[]): BenchArgs {
     else if (a === '--scaling') args.scaling = true;
     else if (a === '--pool-break') args.poolBreak = true;
     else if (a === '--world') args.world = true;
-    else if (a === '--against') args.against = value();
+    else if (a === '--gas') args.gas = true;
+    else if (a === '--fractions') {
+      const fs = list(value()).map(Number);
+      for (const f of fs) {
+        if (!(f > 0 && f <= 0.65)) {
+          throw new Error(
+            `--fractions takes area fractions above 0 and at most 0.65 (got ${fs.join(',')})`,
+          );
+        }
+      }
+      args.fractions = [...new Set(fs)];
+    } else if (a === '--warmup' || a === '--seconds') {
+      const t = Number(value());
+      const low = a === '--warmup' ? 0 : 1 / 60;
+      if (!(t >= low && t <= 60)) {
+        throw new Error(`${a} takes simulated seconds from ${a === '--warmup' ? 0 : '1/60'} to 60`);
+      }
+      if (a === '--warmup') args.warmup = t;
+      else args.seconds = t;
+    } else if (a === '--against') args.against = value();
     else if (a === '--repeats') {
       const n = Number(value());
       if (!Number.isInteger(n) || n < 1 || n > 1000) {
@@ -95,10 +128,20 @@ export function parseBenchArgs(argv: readonly string[]): BenchArgs {
       args.jobs = n;
     } else throw new Error(`unknown option ${a} (see the comment at the top of scripts/bench.ts)`);
   }
-  if ((args.against !== null || args.repeats !== null) && !args.poolBreak && !args.world) {
-    throw new Error('--against and --repeats go with --pool-break or --world');
+  if (args.repeats !== null && !args.poolBreak && !args.world && !args.gas) {
+    throw new Error('--repeats goes with --pool-break, --world or --gas');
   }
-  if (args.poolBreak && args.world) throw new Error('--pool-break and --world run one at a time');
+  if (args.against !== null && !args.poolBreak && !args.world) {
+    throw new Error(
+      '--against and --repeats go with --pool-break or --world (--repeats also with --gas)',
+    );
+  }
+  if ([args.poolBreak, args.world, args.gas].filter(Boolean).length > 1) {
+    throw new Error('--pool-break, --world and --gas run one at a time');
+  }
+  if ((args.fractions || args.warmup !== null || args.seconds !== null) && !args.gas) {
+    throw new Error('--fractions, --warmup and --seconds go with --gas');
+  }
   for (const s of args.scenes ?? []) {
     if (!(SCENE_IDS as readonly string[]).includes(s))
       throw new Error(`unknown scene ${s} (${SCENE_IDS.join(', ')})`);

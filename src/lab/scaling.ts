@@ -27,24 +27,32 @@ export const GAS_SPEED = 10;
 export const GAS_DT = 1 / 60;
 
 /**
- * n discs of radius 1 in a box of side L = √(n·π / 0.2): on a square lattice of pitch L / ⌈√n⌉
- * (≈ 3.96 r, so no two overlap), each moved by up to ±0.25 r, with speeds uniform in
- * [0.5, 1.5]·GAS_SPEED in a uniform random direction, all from mulberry32(seed): the same n and
- * seed give the same scene everywhere.
+ * n discs of radius 1 in a box of side L = √(n·π / areaFraction) (default 0.2): on a square
+ * lattice of pitch p = L / ⌈√n⌉ (≈ 3.96 r at 0.2, 2.29 r at 0.6), each moved by up to ±j with
+ * j = min(0.25, 0.4·(p − 2)) r, so two neighbours stay at least p − 2j > 2 r apart and no two
+ * overlap, with speeds uniform in [0.5, 1.5]·GAS_SPEED in a uniform random direction, all from
+ * mulberry32(seed): the same n, seed and fraction give the same scene everywhere. A fraction whose
+ * lattice cannot hold the discs apart (p ≤ 2.05 r) is a RangeError.
  */
-export function gasScene(n: number, seed = 1): LabScene {
+export function gasScene(n: number, seed = 1, areaFraction = GAS_AREA_FRACTION): LabScene {
   if (!Number.isInteger(n) || n < 1 || n > 100000) {
     throw new RangeError(`n must be a whole number from 1 to 100000 (got ${n})`);
   }
   const random = mulberry32(seed);
-  const side = Math.sqrt((n * Math.PI) / GAS_AREA_FRACTION);
+  const side = Math.sqrt((n * Math.PI) / areaFraction);
   const perRow = Math.ceil(Math.sqrt(n));
   const pitch = side / perRow;
+  if (!(areaFraction > 0) || !(pitch > 2.05)) {
+    throw new RangeError(
+      `area fraction ${areaFraction} leaves no room for ${n} discs on a lattice (pitch ${pitch.toFixed(3)} r)`,
+    );
+  }
+  const jitter = Math.min(0.25, 0.4 * (pitch - 2));
   const half = side / 2;
   const balls: Ball[] = [];
   for (let k = 0; k < n; k++) {
-    const x = -half + pitch * ((k % perRow) + 0.5) + (random() - 0.5) * 0.5;
-    const y = -half + pitch * (Math.floor(k / perRow) + 0.5) + (random() - 0.5) * 0.5;
+    const x = -half + pitch * ((k % perRow) + 0.5) + (random() - 0.5) * 2 * jitter;
+    const y = -half + pitch * (Math.floor(k / perRow) + 0.5) + (random() - 0.5) * 2 * jitter;
     const angle = random() * 2 * Math.PI;
     const speed = GAS_SPEED * (0.5 + random());
     balls.push({
@@ -55,10 +63,11 @@ export function gasScene(n: number, seed = 1): LabScene {
   }
   const box = { min: { x: -half, y: -half }, max: { x: half, y: half } };
   const walls = boxEdges(box);
+  const percent = Math.round(areaFraction * 1000) / 10;
   return {
     id: 'pool-break', // the closest SceneId for the page's labels; `title` names the gas
-    title: `Gas of ${n}`,
-    models: `${n} equal discs in a box at 20 % area fraction, random speeds; e = 1, no friction.`,
+    title: areaFraction === GAS_AREA_FRACTION ? `Gas of ${n}` : `Gas of ${n} at ${percent} %`,
+    models: `${n} equal discs in a box at ${percent} % area fraction, random speeds; e = 1, no friction.`,
     notModelled: 'Anything but hard-disc collisions: energy must stay exactly constant.',
     radius: 1,
     walls,
@@ -114,7 +123,7 @@ function energy(balls: readonly Ball[]): number {
 }
 
 /** The deepest overlap of the balls with each other and with the walls, in radii. */
-function overlapOf(balls: readonly Ball[], walls: readonly Segment[]): number {
+export function overlapOf(balls: readonly Ball[], walls: readonly Segment[]): number {
   const index = createWallIndex(walls);
   let worst = -pairClearance(balls);
   for (const b of balls) worst = Math.max(worst, -wallClearance(b, index, b.radius));
