@@ -17,6 +17,7 @@ import { pairClearance, wallClearance } from './auto';
 import { methodSpec } from './methods';
 import { METHOD_NAMES, type MethodName } from './names';
 import { boxEdges, type LabScene } from './scenes';
+import type { Simulation } from './simulation';
 
 /** The gas sizes the issue asks for. */
 export const SCALING_NS: readonly number[] = [16, 100, 1000, 5000];
@@ -138,8 +139,10 @@ export function measureScalingCase(c: ScalingCase, now: () => number): ScalingRo
   const scene = gasScene(c.n, c.seed);
   const steps = Math.round(scene.duration / GAS_DT);
   const base = { n: c.n, method: c.method, steps, simSeconds: steps * GAS_DT };
-  const sim = methodSpec(c.method).create(scene);
+  let sim: Simulation | null = null;
   try {
+    // Inside the try: a method that cannot start (an engine that failed to load) is an error row.
+    sim = methodSpec(c.method).create(scene);
     let ms = 0;
     let midOverlap = -Infinity;
     for (let k = 0; k < steps; k++) {
@@ -184,7 +187,7 @@ export function measureScalingCase(c: ScalingCase, now: () => number): ScalingRo
       error: err instanceof Error ? err.message : String(err),
     };
   } finally {
-    sim.dispose();
+    sim?.dispose();
   }
 }
 

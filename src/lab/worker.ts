@@ -1,6 +1,7 @@
 /**
  * The lab's Web Worker: runs experiments with src/lab off the page's thread. Requests:
- * - `run`: a grid (run.ts runGrid), a `progress` reply after every case, then `done`;
+ * - `run`: a grid (run.ts runGrid, which first loads any engine compiled to WebAssembly that
+ *   the plan asks for: src/lab/engineLoad.ts), a `progress` reply after every case, then `done`;
  * - `scaling`: the gas cases of planScaling({ ns, methods }) (scaling.ts), each measured with
  *   measureScalingCase, a `scaling-progress` reply after each, then `done`;
  * - `cancel`: stops a run or a scaling run at the next case (both yield between cases so the
@@ -9,6 +10,7 @@
  * batches runs so that does not matter).
  */
 import './workerGuard'; // first: disables eval, Function and the network before any other code
+import { loadEngines } from './engineLoad';
 import { runGrid, type GridPlan, type Row } from './run';
 import type { MethodName } from './names';
 import { measureScalingCase, planScaling, type ScalingCase, type ScalingRow } from './scaling';
@@ -37,6 +39,9 @@ let controller: AbortController | null = null;
 
 /** Measures each case in turn, yielding between cases so a cancel can get in. */
 async function runScaling(cases: readonly ScalingCase[], signal: AbortSignal): Promise<boolean> {
+  // The engines compiled to WebAssembly that the cases need (one that fails to load makes its
+  // cases error rows that say why).
+  await loadEngines(cases.map((c) => c.method));
   for (let k = 0; k < cases.length; k++) {
     if (signal.aborted) return true;
     const row = measureScalingCase(cases[k]!, now);

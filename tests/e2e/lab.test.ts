@@ -10,6 +10,7 @@ import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type {} from '../../src/app/lab/hook'; // window.ricochetLab
 import { parseWorksheetUrl } from '../../src/app/poolUrl';
 import { ALL_METHODS } from '../../src/lab/plans';
+import { BUILT_IN_METHODS } from '../../src/lab/names';
 import { buildScene } from '../../src/lab/scenes';
 import {
   colourPixels,
@@ -289,8 +290,8 @@ describe('lab.html', () => {
       expect(await page.evaluate(() => document.body.dataset.scalingState)).toBe('done');
       expect(await page.isEnabled('#run')).toBe(true);
       const rows = await page.evaluate(() => window.ricochetLab!.scaling());
-      expect(rows).toHaveLength(2 * ALL_METHODS.length);
-      for (const m of ALL_METHODS) {
+      expect(rows).toHaveLength(2 * BUILT_IN_METHODS.length);
+      for (const m of BUILT_IN_METHODS) {
         const mine = rows.filter((r) => r.method === m);
         expect(
           mine.map((r) => r.n).sort((a, b) => a - b),
@@ -305,13 +306,15 @@ describe('lab.html', () => {
       // The chart draws two points for every method, and says each method's growth.
       await expect
         .poll(() => page.evaluate(() => window.ricochetLab!.scalingChart()), { timeout: 20_000 })
-        .toEqual(Object.fromEntries(ALL_METHODS.map((m) => [m, 2])));
+        .toEqual(Object.fromEntries(BUILT_IN_METHODS.map((m) => [m, 2])));
       await expect
         .poll(() => colourPixels(page, 'scaling-chart', [6, 214, 160]), { timeout: 10_000 })
         .toBeGreaterThan(20);
       expect(await page.isVisible('#scaling-status')).toBe(false);
       expect(await page.textContent('#scaling-caption')).toMatch(/swept -?\d/);
-      expect(await page.locator('#scaling-table tbody tr').count()).toBe(2 * ALL_METHODS.length);
+      expect(await page.locator('#scaling-table tbody tr').count()).toBe(
+        2 * BUILT_IN_METHODS.length,
+      );
       expect(await page.textContent('#scaling-progress-text')).toMatch(/^Done: 24 cases/);
       expect(opened.problems()).toEqual([]);
     } finally {

@@ -120,6 +120,34 @@ export const GLOSSARY: readonly GlossaryEntry[] = [
       '  move it to t, then continue the frame',
     ],
   },
+  {
+    title: 'Rapier (a real game engine, in Rust)',
+    methods: ['rapier', 'rapier-ccd'],
+    idea: 'A modern engine written in Rust and compiled to WebAssembly: soft contacts that start a little before the bodies touch, solved a few times per frame. “-ccd” turns on its continuous collision for every ball. Tick “Also run: Rapier” to download it (once).',
+    catch:
+      'Fast in big scenes, but its contacts are springs, not bounces: balls overlap and a perfect bounce loses energy.',
+    code: [
+      'predict contacts a little ahead (prediction distance)',
+      'repeat 4 solver iterations:',
+      '  push contacts apart like stiff springs',
+      'position += v * dt',
+      'with CCD: stop fast bodies at their first hit',
+    ],
+  },
+  {
+    title: 'Box2D (the original, in C++)',
+    methods: ['box2d', 'box2d-bullet'],
+    idea: 'Box2D itself, compiled from C++ to WebAssembly: the engine planck copies, at the speed of compiled code. “-bullet” adds continuous collision between moving balls. Tick “Also run: Box2D” to download it (once).',
+    catch:
+      'Like planck, plus a speed limit built in: a ball faster than 2 m per step (240 radii per second at 60 steps) is slowed down.',
+    code: [
+      'solve contacts: 8 velocity, 3 position iterations',
+      'speed = min(speed, 2 m per step)',
+      'for each fast body:',
+      '  t = time of impact with static walls',
+      '  move it to t, then continue the frame',
+    ],
+  },
 ];
 
 /** The glossary as a list of definition cards, each with its pseudo-code beside it. */

@@ -40,7 +40,8 @@ export function drawMaps(box: HTMLElement, rows: readonly Row[]): void {
     return;
   }
   const byCell = new Map(rows.map((r) => [`${r.method}|${r.speed}|${r.dt}`, r]));
-  for (const m of ALL_METHODS) {
+  // Every method with a case of this scene (an engine not chosen has none, and no map).
+  for (const m of ALL_METHODS.filter((x) => rows.some((r) => r.method === x))) {
     const table = el('table', { className: 'map', attrs: { 'data-method': m } });
     table.createCaption().textContent = m;
     const head = table.createTHead().insertRow();

@@ -6,6 +6,7 @@
  * (estimates.ts), or, until that arrives, no figure at all. During a run the time left comes
  * from the rate measured so far.
  */
+import { BUILT_IN_METHODS, type MethodName } from '../../lab/names';
 import type { GridPlan } from '../../lab/plans';
 import { FULL_PLAN, mapsPlan, QUICK_PLAN } from '../../lab/plans';
 import type { SceneId } from '../../lab/scenes';
@@ -18,12 +19,24 @@ import type { CalibrationResult } from '../../lab/calibrate';
 export const GRID_KINDS = ['scene', 'quick', 'maps', 'full'] as const;
 export type GridKind = (typeof GRID_KINDS)[number];
 
-/** The plan of each grid kind; `scene` and `maps` cover the selected scene only. */
-export function planFor(kind: GridKind, scene: SceneId): GridPlan {
-  if (kind === 'scene') return { ...QUICK_PLAN, scenes: [scene] };
-  if (kind === 'maps') return mapsPlan(scene);
-  if (kind === 'full') return FULL_PLAN;
-  return QUICK_PLAN;
+/**
+ * The plan of each grid kind; `scene` and `maps` cover the selected scene only. `methods`: the
+ * page's choice (engineChoice.ts); by default the built-in methods, no engine to download.
+ */
+export function planFor(
+  kind: GridKind,
+  scene: SceneId,
+  methods: readonly MethodName[] = BUILT_IN_METHODS,
+): GridPlan {
+  const base =
+    kind === 'scene'
+      ? { ...QUICK_PLAN, scenes: [scene] }
+      : kind === 'maps'
+        ? mapsPlan(scene)
+        : kind === 'full'
+          ? FULL_PLAN
+          : QUICK_PLAN;
+  return { ...base, methods };
 }
 
 const NAMES: Record<GridKind, string> = {
@@ -64,6 +77,8 @@ export class RunPanel {
   private startedAt = 0;
   private runKey = '';
   readonly notice: string | undefined;
+  /** The methods a run covers (the page's engine choice); the case counts follow it. */
+  methods: readonly MethodName[] = BUILT_IN_METHODS;
 
   constructor(
     private readonly select: HTMLSelectElement,
@@ -90,7 +105,7 @@ export class RunPanel {
 
   /** Seconds the grid of `kind` should take on this page's workers, and where that comes from. */
   estimate(kind: GridKind, scene: SceneId): { seconds: number | null; source: EstimateSource } {
-    const plan = planFor(kind, scene);
+    const plan = planFor(kind, scene, this.methods);
     const saved = this.rates[rateKey(kind, scene)];
     if (saved) {
       return { seconds: estimateSeconds(saved, caseCount(plan), this.workers), source: 'last run' };
@@ -110,7 +125,7 @@ export class RunPanel {
     for (const opt of Array.from(this.select.options)) {
       const kind = opt.value as GridKind;
       if (!GRID_KINDS.includes(kind)) continue;
-      const n = caseCount(planFor(kind, scene));
+      const n = caseCount(planFor(kind, scene, this.methods));
       const e = this.estimate(kind, scene);
       const c = this.calibration;
       const time =

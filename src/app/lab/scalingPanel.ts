@@ -4,7 +4,7 @@
  * run on the page's worker pool with progress and a cancel, drawn as cost against n (log–log, one line per
  * method; the chart loads on demand) and listed in a table (the same numbers, without Chart.js).
  */
-import { METHOD_NAMES } from '../../lab/names';
+import { BUILT_IN_METHODS, METHOD_NAMES, type MethodName } from '../../lab/names';
 import type { ScalingRow } from '../../lab/scaling';
 import { el } from '../dom';
 import { fmt } from './format';
@@ -42,6 +42,8 @@ export class ScalingPanel {
     /** Called with true when a run starts and false when it ends (the grid controls wait). */
     private readonly onBusy: (busy: boolean) => void,
     private readonly onError: (message: string) => void,
+    /** The methods to run (the page's engine choice). */
+    private readonly methods: () => readonly MethodName[] = () => BUILT_IN_METHODS,
   ) {
     this.chart = new LazyScalingChart(els.canvas, els.caption, els.status);
     els.run.addEventListener('click', () => this.start());
@@ -86,9 +88,10 @@ export class ScalingPanel {
     this.setState('running');
     this.onBusy(true);
     this.els.progress.value = 0;
-    this.els.progress.max = ns.length * METHOD_NAMES.length;
+    const methods = this.methods();
+    this.els.progress.max = ns.length * methods.length;
     this.els.text.textContent = `Starting ${this.pool.size} worker${this.pool.size === 1 ? '' : 's'}…`;
-    this.pool.runScaling(ns, METHOD_NAMES, {
+    this.pool.runScaling(ns, methods, {
       onRow: (row, done, total) => {
         this.rows.push(row);
         this.els.progress.value = done;

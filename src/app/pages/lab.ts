@@ -7,7 +7,8 @@
  *
  * URL parameters: `scene` (a scene id), `grid` (scene, quick, maps, full), `jobs` (workers, 1–16;
  * default: the browser's core count), `scaling` (gas sizes for the scaling experiment, e.g.
- * `scaling=8,16`: 1 to 6 whole numbers from 1 to 5000). `window.ricochetLab` gives tests and curious students the
+ * `scaling=8,16`: 1 to 6 whole numbers from 1 to 5000), `engines` (the engines compiled to
+ * WebAssembly to run too, e.g. `engines=rapier,box2d`; none by default). `window.ricochetLab` gives tests and curious students the
  * rows measured so far.
  */
 import { calibrate } from '../../lab/calibrate';
@@ -18,6 +19,7 @@ import type { LabHook } from '../lab/hook';
 import { byId, el } from '../dom';
 import { workerCount } from '../lab/jobs';
 import { LazyCostChart } from '../lab/lazyCharts';
+import { EngineChoice, ENGINE_IDS, isEngineId } from '../lab/engineChoice';
 import { drawMaps, failureLegend } from '../lab/maps';
 import { GRID_KINDS, planFor, RunPanel } from '../lab/runPanel';
 import { ScalingPanel } from '../lab/scalingPanel';
@@ -45,6 +47,10 @@ const sizes = params.list(
   [],
   { minItems: 1, maxItems: 6, describe: 'ball counts from 1 to 5000' },
 );
+const firstEngines = params.list('engines', (t) => (isEngineId(t) ? t : undefined), [], {
+  maxItems: ENGINE_IDS.length,
+  describe: `engines (${ENGINE_IDS.join(', ')})`,
+});
 params.reportUnknown();
 for (const p of params.problems) showNotice(p, { kind: 'warning' });
 
@@ -78,6 +84,15 @@ const panel = new RunPanel(
   byId('estimate'),
 );
 if (panel.notice) showNotice(panel.notice, { kind: 'info' });
+const engines = new EngineChoice(
+  Array.from(byId('engines').querySelectorAll('input')),
+  firstEngines,
+  () => {
+    panel.methods = engines.methods();
+    panel.label(scene());
+  },
+);
+panel.methods = engines.methods();
 const chart = new LazyCostChart({
   canvas: byId('chart'),
   legend: byId('chart-legend'),
@@ -138,8 +153,12 @@ const scaling = new ScalingPanel(
     table: byId<HTMLTableElement>('scaling-table').tBodies[0]!,
   },
   pool,
-  (busy) => (runButton.disabled = busy),
+  (busy) => {
+    runButton.disabled = busy;
+    engines.setDisabled(busy);
+  },
   (message) => showNotice(message, { kind: 'error' }),
+  () => engines.methods(),
 );
 
 if (sizes.length > 0) scaling.offerSizes(sizes);
@@ -149,6 +168,7 @@ function setState(state: 'idle' | 'running' | 'done' | 'cancelled' | 'failed'): 
   runButton.disabled = state === 'running';
   cancelButton.disabled = state !== 'running';
   gridSelect.disabled = state === 'running';
+  engines.setDisabled(state === 'running');
   scaling.setAvailable(state !== 'running');
 }
 
@@ -175,7 +195,7 @@ setTimeout(() => {
 runButton.addEventListener('click', () => {
   if (pool.running) return;
   calibration.abort();
-  const plan = planFor(panel.kind, scene());
+  const plan = planFor(panel.kind, scene(), engines.methods());
   const runScene = scene();
   setState('running');
   panel.start(

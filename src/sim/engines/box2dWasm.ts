@@ -46,11 +46,11 @@ export async function loadBox2dWasm(scale: number): Promise<EngineAdapter> {
   const [glue, wasm] = simd
     ? await Promise.all([
         import('box2d-wasm/dist/es/Box2D.simd.js'),
-        import('box2d-wasm/dist/es/Box2D.simd.wasm?inline'),
+        import('box2d-wasm/dist/es/Box2D.simd.wasm?url&inline'),
       ])
     : await Promise.all([
         import('box2d-wasm/dist/es/Box2D.js'),
-        import('box2d-wasm/dist/es/Box2D.wasm?inline'),
+        import('box2d-wasm/dist/es/Box2D.wasm?url&inline'),
       ]);
   const bytes = dataUrlBytes(wasm.default);
   const B = await glue.default({ wasmBinary: bytes.buffer as ArrayBuffer });
