@@ -18,10 +18,13 @@ export type ParserFiles = Readonly<{
   grammar: string | Uint8Array;
 }>;
 
+/** Loads the runtime and grammar once and returns a parse function with a time limit. */
 export async function loadCSharpParser(files: ParserFiles): Promise<CsParse> {
   const runtime = files.runtime;
   await Parser.init(
-    typeof runtime === 'string' ? { locateFile: () => runtime } : { wasmBinary: runtime },
+    typeof runtime === 'string'
+      ? { locateFile: () => runtime }
+      : { wasmBinary: runtime.slice().buffer as ArrayBuffer },
   );
   const language = await Language.load(files.grammar);
   const parser = new Parser();
