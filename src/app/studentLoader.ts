@@ -12,6 +12,7 @@ import { showNotice } from './notice';
 import { asksForMine, carriesCode } from './student/useMine';
 import './studentBox.css';
 import type { MountHost, Report, StudentCodeAutomation, Fault } from './student';
+import type { SetOptions } from './student/panelTypes';
 import type { Exercise } from '../student/exercises';
 
 type Mounted = Awaited<ReturnType<typeof load>>;
@@ -108,8 +109,8 @@ export function lazyStudentCode(
 
   return {
     automation: {
-      set: async (exercise: Exercise, source: string): Promise<Report> =>
-        (await open()).automation.set(exercise, source),
+      set: async (exercise: Exercise, source: string, options?: SetOptions): Promise<Report> =>
+        (await open()).automation.set(exercise, source, options),
       use: async (on: boolean) => (await open()).automation.use(on),
     },
     inUse: () => mounted?.inUse() ?? null,

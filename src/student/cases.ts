@@ -30,6 +30,11 @@ export type Case = Readonly<{
   args: readonly unknown[];
   tags: readonly CaseTag[];
   property?: Property;
+  /**
+   * Beyond the worksheet: a case the worksheet's own answer is not asked to get right (the wall
+   * as a segment, past its ends). Shown with its picture and counted apart.
+   */
+  challenge?: boolean;
 }>;
 
 /** The worksheet's SimpleCollision wall: bottom (3, −3), top (5, 3). */
@@ -53,7 +58,7 @@ function fixed(
   args: readonly unknown[],
   tags: readonly CaseTag[] = [],
 ): Case {
-  return { exercise, name, args, tags };
+  return { exercise, name, args, tags, ...(tags.includes('beyondEnd') ? { challenge: true } : {}) };
 }
 
 /** A seeded stream of numbers in [min, max). */

@@ -11,12 +11,11 @@ import {
   length,
   sub,
   wallCenter,
-  wallNormal,
   wallVector,
 } from '../physics';
 import type { Case } from './cases';
 import type { StudentBall, StudentWall } from './exercises';
-import type { BallMotion } from './reference';
+import { type BallMotion, referenceNormalVector } from './reference';
 import type { Returned } from './shape';
 
 export type Verdict = Readonly<{ ok: boolean; hint: string | null }>;
@@ -111,7 +110,7 @@ function normalHint(c: Case, got: Vec2, expected: Vec2): string {
 function responseHint(c: Case, got: Vec2, expected: Vec2): string {
   const vi = c.args[0] as Vec2;
   const wall = c.args[1] as StudentWall;
-  const n = wallNormal(wall);
+  const n = referenceNormalVector(wall);
   const perp = { x: -wallVector(wall).y, y: wallVector(wall).x };
   const k = -2 * dot(vi, perp);
   if (
@@ -150,7 +149,7 @@ function responseHint(c: Case, got: Vec2, expected: Vec2): string {
  */
 export function beyondEndHint(ball: StudentBall, wall: StudentWall): string {
   const p = ball.position;
-  const line = Math.abs(dot(sub(p, wallCenter(wall)), wallNormal(wall)));
+  const line = Math.abs(dot(sub(p, wallCenter(wall)), referenceNormalVector(wall)));
   const q = closestPointOnSegment(p, wall);
   const end = length(sub(q, wall.a)) <= length(sub(q, wall.b)) ? 'bottom end a' : 'top end b';
   return (
@@ -269,7 +268,7 @@ export function judge(c: Case, got: Returned, expected: Returned): Verdict {
     case 'response': {
       const g = got as Vec2;
       const vi = c.args[0] as Vec2;
-      const n = wallNormal(c.args[1] as StudentWall);
+      const n = referenceNormalVector(c.args[1] as StudentWall);
       let ok: boolean;
       if (c.property === 'speedKept') ok = near(length(g), length(vi), length(vi));
       else if (c.property === 'normalReversed') ok = near(dot(g, n), -dot(vi, n), length(vi));

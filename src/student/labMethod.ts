@@ -1,22 +1,19 @@
 /**
- * "Your code" as a lab method (issue 11, item 4): the student's isCollidingWith and
- * collisionResponse stepping one of the lab's single-ball scenes the worksheet's way (Table2D.
- * Update: move by v·dt, then for each wall, if isCollidingWith(ball, wall), v = response(v,
- * wall)), measured as the lab measures its own methods: the largest position error against the
- * exact event-driven solution (src/lab/reference.ts `solveReference`), tunnels, escapes, sticking
- * and energy (MetricsRecorder), and the cost in ns per simulated second. It runs in the code
- * worker (the lab's own worker refuses student code by design); pure, so node tests run it too.
+ * "Your code" as a lab method: the student's isCollidingWith and collisionResponse step one of the
+ * lab's single-ball scenes the worksheet's way (Table2D.Update: move by v·dt, then for each wall,
+ * if isCollidingWith(ball, wall), v = collisionResponse(v, wall)). The stepping happens in a
+ * sandbox (src/app/student/realm/harness.js, `lab`), which sends back the ball after every step;
+ * this file measures that trajectory as the lab measures its own methods, on the page: the
+ * largest position error against the exact event-driven solution (src/lab/reference.ts
+ * `solveReference`), tunnels, escapes, sticking and energy (MetricsRecorder). The cost is timed
+ * by the page's clock (src/app/lab/yourCodeRun.ts), never by one the student's code could replace.
  */
-import type { Ball, Vec2 } from '../physics';
-import type { WorksheetHooks } from '../sim/worksheet';
+import type { Ball, Segment } from '../physics';
 import { classifyFailure, MetricsRecorder } from '../lab/metrics';
 import { solveReference } from '../lab/reference';
 import { buildScene, type LabScene } from '../lab/scenes';
-import type { Simulation } from '../lab/simulation';
-import { errorText } from './check';
-import { type Exercise, signature } from './exercises';
 import {
-  type Fault,
+  type YourCodeProblem,
   type YourCodeRow,
   type YourCodeScene,
   YOUR_CODE_DT,
@@ -24,75 +21,73 @@ import {
   YOUR_CODE_SPEEDS,
 } from './protocol';
 
-export { type YourCodeRow, type YourCodeScene, YOUR_CODE_DT, YOUR_CODE_SCENES, YOUR_CODE_SPEEDS };
-import { isStudentFault } from './worksheetPlay';
+export {
+  type YourCodeProblem,
+  type YourCodeRow,
+  type YourCodeScene,
+  YOUR_CODE_DT,
+  YOUR_CODE_SCENES,
+  YOUR_CODE_SPEEDS,
+};
 
 export const YOUR_CODE_DURATION_SCALE = 0.5;
-/** How long the cost is timed for (ms of the clock), and the most runs timed. */
-const TIMED_MS = 40;
-const MAX_RUNS = 2000;
 
-type Hooks = Required<Pick<WorksheetHooks, 'isCollidingWith' | 'collisionResponse'>>;
+/** A cell's scene: the lab's, at half its duration, with its one ball. */
+export function yourCodeScene(id: YourCodeScene, speed: number): LabScene {
+  if (!(YOUR_CODE_SCENES as readonly string[]).includes(id)) {
+    throw new RangeError(`"your code" runs on ${YOUR_CODE_SCENES.join(', ')}, not ${id}`);
+  }
+  const built = buildScene(id, speed);
+  if (built.balls.length !== 1) throw new RangeError(`${id} has several balls`);
+  return { ...built, duration: built.duration * YOUR_CODE_DURATION_SCALE };
+}
 
-/** The student's method on `scene` (one ball): the worksheet's move, then check and respond. */
-export function yourCodeSimulation(scene: LabScene, hooks: Hooks): Simulation {
-  if (scene.balls.length !== 1) throw new RangeError(`${scene.id} has several balls`);
-  let ball: Ball = scene.balls[0]!;
-  let contacts = 0;
+export const stepsOf = (scene: LabScene, dt: number): number =>
+  Math.max(1, Math.round(scene.duration / dt));
+
+/** What the sandbox is asked to step: the scene's ball and walls, as plain numbers. */
+export function labRequest(scene: LabScene, dt: number) {
+  const b = scene.balls[0]!;
   return {
-    step(dt) {
-      const p: Vec2 = {
-        x: ball.position.x + ball.velocity.x * dt,
-        y: ball.position.y + ball.velocity.y * dt,
-      };
-      ball = { ...ball, position: p };
-      for (const wall of scene.walls) {
-        if (!hooks.isCollidingWith(ball, wall)) continue;
-        ball = { ...ball, velocity: hooks.collisionResponse(ball.velocity, wall) };
-        contacts++;
-      }
-    },
-    balls: () => [ball],
-    paths: () => null,
-    stats: () => ({ contacts }),
-    dispose() {},
+    ball: { position: { ...b.position }, velocity: { ...b.velocity }, radius: b.radius },
+    walls: scene.walls.map((w: Segment) => ({ a: { ...w.a }, b: { ...w.b } })),
+    dt,
+    steps: stepsOf(scene, dt),
+  };
+}
+
+/** The ball after step k of a trajectory (4 numbers a step: x, y, vx, vy). */
+function ballAt(trajectory: Float64Array, k: number, radius: number): Ball {
+  return {
+    position: { x: trajectory[4 * k]!, y: trajectory[4 * k + 1]! },
+    velocity: { x: trajectory[4 * k + 2]!, y: trajectory[4 * k + 3]! },
+    radius,
   };
 }
 
 /**
- * One cell of the lab's grid on the student's method: the run's metrics against the exact
- * solution, and its cost (`now` in ms; one timed run, as the page's Quick grid on a fast case).
+ * The row for a trajectory the student's method produced on `scene` (`steps + 1` balls), with
+ * the lab's metrics; the cost and any problem are the caller's.
  */
-export function measureYourCode(
+export function measureTrajectory(
   id: YourCodeScene,
   speed: number,
   dt: number,
-  hooks: Hooks,
-  now: () => number,
+  trajectory: Float64Array,
+  contacts: number,
 ): YourCodeRow {
-  const built = buildScene(id, speed);
-  const scene = { ...built, duration: built.duration * YOUR_CODE_DURATION_SCALE };
-  const reference = solveReference(scene);
-  const steps = Math.max(1, Math.round(scene.duration / dt));
-  const sim = yourCodeSimulation(scene, hooks);
-  const rec = new MetricsRecorder(scene, reference, dt);
-  rec.observe(sim.balls());
-  for (let k = 0; k < steps; k++) {
-    sim.step(dt);
-    rec.observe(sim.balls(), null);
+  const scene = yourCodeScene(id, speed);
+  const steps = stepsOf(scene, dt);
+  if (trajectory.length !== 4 * (steps + 1)) {
+    throw new RangeError(
+      `a trajectory of ${steps} steps has ${4 * (steps + 1)} numbers, not ${trajectory.length}`,
+    );
   }
+  const r = scene.balls[0]!.radius;
+  const rec = new MetricsRecorder(scene, solveReference(scene), dt);
+  rec.observe([ballAt(trajectory, 0, r)]);
+  for (let k = 1; k <= steps; k++) rec.observe([ballAt(trajectory, k, r)], null);
   const m = rec.result();
-  // The cost: runs on their own, without the metrics, repeated until they span TIMED_MS of the
-  // clock (a worker's clock may tick in 0.1 ms; one short run would read as 0), at most MAX_RUNS.
-  let runs = 0;
-  const t0 = now();
-  let ms = 0;
-  while (runs < MAX_RUNS && ms < TIMED_MS) {
-    const timed = yourCodeSimulation(scene, hooks);
-    for (let k = 0; k < steps; k++) timed.step(dt);
-    runs++;
-    ms = now() - t0;
-  }
   return {
     scene: id,
     speed,
@@ -100,39 +95,32 @@ export function measureYourCode(
     positionError: m.positionError,
     failure: m.nonFinite ? 'energy' : classifyFailure(m),
     tunnels: m.tunnels,
-    contacts: sim.stats().contacts ?? 0,
-    nsPerSimSecond: (ms * 1e6) / (runs * steps * dt),
+    contacts,
+    nsPerSimSecond: NaN,
     failureBall: m.firstFailure?.balls[0] ?? null,
     failureStep: m.firstFailure?.step ?? null,
+    problem: null,
   };
 }
 
-/** A lab request answered: the row, or the student's fault (a throw, a NaN) that stopped it. */
-export function labCell(
-  msg: Readonly<{ scene: YourCodeScene; speed: number; dt: number; use: readonly Exercise[] }>,
-  hooks: Hooks,
-  now: () => number,
-): { row: YourCodeRow | null; fault: Fault | null } {
-  if (!(YOUR_CODE_SCENES as readonly string[]).includes(msg.scene)) {
-    throw new RangeError(`"your code" runs on ${YOUR_CODE_SCENES.join(', ')}, not ${msg.scene}`);
-  }
-  try {
-    return {
-      row: measureYourCode(msg.scene, msg.speed, msg.dt, hooks, now),
-      fault: null,
-    };
-  } catch (err) {
-    if (isStudentFault(err)) return { row: null, fault: err.fault };
-    const exercise = msg.use.includes('response') ? 'response' : 'isColliding';
-    return {
-      row: null,
-      fault: {
-        exercise,
-        call: signature(exercise),
-        message: errorText(err),
-        input: '',
-        line: null,
-      },
-    };
-  }
+/** A row for a cell that could not be measured (too slow, a throw, a bad value). */
+export function unmeasured(
+  id: YourCodeScene,
+  speed: number,
+  dt: number,
+  problem: YourCodeProblem,
+): YourCodeRow {
+  return {
+    scene: id,
+    speed,
+    dt,
+    positionError: NaN,
+    failure: 'fine',
+    tunnels: 0,
+    contacts: 0,
+    nsPerSimSecond: NaN,
+    failureBall: null,
+    failureStep: null,
+    problem,
+  };
 }

@@ -1,133 +1,140 @@
 /**
- * Turning the student's sources into the code worker's script, without eval: TypeScript is
- * stripped with sucrase (which keeps every line where it was, so line numbers need no source
- * map), each exercise's code is wrapped in its own strict function (its names cannot clash with
- * another tab's), and the whole is one classic script that the page starts as a Worker from a
- * Blob URL (CSP `worker-src 'self' blob:`). Pure string work: no DOM.
+ * The JavaScript/TypeScript compiler of the student-code seam (language.ts): TypeScript is
+ * stripped with sucrase, which keeps every line where it was, so a line of the code that runs is
+ * the student's line. And the checks every compiled program passes, whatever its language, before
+ * it may run: a size limit, and no `import`, `export` or `import()` (found among the parser's
+ * tokens, so the word in a string, a comment or a property name is fine): the sandbox must not
+ * load anything, least of all our own modules. Pure string work: no DOM.
  */
+// eslint-disable-next-line @typescript-eslint/triple-slash-reference -- sucrase.d.ts types its deep CommonJS paths
+/// <reference path="./sucrase.d.ts" />
 import { transform } from 'sucrase';
+import { parse } from 'sucrase/dist/parser/index.js';
+import { TokenType } from 'sucrase/dist/parser/tokenizer/types.js';
 import { EXERCISE_INFO, type Exercise } from './exercises';
-import { BOOT_GLOBAL, type LineRange, RUNTIME_GLOBAL } from './lines';
+import type { CompileError, CompileResult, CompiledProgram } from './language';
 
 export { type LineRange, mapLine, locateInStack } from './lines';
 
 /** Longest source accepted (characters). A longer one is refused with a message, not run. */
 export const MAX_SOURCE = 100_000;
 
-export type Compiled =
-  | { ok: true; code: string }
-  | { ok: false; message: string; line: number | null; column: number | null };
+const kb = (n: number) => `${Math.round(n / 1000)} KB`;
 
-/**
- * Strips the TypeScript from one exercise's source. A syntax error comes back with its line and
- * column (1-based) in the student's source; `import`/`export` and `import()` are refused (the
- * code runs on its own, with nothing to import, and cannot load anything).
- */
-export function compileSource(exercise: Exercise, source: string): Compiled {
-  if (typeof source !== 'string') {
-    return { ok: false, message: 'The code must be text.', line: null, column: null };
-  }
-  if (source.length > MAX_SOURCE) {
-    const kb = (n: number) => `${Math.round(n / 1000)} KB`;
-    return {
-      ok: false,
-      message: `This code is ${kb(source.length)} long; the limit is ${kb(MAX_SOURCE)}, so it was not run.`,
-      line: null,
-      column: null,
-    };
-  }
-  const refused = refuseModules(exercise, source);
-  if (refused) return refused;
-  let code: string;
-  try {
-    code = transform(source, { transforms: ['typescript'], disableESTransforms: true }).code;
-  } catch (err) {
-    const msg = err instanceof Error ? err.message : String(err);
-    const m = /\((\d+):(\d+)\)\s*$/.exec(msg);
-    const line = m ? Number(m[1]) : null;
-    const column = m ? Number(m[2]) : null; // sucrase's columns are 1-based
-    const what = msg.replace(/\s*\(\d+:\d+\)\s*$/, '');
-    return {
-      ok: false,
-      message: `Syntax error${line !== null ? ` at line ${line}, column ${column}` : ''}: ${what}.`,
-      line,
-      column,
-    };
-  }
-  return { ok: true, code };
+/** "This code is 1000 KB long; the limit is 100 KB per exercise, so it was not run." */
+export function sizeMessage(length: number, what = 'This code'): string {
+  return `${what} is ${kb(length)} long; the limit is ${kb(MAX_SOURCE)} per exercise, so it was not run.`;
 }
 
-/** `import`/`export` statements and `import()` calls, looked for in the source as written. */
-function refuseModules(exercise: Exercise, source: string): Compiled | null {
-  const lines = source.split('\n');
-  for (let i = 0; i < lines.length; i++) {
-    const text = lines[i]!;
-    const mod = /^\s*(import|export)\b(?!\s*\()/.exec(text);
-    if (mod) {
-      return {
-        ok: false,
-        message: `Line ${i + 1}: \`${mod[1]}\` is not available here; write ${EXERCISE_INFO[exercise].fn} on its own.`,
-        line: i + 1,
-        column: text.indexOf(mod[1]!) + 1,
-      };
-    }
-    const dyn = /\bimport\s*\(/.exec(text);
-    if (dyn) {
-      return {
-        ok: false,
-        message: `Line ${i + 1}: import() is not allowed: your code cannot load other code.`,
-        line: i + 1,
-        column: dyn.index + 1,
-      };
-    }
+const error = (
+  message: string,
+  line: number | null = null,
+  column: number | null = null,
+  kind: CompileError['kind'] = 'syntax',
+): CompileError => ({ ok: false, message, line, column, kind });
+
+/** Line and column (1-based) of offset `i` in `text`. */
+function position(text: string, i: number): { line: number; column: number } {
+  const before = text.slice(0, i).split('\n');
+  return { line: before.length, column: before.at(-1)!.length + 1 };
+}
+
+type Tokens = readonly { type: number; start: number; end: number }[];
+
+function tokensOf(code: string): Tokens | CompileError {
+  try {
+    return parse(code, false, true, false).tokens;
+  } catch (err) {
+    return syntaxError(err);
+  }
+}
+
+function syntaxError(err: unknown): CompileError {
+  const msg = err instanceof Error ? err.message : String(err);
+  const m = /\((\d+):(\d+)\)\s*$/.exec(msg);
+  const line = m ? Number(m[1]) : null;
+  const column = m ? Number(m[2]) : null; // sucrase's columns are 1-based
+  const what = msg.replace(/\s*\(\d+:\d+\)\s*$/, '');
+  return error(
+    `Syntax error${line !== null ? ` at line ${line}, column ${column}` : ''}: ${what}.`,
+    line,
+    column,
+  );
+}
+
+/**
+ * `import`/`export` statements, `import()` and `import.meta` in `code` (any language's output),
+ * or null. Checked on the parser's tokens: what the sandbox would run, not what a regex sees.
+ */
+export function refuseModules(exercise: Exercise, code: string): CompileError | null {
+  const tokens = tokensOf(code);
+  if (!Array.isArray(tokens)) return tokens as CompileError;
+  const text = (i: number) => (tokens[i] ? code.slice(tokens[i]!.start, tokens[i]!.end) : '');
+  for (let i = 0; i < tokens.length; i++) {
+    const t = tokens[i]!;
+    // sucrase reads `import.meta` as the name `import`; a property `x.import` is a name too.
+    const meta = text(i) === 'import' && text(i + 1) === '.' && text(i - 1) !== '.';
+    if (t.type !== TokenType._import && t.type !== TokenType._export && !meta) continue;
+    const at = position(code, t.start);
+    const message =
+      text(i + 1) === '(' || text(i + 1) === '.'
+        ? `Line ${at.line}: import() and import.meta are not allowed: your code cannot load other code.`
+        : `Line ${at.line}: \`${text(i)}\` is not available here; write ${EXERCISE_INFO[exercise].fn} on its own.`;
+    return error(message, at.line, at.column);
   }
   return null;
 }
 
-export type WorkerScript = Readonly<{ source: string; ranges: readonly LineRange[] }>;
+/** The names of the functions `code` declares at its top level (for "no function X found"). */
+function declaredFunctions(code: string, tokens: Tokens): string[] {
+  const out: string[] = [];
+  let depth = 0;
+  for (let i = 0; i < tokens.length; i++) {
+    const t = tokens[i]!;
+    const word = code.slice(t.start, t.end);
+    if (word === '{') depth++;
+    else if (word === '}') depth--;
+    else if (depth === 0 && t.type === TokenType._function) {
+      const name = tokens[i + 1];
+      if (name && name.type === TokenType.name) out.push(code.slice(name.start, name.end));
+    }
+  }
+  return out.slice(0, 6);
+}
 
 /**
- * The worker script: load the runtime (`runtimeUrl`, absolute, same origin), let it guard the
- * worker's network and messaging before any student code exists, then hand it one factory per
- * exercise. A factory's parameters are what the exercise is given (moveBall and
- * handleBoundaryCollision for the update order); it returns the named function or undefined.
- * `module`: a module worker (the dev server serves the runtime as a module) instead of classic.
+ * Compiles one exercise's JavaScript or TypeScript. A syntax error comes back with its line and
+ * column (1-based) in the student's source; so do `import`/`export`.
  */
-export function buildWorkerScript(
-  runtimeUrl: string,
-  programs: readonly { exercise: Exercise; code: string }[],
-  module = false,
-): WorkerScript {
-  const head = module
-    ? [
-        `import ${JSON.stringify(runtimeUrl)};`,
-        '(function () {',
-        'var post = self.postMessage.bind(self);',
-      ]
-    : [
-        '(function () {',
-        'var post = self.postMessage.bind(self);',
-        `importScripts(${JSON.stringify(runtimeUrl)});`,
-      ];
-  const out: string[] = [
-    ...head,
-    `var rt = self.${RUNTIME_GLOBAL}; delete self.${RUNTIME_GLOBAL};`,
-    'rt.guard(self);',
-    `self.${BOOT_GLOBAL} = function (f, r) { delete self.${BOOT_GLOBAL}; rt.start(post, f, r); };`,
-    '})();',
-    `self.${BOOT_GLOBAL}({`,
-  ];
-  const ranges: LineRange[] = [];
-  for (const p of programs) {
-    const fn = EXERCISE_INFO[p.exercise].fn;
-    out.push(
-      `${JSON.stringify(p.exercise)}: function (moveBall, handleBoundaryCollision) { "use strict";`,
-    );
-    const lines = p.code.split('\n');
-    ranges.push({ exercise: p.exercise, start: out.length + 1, lines: lines.length });
-    out.push(...lines);
-    out.push(`;return typeof ${fn} === "function" ? ${fn} : undefined;`, '},');
+export function compileJavaScript(exercise: Exercise, source: string): CompileResult {
+  if (typeof source !== 'string') return error('The code must be text.');
+  if (source.length > MAX_SOURCE) return error(sizeMessage(source.length), null, null, 'too-big');
+  let code: string;
+  try {
+    code = transform(source, { transforms: ['typescript'], disableESTransforms: true }).code;
+  } catch (err) {
+    return syntaxError(err);
   }
-  out.push(`}, ${JSON.stringify(ranges)});`);
-  return { source: out.join('\n'), ranges };
+  // The source (an unused `import` vanishes from the output) and what will run.
+  const refused = refuseModules(exercise, source) ?? refuseModules(exercise, code);
+  if (refused) return refused;
+  const tokens = tokensOf(code);
+  if (!Array.isArray(tokens)) return tokens as CompileError;
+  const program: CompiledProgram = {
+    exercise,
+    language: 'javascript',
+    code,
+    // Only the end-of-file token: nothing but spaces and comments.
+    empty: tokens.length <= 1,
+    declares: declaredFunctions(code, tokens),
+  };
+  return { ok: true, program };
+}
+
+/** The checks every compiled program passes before it runs, whatever its language. */
+export function admit(program: CompiledProgram): CompileError | null {
+  if (program.code.length > 4 * MAX_SOURCE) {
+    return error(sizeMessage(program.code.length, 'The compiled code'), null, null, 'too-big');
+  }
+  return refuseModules(program.exercise, program.code);
 }

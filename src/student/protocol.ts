@@ -1,14 +1,14 @@
 /**
- * The messages between the page and the code worker (types only). The page asks, the worker
- * answers with the same `id`; before each case the worker says which case it starts, so an
- * endless loop can be named by its case when the page stops the worker after 1 s.
+ * The messages between the page and a player (the module worker that plays a scene on the
+ * student's code, play.worker.ts; types only). The page asks, the player answers with the same
+ * `id`; when the exercise it runs changes it says so, so an endless loop can be named by its
+ * function when the page stops the worker after 1 s. Checking is not done here: the sandbox
+ * (sandboxProtocol.ts) answers cases and the page judges them.
  */
 import type { PongInput, PongState, PongEvent } from '../sim/pong';
 import type { Ball, Segment, Vec2 } from '../physics';
 import type { WorksheetEvent, WorksheetState } from '../sim/worksheet';
-import type { ExerciseReport } from './check';
 import type { Exercise } from './exercises';
-import type { UpdateOrder } from './reference';
 import type { SceneId } from '../lab/scenes';
 import type { Failure } from '../lab/metrics';
 
@@ -88,23 +88,20 @@ export type YourCodeRow = Readonly<{
    */
   failureBall: Ball | null;
   failureStep: number | null;
+  /**
+   * Why the cell has no measurement (its error and cost are NaN then), or a warning about the
+   * one it has ('unstable': the runs timed did not end where the measured run did); null when
+   * all is well.
+   */
+  problem?: YourCodeProblem | null;
 }>;
 
-/** One lab cell on the student's isCollidingWith and collisionResponse (labMethod.ts). */
-export type LabRequest = Readonly<{
-  type: 'lab';
-  id: number;
-  scene: YourCodeScene;
-  speed: number;
-  dt: number;
-  use: readonly Exercise[];
+export type YourCodeProblem = Readonly<{
+  kind: 'too-slow' | 'threw' | 'value' | 'promise' | 'unstable' | 'crashed';
+  message: string;
 }>;
 
-export type ToWorker =
-  | Readonly<{ type: 'check'; id: number; exercises: readonly Exercise[] }>
-  | PongBatch
-  | WorksheetBatch
-  | LabRequest;
+export type ToWorker = PongBatch | WorksheetBatch;
 
 /** Per exercise: its function loaded, or why not (an exception at the top of the code). */
 export type LoadState = Readonly<Partial<Record<Exercise, string | null>>>;
@@ -112,13 +109,6 @@ export type LoadState = Readonly<Partial<Record<Exercise, string | null>>>;
 export type FromWorker =
   | Readonly<{ type: 'ready'; loaded: LoadState }>
   | Readonly<{ type: 'case'; id: number; exercise: Exercise; name: string }>
-  | Readonly<{
-      type: 'checked';
-      id: number;
-      reports: readonly ExerciseReport[];
-      order: UpdateOrder | null;
-      ms: number;
-    }>
   | Readonly<{
       type: 'pong';
       id: number;
@@ -136,5 +126,4 @@ export type FromWorker =
       probe: WorksheetProbe | null;
       fault: Fault | null;
       ms: number;
-    }>
-  | Readonly<{ type: 'lab'; id: number; row: YourCodeRow | null; fault: Fault | null }>;
+    }>;

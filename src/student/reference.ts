@@ -5,8 +5,12 @@
 import {
   type Vec2,
   circleHitsSegment,
+  dot,
+  normalize,
+  perpendicular,
   reflect,
-  wallNormal,
+  sub,
+  wallCenter,
   wallVector as physicsWallVector,
 } from '../physics';
 import type { StudentBall, StudentBounds, StudentWall } from './exercises';
@@ -22,19 +26,37 @@ export function referenceWallVector(wall: StudentWall): Vec2 {
   return physicsWallVector(wall);
 }
 
-/** normalVec = wallVec.Perpendicular().normalized = normalize((−y, x)) (physics `wallNormal`). */
+/**
+ * normalVec = Vector2.Perpendicular(wallVec).normalized = normalize((−y, x)). A wall of zero
+ * length (top dragged onto bottom) has wallVec = 0, and Unity's .normalized of the zero vector
+ * is the zero vector (physics `normalize` keeps it so): dividing by |wallVec| by hand gives NaN.
+ */
 export function referenceNormalVector(wall: StudentWall): Vec2 {
-  return wallNormal(wall);
+  return normalize(perpendicular(physicsWallVector(wall)));
 }
 
-/** IsCollidingWith: distance from the centre to the segment ≤ radius (physics `circleHitsSegment`). */
-export function referenceIsColliding(ball: StudentBall, wall: StudentWall): boolean {
-  return circleHitsSegment({ center: ball.position, radius: ball.radius }, wall);
+/**
+ * The worksheet's IsCollidingWith (Part 3, Q4: the wall "is basically a line, as in your lecture
+ * slides"): the lecture's point–line distance |n·(p − centre)| against the radius, touching
+ * counting. `beyond`: the wall as the segment it is (physics `circleHitsSegment`, the distance to
+ * its nearest point, an end past one), for the "beyond the worksheet" cases only.
+ */
+export function referenceIsColliding(
+  ball: StudentBall,
+  wall: StudentWall,
+  beyond = false,
+): boolean {
+  if (beyond) return circleHitsSegment({ center: ball.position, radius: ball.radius }, wall);
+  const n = referenceNormalVector(wall);
+  return Math.abs(dot(sub(ball.position, wallCenter(wall)), n)) <= ball.radius;
 }
 
-/** vf = vi + 2·proj(−vi, n) (physics `reflect`, the worksheet's formula). */
+/**
+ * vf = vi + 2·P with P = Proj(−vi, n) (physics `reflect`, the worksheet's formula). A zero-length
+ * wall's n is 0, so P = 0 and vf = vi (Unity's Project onto the zero vector is zero).
+ */
 export function referenceResponse(vi: Vec2, wall: StudentWall): Vec2 {
-  return reflect(vi, wallNormal(wall));
+  return reflect(vi, referenceNormalVector(wall));
 }
 
 /**

@@ -21,6 +21,7 @@ export function describeValue(value: unknown): string {
   if (typeof value === 'number') return Number.isNaN(value) ? 'NaN' : `the number ${value}`;
   if (typeof value === 'boolean') return String(value);
   if (typeof value === 'function') return 'a function';
+  if (value instanceof Promise) return 'a Promise (is the function async?)';
   if (typeof value === 'bigint' || typeof value === 'symbol') return `a ${typeof value}`;
   if (Array.isArray(value)) return `an array of ${value.length}`;
   try {
@@ -82,4 +83,10 @@ export function readReturned(kind: ReturnKind, value: unknown, fn: string): Shap
   }
   if (kind === 'vector') return readVector(value, path);
   return readMotion(value, path);
+}
+
+/** "TypeError: x is undefined" from anything thrown (in the player, on raw values). */
+export function errorText(err: unknown): string {
+  if (err instanceof Error) return `${err.name}: ${err.message}`;
+  return `${describeValue(err)} was thrown`;
 }

@@ -19,7 +19,7 @@ import {
   resolveHooks,
   stepWorksheet,
 } from '../sim/worksheet';
-import { errorText } from './check';
+import { errorText } from './shape';
 import { EXERCISE_INFO, type Exercise, signature } from './exercises';
 import { MAX_BATCH, type Fault, type WorksheetProbe, type WorksheetStepRecord } from './protocol';
 

@@ -86,7 +86,9 @@ describe('keeping your code on the Pool page', () => {
       });
       await expect
         .poll(() => page.locator('.code-panel').textContent())
-        .toMatch(/huge\.ts is too big \(300 KB\) to be code for one function\./);
+        .toMatch(
+          /huge\.ts is too big \(300 KB\) to be code for one function: the limit is 100 KB\./,
+        );
       expect(await shown(page)).toBe(SAME);
 
       // Run checks the loaded mutant (vf = vi fails) and saves it: a reload shows it again.

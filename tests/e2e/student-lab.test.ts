@@ -345,10 +345,14 @@ describe('your code on the lab page', () => {
         'function collisionResponse(vi, wall) {\n  return { x: NaN, y: 0 };\n}',
       );
       await page.goto(pageUrl(inject('baseUrl'), 'lab.html'));
+      // Every cell fails on its own row (a NaN on one cell never stops the others).
       await measure(
         page,
-        /collisionResponse\(vi, wall\): collisionResponse's result\.x is NaN — on bounce-house at 30 r\/s/,
+        /Measured \d of 6 cases; [1-6] could not be measured \(their rows say why\)/,
       );
+      await expect
+        .poll(() => page.locator('#your-code-table').textContent())
+        .toMatch(/collisionResponse returned \{"x":"NaN","y":0\} at step \d+, not a finite vector/);
       expect(await page.getByRole('button', { name: 'Measure your code' }).isEnabled()).toBe(true);
       expect(problems(opened.problems())).toEqual([]);
     } finally {

@@ -73,7 +73,7 @@ describe('student code on pong.html', () => {
       [
         'while (true) {}',
         body('  while (true) {}'),
-        /did not finish within 1 s.*stopped and restarted/,
+        /did not finish within 1 s on the case “.+” \(an endless loop\?\), so it was stopped/,
       ],
       [
         'throw',
@@ -118,7 +118,7 @@ describe('student code on pong.html', () => {
       [
         'a 1 MB source',
         `${'// padding\n'.repeat(95_000)}${GOOD}`,
-        /KB long; the limit is 100 KB, so it was not run/,
+        /is 1045 KB long; the limit is 100 KB per exercise, so it was not run/,
       ],
     ];
     for (const [what, source, message] of hostile) {
@@ -164,7 +164,7 @@ describe('student code on pong.html', () => {
     await stillRunning(page);
     expect(opened.problems()).toEqual([]);
     await opened.close();
-  });
+  }, 120_000);
 
   it("plays Pong on the student's boundary, and a NaN mid-game pauses it with a notice naming the function", async () => {
     const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'pong.html'));

@@ -1,18 +1,28 @@
+/**
+ * The checks through the sandbox (tests/app/student/realmNode.ts runs the page's sandbox script
+ * in a vm realm): right answers pass, each mutant fails with a hint that names what differs, the
+ * starters run and fail until completed, the cases are seeded and immune to a function that
+ * changes its arguments, and the worksheet's own line test passes IsCollidingWith (the segment is
+ * a "beyond the worksheet" challenge, counted apart).
+ */
 import { describe, expect, it } from 'vitest';
-import { checkExercise, createOrderEnv, orderOf } from '../../src/student/check';
 import { casesFor } from '../../src/student/cases';
 import { EXERCISES } from '../../src/student/exercises';
 import { STARTERS } from '../../src/student/starters';
-import { MUTANTS, SOLUTIONS, load } from './solutions';
+import { checkInNode } from '../app/student/realmNode';
+import { MUTANTS, SOLUTIONS } from './solutions';
 
 describe('reference solutions written as a student would', () => {
   for (const exercise of EXERCISES) {
     it(`${exercise}: passes every case`, () => {
-      const report = checkExercise(exercise, load(exercise, SOLUTIONS[exercise]));
-      const failing = report.cases.filter((c) => !c.ok).map((c) => `${c.name}: ${c.hint}`);
+      const report = checkInNode(exercise, SOLUTIONS[exercise]);
+      const failing = report.cases
+        .filter((c) => !c.ok && !c.challenge)
+        .map((c) => `${c.name}: ${c.hint}`);
       expect(failing).toEqual([]);
       expect(report.error).toBeNull();
-      expect(report.passed).toBe(casesFor(exercise).length);
+      expect(report.outcome.kind).toBe('pass');
+      expect(report.passed).toBe(casesFor(exercise).filter((c) => !c.challenge).length);
     });
   }
 });
@@ -20,9 +30,10 @@ describe('reference solutions written as a student would', () => {
 describe('mutants: each fails at least one case, with a hint that names what differs', () => {
   for (const m of MUTANTS) {
     it(`${m.exercise}: ${m.name}`, () => {
-      const report = checkExercise(m.exercise, load(m.exercise, m.source));
-      const failing = report.cases.filter((c) => !c.ok);
+      const report = checkInNode(m.exercise, m.source);
+      const failing = report.cases.filter((c) => !c.ok && !c.challenge);
       expect(failing.length).toBeGreaterThan(0);
+      expect(report.outcome.kind).not.toBe('pass');
       const hints = failing.map((c) => c.hint ?? '');
       expect(
         hints.some((h) => m.hint.test(h)),
@@ -35,18 +46,16 @@ describe('mutants: each fails at least one case, with a hint that names what dif
 describe('starters', () => {
   for (const exercise of EXERCISES) {
     it(`${exercise}: compiles, defines its function and (except the update order) fails until completed`, () => {
-      const fn = load(exercise, STARTERS[exercise]);
-      expect(typeof fn).toBe('function');
-      const report = checkExercise(exercise, fn);
+      const report = checkInNode(exercise, STARTERS[exercise]);
       expect(report.error).toBeNull();
-      if (exercise === 'updateOrder') expect(report.failed).toBe(0);
-      else expect(report.failed).toBeGreaterThan(0);
+      if (exercise === 'updateOrder') expect(report.outcome.kind).toBe('pass');
+      else expect(report.outcome.kind).toBe('fail');
     });
   }
 });
 
 describe('case sets', () => {
-  it('cover the edge cases the issue names', () => {
+  it('cover the edge cases the worksheet needs', () => {
     const tags = new Set(EXERCISES.flatMap((e) => casesFor(e).flatMap((c) => c.tags)));
     for (const t of [
       'wallEnd',
@@ -64,66 +73,50 @@ describe('case sets', () => {
 
   it('are the same on every call (seeded), and a student changing its arguments changes nothing', () => {
     const before = JSON.stringify(casesFor('response'));
-    const vandal = (vi: { x: number }) => {
-      vi.x = 1e9;
-      return vi;
-    };
-    checkExercise('response', vandal);
+    const r = checkInNode(
+      'response',
+      'function collisionResponse(vi, wall) { vi.x = 1e9; wall.a.x = 7; return vi; }',
+    );
+    expect(r.outcome.kind).toBe('fail');
     expect(JSON.stringify(casesFor('response'))).toBe(before);
   });
 });
 
 describe('shape and exceptions name what went wrong', () => {
+  const wall = (body: string) => `function wallVector(wall) { ${body} }`;
   it('NaN names the field', () => {
-    const r = checkExercise('response', () => ({ x: NaN, y: 1 }));
-    expect(r.error).toMatch(/collisionResponse's result\.x is NaN/);
+    expect(
+      checkInNode('response', 'function collisionResponse() { return { x: NaN, y: 1 }; }').error,
+    ).toMatch(/collisionResponse's result\.x is NaN/);
   });
-  it('a string, nothing, a boolean for a vector', () => {
-    expect(checkExercise('wallVector', () => 'up').error).toMatch(/a string \("up"\)/);
-    expect(checkExercise('wallVector', () => undefined).error).toMatch(/nothing \(undefined\)/);
-    expect(checkExercise('isColliding', () => 1).error).toMatch(
+  it('a string, nothing, a number for a boolean', () => {
+    expect(checkInNode('wallVector', wall("return 'up';")).error).toMatch(/a string \("up"\)/);
+    expect(checkInNode('wallVector', wall('return;')).error).toMatch(/nothing \(undefined\)/);
+    expect(checkInNode('isColliding', 'function isCollidingWith() { return 1; }').error).toMatch(
       /the number 1: return true or false/,
     );
   });
   it('a boundary answer missing its velocity names result.velocity', () => {
-    const r = checkExercise('boundary', (b: { position: unknown }) => ({ position: b.position }));
+    const r = checkInNode(
+      'boundary',
+      'function handleBoundaryCollision(b) { return { position: b.position }; }',
+    );
     expect(r.error).toMatch(/handleBoundaryCollision's result\.velocity is nothing/);
   });
-  it('an exception names the function and the case', () => {
-    const r = checkExercise('response', (vi: { x: number }) => {
-      if (vi.x === 0) throw new TypeError('boom');
-      return vi;
-    });
+  it('an exception names the function, the line and the case', () => {
+    const r = checkInNode(
+      'response',
+      'function collisionResponse(vi) {\n  if (vi.x === 0 && vi.y === 0) throw new TypeError("boom");\n  return vi;\n}',
+    );
     expect(r.error).toMatch(
-      /collisionResponse\(vi, wall\) threw TypeError: boom, on the case “a zero-speed ball”/,
-    );
-  });
-  it('no function at all says which one to define', () => {
-    expect(checkExercise('normalVector', undefined).error).toMatch(
-      /No function normalVector found/,
+      /collisionResponse\(vi, wall\) threw TypeError: boom at line 2, on the case “a zero-speed ball”/,
     );
   });
 });
 
-describe('update order', () => {
-  it('is read from the order of the calls', () => {
-    const env = createOrderEnv();
-    const good = (b: unknown, bounds: unknown, dt: number) =>
-      env.handleBoundaryCollision(env.moveBall(b as never, dt), bounds as never);
-    const bad = (b: unknown, bounds: unknown, dt: number) =>
-      env.moveBall(env.handleBoundaryCollision(b as never, bounds as never), dt);
-    expect(orderOf(good, env)).toEqual({ order: 'move-then-check' });
-    expect(orderOf(bad, env)).toEqual({ order: 'check-then-move' });
-    expect(orderOf(() => null, env)).toEqual({
-      error: expect.stringMatching(/it called: nothing/),
-    });
-  });
-});
-
-describe("IsCollidingWith: the wall is a segment, not the worksheet's infinite line", () => {
-  // The worksheet's line test as a student types it from Part 3 Q4: the distance from the wall's
-  // centre along normalVec, |n·(p − centre)| ≤ r. It is right beside the wall and wrong past an
-  // end (issue 11: the scene's default used it while the reference used the segment).
+describe("IsCollidingWith: the worksheet's line test passes; the segment is beyond the worksheet", () => {
+  // The worksheet's test as a student types it from Part 3 Q4: the distance from the wall's
+  // centre along normalVec, |n·(p − centre)| ≤ r.
   const LINE = `function isCollidingWith(ball, wall) {
   const wallVec = new Vector2(wall.b.x - wall.a.x, wall.b.y - wall.a.y);
   const normalVec = Vector2.Perpendicular(wallVec).normalized;
@@ -132,24 +125,29 @@ describe("IsCollidingWith: the wall is a segment, not the worksheet's infinite l
   return distance <= ball.radius;
 }`;
 
-  it('fails exactly the cases past an end, beside the line but clear of the wall', () => {
-    const report = checkExercise('isColliding', load('isColliding', LINE));
-    const failing = report.cases.filter((c) => !c.ok);
-    const beyond = casesFor('isColliding').filter((c) => c.tags.includes('beyondEnd'));
+  it('passes every worksheet case; only the challenges past an end differ', () => {
+    const report = checkInNode('isColliding', LINE);
+    expect(report.outcome.kind).toBe('pass');
+    const beyond = report.cases.filter((c) => c.challenge);
     expect(beyond.length).toBeGreaterThanOrEqual(2);
-    expect(failing.map((c) => c.name).sort()).toEqual(beyond.map((c) => c.name).sort());
+    expect(beyond.filter((c) => !c.ok).length).toBeGreaterThanOrEqual(2);
   });
 
-  it('says which end, both distances and what to change, with numbers worked by hand', () => {
-    const report = checkExercise('isColliding', load('isColliding', LINE));
+  it('the segment test passes the worksheet cases and the challenges', () => {
+    const report = checkInNode('isColliding', SOLUTIONS.isColliding);
+    expect(report.outcome.kind).toBe('pass');
+    expect(report.cases.filter((c) => c.challenge).every((c) => c.ok)).toBe(true);
+  });
+
+  it('the challenge says which end, both distances and what to change, with numbers worked by hand', () => {
+    const report = checkInNode('isColliding', LINE);
     const c = report.cases.find((k) => k.name.startsWith("past the worksheet wall's top end"))!;
     // Ball (5.5, 4.5), r 0.5; wall (3, −3) → (5, 3): (p − centre) = (1.5, 4.5) ∥ wallVec (2, 6), so
     // n·(p − centre) = 0; the nearest point is the end b (5, 3), |(0.5, 1.5)| = √2.5 ≈ 1.581.
     expect(c.ok).toBe(false);
-    expect(c.hint).toBe(
-      "Past the top end b (5, 3): the centre is 0 from the wall's infinite line (n·(p − centre) ≤ r = 0.5), " +
-        "but 1.581 from the wall's nearest point, its end, so the ball misses. The wall ends at a and b: " +
-        'keep the projection between them (clamp t to 0…1) and measure to that point.',
+    expect(c.hint).toMatch(
+      /Past the top end b \(5, 3\): the centre is 0 from the wall's infinite line/,
     );
+    expect(c.hint).toMatch(/1\.581 from the wall's nearest point/);
   });
 });

@@ -1,14 +1,17 @@
 /**
  * Answers written the way a student would (TypeScript, some with the Vector2 helper, some with
- * plain {x, y}), and the mutants the checks must catch: each mutant is one typical mistake made
- * by editing one line of a right answer. `load` runs a source the way the code worker does
- * (sucrase, then the exercise's factory with Vector2 and the update-order helpers in scope), but
- * in node, for the unit tests only.
+ * plain {x, y}), and a few mutants (the full catalogue of wrong answers is catalogue.ts). `load`
+ * gives a source's function as a plain node function (sucrase, then the exercise's factory with
+ * the sandbox's Vector2 and the worksheet's moveBall and handleBoundaryCollision in scope), for
+ * the tests of the scene players, which call functions directly; the checks themselves are tested
+ * through the sandbox (tests/app/student/realmNode.ts).
  */
-import { createOrderEnv } from '../../src/student/check';
 import { EXERCISE_INFO, type Exercise } from '../../src/student/exercises';
-import { compileSource } from '../../src/student/program';
-import { Vector2 } from '../../src/student/vector2';
+import { compileJavaScript } from '../../src/student/program';
+import { moveBall, referenceBoundary } from '../../src/student/reference';
+import VECTOR2 from '../../src/app/student/realm/vector2.js?raw';
+
+const Vector2 = new Function(`return (${VECTOR2.trim().replace(/;\s*$/, '')});`)() as unknown;
 
 export const SOLUTIONS: Readonly<Record<Exercise, string>> = {
   boundary: `type Vec2 = { x: number; y: number };
@@ -164,13 +167,6 @@ export const MUTANTS: readonly Mutant[] = [
   ),
   mutate(
     'isColliding',
-    'no clamp (the infinite line)',
-    't = Math.max(0, Math.min(1, t));',
-    '',
-    /ends/,
-  ),
-  mutate(
-    'isColliding',
     'x and y swapped',
     'ball.position.x - closest.x, ball.position.y - closest.y',
     'ball.position.y - closest.x, ball.position.x - closest.y',
@@ -201,17 +197,23 @@ export const MUTANTS: readonly Mutant[] = [
   ),
 ];
 
-/** Compiles and loads one exercise's function as the worker would (node, tests only). */
+/** Compiles and loads one exercise's function as a plain function (node, tests only). */
 export function load(exercise: Exercise, source: string): unknown {
-  const compiled = compileSource(exercise, source);
+  const compiled = compileJavaScript(exercise, source);
   if (!compiled.ok) throw new Error(compiled.message);
-  const env = createOrderEnv();
   const fn = EXERCISE_INFO[exercise].fn;
   const factory = new Function(
     'Vector2',
     'moveBall',
     'handleBoundaryCollision',
-    `"use strict";\n${compiled.code}\n;return typeof ${fn} === "function" ? ${fn} : undefined;`,
+    `"use strict";\n${compiled.program.code}\n;return typeof ${fn} === "function" ? ${fn} : undefined;`,
   ) as (...a: unknown[]) => unknown;
-  return factory(Vector2, env.moveBall, env.handleBoundaryCollision);
+  const check = (
+    b: { position: { x: number; y: number }; velocity: { x: number; y: number }; radius: number },
+    bounds: Parameters<typeof referenceBoundary>[1],
+  ) => ({
+    ...referenceBoundary(b, bounds),
+    radius: b.radius,
+  });
+  return factory(Vector2, moveBall, check);
 }

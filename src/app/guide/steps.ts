@@ -153,7 +153,7 @@ export const GUIDE_STEPS: readonly GuideStep[] = [
       'Read both distances in the numbers: to the segment, and n·(p − centre) to the wall’s line.',
       'Drag the ball past the top end of the wall: the line distance stays small while the ball is clear of the wall.',
     ],
-    why: 'IsCollidingWith compares n·(p − centre) with the radius: the distance to the wall’s infinite line. Beside the wall that is the true distance. Past an end the line goes on but the wall does not, so the line test says “colliding” where the ball touches nothing; the segment test uses the nearest point of the wall itself, an end when the ball is past it.',
+    why: 'The worksheet’s IsCollidingWith compares |n·(p − centre)| with the radius: the distance to the wall’s line, as in the lecture, and that is what Your code checks. Beside the wall it is the true distance. Past an end the line goes on but the wall does not, so the line test says “colliding” where the ball touches nothing. Measuring to the wall’s nearest point (an end, past one) fixes that: a “beyond the worksheet” challenge in Your code.',
     exercise: 'isColliding',
     setup: pool(AT_REST, ['wallVec', 'normal', 'distance']),
   },

@@ -117,15 +117,23 @@ export function mountYourCode(after: Element, wiring: YourCodeWiring) {
     ns: number | null,
     mine: boolean,
     href: string,
+    problem: YourCodeRow['problem'] = null,
   ) =>
     el('tr', { className: mine ? 'your-code' : '' }, [
       el('td', {}, [mine ? sceneButton(scene) : sceneTitle(scene)]),
       el('td', { text: String(speed) }),
       el('th', { text: method, attrs: { scope: 'row' } }),
-      el('td', { text: failure === 'fine' ? 'none' : failure }),
-      el('td', {}, [seeIt(href, mine, failure !== 'fine')]),
+      el('td', {
+        className: problem ? 'your-code-problem' : '',
+        text: problem ? problem.message : failure === 'fine' ? 'none' : failure,
+      }),
+      el(
+        'td',
+        {},
+        problem && problem.kind !== 'unstable' ? [] : [seeIt(href, mine, failure !== 'fine')],
+      ),
       el('td', { text: fmtError(error) }),
-      el('td', { text: ns === null ? '—' : fmtCost(ns) }),
+      el('td', { text: ns === null || !Number.isFinite(ns) ? '—' : fmtCost(ns) }),
     ]);
   const seeIt = (href: string, mine: boolean, failed: boolean): HTMLAnchorElement => {
     const a = el('a', { text: failed ? 'see it fail' : 'open' }) as HTMLAnchorElement;
@@ -167,6 +175,7 @@ export function mountYourCode(after: Element, wiring: YourCodeWiring) {
           r.nsPerSimSecond,
           true,
           yourCodeHref(r),
+          r.problem,
         ),
         ...COMPARE.flatMap((m) => {
           const b = lab.find(
@@ -200,39 +209,42 @@ export function mountYourCode(after: Element, wiring: YourCodeWiring) {
       const storage = pageStorage();
       const { loadCode } = await import('../student/store');
       const { STARTERS } = await import('../../student/starters');
-      const { CodeRunner } = await import('../student/runner');
-      const sources: Partial<Record<Exercise, string>> = {};
+      const { compileIn } = await import('../student/checkTab');
+      const { measureCells } = await import('./yourCodeRun');
+      const programs = [];
       const starters: string[] = [];
+      const problems: string[] = [];
       let unreadable = false;
       for (const ex of USE) {
         const saved = loadCode(storage, ex);
-        sources[ex] = saved.source ?? STARTERS[ex];
         if (saved.source === null)
           starters.push(ex === 'isColliding' ? 'IsCollidingWith' : 'the response');
         if (saved.notice) unreadable = true;
+        const compiled = await compileIn(ex, saved.source ?? STARTERS[ex], 'javascript');
+        if (compiled.ok) programs.push(compiled.program);
+        else problems.push(compiled.message);
       }
-      const runner = new CodeRunner();
       try {
-        const problems = await runner.load(sources);
-        const bad = Object.values(problems);
-        if (bad.length > 0) {
-          status.textContent = `Your code could not be loaded: ${bad.join(' ')}`;
+        if (problems.length > 0) {
+          status.textContent = `Your code could not be loaded: ${problems.join(' ')}`;
           return;
         }
-        for (const scene of YOUR_CODE_SCENES) {
-          for (const speed of YOUR_CODE_SPEEDS) {
-            status.textContent = `Measuring your code: ${scene} at ${speed} r/s…`;
-            const r = await runner.lab({ scene, speed, dt: YOUR_CODE_DT, use: USE });
-            if (r.fault) {
-              status.textContent = `${r.fault.call}${r.fault.line !== null ? ` (line ${r.fault.line})` : ''}: ${r.fault.message} — on ${scene} at ${speed} r/s.`;
-              return;
-            }
-            if (r.row) results.push(r.row);
+        const cells = YOUR_CODE_SCENES.flatMap((scene) =>
+          YOUR_CODE_SPEEDS.map((speed) => ({ scene, speed, dt: YOUR_CODE_DT })),
+        );
+        await measureCells(cells, {
+          programs,
+          onRow: (row) => {
+            results.push(row);
             changed();
-          }
-        }
+          },
+          onStatus: (text) => (status.textContent = text),
+        });
+        const bad = results.filter((r) => r.problem && r.problem.kind !== 'unstable').length;
         status.textContent =
-          `Measured ${results.length} cases.` +
+          (bad === 0
+            ? `Measured ${results.length} cases.`
+            : `Measured ${results.length - bad} of ${results.length} cases; ${bad} could not be measured (their rows say why).`) +
           (starters.length > 0
             ? ` No saved code for ${starters.join(' or ')}: the starter was used (write yours on the Pool page).`
             : '') +
@@ -242,7 +254,6 @@ export function mountYourCode(after: Element, wiring: YourCodeWiring) {
       } catch (err) {
         status.textContent = err instanceof Error ? err.message : String(err);
       } finally {
-        runner.stop();
         run.disabled = false;
       }
     })();
@@ -253,6 +264,13 @@ export function mountYourCode(after: Element, wiring: YourCodeWiring) {
     results: (): readonly YourCodeRow[] => results,
     /** The measured cases of `scene` as chart rows (none until Measure your code has run). */
     pointRows: (scene: string): PointRow[] =>
-      results.filter((r) => r.scene === scene).map(yourCodePointRow),
+      results
+        .filter(
+          (r) =>
+            r.scene === scene &&
+            Number.isFinite(r.positionError) &&
+            Number.isFinite(r.nsPerSimSecond),
+        )
+        .map(yourCodePointRow),
   };
 }

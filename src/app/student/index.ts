@@ -10,12 +10,13 @@ import { type Exercise, isExercise } from '../../student/exercises';
 import { type Fault, MAX_BATCH } from '../../student/protocol';
 import { pageStorage, type SafeStorage } from '../storage';
 import { type Report, type StudentCodeHandle, type StudentFunctions, mountPanel } from './panel';
+import type { SetOptions } from './panelTypes';
 
 export type { Report, StudentCodeHandle, StudentFunctions };
 export type { Fault };
 
 export type StudentCodeAutomation = Readonly<{
-  set(exercise: Exercise, source: string): Promise<Report>;
+  set(exercise: Exercise, source: string, options?: SetOptions): Promise<Report>;
   use(on: boolean): Promise<void>;
 }>;
 
@@ -36,13 +37,14 @@ export function mountStudentCode(
 ): StudentCodeHandle & { automation: StudentCodeAutomation } {
   const handle = mountPanel(container, { ...host, storage: host.storage ?? pageStorage() });
   const automation: StudentCodeAutomation = {
-    set: (exercise, source) =>
+    set: (exercise, source, options) =>
       isExercise(exercise)
-        ? handle.set(exercise, source)
+        ? handle.set(exercise, source, options ?? {})
         : Promise.resolve({
             passed: 0,
             failed: 0,
             error: `Unknown exercise ${JSON.stringify(exercise)}.`,
+            outcome: null,
             cases: [],
           }),
     use: (on) => handle.use(on === true),

@@ -4,16 +4,19 @@
  * exercise (store.ts); code from a link is shown and only runs when the student presses Run.
  * The checks run in the code worker (runner.ts); this file only wires the page's side.
  */
-import { type ExerciseReport, definesNothing } from '../../student/check';
 import { EXERCISE_INFO, type Exercise } from '../../student/exercises';
+import type { ExerciseReport } from '../../student/judge';
+import { type CompiledProgram, type Language, isLanguage } from '../../student/language';
 import type { Fault } from '../../student/protocol';
-import { MAX_SOURCE, compileSource } from '../../student/program';
+import { MAX_SOURCE, sizeMessage } from '../../student/program';
 import { STARTERS } from '../../student/starters';
 import { el } from '../dom';
 import { type CodeEditor, createEditor } from './editor';
-import { renderCases, renderReport, summaryLine } from './results';
+import { renderCases, renderReport, stateOf, summaryLine } from './results';
 import { CodeRunner } from './runner';
-import { loadCode, readShared, saveCode, shareHash } from './store';
+import { checkTab } from './checkTab';
+import { loadCode, readShared, saveCode } from './store';
+import { fileTools } from './fileTools';
 import { type StudentCodeHandle, type StudentHost, printReport, toReport } from './panelTypes';
 import './student.css';
 
@@ -44,6 +47,11 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
   const boxes = new Map<Exercise, HTMLElement>();
   const tabButtons = new Map<Exercise, HTMLButtonElement>();
   const reports = new Map<Exercise, ExerciseReport>();
+  /** The code each tab's last check loaded (what "Use my code" plays), or null. */
+  const programs = new Map<Exercise, CompiledProgram | null>();
+  /** The text each tab's last check ran (a tab edited since is checked again before it plays). */
+  const checkedText = new Map<Exercise, string>();
+  const languages = new Map<Exercise, Language>();
   const fromLink = new Set<Exercise>();
   let current: Exercise = host.exercises[0]!;
   let using: readonly Exercise[] | null = null;
@@ -138,9 +146,10 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
       ...host.exercises.map((ex) => {
         const rep = reports.get(ex);
         const b = tabButtons.get(ex)!;
-        b.dataset.state = rep ? (rep.failed === 0 ? 'pass' : 'fail') : 'none';
+        const state = rep ? stateOf(rep) : 'none';
+        b.dataset.state = state;
         return el('li', {
-          className: rep ? (rep.failed === 0 ? 'pass' : 'fail') : '',
+          className: state === 'none' ? '' : state,
           text: rep ? summaryLine(rep) : `${EXERCISE_INFO[ex].title}: not run`,
         });
       }),
@@ -154,39 +163,30 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
   }
 
   let runs = 0;
-  async function run(): Promise<void> {
+  async function run(only?: readonly Exercise[]): Promise<void> {
     const mine = ++runs;
     for (const ex of fromLink) saveCode(host.storage, ex, editors.get(ex)!.text());
     fromLink.clear();
     say('Checking…');
     const t0 = performance.now();
-    const problems = await runner.load(sources());
-    if (mine !== runs) return;
-    const ok = host.exercises.filter((ex) => problems[ex] === undefined);
-    let checked: Awaited<ReturnType<CodeRunner['check']>> | null = null;
-    let failure: string | null = null;
-    if (ok.length > 0) {
-      try {
-        checked = await runner.check(ok);
-      } catch (err) {
-        failure = err instanceof Error ? err.message : String(err);
+    // Each tab in its own sandbox, two at a time (a shared machine has few cores).
+    const queue = [...(only ?? host.exercises)];
+    const checked = new Map<Exercise, Awaited<ReturnType<typeof checkTab>> & { text: string }>();
+    const worker = async () => {
+      for (let ex = queue.shift(); ex !== undefined; ex = queue.shift()) {
+        const text = editors.get(ex)!.text();
+        const r = await checkTab(ex, text, languages.get(ex) ?? 'javascript');
+        checked.set(ex, { ...r, text });
       }
-    }
+    };
+    await Promise.all([worker(), worker()]);
     if (mine !== runs) return;
-    for (const ex of host.exercises) {
-      const why = problems[ex];
-      const rep = checked?.reports.find((r) => r.exercise === ex);
-      if (why !== undefined)
-        reports.set(ex, { exercise: ex, passed: 0, failed: 0, error: why, cases: [] });
-      else if (rep) reports.set(ex, rep);
-      else if (failure)
-        reports.set(ex, { exercise: ex, passed: 0, failed: 0, error: failure, cases: [] });
+    for (const [ex, r] of checked) {
+      reports.set(ex, r.report);
+      programs.set(ex, r.program);
+      checkedText.set(ex, r.text);
     }
-    const ms = performance.now() - t0;
-    say(
-      failure ??
-        `Checked in ${Math.round(ms)} ms${checked ? ` (${checked.ms.toFixed(1)} ms in the worker)` : ''}.`,
-    );
+    say(`Checked in ${Math.round(performance.now() - t0)} ms.`);
     showResults();
     if (using) await use(true);
   }
@@ -203,14 +203,27 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
       say('The built-in code runs the scene.');
       return;
     }
-    if (!runner.ready) await run();
-    // A tab that defines no function is not played: the built-in answer stands in for it.
-    const inUse = host.exercises.filter((ex) => {
-      const rep = reports.get(ex);
-      return runner.problems[ex] === undefined && rep !== undefined && !definesNothing(rep);
-    });
+    if (fromLink.size > 0) {
+      say('The code from the link has not run yet: press Run first, then Use my code.');
+      return;
+    }
+    // Tabs not checked yet, or edited since: checked first, so the scene plays what was judged.
+    const stale = host.exercises.filter((ex) => checkedText.get(ex) !== editors.get(ex)!.text());
+    if (stale.length > 0) {
+      const wasUsing = using !== null;
+      await run(stale);
+      if (wasUsing) return; // run() played the new code already
+    }
+    // A tab whose code did not load (empty, a syntax error…) is not played: the built-in answer
+    // stands in for it.
+    const ready = host.exercises.filter((ex) => programs.get(ex));
+    const problems =
+      ready.length > 0 ? await runner.load(ready.map((ex) => programs.get(ex)!)) : {};
+    const inUse = ready.filter((ex) => problems[ex] === undefined);
     if (inUse.length === 0) {
+      using = null;
       syncSwitch();
+      host.onUse(null);
       say('None of your functions could be loaded, so the built-in code runs the scene.');
       return;
     }
@@ -252,48 +265,14 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
     editors.get(current)!.setText(STARTERS[current]);
     say(`${EXERCISE_INFO[current].title}: back to the starter (Ctrl+Z brings your code back).`);
   });
-  const download = button('Download .ts', () => {
-    const blob = new Blob([editors.get(current)!.text()], { type: 'text/plain' });
-    const a = el('a', {
-      attrs: { href: URL.createObjectURL(blob), download: `${EXERCISE_INFO[current].fn}.ts` },
-    });
-    a.click();
-    setTimeout(() => URL.revokeObjectURL(a.getAttribute('href')!), 1000);
-  });
-  const load = button('Load .ts', () => fileInput.click());
-  fileInput.addEventListener('change', () => {
-    const file = fileInput.files?.[0];
-    fileInput.value = '';
-    if (!file) return;
-    if (file.size > MAX_SOURCE)
-      return say(
-        `${file.name} is too big (${Math.round(file.size / 1000)} KB) to be code for one function.`,
-      );
-    file.text().then(
-      (text) => {
-        editors.get(current)!.setText(text);
-        say(`Loaded ${file.name} into ${EXERCISE_INFO[current].title}. Press Run to check it.`);
-      },
-      () => say(`${file.name} could not be read.`),
-    );
-  });
-  const share = button('Share link', () => {
-    const url = `${location.href.split('#')[0]}${shareHash(sources())}`;
-    const field = el('input', {
-      className: 'code-share',
-      attrs: { type: 'text', readonly: '', value: url, 'aria-label': 'Share link' },
-    }) as HTMLInputElement;
-    notice.replaceChildren(
-      el('p', {
-        text: 'Copy this link: it holds your code (whoever opens it sees the code before it runs).',
-      }),
-      field,
-    );
-    field.select();
-    navigator.clipboard?.writeText(url).then(
-      () => say('Link copied.'),
-      () => say('Select the link and copy it.'),
-    );
+  const { download, load, share } = fileTools({
+    button,
+    fileInput,
+    notice,
+    say,
+    current: () => current,
+    editor: () => editors.get(current)!,
+    sources,
   });
   const report = button('Report', () => {
     const open = reportHost.hidden;
@@ -360,7 +339,7 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
   select(current);
 
   return {
-    async set(exercise, source) {
+    async set(exercise, source, options = {}) {
       if (!host.exercises.includes(exercise)) {
         return toReport(
           undefined,
@@ -370,12 +349,15 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
       const text = String(source);
       if (text.length > MAX_SOURCE) {
         // Refused before it reaches the editor: a megabyte in the editor stalls the page.
-        const error = compileSource(exercise, text);
-        return toReport(undefined, error.ok ? null : error.message);
+        return toReport(undefined, sizeMessage(text.length));
       }
+      if (options.language !== undefined && !isLanguage(options.language)) {
+        return toReport(undefined, `Unknown language ${JSON.stringify(options.language)}.`);
+      }
+      if (options.language) languages.set(exercise, options.language);
       select(exercise);
       editors.get(exercise)!.setText(text);
-      await run();
+      await run([exercise]);
       const r = reports.get(exercise);
       return toReport(r, r?.error ?? null);
     },

@@ -2,18 +2,33 @@
  * The "Your code" panel's shapes (what a page passes in and gets back, what a check reports)
  * and the printable report's print step; the panel itself is panel.ts.
  */
-import type { ExerciseReport } from '../../student/check';
+import type { ExerciseReport } from '../../student/judge';
+import type { OutcomeKind } from '../../student/outcome';
+import type { Language } from '../../student/language';
 import type { Exercise } from '../../student/exercises';
 import type { Fault } from '../../student/protocol';
 import { el } from '../dom';
 import type { SafeStorage } from '../storage';
 import type { CodeRunner } from './runner';
 
+/**
+ * What `window.ricochet.studentCode.set` resolves to: the worksheet's cases passed and not,
+ * `error` set for every outcome but a pass or wrong answers (a syntax error, a time-out, an
+ * exception, a Promise, an unreadable value, an empty tab…), and `outcome` naming it.
+ */
 export type Report = {
   passed: number;
   failed: number;
   error: string | null;
-  cases: { name: string; ok: boolean; expected: unknown; got: unknown }[];
+  outcome: OutcomeKind | null;
+  cases: {
+    name: string;
+    ok: boolean;
+    expected: unknown;
+    got: unknown;
+    challenge?: boolean;
+    hint?: string | null;
+  }[];
 };
 
 /** What the page plays with: the exercises in use and the worker that runs them. */
@@ -31,8 +46,11 @@ export type StudentHost = Readonly<{
   hash?: string;
 }>;
 
+/** How `set` reads its source: JavaScript/TypeScript (the default) or another language's. */
+export type SetOptions = Readonly<{ language?: Language }>;
+
 export type StudentCodeHandle = Readonly<{
-  set(exercise: Exercise, source: string): Promise<Report>;
+  set(exercise: Exercise, source: string, options?: SetOptions): Promise<Report>;
   use(on: boolean): Promise<void>;
   run(): Promise<void>;
   /** The exercises in use in the scene, or null when the built-in code runs. */
@@ -46,12 +64,20 @@ export type StudentCodeHandle = Readonly<{
 }>;
 
 export function toReport(r: ExerciseReport | undefined, error: string | null): Report {
-  if (!r) return { passed: 0, failed: 0, error, cases: [] };
+  if (!r) return { passed: 0, failed: 0, error, outcome: null, cases: [] };
   return {
     passed: r.passed,
     failed: r.failed,
     error: error ?? r.error,
-    cases: r.cases.map((c) => ({ name: c.name, ok: c.ok, expected: c.expected, got: c.got })),
+    outcome: r.outcome.kind,
+    cases: r.cases.map((c) => ({
+      name: c.name,
+      ok: c.ok,
+      expected: c.expected,
+      got: c.got,
+      challenge: c.challenge,
+      hint: c.hint,
+    })),
   };
 }
 

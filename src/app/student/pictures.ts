@@ -4,7 +4,7 @@
  * plain shapes in world units (y up); `drawCase` fits them into a canvas.
  */
 import { type Vec2, closestPointOnSegment } from '../../physics';
-import type { CaseResult } from '../../student/check';
+import type { CaseResult } from '../../student/judge';
 import type { Exercise, StudentBall, StudentBounds, StudentWall } from '../../student/exercises';
 import { fmt, fmtVec } from '../../student/hints';
 import type { BallMotion } from '../../student/reference';

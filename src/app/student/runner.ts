@@ -1,37 +1,23 @@
 /**
- * The page's side of the code worker. `load` strips each exercise's TypeScript (sucrase, on this
- * thread: it only parses), builds the worker script and starts it as a Worker from a Blob URL;
- * student code runs only there. Every request has a watchdog: no answer within 1 s (an endless
- * loop) terminates the worker, says so, and starts a fresh one with the same code, so the page
- * never waits and never freezes. A syntax error the worker finds (one sucrase let through) is
- * mapped back to its exercise and line, and the others still load.
+ * The page's side of the player: the module worker that plays a scene on the student's checked
+ * code (src/student/play.worker.ts, started from a Blob built by realm/script.ts). Student code
+ * runs only there and in the sandboxes (realm/checker.ts), never on the page's thread. Every
+ * request has a watchdog: no answer within 1 s (an endless loop) terminates the worker, says so,
+ * and starts a fresh one with the same code, so the page never waits and never freezes.
  */
-import runtimeUrl from '../../student/runtime.worker.ts?worker&url';
-import type { ExerciseReport } from '../../student/check';
+import playerUrl from '../../student/play.worker.ts?worker&url';
+import type { CompiledProgram } from '../../student/language';
 import { type Exercise, EXERCISE_INFO, signature } from '../../student/exercises';
-import { type LineRange, buildWorkerScript, compileSource, mapLine } from '../../student/program';
-import type {
-  FromWorker,
-  LoadState,
-  PongBatch,
-  LabRequest,
-  ToWorker,
-  WorksheetBatch,
-} from '../../student/protocol';
-import type { UpdateOrder } from '../../student/reference';
+import type { FromWorker, PongBatch, ToWorker, WorksheetBatch } from '../../student/protocol';
+import { playerScript } from './realm/script';
+import { TIMEOUT_MS } from './realm/sandbox';
 
-export const TIMEOUT_MS = 1000;
+export { TIMEOUT_MS };
 /** How long the worker may take to start, before any student code runs (a busy machine is slow). */
 export const START_MS = 20_000;
 
-/** Why an exercise's code could not be loaded (syntax, size, an exception at its top). */
+/** Why an exercise's code could not be loaded into the player. */
 export type LoadProblems = Partial<Record<Exercise, string>>;
-
-export type Checked = Readonly<{
-  reports: ExerciseReport[];
-  order: UpdateOrder | null;
-  ms: number;
-}>;
 
 export class TimeoutError extends Error {}
 
@@ -39,7 +25,6 @@ type Pending = {
   resolve(m: FromWorker): void;
   reject(e: Error): void;
   timer: ReturnType<typeof setTimeout>;
-  what: string;
 };
 
 export type RunnerOptions = Readonly<{ timeoutMs?: number; onRestart?: (why: string) => void }>;
@@ -47,11 +32,12 @@ export type RunnerOptions = Readonly<{ timeoutMs?: number; onRestart?: (why: str
 export class CodeRunner {
   private worker: Worker | null = null;
   private url: string | null = null;
-  private ranges: readonly LineRange[] = [];
-  private sources: Partial<Record<Exercise, string>> = {};
+  private programs: readonly CompiledProgram[] = [];
   private pending = new Map<number, Pending>();
   private nextId = 1;
   private lastCase: { exercise: Exercise; name: string } | null = null;
+  private isReady = false;
+  private starting: ((r: LoadProblems | null) => void) | null = null;
   /** Problems found while loading, per exercise. */
   problems: LoadProblems = {};
   readonly timeoutMs: number;
@@ -60,129 +46,58 @@ export class CodeRunner {
     this.timeoutMs = options.timeoutMs ?? TIMEOUT_MS;
   }
 
-  /** Compiles and starts the code for these exercises; resolves with the problems per exercise. */
-  async load(sources: Partial<Record<Exercise, string>>): Promise<LoadProblems> {
-    this.sources = { ...sources };
-    const problems: LoadProblems = {};
-    const programs: { exercise: Exercise; code: string }[] = [];
-    for (const [id, source] of Object.entries(sources) as [Exercise, string][]) {
-      const c = compileSource(id, source);
-      if (c.ok) programs.push({ exercise: id, code: c.code });
-      else problems[id] = c.message;
-    }
-    // A syntax error only the browser's parser finds drops that exercise and tries again.
-    for (let attempt = 0; attempt <= programs.length; attempt++) {
-      const result = await this.start(programs);
-      if (result.kind === 'ready') {
-        for (const [id, why] of Object.entries(result.loaded) as [Exercise, string | null][]) {
-          if (why) problems[id] = why;
-        }
-        break;
-      }
-      if (result.kind === 'stopped') return problems; // a newer load took over
-      if (result.kind === 'syntax' && result.exercise) {
-        problems[result.exercise] = result.message;
-        const i = programs.findIndex((p) => p.exercise === result.exercise);
-        programs.splice(i, 1);
-        continue;
-      }
-      if (result.kind === 'failed' && result.exercise === null && programs.length > 0) {
-        // The browser gave no line (it hides details when requests are intercepted): load each
-        // exercise on its own to find the one that does not parse.
-        const culprit = await this.findUnparsable(programs);
-        if (culprit === 'stopped') return problems;
-        if (culprit) {
-          problems[culprit] =
-            'The browser could not parse this code (it gave no line): look for a name declared twice or a misplaced keyword.';
-          programs.splice(
-            programs.findIndex((p) => p.exercise === culprit),
-            1,
-          );
-          continue;
-        }
-      }
-      const who = result.exercise ?? programs[0]?.exercise;
-      if (who) problems[who] = result.message;
-      if (result.kind === 'timeout' && who) {
-        programs.splice(
-          programs.findIndex((p) => p.exercise === who),
-          1,
-        );
-        continue;
-      }
-      break;
-    }
-    this.problems = problems;
-    return problems;
-  }
-
-  private async findUnparsable(
-    programs: { exercise: Exercise; code: string }[],
-  ): Promise<Exercise | null | 'stopped'> {
-    for (const p of programs) {
-      const r = await this.start([p]);
-      if (r.kind === 'stopped') return 'stopped';
-      if (r.kind === 'failed') return p.exercise;
-    }
-    return null;
-  }
-
-  private start(
-    programs: { exercise: Exercise; code: string }[],
-  ): Promise<
-    | { kind: 'ready'; loaded: LoadState }
-    | { kind: 'syntax' | 'timeout' | 'failed'; exercise: Exercise | null; message: string }
-    | { kind: 'stopped' }
-  > {
+  /** Starts the player with these (already checked) programs; resolves with the problems. */
+  load(programs: readonly CompiledProgram[]): Promise<LoadProblems> {
     this.stop();
-    const absolute = new URL(runtimeUrl, document.baseURI).href;
-    const module = import.meta.env.DEV;
-    const script = buildWorkerScript(absolute, programs, module);
-    this.ranges = script.ranges;
+    this.programs = programs;
+    const absolute = new URL(playerUrl, document.baseURI).href;
+    const script = playerScript(
+      absolute,
+      programs.map((p) => ({ exercise: p.exercise, code: p.code })),
+    );
     this.url = URL.createObjectURL(new Blob([script.source], { type: 'text/javascript' }));
-    const worker = new Worker(this.url, module ? { type: 'module' } : {});
+    const worker = new Worker(this.url, { type: 'module' });
     this.worker = worker;
     this.lastCase = null;
-    return new Promise((resolve) => {
+    return new Promise<LoadProblems>((resolve) => {
       let timer: ReturnType<typeof setTimeout>;
-      const finish: typeof resolve = (r) => {
+      const finish = (r: LoadProblems | null) => {
         clearTimeout(timer);
         this.starting = null;
-        resolve(r);
+        this.problems = r ?? {};
+        resolve(this.problems);
       };
       this.starting = finish;
-      // Until the runtime has started (a busy machine can take seconds), wait longer; from then
-      // on each exercise's top-level code gets `timeoutMs`.
       const arm = (ms: number) => {
         clearTimeout(timer);
         timer = setTimeout(() => {
           const at = this.lastCase;
-          this.starting = null;
           this.stop();
-          finish({
-            kind: 'timeout',
-            exercise: at?.exercise ?? null,
-            message: at
-              ? `Your code for ${EXERCISE_INFO[at.exercise].fn} did not finish loading within ${ms / 1000} s (an endless loop at the top of the code?), so the code worker was stopped and restarted without it.`
-              : `The code worker did not start within ${ms / 1000} s.`,
-          });
+          finish(
+            at
+              ? {
+                  [at.exercise]: `Your code for ${EXERCISE_INFO[at.exercise].fn} did not finish loading within ${ms / 1000} s.`,
+                }
+              : Object.fromEntries(
+                  programs.map((p) => [
+                    p.exercise,
+                    `The code worker did not start within ${ms / 1000} s.`,
+                  ]),
+                ),
+          );
         }, ms);
       };
       arm(START_MS);
       worker.addEventListener('error', (ev: ErrorEvent) => {
         ev.preventDefault();
         if (this.worker !== worker || this.isReady) return;
-        const hit = typeof ev.lineno === 'number' ? mapLine(this.ranges, ev.lineno) : null;
         const text = (ev.message || 'the code could not be loaded').replace(/^Uncaught /, '');
-        this.starting = null;
         this.stop();
-        finish({
-          kind: hit ? 'syntax' : 'failed',
-          exercise: hit?.exercise ?? null,
-          message: hit
-            ? `${text} at line ${hit.line}${ev.colno ? `, column ${ev.colno}` : ''}.`
-            : `The code worker could not start: ${text}.`,
-        });
+        finish(
+          Object.fromEntries(
+            programs.map((p) => [p.exercise, `The code worker could not start: ${text}.`]),
+          ),
+        );
       });
       worker.addEventListener('message', (ev: MessageEvent<FromWorker>) => {
         if (this.worker !== worker) return;
@@ -194,7 +109,11 @@ export class CodeRunner {
         }
         if (m.type === 'ready') {
           this.isReady = true;
-          finish({ kind: 'ready', loaded: m.loaded });
+          const problems: LoadProblems = {};
+          for (const [id, why] of Object.entries(m.loaded) as [Exercise, string | null][]) {
+            if (why) problems[id] = why;
+          }
+          finish(problems);
           return;
         }
         const p = this.pending.get(m.id);
@@ -206,9 +125,6 @@ export class CodeRunner {
     });
   }
 
-  private isReady = false;
-  private starting: ((r: { kind: 'stopped' }) => void) | null = null;
-
   private request(msg: ToWorker, what: string): Promise<FromWorker> {
     const worker = this.worker;
     if (!worker || !this.isReady)
@@ -217,14 +133,7 @@ export class CodeRunner {
       const timer = setTimeout(() => {
         this.pending.delete(msg.id);
         const at = this.lastCase;
-        const where =
-          at && at.name !== '(loading the code)' && msg.type === 'check'
-            ? `${signature(at.exercise)} on the case “${at.name}”`
-            : at && msg.type === 'worksheet'
-              ? `${signature(at.exercise)} during play`
-              : at && msg.type === 'lab'
-                ? `${signature(at.exercise)} on the lab scene ${msg.scene}`
-                : what;
+        const where = at ? `${signature(at.exercise)} during play` : what;
         reject(
           new TimeoutError(
             `${where} did not finish within ${this.timeoutMs / 1000} s (an endless loop?), so the code worker was stopped and restarted.`,
@@ -232,26 +141,17 @@ export class CodeRunner {
         );
         this.restart(where);
       }, this.timeoutMs);
-      this.pending.set(msg.id, { resolve, reject, timer, what });
+      this.pending.set(msg.id, { resolve, reject, timer });
       this.lastCase = null;
       worker.postMessage(msg);
     });
-  }
-
-  /** Checks these exercises (each must have been loaded). */
-  async check(exercises: readonly Exercise[]): Promise<Checked> {
-    const m = await this.request({ type: 'check', id: this.nextId++, exercises }, 'the checks');
-    if (m.type !== 'checked') throw new Error('unexpected reply from the code worker');
-    return { reports: [...m.reports], order: m.order, ms: m.ms };
   }
 
   /** Plays a batch of Pong steps in the worker. */
   async pong(
     batch: Omit<PongBatch, 'type' | 'id'>,
   ): Promise<Extract<FromWorker, { type: 'pong' }>> {
-    const what = batch.use.includes('boundary')
-      ? `${signature('boundary')} during play`
-      : `${signature('updateOrder')} during play`;
+    const what = `${signature(batch.use.includes('updateOrder') ? 'updateOrder' : 'boundary')} during play`;
     const m = await this.request({ type: 'pong', id: this.nextId++, ...batch }, what);
     if (m.type !== 'pong') throw new Error('unexpected reply from the code worker');
     return m;
@@ -269,21 +169,11 @@ export class CodeRunner {
     return m;
   }
 
-  /** Measures one lab cell on the student's isCollidingWith and collisionResponse. */
-  async lab(cell: Omit<LabRequest, 'type' | 'id'>): Promise<Extract<FromWorker, { type: 'lab' }>> {
-    const m = await this.request(
-      { type: 'lab', id: this.nextId++, ...cell },
-      'your code on the lab scene',
-    );
-    if (m.type !== 'lab') throw new Error('unexpected reply from the code worker');
-    return m;
-  }
-
   /** Stops the worker and starts it again with the same code (after a timeout). */
   private restart(why: string): void {
     this.stop();
     this.options.onRestart?.(why);
-    void this.load(this.sources);
+    void this.load(this.programs);
   }
 
   /** True once a loaded worker is answering. */
@@ -299,7 +189,7 @@ export class CodeRunner {
     this.pending.clear();
     const starting = this.starting;
     this.starting = null;
-    starting?.({ kind: 'stopped' });
+    starting?.(null);
     this.worker?.terminate();
     this.worker = null;
     this.isReady = false;

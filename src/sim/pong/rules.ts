@@ -6,7 +6,7 @@ import { cosDet, requireFinite, requireNonNegative, sinDet } from '../../physics
 import { squeezeRoom } from './config';
 import { type BallStep, type PaddlesInMotion, moveBall } from './ball';
 import type { PongConfig } from './config';
-import { type StudentPongHooks, moveBallStudent } from './student';
+import { type StudentPongHooks, moveBallFixedUpdate, moveBallStudent } from './student';
 import { nextInRange } from '../random';
 import {
   type PaddleInput,
@@ -161,9 +161,13 @@ export function stepPong(
   } else if (state.phase === 'play') {
     const paddles = { start: state.paddles, velocity: paddleVelocity };
     const boundary = options.student?.boundary;
-    const moved = boundary
-      ? moveBallStudent(c, state.ball, paddles, dt, boundary, options.student?.order)
-      : (options.mover ?? moveBall)(c, state.ball, paddles, dt);
+    const fixedUpdate = options.student?.fixedUpdate;
+    const moved =
+      boundary && fixedUpdate
+        ? moveBallFixedUpdate(c, state.ball, paddles, dt, fixedUpdate, boundary)
+        : boundary
+          ? moveBallStudent(c, state.ball, paddles, dt, boundary, options.student?.order)
+          : (options.mover ?? moveBall)(c, state.ball, paddles, dt);
     let { rally, hits, lastContact } = state;
     for (const contact of moved.trace.contacts) {
       lastContact = contact;

@@ -34,7 +34,31 @@ export type BoundaryFn = (
 
 export type UpdateOrder = 'move-then-check' | 'check-then-move';
 
-export type StudentPongHooks = Readonly<{ boundary?: BoundaryFn; order?: UpdateOrder }>;
+/** A ball as the student's functions see it and return it. */
+export type StudentBallValue = { position: Vec2; velocity: Vec2; radius: number };
+
+/**
+ * The student's whole FixedUpdate (Part 2, Q3c), given the step's `moveBall` (the field's move:
+ * paddles built in, the top and bottom left to the boundary) and `handleBoundaryCollision` (the
+ * boundary in use); it returns the ball after the step.
+ */
+export type FixedUpdateFn = (
+  ball: StudentBallValue,
+  bounds: { min: Vec2; max: Vec2 },
+  dt: number,
+  moveBall: (ball: StudentBallValue, dt: number) => StudentBallValue,
+  handleBoundaryCollision: (
+    ball: StudentBallValue,
+    bounds: { min: Vec2; max: Vec2 },
+  ) => StudentBallValue,
+) => unknown;
+
+export type StudentPongHooks = Readonly<{
+  boundary?: BoundaryFn;
+  order?: UpdateOrder;
+  /** With a boundary: the step is this FixedUpdate, whatever calls it makes (`order` unused). */
+  fixedUpdate?: FixedUpdateFn;
+}>;
 
 /** The rectangle a student's boundary is given: the field, centred on the origin. */
 export function studentBounds(config: PongConfig): { min: Vec2; max: Vec2 } {
@@ -151,5 +175,59 @@ export function moveBallStudent(
       path: [...moved.trace.path, checked.position],
       contacts: contact ? [...moved.trace.contacts, contact] : moved.trace.contacts,
     },
+  };
+}
+
+/**
+ * One step of the ball by the student's FixedUpdate: whatever it calls, in whatever order and how
+ * many times, is what the step does, and the ball it returns is the ball (checked as a boundary
+ * result is), so the scene plays exactly what the checks judge by value. Each moveBall is the
+ * swept move over the step's paddles; each handleBoundaryCollision call is the boundary, with its
+ * contact when it turns the ball round.
+ */
+export function moveBallFixedUpdate(
+  config: PongConfig,
+  ball: Readonly<{ position: Vec2; velocity: Vec2; radius: number }>,
+  paddles: PaddlesInMotion,
+  dt: number,
+  fixedUpdate: FixedUpdateFn,
+  boundary: BoundaryFn,
+): BallStep {
+  const r = ball.radius;
+  const path: Vec2[] = [ball.position];
+  const contacts: Contact[] = [];
+  const move = (b: StudentBallValue, stepDt: number): StudentBallValue => {
+    const p = requireVec('moveBall(ball, dt): ball.position', b?.position);
+    const v = requireVec('moveBall(ball, dt): ball.velocity', b?.velocity);
+    const moved = moveBallSwept(config, { position: p, velocity: v, radius: r }, paddles, stepDt, {
+      walls: false,
+    });
+    path.push(...moved.trace.path.slice(1));
+    contacts.push(...moved.trace.contacts);
+    return {
+      position: { ...moved.ball.position },
+      velocity: { ...moved.ball.velocity },
+      radius: r,
+    };
+  };
+  const check = (b: StudentBallValue): StudentBallValue => {
+    const p = requireVec('handleBoundaryCollision(ball, bounds): ball.position', b?.position);
+    const v = requireVec('handleBoundaryCollision(ball, bounds): ball.velocity', b?.velocity);
+    const checked = callBoundary(boundary, config, p, v, r);
+    const contact = boundaryContact(config, checked.position, v, checked.velocity, 1);
+    if (contact) contacts.push(contact);
+    path.push(checked.position);
+    return { ...checked, radius: r };
+  };
+  const out = callBoundary(
+    (b, bounds) => fixedUpdate(b, bounds, dt, move, check) as ReturnType<BoundaryFn>,
+    config,
+    ball.position,
+    ball.velocity,
+    r,
+  );
+  return {
+    ball: { position: out.position, velocity: out.velocity, radius: r },
+    trace: { method: 'discrete', from: ball.position, to: out.position, path, contacts },
   };
 }

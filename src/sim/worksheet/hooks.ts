@@ -65,9 +65,10 @@ function checkedVec(name: string, v: unknown): Vec2 {
 
 /**
  * n·(p − centre): the signed distance from the wall's infinite line, measured along the normal
- * (the lecture's point–line distance). Beside the wall it equals the distance to the wall; past an
- * end it stays small while the ball misses the wall, so IsCollidingWith does not use it (it
- * measures to the segment, docs/architecture.md "Student code"); the overlay shows it beside.
+ * (the lecture's point–line distance, the worksheet's IsCollidingWith). Beside the wall it equals
+ * the distance to the wall; past an end it stays small while the ball misses the wall, so the
+ * built-in IsCollidingWith measures to the segment instead (docs/architecture.md "Student code");
+ * the overlay shows both.
  */
 export function normalDistance(ball: Vec2, wall: Segment, normal: Vec2): number {
   return dot(sub(ball, wallCenter(wall)), normal);
