@@ -374,7 +374,7 @@ describe('teacher.html', () => {
     try {
       await index.page.locator('a[href="./teacher.html"]').click();
       await index.page.waitForURL(/teacher\.html$/);
-      await expect.poll(() => index.page.locator('#step-links a').count()).toBe(13);
+      await expect.poll(() => index.page.locator('#step-links a').count()).toBe(15);
       const hrefs = await index.page
         .locator('#step-links a')
         .evaluateAll((as) => as.map((a) => (a as HTMLAnchorElement).href));

@@ -25,7 +25,7 @@ describe('teacher.html layout', () => {
   ])('%i×%i: every step link on one line, nothing wider than the screen', async (w, h) => {
     const o = await openPage(browser, url(), { viewport: { width: w, height: h } });
     try {
-      await expect.poll(() => o.page.locator('#step-links a').count()).toBe(13);
+      await expect.poll(() => o.page.locator('#step-links a').count()).toBe(15);
       const r = await o.page.evaluate(() => ({
         scroll: document.documentElement.scrollWidth,
         lines: [...document.querySelectorAll('#step-links a')].map(
@@ -46,7 +46,7 @@ describe('teacher.html layout', () => {
   it('800 px wide and printed: the links wrap instead of widening the page', async () => {
     const o = await openPage(browser, url(), { viewport: { width: 800, height: 1000 } });
     try {
-      await expect.poll(() => o.page.locator('#step-links a').count()).toBe(13);
+      await expect.poll(() => o.page.locator('#step-links a').count()).toBe(15);
       const width = () => o.page.evaluate(() => document.documentElement.scrollWidth);
       expect(await width()).toBeLessThanOrEqual(800);
       await o.page.setViewportSize({ width: 700, height: 1000 }); // about an A4 sheet's width

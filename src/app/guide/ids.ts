@@ -7,6 +7,7 @@
  */
 export const GUIDE_STEP_IDS = [
   'part1',
+  'q1',
   'q3a',
   'q3b',
   'q3c',
@@ -19,6 +20,7 @@ export const GUIDE_STEP_IDS = [
   'q5-3',
   'q5-4',
   'predict',
+  'reflection',
 ] as const;
 
 export type GuideStepId = (typeof GUIDE_STEP_IDS)[number];

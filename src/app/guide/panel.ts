@@ -8,6 +8,7 @@ import { EXERCISE_INFO } from '../../student/exercises';
 import { el } from '../dom';
 import { type GuideHost, openExercise } from './host';
 import { GUIDE_STEPS, type GuideStep, stepHref } from './steps';
+import { mountStepForm } from './stepForms';
 
 export type GuidePanel = Readonly<{
   /** Opens the panel on a step (and sets the scene up when the step is this page's). */
@@ -102,6 +103,7 @@ export function createGuidePanel(host: GuideHost, doc: Document = document): Gui
       elsewhere.replaceChildren();
       if (setUp) host.apply(s);
       host.extras?.(s, extras);
+      mountStepForm(s, extras, host);
     } else {
       host.release();
       elsewhere.hidden = false;

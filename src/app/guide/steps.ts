@@ -86,6 +86,18 @@ export const GUIDE_STEPS: readonly GuideStep[] = [
     setup: { page: 'pong', physics: 'engine', debug: true, demo: null },
   },
   {
+    id: 'q1',
+    where: 'Part 1 · Q1',
+    title: 'Practice quiz: Unity physics and the maths of Pong',
+    todo: [
+      'Answer each question: your answer is checked at once, with why.',
+      'Where a question has “Show me”, press it to see that idea on Pong.',
+    ],
+    why: 'Before writing collisions yourself, check what the engine does for you: which body moves and which does not, what makes a ball bounce for ever, where physics code goes, why a fast ball can pass through a paddle, and the three pieces of maths every bounce needs (a dot product, a normal and a reflection).',
+    exercise: null,
+    setup: { page: 'pong', physics: 'engine', debug: true, demo: null },
+  },
+  {
     id: 'q3a',
     where: 'Part 2 · Q3a',
     title: 'HandleBoundaryCollision(): the top and bottom walls',
@@ -225,6 +237,18 @@ export const GUIDE_STEPS: readonly GuideStep[] = [
     why: 'Predicting before you look is the quickest way to find the step you are unsure of: each wrong number gets a hint naming the usual mistake.',
     exercise: 'response',
     setup: pool(SHOT, ['wallVec', 'vi'], { predict: true }),
+  },
+  {
+    id: 'reflection',
+    where: 'Reflection',
+    title: 'Your reflection: three answers of 150 words',
+    todo: [
+      'Write at least 150 words for each prompt; the count under each box turns green at 150.',
+      'Your answers are saved in this browser as you type, and printed in the Report (in “Your code”).',
+    ],
+    why: 'Writing down what was hard, and how you got past it, is how you find what you really understood. The scene stays here so you can check a claim before you write it: drag the ball, shoot it, and watch the construction.',
+    exercise: null,
+    setup: pool(AT_REST, ['wallVec', 'normal', 'vi', 'vf']),
   },
 ];
 

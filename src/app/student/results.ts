@@ -7,6 +7,8 @@ import type { CaseResult, ExerciseReport } from '../../student/check';
 import { EXERCISE_INFO, type Exercise } from '../../student/exercises';
 import { el } from '../dom';
 import { drawCase, PRINT_COLORS } from './pictures';
+import { reflectionReport } from '../guide/reflectionReport';
+import { pageStorage } from '../storage';
 
 /** "Boundary: 12 of 15 passed" (or the error). */
 export function summaryLine(r: ExerciseReport): string {
@@ -82,5 +84,6 @@ export function renderReport(
         : el('p', { text: 'Not run yet.' }),
     );
   }
+  root.append(...reflectionReport(pageStorage()));
   return root;
 }

@@ -14,6 +14,7 @@ describe('guide steps', () => {
   it('follow the worksheet: Part 1, Q3 a–c, Q4, Q5 steps 1–4, then the prediction', () => {
     expect(GUIDE_STEPS.map((s) => s.id)).toEqual([
       'part1',
+      'q1',
       'q3a',
       'q3b',
       'q3c',
@@ -26,6 +27,7 @@ describe('guide steps', () => {
       'q5-3',
       'q5-4',
       'predict',
+      'reflection',
     ]);
   });
 
