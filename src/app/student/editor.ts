@@ -1,6 +1,7 @@
 /**
- * The code editor: CodeMirror 6 (@codemirror/view, state and language, which
- * @codemirror/lang-javascript brings) with JavaScript/TypeScript highlighting, line numbers,
+ * The code editor: CodeMirror 6 (@codemirror/view, state and language) with JavaScript/TypeScript
+ * highlighting (@codemirror/lang-javascript) or C# (@replit/codemirror-lang-csharp, fetched only
+ * when a tab is switched to C#, so the page's first download does not grow), line numbers,
  * bracket matching and a dark theme in the site's colours, and @codemirror/commands for the
  * standard keymap and the history (Ctrl/Cmd+Z, Ctrl+Y, Ctrl/Cmd+Shift+Z, grouped edits, the
  * selection restored). Tab indents (`indentWithTab`); so that Tab does not trap keyboard users,
@@ -14,7 +15,7 @@ import {
   syntaxHighlighting,
 } from '@codemirror/language';
 import { defaultKeymap, history, historyKeymap, indentWithTab } from '@codemirror/commands';
-import { EditorState } from '@codemirror/state';
+import { Compartment, EditorState, type Extension } from '@codemirror/state';
 import {
   EditorView,
   drawSelection,
@@ -65,11 +66,28 @@ const theme = EditorView.theme(
   { dark: true },
 );
 
+export type EditorLanguage = 'javascript' | 'csharp';
+
 export type CodeEditor = Readonly<{
   view: EditorView;
   text(): string;
   setText(text: string): void;
+  /** Highlights the text as `language` (C#'s mode is fetched the first time it is asked for). */
+  setLanguage(language: EditorLanguage): Promise<void>;
 }>;
+
+let csharpMode: Promise<Extension> | null = null;
+/** The C# mode, fetched once; a failed fetch is tried again next time. */
+function loadCSharp(): Promise<Extension> {
+  csharpMode ??= import('@replit/codemirror-lang-csharp').then(
+    (m) => m.csharp(),
+    (e: unknown) => {
+      csharpMode = null;
+      throw e;
+    },
+  );
+  return csharpMode;
+}
 
 /**
  * An editor in `parent` holding `doc`; `onChange` hears every edit. `describedBy`: the id of
@@ -82,6 +100,8 @@ export function createEditor(
   onChange: (text: string) => void,
   describedBy?: string,
 ): CodeEditor {
+  const language = new Compartment();
+  let wanted: EditorLanguage = 'javascript';
   const view = new EditorView({
     parent,
     state: EditorState.create({
@@ -95,7 +115,7 @@ export function createEditor(
         bracketMatching(),
         history(),
         keymap.of([...defaultKeymap, ...historyKeymap, indentWithTab]),
-        javascript({ typescript: true }),
+        language.of(javascript({ typescript: true })),
         syntaxHighlighting(style),
         theme,
         EditorView.contentAttributes.of({
@@ -113,6 +133,12 @@ export function createEditor(
     text: () => view.state.doc.toString(),
     setText(text) {
       view.dispatch({ changes: { from: 0, to: view.state.doc.length, insert: text } });
+    },
+    async setLanguage(lang) {
+      wanted = lang;
+      const mode = lang === 'csharp' ? await loadCSharp() : javascript({ typescript: true });
+      // A later choice made while C# was loading wins.
+      if (wanted === lang) view.dispatch({ effects: language.reconfigure(mode) });
     },
   };
 }
