@@ -92,9 +92,10 @@ const forbidden = [
   },
   {
     name: 'not-to-unresolvable',
-    comment: 'An import that resolves to nothing is a typo or a missing package.',
+    comment:
+      "An import that resolves to nothing is a typo or a missing package. (A package's wasm asked for as `?url` through its exports map cannot be resolved here; Vite resolves it, and the build fails if it cannot.)",
     from: {},
-    to: { couldNotResolve: true, pathNot: '^virtual:' },
+    to: { couldNotResolve: true, pathNot: '^virtual:|\\.wasm\\?url$' },
   },
 ].map((rule) => ({ severity: 'error', ...rule }));
 

@@ -32,14 +32,16 @@ export default defineConfig({
         icons: [{ src: 'favicon.svg', sizes: 'any', type: 'image/svg+xml', purpose: 'any' }],
       },
       workbox: {
-        // Every page, script, style, icon and sound (the music too: 108 KB).
-        globPatterns: ['**/*.{html,js,css,svg,mp3,webmanifest}'],
+        // Every page, script, style, icon and sound (the music too: 108 KB), and the C# parser's
+        // wasm (src/app/student/csharpCompiler.worker.ts), so C# works offline in class too.
+        globPatterns: ['**/*.{html,js,css,svg,mp3,webmanifest,wasm}'],
         // A page opened with parameters (pool.html?scene=pool&…) is the same cached page.
         ignoreURLParametersMatching: [/.*/],
         // No single-page fallback: a missing page is a 404 (tests/e2e/pages.test.ts).
         navigateFallback: null,
         cleanupOutdatedCaches: true,
-        maximumFileSizeToCacheInBytes: 4 * 1024 * 1024,
+        // The C# grammar's wasm is 5.3 MB (about 320 KB gzipped).
+        maximumFileSizeToCacheInBytes: 6 * 1024 * 1024,
       },
     }),
   ],

@@ -13,6 +13,7 @@ import { asksForMine, carriesCode } from './student/useMine';
 import './studentBox.css';
 import type { MountHost, Report, StudentCodeAutomation, Fault } from './student';
 import type { Exercise } from '../student/exercises';
+import type { CSharpCompiled } from '../student/csharp/compile';
 
 type Mounted = Awaited<ReturnType<typeof load>>;
 
@@ -32,7 +33,10 @@ async function load(box: HTMLElement, host: MountHost, prepare?: () => Promise<v
 }
 
 export type LazyStudentCode = Readonly<{
-  automation: StudentCodeAutomation;
+  /** Also `compileCSharp(exercise, source)`: the C# compiler alone (its worker loads on demand). */
+  automation: StudentCodeAutomation & {
+    compileCSharp(exercise: Exercise, source: string): Promise<CSharpCompiled>;
+  };
   /** The exercises in use in the scene, or null (also while the panel is not loaded). */
   inUse(): readonly Exercise[] | null;
   fault(f: Fault): void;
@@ -111,6 +115,8 @@ export function lazyStudentCode(
       set: async (exercise: Exercise, source: string): Promise<Report> =>
         (await open()).automation.set(exercise, source),
       use: async (on: boolean) => (await open()).automation.use(on),
+      compileCSharp: async (exercise: Exercise, source: string) =>
+        (await import('./student/csharpCompiler')).compileCSharpInWorker(exercise, source),
     },
     inUse: () => mounted?.inUse() ?? null,
     fault: (f) => mounted?.fault(f),

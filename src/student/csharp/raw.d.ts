@@ -3,3 +3,9 @@ declare module '*.js?raw' {
   const text: string;
   export default text;
 }
+
+/** Vite's `?url` imports of the parser's wasm files (their URL in the build). */
+declare module '*.wasm?url' {
+  const url: string;
+  export default url;
+}

@@ -37,6 +37,7 @@ export function resolveType(node: CsNode, classes: ReadonlyMap<string, ClassInfo
     case 'qualified_name': {
       const parts = node.text.split('.');
       const last = node.namedChild(node.namedChildCount - 1)!;
+      if (last.type === 'generic_name') return resolveType(last, classes);
       if (parts.length === 2 && (parts[0] === 'UnityEngine' || parts[0] === 'System')) {
         return resolveType(last, classes);
       }

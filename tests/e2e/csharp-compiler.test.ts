@@ -1,0 +1,79 @@
+/**
+ * The C# compiler in the built site: its worker and the parser's wasm load only when C# is
+ * first compiled (the page's first download has none of it), Vite serves the wasm under the
+ * pages' CSP (a same-origin module worker may compile WebAssembly; the page may not), and
+ * `window.ricochet.studentCode.compileCSharp` answers on Pong and Pool: a Unity answer compiles,
+ * a missing `;` and an unsupported feature come back with Unity's wording, line and column.
+ */
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { type Browser, launchBrowser, openPage, pageUrl, waitForHook } from './harness';
+
+let browser: Browser;
+beforeAll(async () => {
+  browser = await launchBrowser();
+});
+afterAll(async () => {
+  await browser?.close();
+});
+
+type Compiled = { ok: boolean; message?: string; line?: number; column?: number; code?: string };
+
+const WALL = `using UnityEngine;
+public class Wall2D : MonoBehaviour
+{
+    public Transform top;
+    public Transform bottom;
+    public Vector2 wallVec;
+    public Vector2 normalVec;
+    void Start()
+    {
+        wallVec = top.position - bottom.position
+        normalVec = Vector2.Perpendicular(wallVec).normalized;
+    }
+}
+`;
+
+describe.each(['pong.html', 'pool.html'])('%s', (name) => {
+  it('compiles C# in its worker, loaded only when asked; errors read as Unity’s', async () => {
+    const o = await openPage(browser, pageUrl(inject('baseUrl'), name));
+    const wasm: string[] = [];
+    o.page.on('request', (r) => {
+      if (/\.wasm$|csharpCompiler/.test(new URL(r.url()).pathname)) wasm.push(r.url());
+    });
+    try {
+      await waitForHook(o.page);
+      const compile = (exercise: string, source: string) =>
+        o.page.evaluate(
+          ([e, s]) =>
+            (
+              window.ricochet as unknown as {
+                studentCode: { compileCSharp(e: string, s: string): Promise<Compiled> };
+              }
+            ).studentCode.compileCSharp(e!, s!),
+          [exercise, source],
+        );
+      expect(wasm).toEqual([]);
+      const broken = await compile('wallVector', WALL);
+      expect(broken.ok).toBe(false);
+      expect(broken.message).toBe('Wall2D.cs(10,49): error CS1002: ; expected');
+      expect(wasm.some((u) => u.endsWith('.wasm'))).toBe(true);
+      const fixed = await compile('wallVector', WALL.replace('position\n', 'position;\n'));
+      expect(fixed.ok, fixed.message).toBe(true);
+      expect(fixed.code).toContain('function wallVector(wall)');
+      const linq = await compile(
+        'wallVector',
+        WALL.replace('position\n', 'position;\n').replace(
+          'normalVec =',
+          'var l = new System.Collections.Generic.List<Vector2>();\n        normalVec =',
+        ),
+      );
+      expect(linq.ok).toBe(false);
+      expect(linq.message).toMatch(
+        /^Wall2D\.cs\(11,\d+\): error: not supported in these exercises: generics/,
+      );
+      expect(o.problems()).toEqual([]);
+    } finally {
+      await o.close();
+    }
+  });
+});
