@@ -1,4 +1,3 @@
-/// <reference path="../../student/csharp/raw.d.ts" />
 /**
  * The C# compile worker: parses and compiles a Unity script (src/student/csharp) off the page's
  * thread. It is a same-origin module worker, so WebAssembly may be compiled here (the pages' CSP,
