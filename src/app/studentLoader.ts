@@ -36,6 +36,8 @@ export type LazyStudentCode = Readonly<{
   /** Also `compileCSharp(exercise, source)`: the C# compiler alone (its worker loads on demand). */
   automation: StudentCodeAutomation & {
     compileCSharp(exercise: Exercise, source: string): Promise<CSharpCompiled>;
+    /** The four Unity scripts with the saved code of every tab in place. */
+    unityExport(): Promise<{ name: string; text: string }[]>;
   };
   /** The exercises in use in the scene, or null (also while the panel is not loaded). */
   inUse(): readonly Exercise[] | null;
@@ -128,6 +130,14 @@ export function lazyStudentCode(
       use: async (on: boolean) => (await open()).automation.use(on),
       compileCSharp: async (exercise: Exercise, source: string) =>
         (await import('./student/csharpCompiler')).compileCSharpInWorker(exercise, source),
+      unityExport: async () => {
+        const [{ unityExportInWorker }, { savedTabs }, { pageStorage }] = await Promise.all([
+          import('./student/csharpCompiler'),
+          import('./student/language'),
+          import('./storage'),
+        ]);
+        return [...(await unityExportInWorker(savedTabs(pageStorage()))).scripts];
+      },
     },
     inUse: () => mounted?.inUse() ?? null,
     fault: (f) => mounted?.fault(f),

@@ -77,3 +77,53 @@ describe.each(['pong.html', 'pool.html'])('%s', (name) => {
     }
   });
 });
+
+describe('window.ricochet.studentCode.unityExport()', () => {
+  it('gives the four scripts, each tab’s saved C# in place, a JavaScript tab as a comment', async () => {
+    const o = await openPage(browser, pageUrl(inject('baseUrl'), 'pool.html'));
+    try {
+      await waitForHook(o.page);
+      const ball = `using UnityEngine;
+public class Ball2D : MonoBehaviour
+{
+    public float Radius = 0.5f;
+    public Vector2 Velocity;
+    public bool IsCollidingWith(Wall2D other)
+    {
+        // my own test
+        return Vector2.Distance(transform.position, other.center) <= Radius;
+    }
+}
+`;
+      const scripts = await o.page.evaluate(async (source) => {
+        localStorage.setItem('ricochet:code:isColliding', JSON.stringify({ version: 1, source }));
+        localStorage.setItem('ricochet:lang:isColliding', 'csharp');
+        localStorage.setItem(
+          'ricochet:code:response',
+          JSON.stringify({
+            version: 1,
+            source: 'function collisionResponse(vi, wall) { return vi; }',
+          }),
+        );
+        const sc = (
+          window.ricochet as unknown as {
+            studentCode: { unityExport(): Promise<{ name: string; text: string }[]> };
+          }
+        ).studentCode;
+        return sc.unityExport();
+      }, ball);
+      expect(scripts.map((s) => s.name)).toEqual([
+        'PongBall.cs',
+        'Wall2D.cs',
+        'Ball2D.cs',
+        'Table2D.cs',
+      ]);
+      expect(scripts[2]!.text).toBe(ball);
+      expect(scripts[3]!.text).toContain('public class Table2D : MonoBehaviour');
+      expect(scripts[3]!.text).toContain('// function collisionResponse(vi, wall) { return vi; }');
+      expect(o.problems()).toEqual([]);
+    } finally {
+      await o.close();
+    }
+  });
+});

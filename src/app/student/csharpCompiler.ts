@@ -7,6 +7,7 @@
  */
 import type { Exercise } from '../../student/exercises';
 import type { CSharpCompiled } from '../../student/csharp/compile';
+import type { TabCode, UnityExport } from '../../student/csharp/unityExport';
 import type { CompileReply, CompileRequest } from './csharpCompiler.worker';
 
 /** The first request fetches ~390 KB (gzipped) and compiles 5.5 MB of wasm: a slow class network. */
@@ -25,7 +26,10 @@ const failure = (message: string): CSharpCompiled => ({
 let worker: Worker | null = null;
 let warm = false;
 let nextId = 1;
-const pending = new Map<number, (r: CSharpCompiled) => void>();
+type Answer = CSharpCompiled | UnityExport | { error: string };
+/** A request before its id (Omit on each member of the union). */
+type WithoutId<T> = T extends unknown ? Omit<T, 'id'> : never;
+const pending = new Map<number, (r: Answer | null, why?: string) => void>();
 
 function start(): Worker {
   const w = new Worker(new URL('./csharpCompiler.worker.ts', import.meta.url), { type: 'module' });
@@ -47,12 +51,12 @@ function stop(why: string): void {
   warm = false;
   for (const [id, resolve] of pending) {
     pending.delete(id);
-    resolve(failure(why));
+    resolve(null, why);
   }
 }
 
-/** Compiles one exercise's Unity script in the worker. */
-export function compileCSharpInWorker(exercise: Exercise, source: string): Promise<CSharpCompiled> {
+/** Sends a request; null and the reason when the worker did not answer in time or stopped. */
+function ask(request: WithoutId<CompileRequest>): Promise<{ answer: Answer | null; why: string }> {
   worker ??= start();
   const w = worker;
   const id = nextId++;
@@ -64,10 +68,30 @@ export function compileCSharpInWorker(exercise: Exercise, source: string): Promi
         `The C# compiler did not answer within ${ms / 1000} s${warm ? '' : ' (it may still be downloading)'}, so it was stopped; press Run to try again.`,
       );
     }, ms);
-    pending.set(id, (r) => {
+    pending.set(id, (answer, why = '') => {
       clearTimeout(timer);
-      resolve(r);
+      resolve({ answer, why });
     });
-    w.postMessage({ id, exercise, source } satisfies CompileRequest);
+    w.postMessage({ ...request, id } as CompileRequest);
   });
+}
+
+/** Compiles one exercise's Unity script in the worker. */
+export async function compileCSharpInWorker(
+  exercise: Exercise,
+  source: string,
+): Promise<CSharpCompiled> {
+  const { answer, why } = await ask({ kind: 'compile', exercise, source });
+  return answer && 'ok' in answer ? answer : failure(why || 'The C# compiler gave no answer.');
+}
+
+/** The four Unity scripts with the tabs' code in place (unityExport.ts), made in the worker. */
+export async function unityExportInWorker(
+  tabs: Partial<Record<Exercise, TabCode>>,
+): Promise<UnityExport> {
+  const { answer, why } = await ask({ kind: 'export', tabs });
+  if (answer && 'scripts' in answer) return answer;
+  throw new Error(
+    answer && 'error' in answer ? answer.error : why || 'The C# parser gave no answer.',
+  );
 }
