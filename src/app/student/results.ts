@@ -8,6 +8,8 @@ import type { CaseResult, ExerciseReport } from '../../student/judge';
 import { shortLabel } from '../../student/outcome';
 import { el } from '../dom';
 import { drawCase, PRINT_COLORS } from './pictures';
+import { reflectionReport } from '../guide/reflectionReport';
+import { pageStorage } from '../storage';
 
 /** How a tab's last check is marked: only a pass is 'pass' (never a time-out or an empty tab). */
 export function stateOf(r: ExerciseReport): 'pass' | 'fail' | 'error' | 'empty' {
@@ -147,5 +149,6 @@ export function renderReport(
         : el('p', { text: 'Not run yet.' }),
     );
   }
+  root.append(...reflectionReport(pageStorage()));
   return root;
 }
