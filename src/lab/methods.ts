@@ -94,8 +94,8 @@ class CapCounter {
   contacts = 0;
   cappedSteps = 0;
   timeLeft = 0;
-  add(r: { capped: boolean; timeLeft: number; hits: readonly unknown[] }): void {
-    this.contacts += r.hits.length;
+  add(r: { capped: boolean; timeLeft: number; hits: readonly unknown[]; contacts?: number }): void {
+    this.contacts += r.contacts ?? r.hits.length;
     if (r.capped) {
       this.cappedSteps++;
       this.timeLeft += r.timeLeft;
@@ -123,13 +123,15 @@ function createRicochet(
   const caps = new CapCounter();
   // Several balls, swept: one persistent world (the event queue kept between steps), with
   // advanceBalls' restitutions and cap. Its balls are read from it only when asked for (the
-  // world builds them lazily: the gas benches read them twice a run, not every step).
+  // world builds them lazily: the gas benches read them twice a run, not every step), and its
+  // contacts are objects only when the paths are recorded (otherwise only counted).
   const world =
     !single && options.method === 'swept'
       ? createBallWorld(balls, walls, {
           restitution: scene.wallRestitution,
           ballRestitution: scene.ballRestitution,
           maxEvents: LAB_MAX_BOUNCES * balls.length,
+          hits: record,
         })
       : null;
   return {

@@ -72,29 +72,70 @@ export function cannotTouch(fx: number, fy: number, ux: number, uy: number, R: n
   return ff > reach * reach;
 }
 
-export type CircleContact = { nx: number; ny: number; px: number; py: number };
+/**
+ * circlesContact's inputs and outputs, fields of one object: a call with ten double arguments
+ * would box each into a heap number wherever the engine does not inline it (a pair test at
+ * every candidate of every prediction, the event loop's hottest call), and field reads and
+ * writes of an object kept for the purpose allocate nothing.
+ */
+export type CircleContact = {
+  ax: number;
+  ay: number;
+  ra: number;
+  max: number;
+  may: number;
+  bx: number;
+  by: number;
+  rb: number;
+  mbx: number;
+  mby: number;
+  /** Out: the normal (b → a) and the point on b at the touch. */
+  nx: number;
+  ny: number;
+  px: number;
+  py: number;
+};
+
+export function newCircleContact(): CircleContact {
+  return {
+    ax: 0,
+    ay: 0,
+    ra: 0,
+    max: 0,
+    may: 0,
+    bx: 0,
+    by: 0,
+    rb: 0,
+    mbx: 0,
+    mby: 0,
+    nx: 0,
+    ny: 0,
+    px: 0,
+    py: 0,
+  };
+}
 
 /**
  * sweepCircles' maths on plain numbers (inputs checked) for the event loop, without its four
- * objects per pair: t ∈ [0, 1] of the first touch or −1, normal and point on b in `out`; the
- * operations of sweepCircles before this split (unitOrNull written out), so the same bits.
+ * objects per pair: t ∈ [0, 1] of the first touch of circle a (centre, radius, motion: the ax …
+ * may fields of `io`) with circle b (bx … mby), or −1; the normal and the point on b into io;
+ * the operations of sweepCircles before this split (unitOrNull written out), so the same bits.
  * Two radius-0 balls at exactly the same point are no contact: points have no inside, so
  * coincident points are parting whichever way they move (they meet head-on only, and are then
  * coincident just after their bounce, which would otherwise repeat at t = 0 for ever).
  */
-export function circlesContact(
-  ax: number,
-  ay: number,
-  ra: number,
-  max: number,
-  may: number,
-  bx: number,
-  by: number,
-  rb: number,
-  mbx: number,
-  mby: number,
-  out: CircleContact,
-): number {
+export function circlesContact(io: CircleContact): number {
+  const ax = io.ax;
+  const ay = io.ay;
+  const ra = io.ra;
+  const max = io.max;
+  const may = io.may;
+  const bx = io.bx;
+  const by = io.by;
+  const rb = io.rb;
+  const mbx = io.mbx;
+  const mby = io.mby;
+  const out = io;
   const mx = max - mbx;
   const my = may - mby;
   const R = ra + rb;

@@ -15,7 +15,7 @@
  */
 import { capsuleTouch, newTouch } from './capsule';
 import { closestPointOnAabb } from './closest';
-import { type CircleContact, circlesContact } from './circleContact';
+import { type CircleContact, circlesContact, newCircleContact } from './circleContact';
 import { decideTouch, newDecided } from './joints';
 import type { Aabb, Circle, Segment } from './shapes';
 import { requireNonNegative, requireVec } from './validate';
@@ -202,9 +202,19 @@ export function sweepCircles(a: Circle, motionA: Vec2, b: Circle, motionB: Vec2)
     );
   }
   const out = contactScratch;
-  const t = circlesContact(ax, ay, ra, motionA.x, motionA.y, bx, by, rb, motionB.x, motionB.y, out);
+  out.ax = ax;
+  out.ay = ay;
+  out.ra = ra;
+  out.max = motionA.x;
+  out.may = motionA.y;
+  out.bx = bx;
+  out.by = by;
+  out.rb = rb;
+  out.mbx = motionB.x;
+  out.mby = motionB.y;
+  const t = circlesContact(out);
   if (t < 0) return null;
   return { t, point: { x: out.px, y: out.py }, normal: { x: out.nx, y: out.ny } };
 }
 
-const contactScratch: CircleContact = { nx: 0, ny: 0, px: 0, py: 0 };
+const contactScratch: CircleContact = newCircleContact();

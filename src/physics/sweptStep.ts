@@ -6,9 +6,10 @@
  * predicted once (pairs with larger indices), the events are resolved in time order, and every
  * ball is moved to the step's end (or, capped, to the moment it stopped).
  */
-import type { Ball } from './methods';
 import { SweptSolver } from './events';
+import type { Ball } from './methods';
 import type { SweptScene } from './resolve';
+import { cellBox } from './cellGrid';
 
 /** The solver every one-call swept step runs on, and whether a step is using it. */
 const oneStepSolver = new SweptSolver();
@@ -38,27 +39,12 @@ export function release(s: SweptSolver): void {
 export function runOneStep(s: SweptSolver, dt: number, maxEvents: number): void {
   const b = s.b;
   const n = b.n;
-  if (n > 1) {
-    let minX = Infinity;
-    let minY = Infinity;
-    let maxX = -Infinity;
-    let maxY = -Infinity;
-    let rmax = 0;
-    for (let i = 0; i < n; i++) {
-      const x1 = b.px[i]! + b.vx[i]! * dt;
-      const y1 = b.py[i]! + b.vy[i]! * dt;
-      minX = Math.min(minX, b.px[i]!, x1);
-      maxX = Math.max(maxX, b.px[i]!, x1);
-      minY = Math.min(minY, b.py[i]!, y1);
-      maxY = Math.max(maxY, b.py[i]!, y1);
-      rmax = Math.max(rmax, b.r[i]!);
-    }
-    s.layGrid(minX, minY, maxX, maxY, 2 * rmax);
-  } else s.useGrid = false;
-  for (let i = 0; i < n; i++) s.until[i] = dt;
-  for (let i = 0; i < n; i++) if (b.live[i]) s.place(i, 0);
-  for (let i = 0; i < n; i++) if (b.live[i]) s.predict(i, 0, -1, true);
+  // The cells span the walls and the balls where they start (cellGrid.ts); every window ends
+  // with the step.
+  const box = cellBox(b, s.scene.index);
+  s.layCells(box.x0, box.y0, box.x1, box.y1, dt, dt);
+  for (let i = 0; i < n; i++) if (b.live[i]) s.predictAll(i, 0, -1, true);
   // No time limit: a prediction now + t·(dt − now) may round an ulp past dt, and is resolved.
-  s.run(dt, Infinity, dt, maxEvents);
+  s.run(dt, Infinity, maxEvents);
   for (let i = 0; i < n; i++) if (b.live[i]) s.moveTo(i, s.stoppedAt);
 }

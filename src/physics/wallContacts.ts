@@ -90,8 +90,8 @@ export function newWallTouch(): WallTouch {
  * The earliest hit over the walls while the centre moves from (px, py) by (mx, my): each wall's
  * touch (capsuleTouch), decided (decideTouch), the earliest kept (the lower wall on a tie, as
  * the walls are asked in increasing order either way). Written into `out`; returns its t, or −1
- * for none. With an index, only the walls in the cells of the swept box are asked; `scratch`
- * holds that list (WallList, wallIndex.ts).
+ * for none. With an index of more than ASK_EVERY_WALL walls, only the walls in the cells of the
+ * swept box are asked; `scratch` holds that list (WallList, wallIndex.ts).
  */
 export function earliestWall(
   walls: readonly Segment[],
@@ -104,19 +104,52 @@ export function earliestWall(
   scratch: WallList,
   out: WallTouch,
 ): number {
-  let best = Infinity;
-  // The swept box, padded by r and the round-off margin (boxPad): a wall whose own box misses
-  // it cannot be touched (capsuleTouch's own broad phase, done here once for every wall).
+  const box = sweptBox(px, py, r, mx, my);
+  if (index !== null && walls.length > ASK_EVERY_WALL) {
+    const m = scratch.query(index, box.x0, box.y0, box.x1, box.y1);
+    return earliestAmong(walls, index, scratch.ids, 0, m, px, py, r, mx, my, box, out);
+  }
+  return earliestAmong(walls, index, null, 0, walls.length, px, py, r, mx, my, box, out);
+}
+
+/** The swept box of a ball's move, padded by r and the round-off margin (boxPad). */
+type Box = { x0: number; y0: number; x1: number; y1: number };
+const boxScratch: Box = { x0: 0, y0: 0, x1: 0, y1: 0 };
+
+function sweptBox(px: number, py: number, r: number, mx: number, my: number): Box {
   const pad = boxPad(r, Math.abs(px) + Math.abs(py) + Math.abs(mx) + Math.abs(my));
-  const x0 = (mx < 0 ? px + mx : px) - pad;
-  const x1 = (mx < 0 ? px : px + mx) + pad;
-  const y0 = (my < 0 ? py + my : py) - pad;
-  const y1 = (my < 0 ? py : py + my) + pad;
-  const grid = index !== null && walls.length > ASK_EVERY_WALL;
-  const m = grid ? scratch.query(index, x0, y0, x1, y1) : walls.length;
-  const cands = scratch.ids;
-  for (let c = 0; c < m; c++) {
-    const k = grid ? cands[c]! : c;
+  const b = boxScratch;
+  b.x0 = (mx < 0 ? px + mx : px) - pad;
+  b.x1 = (mx < 0 ? px : px + mx) + pad;
+  b.y0 = (my < 0 ? py + my : py) - pad;
+  b.y1 = (my < 0 ? py : py + my) + pad;
+  return b;
+}
+
+/**
+ * earliestWall over the walls ids[from … to) (increasing), or walls from … to − 1 when `ids` is
+ * null: a wall whose own box misses the swept box cannot be touched (capsuleTouch's broad
+ * phase, done here once), the others are swept, decided and the earliest kept.
+ */
+export function earliestAmong(
+  walls: readonly Segment[],
+  index: WallIndex | null,
+  ids: Int32Array | null,
+  from: number,
+  to: number,
+  px: number,
+  py: number,
+  r: number,
+  mx: number,
+  my: number,
+  box: Box | null,
+  out: WallTouch,
+): number {
+  const b = box ?? sweptBox(px, py, r, mx, my);
+  const { x0, y0, x1, y1 } = b;
+  let best = Infinity;
+  for (let c = from; c < to; c++) {
+    const k = ids === null ? c : ids[c]!;
     const w = walls[k]!;
     const ax = w.a.x;
     const ay = w.a.y;

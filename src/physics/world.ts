@@ -1,57 +1,51 @@
 /**
  * createBallWorld: advanceBalls' swept step made persistent, for a caller that steps the same
  * balls again and again (the lab's multi-ball scenes, the gas family): the event queue, the
- * predictions and the ball grid are kept between steps, so a step re-predicts only the balls an
- * event touched and those whose prediction window ends within it, instead of every ball
- * (events.ts explains why no contact is missed). This is the usual form of an event-driven
- * hard-disc simulation (Rapaport, The Art of Molecular Dynamics Simulation, §14, keeps one
- * event calendar for the whole run); Box2D's b2World keeps its broad phase between steps the
- * same way.
+ * predictions and the cells are kept between steps, so a step re-predicts only the balls an
+ * event touched and those whose window ends within it (events.ts explains the windows and why
+ * no contact is missed). This is the usual form of an event-driven hard-disc simulation
+ * (Rapaport, The Art of Molecular Dynamics Simulation, §14, keeps one event calendar for the
+ * whole run); Box2D's b2World keeps its broad phase between steps the same way.
  *
  * Each step's results are exact to round-off like advanceBalls' (the same contacts, resolved at
  * their times of impact), but not the same bits: a prediction made steps ago from a ball's last
  * event rounds differently from one made at this step's start. A world is deterministic (the
  * same balls and steps give the same bits everywhere).
  *
- * Output without garbage: a step returns only its contacts; the balls are read from two flat
- * arrays (positions(), velocities(): x0, y0, x1, y1, …), filled when first asked for after a
- * step and reused, or as objects from balls(), built when first asked for. A gas of 5000 made
- * 15 000 objects a step for its snapshot, about 30 % of the step's time went to collecting them,
- * and the lab reads the balls once in a run.
- *
- * Renewal without a scan: the balls are also kept by window end (windowEnds.ts, one group per
- * step, since a step gives every window it renews or an event touches the same end), so a step
- * takes the groups ending within it instead of looking at every ball. They are renewed in ball
- * order, as the scan did, so the predictions, and with them every bit of every result, are the
- * scan's.
+ * Output without garbage: a step returns its contacts as objects (or, with `hits: false`, only
+ * their count), the balls are read from two flat arrays (positions(), velocities(): x0, y0, x1,
+ * y1, …), filled when first asked for after a step and reused, or as objects from balls(),
+ * built when first asked for. In steady state a step allocates only its result.
  *
  * Bookkeeping: times are measured from the last rebuild (an epoch). The world rebuilds (every
- * ball moved to now, queue and grid emptied, every ball predicted again) on its first step,
- * after a capped step, and when the epoch grows past REBUILD_STEPS steps (so times stay small
- * next to their round-off). The grid drops its stale entries (BallGrid.compact) when they
- * outgrow 8 per ball.
+ * ball moved to now, queue and cells emptied and laid again over where the balls are, every
+ * ball predicted again) on its first step, after a capped step, and when the epoch grows past
+ * REBUILD_STEPS steps (so times stay small next to their round-off).
  */
 import { checkBallsInput, separateCoincident } from './balls';
+import type { CalendarQueue } from './calendarQueue';
 import type { BallsOptions, BallsResult } from './ballsTypes';
 import { SweptSolver } from './events';
 import type { Ball } from './methods';
-import { HIT_BALL } from './hitLog';
 import type { Segment } from './shapes';
 import { requireInteger, requireNonNegative } from './validate';
-import { WindowEnds } from './windowEnds';
-import { boxPad } from './wallContacts';
 import type { WallIndex } from './wallIndex';
+import { cellBox } from './cellGrid';
 
 export type BallWorldOptions = Readonly<
   Omit<BallsOptions, 'method' | 'substeps'> & {
-    /** Prediction windows reach this many steps past the current one; default 4. */
+    /** No window lasts longer than this many steps past the current one; default 4. */
     lookahead?: number;
+    /** false: a step's `hits` stays empty and only `contacts` counts them; default true. */
+    hits?: boolean;
   }
 >;
 
-/** What a world's step returns: advanceBalls' result without the balls (read them from the world). */
-export type BallWorldStep = Omit<BallsResult, 'balls'>;
-
+/**
+ * What a world's step returns: advanceBalls' result without the balls (read them from the
+ * world), and how many contacts it resolved (hits.length, unless hits were turned off).
+ */
+export type BallWorldStep = Omit<BallsResult, 'balls'> & Readonly<{ contacts: number }>;
 export type BallWorld = {
   /** Advances every ball by dt seconds (swept); hits' times are seconds into this step. */
   step(dt: number): BallWorldStep;
@@ -64,8 +58,17 @@ export type BallWorld = {
   positions(): Float64Array;
   /** The velocities now, laid out as positions() and reused the same way. */
   velocities(): Float64Array;
-  /** Counters: steps, full rebuilds, predictions made (one ball against its neighbours and walls). */
-  stats(): { steps: number; rebuilds: number; predictions: number };
+  /**
+   * Counters: steps, full rebuilds, predictions made (one ball against its neighbours and
+   * walls), of which cell crossings, and ball pairs tested.
+   */
+  stats(): {
+    steps: number;
+    rebuilds: number;
+    predictions: number;
+    crossings: number;
+    pairTests: number;
+  };
 };
 
 /**
@@ -93,75 +96,32 @@ export function createBallWorld(
   const lookahead =
     options.lookahead === undefined ? 4 : requireInteger('options.lookahead', options.lookahead, 0);
 
+  const objectsWanted = options.hits !== false;
   const n = balls.length;
-  const solver = new SweptSolver();
+  const solver = new SweptSolver(true);
   const b = solver.b;
   b.load(balls);
   separateCoincident(b);
   solver.reset(scene);
-  const ends = new WindowEnds(); // the balls by window end (see the module comment)
   let now = 0; // time since the epoch
   let epochSteps = 0;
   let needRebuild = true;
   let steps = 0;
   let rebuilds = 0;
-  let predictions = 0;
 
-  /** Every ball to `now`, then a fresh epoch at time 0 with windows to `until`. */
-  const rebuild = (until: number) => {
+  /** Every ball to `now`, then a fresh epoch at time 0 with windows of at most `maxWindow`. */
+  const rebuild = (maxWindow: number) => {
     solver.rebase(now);
+    // A calendar bucket for about two events: a world pops about n/2 a step (measured on the
+    // gas); the calendar follows the real rate from its first year on (calendarQueue.ts).
+    (solver.heap as CalendarQueue).reset(0, maxWindow / (lookahead + 1) / Math.max(1, n / 4));
     now = 0;
     epochSteps = 0;
-    // The grid spans the walls and every ball's box over its window; later boxes are clamped.
-    let minX = index!.minX;
-    let minY = index!.minY;
-    let maxX = index!.maxX;
-    let maxY = index!.maxY;
-    let rmax = 0;
-    for (let i = 0; i < n; i++) {
-      if (!b.live[i]) continue;
-      const x1 = b.px[i]! + b.vx[i]! * until;
-      const y1 = b.py[i]! + b.vy[i]! * until;
-      minX = Math.min(minX, b.px[i]!, x1);
-      maxX = Math.max(maxX, b.px[i]!, x1);
-      minY = Math.min(minY, b.py[i]!, y1);
-      maxY = Math.max(maxY, b.py[i]!, y1);
-      rmax = Math.max(rmax, b.r[i]!);
-    }
-    const pad = boxPad(rmax, Math.abs(minX) + Math.abs(minY) + Math.abs(maxX) + Math.abs(maxY));
-    solver.layGrid(minX - pad, minY - pad, maxX + pad, maxY + pad, 2 * rmax);
-    ends.reset(n);
-    for (let i = 0; i < n; i++) {
-      solver.until[i] = until;
-      if (b.live[i]) ends.add(i, until);
-    }
-    for (let i = 0; i < n; i++) if (b.live[i]) solver.place(i, 0);
-    for (let i = 0; i < n; i++) {
-      if (b.live[i]) {
-        solver.predict(i, 0, -1, true);
-        predictions++;
-      }
-    }
+    const box = cellBox(b, index);
+    solver.layCells(box.x0, box.y0, box.x1, box.y1, Infinity, maxWindow);
+    for (let i = 0; i < n; i++) if (b.live[i]) solver.predictAll(i, 0, -1, true);
     rebuilds++;
     needRebuild = false;
-  };
-
-  /**
-   * Renews the windows that end within [start, end) (they are at least `start`: see events.ts),
-   * in ball order, as a scan over every ball would (windowEnds.ts).
-   */
-  const renew = (start: number, end: number, window: number) => {
-    const list = ends.takeBefore(end, solver.until, b.live);
-    for (let m = 0; m < list.length; m++) {
-      const i = list[m]!;
-      solver.moveTo(i, start);
-      solver.until[i] = window;
-      ends.add(i, window);
-      solver.count[i]!++; // its old predictions are superseded by the new ones
-      solver.place(i, start);
-      solver.predict(i, start, -1, false);
-    }
-    predictions += list.length;
   };
 
   // The balls now, filled when first asked for after a step (`version` counts the steps seen).
@@ -189,24 +149,12 @@ export function createBallWorld(
       requireNonNegative('dt', dt);
       steps++;
       if (epochSteps >= REBUILD_STEPS || (dt > 0 && now > REBUILD_STEPS * dt)) needRebuild = true;
-      const horizon = dt * (lookahead + 1);
-      if (needRebuild) rebuild(horizon);
-      else if (solver.useGrid && solver.grid.entries > 8 * n + 1024) solver.grid.compact();
+      if (needRebuild) rebuild(dt * (lookahead + 1));
       const start = now;
       const end = now + dt;
-      const window = start + horizon;
       solver.log.clear();
       solver.captures.length = 0;
-      renew(start, end, window);
-      solver.run(end, end, window, maxEvents);
-      const log = solver.log;
-      // Each contact predicts one or two balls again, whose windows now end at `window`.
-      for (let h = 0; h < log.length; h++) {
-        ends.add(log.ball(h), window);
-        const pair = log.kind(h) === HIT_BALL;
-        if (pair) ends.add(log.index(h), window);
-        predictions += pair ? 2 : 1;
-      }
+      solver.run(end, end, maxEvents);
       epochSteps++;
       if (solver.capped) {
         // The balls wait where they were at the contact the cap stopped at (as advanceBalls):
@@ -216,9 +164,14 @@ export function createBallWorld(
       }
       now = end;
       version++;
+      const log = solver.log;
       return {
-        hits: log.ballHits(start),
-        captured: solver.captures.map((c) => ({ ...c, time: c.time - start })),
+        hits: objectsWanted ? log.ballHits(start) : [],
+        contacts: log.length,
+        captured:
+          solver.captures.length > 0
+            ? solver.captures.map((c) => ({ ...c, time: c.time - start }))
+            : [],
         capped: solver.capped,
         timeLeft: solver.capped ? end - solver.stoppedAt : 0,
       };
@@ -247,6 +200,12 @@ export function createBallWorld(
       fill();
       return vel;
     },
-    stats: () => ({ steps, rebuilds, predictions }),
+    stats: () => ({
+      steps,
+      rebuilds,
+      predictions: solver.predictions,
+      crossings: solver.crossings,
+      pairTests: solver.pairTests,
+    }),
   };
 }
