@@ -9,7 +9,9 @@
  * broad phase all warm on the scene that is timed), then `seconds` timed in this process's CPU
  * time (process.cpuUsage, garbage collection included). The methods take turns within each
  * repeat, in an order that rotates every repeat, so a burst of load falls on all of them; each
- * keeps its min and median over the repeats.
+ * keeps its min and median over the repeats. Before the repeats of a case, every method runs it
+ * once untimed (a warm pass on that size: the first repeat of the first case is not the one
+ * that pays for compiling).
  *
  * What each gets wrong, from the same runs: the deepest overlap (ball–ball or ball–wall, in
  * radii; ≤ 0 is none), sampled every `SAMPLE_EVERY` steps and at the end outside the timed
@@ -130,6 +132,15 @@ export function runGas(o: GasOptions): GasReport {
   for (const c of o.cases) {
     const runs = o.methods.map(() => [] as Run[]);
     const errors: (string | undefined)[] = o.methods.map(() => undefined);
+    // One untimed pass of every method on this size first: the JIT compiles (and re-specialises)
+    // on the scene it is timed on, so the first timed repeat of the first case is not the cold one.
+    o.methods.forEach((method, m) => {
+      try {
+        runOnce(method, c, o);
+      } catch (err) {
+        errors[m] = err instanceof Error ? err.message : String(err);
+      }
+    });
     for (let r = 0; r < o.repeats; r++) {
       for (let k = 0; k < o.methods.length; k++) {
         const m = (k + r) % o.methods.length;
@@ -209,7 +220,7 @@ export function gasTables(report: GasReport): string {
   const load = (l: number[]) => l.map((x) => x.toFixed(1)).join(', ');
   const lines = [
     `Gas, CPU seconds per simulated second (process.cpuUsage), min (median) of ${o.repeats} ` +
-      `interleaved repeats; each run ${o.warmup} s warm-up on the size timed, then ${o.seconds} s ` +
+      `interleaved repeats after an untimed pass on each size; each run ${o.warmup} s warm-up, then ${o.seconds} s ` +
       `timed; discs of radius 1, e = 1, dt 1/60, seed ${o.seed}. Ratios are min over ` +
       `${label(base)}'s min, side by side in this run. ${report.machine.cpu}, ` +
       `${report.machine.cores} cores, node ${report.machine.node}, ${report.machine.date.slice(0, 16).replace('T', ' ')} UTC; ` +
