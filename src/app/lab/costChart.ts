@@ -52,6 +52,8 @@ const HOLLOW = 'rgba(0, 0, 0, 0)';
 /** The legend's text symbol for a series' point style (▼ for a triangle turned over). */
 function shapeText(st: { point: unknown; rotation?: number }): string {
   if (st.point === 'triangle' && st.rotation === 180) return '▼';
+  if (st.point === 'triangle' && st.rotation === 90) return '▶';
+  if (st.point === 'rectRounded' && st.rotation === 45) return '◈';
   return SHAPE_TEXT[String(st.point)] ?? '●';
 }
 

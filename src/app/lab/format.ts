@@ -6,8 +6,15 @@ import type { PointStyle } from 'chart.js';
 import type { MethodName } from '../../lab/methods';
 import type { RowFailure } from '../../lab/run';
 
-/** Colours and point shapes per method: shape and colour both differ, for colour-blind readers. */
-export const METHOD_STYLE: Record<MethodName, { color: string; point: PointStyle }> = {
+/**
+ * Colours and point shapes per method: shape and colour both differ, for colour-blind readers.
+ * `rotation` (degrees) turns a shape: Rapier's ▶, Box2D's ◈ (planck's ▣, turned: the same
+ * engine's family).
+ */
+export const METHOD_STYLE: Record<
+  MethodName,
+  { color: string; point: PointStyle; rotation?: number }
+> = {
   discrete: { color: '#ef476f', point: 'circle' },
   pushout: { color: '#f78c6b', point: 'rect' },
   'substep-2': { color: '#d0bfff', point: 'triangle' },
@@ -20,10 +27,10 @@ export const METHOD_STYLE: Record<MethodName, { color: string; point: PointStyle
   'matter-js-substep': { color: '#adb5bd', point: 'crossRot' },
   planck: { color: '#ff922b', point: 'rectRounded' },
   'planck-bullet': { color: '#ffc078', point: 'rectRounded' },
-  rapier: { color: '#74c0fc', point: 'line' },
-  'rapier-ccd': { color: '#a5d8ff', point: 'line' },
-  box2d: { color: '#e8590c', point: 'dash' },
-  'box2d-bullet': { color: '#ffa94d', point: 'dash' },
+  rapier: { color: '#339af0', point: 'triangle', rotation: 90 },
+  'rapier-ccd': { color: '#a5d8ff', point: 'triangle', rotation: 90 },
+  box2d: { color: '#f76707', point: 'rectRounded', rotation: 45 },
+  'box2d-bullet': { color: '#ffd8a8', point: 'rectRounded', rotation: 45 },
 };
 
 /** The student's method's series name on the chart, its legend and its tables (issue 11, item 4). */
