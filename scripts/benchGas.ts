@@ -10,8 +10,11 @@
  * time (process.cpuUsage, garbage collection included). The methods take turns within each
  * repeat, in an order that rotates every repeat, so a burst of load falls on all of them; each
  * keeps its min and median over the repeats. Before the repeats of a case, every method runs it
- * once untimed (a warm pass on that size: the first repeat of the first case is not the one
- * that pays for compiling).
+ * untimed until it has had WARM_CPU_MS of CPU (a warm-up on that size: the first repeats of the
+ * first case are not the ones that pay for compiling). The methods share one heap, so a span can
+ * pay for garbage the previous JavaScript method left; forcing a full collection before each
+ * span was tried and made the JavaScript methods slower (V8 shrinks its young generation after
+ * a full GC and scavenges more often), so it is not done.
  *
  * What each gets wrong, from the same runs: the deepest overlap (ball–ball or ball–wall, in
  * radii; ≤ 0 is none), sampled every `SAMPLE_EVERY` steps and at the end outside the timed
@@ -47,6 +50,8 @@ export const GAS_METHODS: readonly MethodName[] = [
 ];
 
 const SAMPLE_EVERY = 15;
+/** CPU ms of untimed runs each method gets on a case before its repeats. */
+const WARM_CPU_MS = 300;
 
 export type GasCase = Readonly<{ n: number; fraction: number }>;
 
@@ -132,11 +137,15 @@ export function runGas(o: GasOptions): GasReport {
   for (const c of o.cases) {
     const runs = o.methods.map(() => [] as Run[]);
     const errors: (string | undefined)[] = o.methods.map(() => undefined);
-    // One untimed pass of every method on this size first: the JIT compiles (and re-specialises)
-    // on the scene it is timed on, so the first timed repeat of the first case is not the cold one.
+    // Untimed runs of every method on this size first, until each has had WARM_CPU_MS of CPU:
+    // the JIT compiles (and re-specialises) on the scene it is timed on. One run is not enough
+    // for a small gas on a loaded machine: V8 optimises on background threads, which the load
+    // starves, and n = 100 runs last a few ms each.
     o.methods.forEach((method, m) => {
       try {
-        runOnce(method, c, o);
+        const t0 = cpu();
+        do runOnce(method, c, o);
+        while (cpu() - t0 < WARM_CPU_MS);
       } catch (err) {
         errors[m] = err instanceof Error ? err.message : String(err);
       }
@@ -220,7 +229,7 @@ export function gasTables(report: GasReport): string {
   const load = (l: number[]) => l.map((x) => x.toFixed(1)).join(', ');
   const lines = [
     `Gas, CPU seconds per simulated second (process.cpuUsage), min (median) of ${o.repeats} ` +
-      `interleaved repeats after an untimed pass on each size; each run ${o.warmup} s warm-up, then ${o.seconds} s ` +
+      `interleaved repeats after ${WARM_CPU_MS} ms of untimed runs on each size; each run ${o.warmup} s warm-up, then ${o.seconds} s ` +
       `timed; discs of radius 1, e = 1, dt 1/60, seed ${o.seed}. Ratios are min over ` +
       `${label(base)}'s min, side by side in this run. ${report.machine.cpu}, ` +
       `${report.machine.cores} cores, node ${report.machine.node}, ${report.machine.date.slice(0, 16).replace('T', ' ')} UTC; ` +
