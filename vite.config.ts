@@ -34,6 +34,10 @@ export default defineConfig({
       workbox: {
         // Every page, script, style, icon and sound (the music too: 108 KB).
         globPatterns: ['**/*.{html,js,css,svg,mp3,webmanifest}'],
+        // Box2D's Emscripten glue names its .wasm with new URL(…, import.meta.url), so Vite emits
+        // the file, but the lab's worker never fetches it (it may not): it gets the bytes inlined
+        // in a chunk of their own (src/sim/engines/box2dWasm.ts). Not worth caching.
+        globIgnores: ['**/Box2D*.wasm'],
         // A page opened with parameters (pool.html?scene=pool&…) is the same cached page.
         ignoreURLParametersMatching: [/.*/],
         // No single-page fallback: a missing page is a 404 (tests/e2e/pages.test.ts).
