@@ -18,6 +18,7 @@ export type CaseTag =
   | 'zeroSpeed'
   | 'scoring'
   | 'grazing'
+  | 'zeroLength'
   | 'random';
 
 /** A property a case checks instead of the exact answer. */
@@ -42,6 +43,8 @@ export const WORKSHEET_WALL: StudentWall = { a: { x: 3, y: -3 }, b: { x: 5, y: 3
 const VERTICAL: StudentWall = { a: { x: 2, y: -2 }, b: { x: 2, y: 2 } };
 const HORIZONTAL: StudentWall = { a: { x: -3, y: 1 }, b: { x: 4, y: 1 } };
 const REVERSED: StudentWall = { a: { x: 5, y: 3 }, b: { x: 3, y: -3 } };
+/** A wall whose top was dragged onto its bottom: wallVec = 0, so normalVec is 0 (Unity's .normalized). */
+const POINT: StudentWall = { a: { x: 1, y: 1 }, b: { x: 1, y: 1 } };
 /** Pong's field (16 × 9, centred on the origin), as the boundary function sees it. */
 export const PONG_BOUNDS: StudentBounds = { min: { x: -8, y: -4.5 }, max: { x: 8, y: 4.5 } };
 
@@ -157,6 +160,7 @@ function normalVectorCases(): Case[] {
     fixed(e, 'a horizontal wall', [HORIZONTAL]),
     fixed(e, 'a long wall (wallVec = (12, 5))', [{ a: v(-6, 0), b: v(6, 5) }]),
     fixed(e, 'a short wall (|wallVec| = 0.5)', [{ a: v(0, 0), b: v(0.3, 0.4) }]),
+    fixed(e, 'a wall of zero length (top dragged onto bottom)', [POINT], ['zeroLength']),
   ];
   randomWalls(SEED + 3, 3).forEach((w, i) => {
     cases.push({
@@ -180,7 +184,7 @@ function normalVectorCases(): Case[] {
 function isCollidingCases(): Case[] {
   const e: Exercise = 'isColliding';
   const W = WORKSHEET_WALL;
-  const cases = [
+  const cases: Case[] = [
     fixed(e, "the worksheet's set-up: the ball far from the wall", [ball(-4, -1, 0, 0, 0.5), W]),
     fixed(e, 'dragged onto the middle of the wall', [ball(4, 0, 0, 0, 0.5), W]),
     fixed(
@@ -222,6 +226,44 @@ function isCollidingCases(): Case[] {
       [ball(0, 1.5, 0, 0, 0.5), HORIZONTAL],
       ['touching', 'zeroSpeed'],
     ),
+    // Cases that tell typical wrong tests apart (hints.ts names each): the radius left out,
+    // the distance measured to the wall's centre or ends, along the wall, without the absolute
+    // value, squared against r, with an un-normalised normal.
+    fixed(e, 'overlapping the middle of a vertical wall (0.25 from it)', [
+      ball(2.25, 0, 0, 0, 0.5),
+      VERTICAL,
+    ]),
+    fixed(e, 'overlapping a vertical wall near its top end, far from its centre', [
+      ball(2.25, 1.5, 0, 0, 0.5),
+      VERTICAL,
+    ]),
+    fixed(e, 'level with the middle of a vertical wall, 1.5 to its left', [
+      ball(0.5, 0, 0, 0, 0.5),
+      VERTICAL,
+    ]),
+    fixed(e, '1.5 to the right of a vertical wall', [ball(3.5, 1.25, 0, 0, 0.5), VERTICAL]),
+    fixed(e, 'a big ball (r = 2) overlapping a vertical wall by 0.4', [
+      ball(3.6, 0, 0, 0, 2),
+      VERTICAL,
+    ]),
+    fixed(e, 'clear of a short wall (|wallVec| = 0.5), 0.75 above it', [
+      ball(0.25, 0.75, 0, 0, 0.5),
+      { a: v(0, 0), b: v(0.5, 0) },
+    ]),
+    {
+      exercise: e,
+      name: 'a wall of zero length, the ball far from it',
+      args: [ball(3, 3, 0, 0, 0.5), POINT],
+      tags: ['zeroLength'],
+      challenge: true,
+    },
+    {
+      exercise: e,
+      name: 'a wall of zero length, the ball on it',
+      args: [ball(1.25, 1, 0, 0, 0.5), POINT],
+      tags: ['zeroLength'],
+      challenge: true,
+    },
   ];
   const u = uniform(SEED + 4);
   const walls = randomWalls(SEED + 5, 8);
@@ -243,7 +285,9 @@ function isCollidingCases(): Case[] {
         c.x - (w.a.x + t * (w.b.x - w.a.x)),
         c.y - (w.a.y + t * (w.b.y - w.a.y)),
       );
-      if (Math.abs(d - r) > 1e-6) break;
+      // Beside the wall (its projection strictly between the ends), where the worksheet's line
+      // test and the wall agree; past an end is a challenge, not a worksheet case.
+      if (Math.abs(d - r) > 1e-6 && t > 0 && t < 1) break;
     }
     cases.push(fixed(e, `random wall ${i + 1}`, [ball(c.x, c.y, 0, 0, r), w], ['random']));
   });
@@ -260,6 +304,7 @@ function responseCases(): Case[] {
     fixed(e, 'a zero-speed ball', [v(0, 0), WORKSHEET_WALL], ['zeroSpeed']),
     fixed(e, 'sliding along the wall (grazing)', [v(1, 3), WORKSHEET_WALL], ['grazing']),
     fixed(e, 'the wall drawn top to bottom (its normal flips)', [v(6, 1), REVERSED]),
+    fixed(e, 'a wall of zero length: nothing to bounce off', [v(3, -2), POINT], ['zeroLength']),
   ];
   const u = uniform(SEED + 6);
   randomWalls(SEED + 7, 4).forEach((w, i) => {

@@ -11,6 +11,7 @@
 import { type Case, casesFor } from './cases';
 import { EXERCISE_INFO, type Exercise } from './exercises';
 import { judge as judgeAnswer } from './hints';
+import { collidingModels } from './hintsBall';
 import { type Outcome, messages, outcome } from './outcome';
 import type { Copied, HelperCall, Thrown } from './sandboxProtocol';
 import {
@@ -228,10 +229,10 @@ export function judgeReplies(
       case 'returned': {
         const shaped = readReturned(info.returns, plainOf(reply.value), info.fn);
         if (!shaped.ok) {
-          const m = `${shaped.message} (on the case “${c.name}”).`;
+          const m = `${shaped.message} (on the case “${c.name}”).${c.tags.includes('zeroLength') ? ` ${ZERO_LENGTH}` : ''}`;
           return fail(m, outcome('value', m, c.name));
         }
-        const verdict = judgeAnswer(c, shaped.value, base.expected);
+        const verdict = judgeAnswer(c, shaped.value, base.expected, reply.calls);
         return {
           ...base,
           ok: verdict.ok,
@@ -253,7 +254,8 @@ export function judgeReplies(
       }
     }
   }
-  const core = results.filter((r) => !r.challenge);
+  const named = nameCollidingMistake(exercise, refineTouching(results));
+  const core = named.filter((r) => !r.challenge);
   const passed = core.filter((r) => r.ok).length;
   const failed = core.length - passed;
   const o: Outcome = seen.first ?? outcome(failed === 0 && core.length > 0 ? 'pass' : 'fail');
@@ -263,7 +265,46 @@ export function judgeReplies(
     passed,
     failed,
     error: o.message,
-    cases: results,
+    cases: named,
     log: options.log ?? [],
   };
+}
+
+/**
+ * IsCollidingWith's answers are compared with the usual wrong tests (hintsBall.ts): when one of
+ * them gives every answer the student gave, each failing case says so after its own numbers.
+ */
+function nameCollidingMistake(exercise: Exercise, results: CaseResult[]): CaseResult[] {
+  if (exercise !== 'isColliding') return results;
+  const answered = results.filter(
+    (r) => !r.challenge && (r.status === 'pass' || r.status === 'fail'),
+  );
+  if (!answered.some((r) => r.status === 'fail')) return results;
+  const models = collidingModels(answered.map((r) => ({ args: r.args, got: r.got as boolean })));
+  if (models.length === 0 || models.length > 2) return results;
+  return results.map((r) =>
+    !r.challenge && r.status === 'fail' ? { ...r, hint: `${r.hint} ${models.join(' Or: ')}` } : r,
+  );
+}
+
+const ZERO_LENGTH =
+  'This wall has zero length (top on bottom): wallVec = (0, 0), and dividing by its length gives NaN. Unity’s .normalized gives (0, 0) there, and Project onto (0, 0) gives (0, 0), so vf = vi.';
+
+/**
+ * "`<` for `<=`?" on a touching case is only the likely mistake when touching is all that fails:
+ * when other cases fail too, the cause is elsewhere (the radius left out, a wrong distance), so
+ * the touching case says only what it shows.
+ */
+function refineTouching(results: readonly CaseResult[]): CaseResult[] {
+  const elsewhere = results.some(
+    (r) => !r.challenge && r.status === 'fail' && !r.tags.includes('touching'),
+  );
+  return results.map((r) =>
+    elsewhere && r.status === 'fail' && r.tags.includes('touching') && r.hint?.startsWith('`')
+      ? {
+          ...r,
+          hint: 'Touching counts (distance = radius exactly), and your answer says no contact here: see the other failing cases for why.',
+        }
+      : r,
+  );
 }

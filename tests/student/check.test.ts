@@ -133,10 +133,21 @@ describe("IsCollidingWith: the worksheet's line test passes; the segment is beyo
     expect(beyond.filter((c) => !c.ok).length).toBeGreaterThanOrEqual(2);
   });
 
-  it('the segment test passes the worksheet cases and the challenges', () => {
+  it('the segment test passes the worksheet cases and the challenges past an end', () => {
     const report = checkInNode('isColliding', SOLUTIONS.isColliding);
     expect(report.outcome.kind).toBe('pass');
-    expect(report.cases.filter((c) => c.challenge).every((c) => c.ok)).toBe(true);
+    const ends = report.cases.filter((c) => c.challenge && c.tags.includes('beyondEnd'));
+    expect(ends.length).toBeGreaterThanOrEqual(2);
+    expect(ends.every((c) => c.ok)).toBe(true);
+  });
+
+  it('every worksheet case is one where the line test and the wall agree', () => {
+    const line = checkInNode('isColliding', LINE);
+    const seg = checkInNode('isColliding', SOLUTIONS.isColliding);
+    for (let i = 0; i < line.cases.length; i++) {
+      if (line.cases[i]!.challenge) continue;
+      expect(line.cases[i]!.got, line.cases[i]!.name).toBe(seg.cases[i]!.got);
+    }
   });
 
   it('the challenge says which end, both distances and what to change, with numbers worked by hand', () => {

@@ -142,7 +142,7 @@ export const MUTANTS: readonly Mutant[] = [
     'sign flipped (clockwise)',
     'Vector2.Perpendicular(wallVec).normalized',
     'Vector2.Perpendicular(wallVec).normalized.negated()',
-    /sign/i,
+    /other normal.*\(−y, x\)/,
   ),
   mutate(
     'normalVector',
