@@ -18,6 +18,22 @@ afterAll(async () => {
 
 const url = () => pageUrl(inject('baseUrl'), 'teacher.html');
 
+describe('teacher.html links', () => {
+  it("the lesson's Reflection opens the lab on the paper wall, ready to run", async () => {
+    const o = await openPage(browser, url());
+    try {
+      const item = o.page.locator('li', { hasText: 'Reflection.' });
+      await item.getByRole('link', { name: 'Lab' }).click();
+      await o.page.waitForURL(/lab\.html/);
+      await expect.poll(() => o.page.locator('#scene').inputValue()).toBe('paper-wall');
+      expect(await o.page.locator('#grid').inputValue()).toBe('scene');
+      expect(o.problems()).toEqual([]);
+    } finally {
+      await o.close();
+    }
+  });
+});
+
 describe('teacher.html layout', () => {
   it.each([
     [1280, 720],

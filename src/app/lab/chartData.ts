@@ -7,12 +7,24 @@
  */
 import type { Row } from '../../lab/run';
 import type { YourCodeRow } from '../../student/protocol';
-import { dtLabel, FAILURE_STYLE, fmt, type Series, YOUR_CODE } from './format';
+import {
+  dtLabel,
+  FAILURE_STYLE,
+  fmt,
+  powerText,
+  type Series,
+  timeLabel,
+  YOUR_CODE,
+} from './format';
 
-/** What a point needs of a measured case: a lab row, or a "your code" row (yourCodePointRow). */
+/**
+ * What a point needs of a measured case: a lab row, or a "your code" row (yourCodePointRow);
+ * `href` is the pool.html link that opens the case (a click on the point follows it).
+ */
 export type PointRow = Readonly<
   Pick<Row, 'speed' | 'dt' | 'nsPerSimSecond' | 'positionError' | 'failure' | 'outcome'> & {
     method: Series;
+    href?: string;
   }
 >;
 
@@ -33,10 +45,28 @@ export const ERROR_FLOOR = 1e-16;
 
 export type ChartPoint = { x: number; y: number; row: PointRow };
 
+/** The power of ten `value` is, or null when it is not one (a log axis's minor tick). */
+function decade(value: number | string): number | null {
+  const l = Math.log10(Number(value));
+  return Math.abs(l - Math.round(l)) < 1e-9 ? Math.round(l) : null;
+}
+
 /** Log-axis labels at powers of ten only, as 1e-12 … 1e6; other ticks stay unlabelled. */
 export function powerOfTen(value: number | string): string {
-  const l = Math.log10(Number(value));
-  return Math.abs(l - Math.round(l)) < 1e-9 ? `1e${Math.round(l)}` : '';
+  const k = decade(value);
+  return k === null ? '' : `1e${k}`;
+}
+
+/** The cost axis's labels, in units a student knows: 1 µs, 10 µs, …, 1 s (powers of ten only). */
+export function costTick(value: number | string): string {
+  return decade(value) === null ? '' : timeLabel(Number(value));
+}
+
+/** The error axis's labels: 10⁻⁶, 0.001, 1 (radii), and "exact" at the floor of exact cases. */
+export function errorTick(value: number | string): string {
+  const k = decade(value);
+  if (k === null) return '';
+  return Number(value) <= ERROR_FLOOR ? 'exact' : powerText(k);
 }
 
 /**
@@ -79,8 +109,8 @@ export function describePoint(row: PointRow): { title: string; lines: string[] }
       `speed ${fmt(row.speed)} r/s`,
       `step ${dtLabel(row.dt)} (${fmt(row.speed * row.dt)} radii per step)`,
       `failure: ${failureOf(row) === 'fine' ? 'none' : f.plain}`,
-      `cost ${fmt(row.nsPerSimSecond)} ns per simulated second`,
-      `error ${fmt(row.positionError)} radii`,
+      `computer time: ${timeLabel(row.nsPerSimSecond)} per second of play`,
+      `off by up to ${fmt(row.positionError)} radii`,
     ],
   };
 }
@@ -112,10 +142,17 @@ export function drawPointsTable(
       dtLabel(r.dt),
       fmt(r.speed * r.dt),
       failureOf(r) === 'fine' ? 'none' : FAILURE_STYLE[failureOf(r)].plain,
-      fmt(r.nsPerSimSecond),
+      timeLabel(r.nsPerSimSecond),
       fmt(r.positionError),
     ]) {
       tr.insertCell().textContent = text;
+    }
+    const open = tr.insertCell();
+    if (r.href) {
+      const a = open.appendChild(document.createElement('a'));
+      a.href = r.href;
+      a.textContent = 'open';
+      a.setAttribute('aria-label', `Open ${r.method} at ${fmt(r.speed)} r/s, ${dtLabel(r.dt)}`);
     }
   }
 }

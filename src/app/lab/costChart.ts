@@ -22,11 +22,12 @@ import {
 import { ALL_METHODS } from '../../lab/plans';
 import {
   chartPoints,
+  costTick,
   describePoint,
+  errorTick,
   failureOf,
   logBounds,
   paretoFront,
-  powerOfTen,
   type ChartPoint,
   type PointRow,
 } from './chartData';
@@ -84,17 +85,27 @@ export class CostChart {
         maintainAspectRatio: false,
         animation: false,
         layout: { padding: { top: 12, right: 16 } },
+        // Right and low is good: the error axis runs from large (left) to exact (right).
         scales: {
           x: {
             type: 'logarithmic',
-            title: { display: true, text: 'max position error / radius (1e-16 = exact)' },
-            ticks: { callback: powerOfTen, autoSkip: true, maxRotation: 0 },
+            reverse: true,
+            title: { display: true, text: 'how far off the ball ends, in radii  (more exact →)' },
+            ticks: { callback: errorTick, autoSkip: true, maxRotation: 0 },
           },
           y: {
             type: 'logarithmic',
-            title: { display: true, text: 'ns per simulated second' },
-            ticks: { callback: powerOfTen },
+            title: { display: true, text: 'computer time per second of play' },
+            ticks: { callback: costTick },
           },
+        },
+        // A point opens its case on the Pool page, as a map cell does.
+        onClick: (_e, found) => {
+          const href = this.rowAt(found[0])?.href;
+          if (href) window.location.assign(href);
+        },
+        onHover: (_e, found) => {
+          this.canvas.style.cursor = this.rowAt(found[0])?.href ? 'pointer' : '';
         },
         plugins: {
           // The legend is the list of buttons above the canvas (src/app/lab/costChart.ts drawLegend).
@@ -172,22 +183,30 @@ export class CostChart {
   /** Every drawn point's centre in canvas CSS pixels and the plot area (for tests). */
   layout(): {
     area: { left: number; right: number; top: number; bottom: number };
-    points: { x: number; y: number; method: string }[];
+    points: { x: number; y: number; method: string; href: string | null }[];
     radius: number;
   } {
     const a = this.chart.chartArea;
-    const points: { x: number; y: number; method: string }[] = [];
+    const points: { x: number; y: number; method: string; href: string | null }[] = [];
     this.chart.data.datasets.forEach((ds, i) => {
       if (ds.type === 'line' || !this.chart.isDatasetVisible(i)) return;
-      for (const e of this.chart.getDatasetMeta(i).data) {
-        points.push({ x: e.x, y: e.y, method: ds.label ?? '' });
-      }
+      this.chart.getDatasetMeta(i).data.forEach((e, k) => {
+        const href = this.rowAt({ datasetIndex: i, index: k })?.href ?? null;
+        points.push({ x: e.x, y: e.y, method: ds.label ?? '', href });
+      });
     });
     return {
       area: { left: a.left, right: a.right, top: a.top, bottom: a.bottom },
       points,
       radius: POINT_RADIUS,
     };
+  }
+
+  /** The case under a chart element (a point of a method, or of the front), if any. */
+  private rowAt(found: { datasetIndex: number; index: number } | undefined): PointRow | null {
+    if (!found) return null;
+    const data = this.chart.data.datasets[found.datasetIndex]?.data;
+    return data?.[found.index]?.row ?? null;
   }
 
   /** Shows the tooltip of the `index`-th drawn point (as a hover would; for keyboard and tests). */

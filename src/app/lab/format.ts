@@ -104,3 +104,45 @@ export function durationLabel(seconds: number): string {
   if (min < 90) return `about ${Math.max(1, Math.round(min))} min`;
   return `about ${Math.round(min / 6) / 10} h`;
 }
+
+/**
+ * A cost in nanoseconds of computer time as a student reads a duration: "25 µs", "1.5 ms",
+ * "3 s". Three significant figures, the largest unit that keeps the number at 1 or more.
+ */
+export function timeLabel(ns: number): string {
+  if (!Number.isFinite(ns) || ns < 0) return String(ns);
+  const units: ReadonlyArray<readonly [number, string]> = [
+    [1e9, 's'],
+    [1e6, 'ms'],
+    [1e3, 'µs'],
+    [1, 'ns'],
+  ];
+  for (const [scale, unit] of units) {
+    if (ns >= scale) return `${Number((ns / scale).toPrecision(3))} ${unit}`;
+  }
+  return ns === 0 ? '0 ns' : `${Number(ns.toPrecision(3))} ns`;
+}
+
+const SUPERSCRIPT: Record<string, string> = {
+  '-': '⁻',
+  '0': '⁰',
+  '1': '¹',
+  '2': '²',
+  '3': '³',
+  '4': '⁴',
+  '5': '⁵',
+  '6': '⁶',
+  '7': '⁷',
+  '8': '⁸',
+  '9': '⁹',
+};
+
+/** 10 to the power `k` as a student writes it: 1000, 1, 0.01, 10⁻⁶. */
+export function powerText(k: number): string {
+  if (k >= 0 && k <= 4) return String(10 ** k);
+  if (k < 0 && k >= -3) return (10 ** k).toFixed(-k);
+  return `10${String(k)
+    .split('')
+    .map((c) => SUPERSCRIPT[c] ?? c)
+    .join('')}`;
+}

@@ -15,8 +15,8 @@ import {
   Tooltip,
   type ChartDataset,
 } from 'chart.js';
-import { fmt, METHOD_STYLE } from './format';
-import { logBounds, powerOfTen } from './chartData';
+import { fmt, METHOD_STYLE, timeLabel } from './format';
+import { costTick, logBounds, powerOfTen } from './chartData';
 
 Chart.register(
   LineController,
@@ -92,8 +92,8 @@ export class ScalingChart {
           },
           y: {
             type: 'logarithmic',
-            title: { display: true, text: 'ns per simulated second' },
-            ticks: { callback: powerOfTen },
+            title: { display: true, text: 'computer time per second of play' },
+            ticks: { callback: costTick },
           },
         },
         plugins: {
@@ -105,7 +105,7 @@ export class ScalingChart {
             callbacks: {
               label: (ctx) => {
                 const p = ctx.raw as { x: number; y: number };
-                return `${ctx.dataset.label}: n = ${p.x}, ${fmt(p.y)} ns per simulated second`;
+                return `${ctx.dataset.label}: n = ${p.x}, ${timeLabel(p.y)} per second of play`;
               },
             },
           },

@@ -7,7 +7,7 @@
 import { METHOD_NAMES } from '../../lab/names';
 import type { ScalingRow } from '../../lab/scaling';
 import { el } from '../dom';
-import { fmt } from './format';
+import { fmt, timeLabel } from './format';
 import { LazyScalingChart } from './lazyCharts';
 import type { RunEnd, WorkerPool } from './workerPool';
 
@@ -127,7 +127,7 @@ export class ScalingPanel {
         el('tr', {}, [
           el('td', { text: r.method }),
           el('td', { text: String(r.n) }),
-          el('td', { text: r.error ? `error: ${r.error}` : fmt(r.nsPerSimSecond) }),
+          el('td', { text: r.error ? `error: ${r.error}` : timeLabel(r.nsPerSimSecond) }),
           el('td', { text: r.contacts > 0 ? fmt(r.contactsPerSecond) : '—' }),
           el('td', { text: r.maxOverlap > 1e-9 ? fmt(r.maxOverlap) : 'none' }),
           el('td', { text: String(r.escapes) }),

@@ -253,6 +253,8 @@ export function mountYourCode(after: Element, wiring: YourCodeWiring) {
     results: (): readonly YourCodeRow[] => results,
     /** The measured cases of `scene` as chart rows (none until Measure your code has run). */
     pointRows: (scene: string): PointRow[] =>
-      results.filter((r) => r.scene === scene).map(yourCodePointRow),
+      results
+        .filter((r) => r.scene === scene)
+        .map((r) => ({ ...yourCodePointRow(r), href: yourCodeHref(r) })),
   };
 }

@@ -18,7 +18,7 @@ import type { LabHook } from '../lab/hook';
 import { byId, el } from '../dom';
 import { workerCount } from '../lab/jobs';
 import { LazyCostChart } from '../lab/lazyCharts';
-import { drawMaps, failureLegend } from '../lab/maps';
+import { caseHref, drawMaps, failureLegend } from '../lab/maps';
 import { GRID_KINDS, planFor, RunPanel } from '../lab/runPanel';
 import { ScalingPanel } from '../lab/scalingPanel';
 import { drawTargets } from '../lab/targets';
@@ -112,7 +112,7 @@ function redraw(): void {
   const s = buildScene(scene(), 0);
   byId('scene-about').textContent = `${s.title}. Models: ${s.models} Leaves out: ${s.notModelled}`;
   const mine = [...rows.values()].filter((r) => r.scene === scene());
-  chart.draw([...mine, ...yourCode.pointRows(scene())]);
+  chart.draw([...mine.map((r) => ({ ...r, href: caseHref(r) })), ...yourCode.pointRows(scene())]);
   drawMaps(byId('maps'), mine);
   drawTargets(byId('targets'), [...rows.values()]);
   panel.label(scene());

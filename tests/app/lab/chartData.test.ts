@@ -6,14 +6,16 @@
 import { describe, expect, it } from 'vitest';
 import {
   chartPoints,
+  costTick,
   describePoint,
   ERROR_FLOOR,
+  errorTick,
   failureOf,
   paretoFront,
   type PointRow,
   yourCodePointRow,
 } from '../../../src/app/lab/chartData';
-import { YOUR_CODE } from '../../../src/app/lab/format';
+import { powerText, timeLabel, YOUR_CODE } from '../../../src/app/lab/format';
 import type { YourCodeRow } from '../../../src/student/protocol';
 
 const mine = (over: Partial<YourCodeRow>): YourCodeRow => ({
@@ -95,5 +97,36 @@ describe('your code on the cost-against-error chart', () => {
     expect(describePoint(yourCodePointRow(mine({ failure: 'fine' }))).lines).toContain(
       'failure: none',
     );
+  });
+});
+
+describe('the chart in units a student knows', () => {
+  it('says computer time in ns, µs, ms or s', () => {
+    expect(timeLabel(0)).toBe('0 ns');
+    expect(timeLabel(250)).toBe('250 ns');
+    expect(timeLabel(2.5e4)).toBe('25 µs');
+    expect(timeLabel(1.52e6)).toBe('1.52 ms');
+    expect(timeLabel(3e9)).toBe('3 s');
+    expect(timeLabel(0.5)).toBe('0.5 ns');
+  });
+
+  it('labels only the decades of the log axes, and the exact floor as "exact"', () => {
+    expect(costTick(1e3)).toBe('1 µs');
+    expect(costTick(1e7)).toBe('10 ms');
+    expect(costTick(2e7)).toBe('');
+    expect(errorTick(1)).toBe('1');
+    expect(errorTick(1e-2)).toBe('0.01');
+    expect(errorTick(1e-6)).toBe('10⁻⁶');
+    expect(errorTick(1e4)).toBe('10000');
+    expect(errorTick(1e5)).toBe('10⁵');
+    expect(errorTick(ERROR_FLOOR)).toBe('exact');
+    expect(errorTick(3e-6)).toBe('');
+    expect(powerText(-12)).toBe('10⁻¹²');
+  });
+
+  it("a point's lines say the cost per second of play and how far off it is", () => {
+    const d = describePoint(lab({ nsPerSimSecond: 2.5e4, positionError: 0.5 }));
+    expect(d.lines).toContain('computer time: 25 µs per second of play');
+    expect(d.lines).toContain('off by up to 0.5 radii');
   });
 });
