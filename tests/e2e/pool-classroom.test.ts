@@ -126,9 +126,21 @@ describe('the worksheet scene', () => {
       const rows = await page.locator('#numbers dt').allTextContents();
       const values = await page.locator('#numbers dd').allTextContents();
       const seg = values[rows.indexOf('distance to segment')]!;
-      const line = values[rows.indexOf('n·(p − centre)')]!;
+      const line = values[rows.indexOf('|n·(p − centre)|')]!;
       expect(seg).toMatch(/^1\.\d\d > r/);
       expect(line).toMatch(/≤ r$/);
+      // On the far side of the wall n·(p − centre) is negative: the distance shown is its size
+      // (a lab case read "n·(p − centre) −48.33 > r").
+      const far = await toScreen(page, { x: b.x + 6, y: (a.y + b.y) / 2 });
+      await page.mouse.move(to.x, to.y);
+      await page.mouse.down();
+      await page.mouse.move(far.x, far.y, { steps: 10 });
+      await page.mouse.up();
+      await frames(page, 2);
+      const farLine = (await page.locator('#numbers dd').allTextContents())[
+        rows.indexOf('|n·(p − centre)|')
+      ]!;
+      expect(farLine).toMatch(/^\d+(\.\d+)? > r$/);
       await expect(page.locator('#numbers-note').textContent()).resolves.toMatch(
         /IsCollidingWith tests the distance to the wall segment/,
       );

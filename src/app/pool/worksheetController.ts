@@ -242,8 +242,9 @@ export function createWorksheetController(
           ...(colliding ? { tone: 'hit' as const } : {}),
         },
         {
-          name: 'n·(p − centre)',
-          value: nd === null ? '—' : `${fmt(nd)} ${lineHit ? '≤' : '>'} r`,
+          // The distance from the line is its size: on the far side n·(p − centre) is negative.
+          name: '|n·(p − centre)|',
+          value: nd === null ? '—' : `${fmt(Math.abs(nd))} ${lineHit ? '≤' : '>'} r`,
           ...(lineHit ? { tone: 'hit' as const } : {}),
         },
         {
@@ -260,8 +261,9 @@ export function createWorksheetController(
     },
     sideNote:
       'IsCollidingWith tests the distance to the wall segment (its nearest point, kept between ' +
-      'a and b), as the physics does. n·(p − centre) is the distance to the wall’s infinite ' +
-      'line: beside the wall they agree; past an end it stays small while the ball misses.',
+      'a and b), as the physics does. |n·(p − centre)| is the distance to the wall’s infinite ' +
+      'line (n·(p − centre) is negative on the far side): beside the wall they agree; past an ' +
+      'end it stays small while the ball misses.',
     ariaLabel:
       'Worksheet scene: a ball and an angled wall. Drag the ball or the wall ends; press elsewhere and pull back to shoot.',
     help: [

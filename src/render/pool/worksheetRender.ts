@@ -227,10 +227,29 @@ export function drawWorksheet(ctx: CanvasRenderingContext2D, f: WorksheetFrame):
     labels: [],
     segments: [],
     terse: f.size.width < TERSE_BELOW_PX,
+    bounds: labelBounds(f),
   };
   drawWorksheetLayers(ctx, f, d);
   const labels = flushLabels(d); // labels last, above everything, none covering another
   edgeHint(ctx, f, [...labels, ...(d.placed ?? [])]);
+}
+
+/**
+ * Where the scene's labels may go: the table's cloth as drawn, within the canvas. Labels placed
+ * in the whole canvas sat in the dark margin beside the table ("wallVec = b − a" at 390 px) or
+ * ran into the canvas's edge at 1024 px. A view framed tight on a lab case (the table larger
+ * than the canvas) gives the canvas.
+ */
+function labelBounds(f: WorksheetFrame): LabelBox {
+  const a = f.view.worldToScreen({ x: f.table.min.x, y: f.table.max.y });
+  const b = f.view.worldToScreen({ x: f.table.max.x, y: f.table.min.y });
+  const pad = 4;
+  const x0 = Math.max(0, Math.min(a.x, b.x) + pad);
+  const y0 = Math.max(0, Math.min(a.y, b.y) + pad);
+  const x1 = Math.min(f.size.width, Math.max(a.x, b.x) - pad);
+  const y1 = Math.min(f.size.height, Math.max(a.y, b.y) - pad);
+  if (x1 - x0 < 80 || y1 - y0 < 40) return { x: 0, y: 0, w: f.size.width, h: f.size.height };
+  return { x: x0, y: y0, w: x1 - x0, h: y1 - y0 };
 }
 
 /**
