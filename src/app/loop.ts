@@ -17,6 +17,10 @@
  *   tries to catch up with everything is how `?dt=0.000001` once ran at 5 fps and took almost a
  *   second to answer Space). `onBehind(true)` says so; `onBehind(false)` after a second of frames
  *   that kept up.
+ * - With `settled`, a loop whose scene is at rest (paused, or nothing moving) sleeps: after a
+ *   frame that ends settled it requests no more frames, so a paused scene or the menu in a tab in
+ *   the background costs no CPU, until `wake()` (the page calls it on any input), `resume()`,
+ *   `pause()` or `step()`. The first frame after waking simulates no time.
  */
 
 /** Milliseconds since an arbitrary origin, like `performance.now()`. */
@@ -50,6 +54,11 @@ export type LoopOptions = Readonly<{
   budgetMs?: number;
   /** Called when the loop starts dropping time (`true`) and when it keeps up again (`false`). */
   onBehind?(behind: boolean): void;
+  /**
+   * True when another frame would draw the same picture: the scene is paused or nothing in it
+   * moves. Given, the loop sleeps after such a frame until woken; absent, it never sleeps.
+   */
+  settled?(): boolean;
 }>;
 
 export type Loop = {
@@ -63,6 +72,10 @@ export type Loop = {
   step(n?: number): void;
   /** Runs one frame now (the scheduler calls this; tests may too). */
   frame(): void;
+  /** Asks for a frame if the loop sleeps (something changed: an input, a resize). */
+  wake(): void;
+  /** True while a settled loop requests no frames. */
+  readonly sleeping: boolean;
   readonly paused: boolean;
   readonly pauseReason: PauseReason | null;
   readonly running: boolean;
@@ -133,25 +146,37 @@ export function createLoop(options: LoopOptions): Loop {
   const schedule = (): void => {
     handle = scheduler.request(onFrame);
   };
+  let sleeping = false;
   const onFrame = (): void => {
     handle = null;
     if (!running) return;
     loop.frame();
-    if (running && handle === null) schedule();
+    if (!running || handle !== null) return;
+    if (options.settled?.()) sleeping = true;
+    else schedule();
+  };
+  const wake = (): void => {
+    if (!sleeping || !running) return;
+    sleeping = false;
+    last = null; // the time asleep is not simulated
+    if (handle === null) schedule();
   };
 
   const loop: Loop = {
     start() {
       if (running) return;
       running = true;
+      sleeping = false;
       last = null;
       schedule();
     },
     stop() {
       running = false;
+      sleeping = false;
       if (handle !== null) scheduler.cancel(handle);
       handle = null;
     },
+    wake,
     pause(reason = 'user') {
       if (paused) return;
       paused = true;
@@ -159,6 +184,7 @@ export function createLoop(options: LoopOptions): Loop {
       keptUp = 0;
       setBehind(false); // paused, nothing is behind
       options.onPausedChange?.(true, reason);
+      wake(); // one more frame draws the paused state
     },
     resume() {
       if (!paused) return;
@@ -167,6 +193,7 @@ export function createLoop(options: LoopOptions): Loop {
       pauseReason = null;
       last = null; // the time spent paused is not simulated
       options.onPausedChange?.(false, reason);
+      wake();
     },
     step(n = 1) {
       if (!Number.isInteger(n) || n < 0)
@@ -215,6 +242,9 @@ export function createLoop(options: LoopOptions): Loop {
     },
     get running() {
       return running;
+    },
+    get sleeping() {
+      return sleeping;
     },
     get accumulator() {
       return accumulator;
@@ -354,5 +384,37 @@ export function pauseWhenHidden(
       blurTarget.removeEventListener('blur', onBlur);
       blurTarget.removeEventListener('focus', onFocus);
     }
+  };
+}
+
+/** The events after which a sleeping loop must draw again: any input, a resize, a tab shown. */
+const WAKING_EVENTS = [
+  'pointerdown',
+  'pointermove',
+  'pointerup',
+  'keydown',
+  'keyup',
+  'click',
+  'input',
+  'change',
+  'wheel',
+  'focusin',
+] as const;
+
+/**
+ * Wakes the loop `current()` returns on any input to `doc`, a resize of its window and a shown
+ * tab (capture phase, so a control that stops an event still wakes it). Returns a function that
+ * removes the listeners.
+ */
+export function wakeOnInput(doc: Document, current: () => Loop): () => void {
+  const wake = (): void => current().wake();
+  const win = doc.defaultView;
+  for (const e of WAKING_EVENTS) doc.addEventListener(e, wake, { capture: true, passive: true });
+  doc.addEventListener('visibilitychange', wake);
+  win?.addEventListener('resize', wake);
+  return () => {
+    for (const e of WAKING_EVENTS) doc.removeEventListener(e, wake, { capture: true });
+    doc.removeEventListener('visibilitychange', wake);
+    win?.removeEventListener('resize', wake);
   };
 }

@@ -403,3 +403,77 @@ describe('stepInChunks', () => {
     expect(loop.ticks).toBe(first);
   });
 });
+
+describe('a settled loop sleeps', () => {
+  function sleepy(settledWhen: () => boolean) {
+    const time = fakeTime();
+    const updates: number[] = [];
+    let renders = 0;
+    const loop = createLoop({
+      dt: 1 / 100,
+      clock: time.clock,
+      scheduler: time.scheduler,
+      update: (d) => updates.push(d),
+      render: () => renders++,
+      settled: settledWhen,
+    });
+    return { time, loop, updates, renders: () => renders };
+  }
+
+  it('requests no frame after one that ends paused, and draws once more on pause', () => {
+    let paused = false;
+    const s = sleepy(() => paused);
+    s.loop.start();
+    s.time.advance(0);
+    s.time.advance(10);
+    expect(s.time.hasPending).toBe(true);
+    s.loop.pause();
+    paused = true;
+    s.time.advance(10); // the frame that draws the paused state
+    expect(s.loop.sleeping).toBe(true);
+    expect(s.time.hasPending).toBe(false);
+    const drawn = s.renders();
+    s.time.advance(5000); // nothing is scheduled: no frame, no render
+    expect(s.renders()).toBe(drawn);
+  });
+
+  it('wakes on wake() and on resume(), and simulates none of the time asleep', () => {
+    let rest = true;
+    const s = sleepy(() => rest);
+    s.loop.start();
+    s.time.advance(0);
+    expect(s.loop.sleeping).toBe(true);
+    s.time.advance(10_000); // ten seconds asleep
+    s.loop.wake();
+    expect(s.loop.sleeping).toBe(false);
+    rest = false;
+    const before = s.updates.length;
+    s.time.advance(0); // first frame after waking: the timing origin only
+    expect(s.updates.length).toBe(before);
+    s.time.advance(30);
+    expect(s.updates.length - before).toBe(3); // 30 ms at dt 10 ms, not 0.25 s of catch-up
+    rest = true;
+    s.time.advance(10);
+    expect(s.loop.sleeping).toBe(true);
+    s.loop.pause();
+    s.time.advance(10);
+    s.loop.resume();
+    expect(s.time.hasPending).toBe(true);
+  });
+
+  it('step() draws while asleep; a loop without `settled` never sleeps', () => {
+    const s = sleepy(() => true);
+    s.loop.start();
+    s.time.advance(0);
+    const drawn = s.renders();
+    s.loop.step(2);
+    expect(s.updates).toHaveLength(2);
+    expect(s.renders()).toBe(drawn + 1);
+    const plain = setup();
+    plain.loop.start();
+    plain.loop.pause();
+    for (let i = 0; i < 5; i++) plain.time.advance(10);
+    expect(plain.loop.sleeping).toBe(false);
+    expect(plain.time.hasPending).toBe(true);
+  });
+});

@@ -4,7 +4,7 @@
  * opened in a background tab) reaches whatever has subscribed by then, and nothing else: the
  * crash where the pause callback wrote to a panel that did not exist yet cannot happen.
  */
-import { type Loop, createLoop, pauseWhenHidden } from '../loop';
+import { type Loop, createLoop, pauseWhenHidden, wakeOnInput } from '../loop';
 import type { PoolScene } from '../poolUrl';
 
 export type Runner = {
@@ -34,8 +34,10 @@ export function createRunner(
   const changeFns: Array<() => void> = [];
   const behindFns: Array<(b: boolean) => void> = [];
   let scene = initial;
-  const make = (s: PoolScene): Loop =>
-    createLoop({
+  // A paused scene sleeps (no frames) until an input wakes it: see `wakeOnInput`.
+  const make = (s: PoolScene): Loop => {
+    const loop: Loop = createLoop({
+      settled: () => loop.paused,
       dt: scenes[s].dt,
       update: (dt) => scenes[s].update(dt),
       render: () => {
@@ -48,6 +50,8 @@ export function createRunner(
         if (s === scene) for (const f of behindFns) f(b);
       },
     });
+    return loop;
+  };
   const loops: Record<PoolScene, Loop> = { worksheet: make('worksheet'), pool: make('pool') };
   for (const l of Object.values(loops)) {
     l.timeScale = options.timeScale;
@@ -93,6 +97,7 @@ export function createRunner(
       started = true;
       loops[scene].start();
       for (const l of Object.values(loops)) pauseWhenHidden(l, doc);
+      wakeOnInput(doc, () => loops[scene]);
     },
     onFrame: (fn) => void frameFns.push(fn),
     onChange: (fn) => void changeFns.push(fn),

@@ -1,0 +1,169 @@
+/**
+ * Lighthouse 12.2.3 on the built site: every page, desktop and mobile, one after another.
+ *
+ *   npm run lighthouse                     # build into a temporary folder, serve it, audit it
+ *   npm run lighthouse -- --dist /tmp/d    # audit an existing build
+ *   npm run lighthouse -- --runs 3         # the median of 3 runs per page and form factor
+ *   npm run lighthouse -- --pages pong.html,pool.html --forms desktop
+ *
+ * Prints, per page and form factor, the performance, accessibility, best-practices and SEO
+ * scores, cumulative layout shift and total blocking time, with the load average before and
+ * after, and exits non-zero when a page misses the targets (layout shift ≤ 0.02 everywhere,
+ * accessibility 100, performance ≥ 90 on desktop). Not run in CI: the scores depend on the
+ * machine's load, so report them with it (docs/testing.md).
+ *
+ * The browser is the one the tests use (tests/e2e/harness.ts findChromium), started with the
+ * tests' flags, a fresh profile and a DevTools port for Lighthouse; the site is served by
+ * `vite preview` on 127.0.0.1.
+ */
+import { spawn, type ChildProcess } from 'node:child_process';
+import { mkdtemp, rm } from 'node:fs/promises';
+import { loadavg, tmpdir } from 'node:os';
+import { join, resolve } from 'node:path';
+import lighthouse, { desktopConfig } from 'lighthouse';
+import { build, preview } from 'vite';
+import { CHROMIUM_ARGS, findChromium } from '../tests/e2e/harness';
+
+const PAGES = [
+  'index.html',
+  'pong.html',
+  'pool.html',
+  'pool.html?scene=pool',
+  'lab.html',
+  'findings.html',
+  'teacher.html',
+];
+type Form = 'desktop' | 'mobile';
+
+type Scores = {
+  performance: number;
+  accessibility: number;
+  bestPractices: number;
+  seo: number;
+  cls: number;
+  tbtMs: number;
+};
+
+function argValue(name: string): string | undefined {
+  const i = process.argv.indexOf(name);
+  return i >= 0 ? process.argv[i + 1] : undefined;
+}
+
+/** The median of `xs` (the middle value; the lower middle for an even count). */
+function median(xs: readonly number[]): number {
+  const s = xs.slice().sort((a, b) => a - b);
+  return s[Math.floor((s.length - 1) / 2)]!;
+}
+
+/** Starts Chromium with a DevTools port; resolves once it says where it listens. */
+async function startChromium(profile: string): Promise<{ port: number; proc: ChildProcess }> {
+  const proc = spawn(
+    findChromium(),
+    [...CHROMIUM_ARGS, `--user-data-dir=${profile}`, '--remote-debugging-port=0', 'about:blank'],
+    { stdio: ['ignore', 'ignore', 'pipe'] },
+  );
+  const port = await new Promise<number>((done, fail) => {
+    let said = '';
+    proc.stderr!.on('data', (chunk: Buffer) => {
+      said += chunk.toString();
+      const m = /DevTools listening on ws:\/\/[^:]+:(\d+)\//.exec(said);
+      if (m) done(Number(m[1]));
+    });
+    proc.on('exit', (code) =>
+      fail(new Error(`Chromium exited (${code}) before it listened:\n${said}`)),
+    );
+  });
+  return { port, proc };
+}
+
+async function audit(url: string, port: number, form: Form): Promise<Scores> {
+  const result = await lighthouse(
+    url,
+    { port, output: 'json', logLevel: 'error' },
+    form === 'desktop' ? desktopConfig : undefined,
+  );
+  if (!result) throw new Error(`Lighthouse gave no result for ${url}`);
+  const { categories, audits } = result.lhr;
+  const score = (k: string) => Math.round((categories[k]?.score ?? 0) * 100);
+  return {
+    performance: score('performance'),
+    accessibility: score('accessibility'),
+    bestPractices: score('best-practices'),
+    seo: score('seo'),
+    cls: audits['cumulative-layout-shift']?.numericValue ?? NaN,
+    tbtMs: audits['total-blocking-time']?.numericValue ?? NaN,
+  };
+}
+
+/** The targets a page misses, in words (none: []). */
+export function misses(s: Scores, form: Form): string[] {
+  const out: string[] = [];
+  if (!(s.cls <= 0.02)) out.push(`layout shift ${s.cls.toFixed(3)} > 0.02`);
+  if (s.accessibility < 100) out.push(`accessibility ${s.accessibility} < 100`);
+  if (form === 'desktop' && s.performance < 90) out.push(`performance ${s.performance} < 90`);
+  return out;
+}
+
+async function main(): Promise<void> {
+  const root = resolve(import.meta.dirname, '..');
+  const runs = Math.max(1, Number(argValue('--runs') ?? 1));
+  const pages = argValue('--pages')?.split(',') ?? PAGES;
+  const forms = (argValue('--forms')?.split(',') ?? ['desktop', 'mobile']) as Form[];
+  let dist = argValue('--dist');
+  let made: string | null = null;
+  if (!dist) {
+    made = dist = await mkdtemp(join(tmpdir(), 'ricochet-lighthouse-'));
+    await build({ root, logLevel: 'warn', build: { outDir: dist, emptyOutDir: true } });
+  }
+  const server = await preview({
+    root,
+    logLevel: 'warn',
+    build: { outDir: dist },
+    preview: { host: '127.0.0.1', port: 0, strictPort: false },
+  });
+  const base = server.resolvedUrls?.local[0] ?? '';
+  const profile = await mkdtemp(join(tmpdir(), 'ricochet-lighthouse-profile-'));
+  const chrome = await startChromium(profile);
+  const loadBefore = loadavg();
+  let failed = 0;
+  try {
+    console.log(`Lighthouse on ${base} (${runs} run${runs === 1 ? '' : 's'} each, median)`);
+    console.log('page | form | perf | a11y | best | seo | CLS | TBT ms');
+    for (const page of pages) {
+      for (const form of forms) {
+        const all: Scores[] = [];
+        for (let i = 0; i < runs; i++)
+          all.push(await audit(new URL(page, base).href, chrome.port, form));
+        const m: Scores = {
+          performance: median(all.map((s) => s.performance)),
+          accessibility: median(all.map((s) => s.accessibility)),
+          bestPractices: median(all.map((s) => s.bestPractices)),
+          seo: median(all.map((s) => s.seo)),
+          cls: median(all.map((s) => s.cls)),
+          tbtMs: median(all.map((s) => s.tbtMs)),
+        };
+        const miss = misses(m, form);
+        if (miss.length > 0) failed++;
+        console.log(
+          `${page} | ${form} | ${m.performance} | ${m.accessibility} | ${m.bestPractices} | ${m.seo} | ${m.cls.toFixed(3)} | ${Math.round(m.tbtMs)}${miss.length ? `  MISSES: ${miss.join('; ')}` : ''}`,
+        );
+      }
+    }
+  } finally {
+    chrome.proc.kill();
+    await new Promise((done) => chrome.proc.once('exit', done));
+    await rm(profile, { recursive: true, force: true });
+    await new Promise<void>((done) => server.httpServer.close(() => done()));
+    if (made) await rm(made, { recursive: true, force: true });
+  }
+  const loadAfter = loadavg();
+  console.log(
+    `load average before ${loadBefore.map((l) => l.toFixed(1)).join(' ')}, after ${loadAfter.map((l) => l.toFixed(1)).join(' ')}`,
+  );
+  if (failed > 0) {
+    console.log(`${failed} page and form pairs miss a target`);
+    process.exitCode = 1;
+  }
+}
+
+await main();
