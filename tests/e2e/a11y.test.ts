@@ -229,3 +229,31 @@ describe('the keyboard alone reaches every control', () => {
     });
   }
 });
+
+describe('the canvas scenes have a live text alternative', () => {
+  for (const [path, words] of [
+    ['pong.html', /^Menu\. Behind it the computer plays itself\./],
+    ['pool.html', /^Ball at \(.+\), radius .+ Wall from a \(bottom\)/],
+    ['pool.html?scene=pool', /^16 balls on the table/],
+  ] as const) {
+    it(path, async () => {
+      const opened = await openPage(browser, pageUrl(inject('baseUrl'), path));
+      const { page } = opened;
+      try {
+        await waitForHook(page);
+        const text = () =>
+          page.evaluate(() => {
+            const c = document.getElementById('canvas')!;
+            const ids = (c.getAttribute('aria-describedby') ?? '').split(/\s+/);
+            const live = ids.map((id) => document.getElementById(id)).find((e) => e?.ariaLive);
+            return live ? `${live.ariaLive}: ${live.textContent ?? ''}` : 'none';
+          });
+        await expect.poll(text).toMatch(/^polite: /);
+        await expect.poll(async () => (await text()).replace(/^polite: /, '')).toMatch(words);
+        expect(opened.problems()).toEqual([]);
+      } finally {
+        await opened.close();
+      }
+    });
+  }
+});

@@ -11,8 +11,10 @@ import { type DebugLabel, drawPongDebug } from '../../render/overlays/pongDebug'
 import { drawPongFrame, interpolatePose } from '../../render/pong/pongRender';
 import { type PongView, pongView } from '../../render/pong/pongView';
 import { byId } from '../dom';
+import { attachLiveDescription } from '../liveDescription';
+import { describePong } from '../pong/describe';
 import { createKeyboard, keyBelongsToControl } from '../input';
-import { createLoop, pauseWhenHidden } from '../loop';
+import { createLoop, pauseWhenHidden, wakeOnInput } from '../loop';
 import { conditionNotice, installGlobalErrorHandler, showNotice } from '../notice';
 import { watchReducedMotion } from '../reducedMotion';
 import { pageStorage } from '../storage';
@@ -72,6 +74,7 @@ const announcer = createAnnouncer(byId('announce'));
 const sound = createSoundControls(settings.value, (choice) => save(choice));
 const canvas = byId<HTMLCanvasElement>('canvas');
 const crisp = createCrispCanvas(canvas, { container: byId('stage') });
+const live = attachLiveDescription(canvas);
 // Room under the field for the pause bar, used only when the stage has spare height: a paused
 // rally's lower wall is then not under the bar.
 const view = (): PongView => pongView(session.game.config, crisp.size, 12, true, screens.barRoom());
@@ -108,6 +111,8 @@ const studentCode = attachPongStudentCode({
 
 const loop = createLoop({
   dt: PONG_DT,
+  // Paused, the field sleeps (no frames) until an input wakes it (wakeOnInput below).
+  settled: () => loop.paused,
   update(dt) {
     const keys = keyboard.sample();
     const out = session.tick(
@@ -145,6 +150,9 @@ const loop = createLoop({
       );
     }
     for (const f of frameListeners) f(loop.paused);
+    live.offer(() =>
+      describePong(game, session.screen, session.mode, loop.paused, session.playerName),
+    );
     syncScreens();
   },
   // The loop caps the steps per frame; say so rather than let the game crawl unexplained.
@@ -160,6 +168,7 @@ const loop = createLoop({
 });
 
 function syncScreens(): void {
+  loop.wake(); // what the screens show may change the field's picture too
   screens.sync(
     screenModel({
       screen: session.screen,
@@ -228,6 +237,7 @@ const physics = attachPhysicsSwitch({
 });
 if (params.physics === 'engine') void physics.set('engine');
 function syncDebug(): void {
+  loop.wake(); // the debug overlay is drawn on the field
   physics.sync();
   if (debugOpen) {
     panel.sync(session.game, session.bugs, demoNote(session.demo), loop.paused, session.physics);
@@ -378,6 +388,8 @@ start('demo');
 // so the field is laid out once and does not shrink under the student half a second later.
 if (new URLSearchParams(search).has('guide')) showDebug(true);
 pauseWhenHidden(loop, document);
+wakeOnInput(document, () => loop);
+crisp.onResize(() => loop.wake());
 loop.start();
 // The Worksheet guide (src/app/pong/guide.ts): a step's set-up is never saved.
 attachPongGuide({

@@ -63,6 +63,8 @@ export interface SceneController {
   reset(): void;
   /** The JSON snapshot for `window.ricochet.state()`. */
   snapshot(paused: boolean): unknown;
+  /** The scene in words, for the canvas's live description (./describe.ts). */
+  describe(paused: boolean): string;
   /** The query string that reopens this scene as it is now (or as it was at the last shot). */
   url(paused: boolean): string;
   draw(inputs: DrawInputs): void;

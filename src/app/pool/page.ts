@@ -10,6 +10,7 @@ import { type View, createCrispCanvas, fitView } from '../../render/canvas';
 import type { CueDrawing, WorksheetLayers } from '../../render/pool/worksheetRender';
 import { attachPointer, keyBelongsToControl } from '../input';
 import { stepInChunks } from '../loop';
+import { attachLiveDescription } from '../liveDescription';
 import { conditionNotice, showNotice } from '../notice';
 import { type ParsedPoolUrl, type PoolScene, markText } from '../poolUrl';
 import { prefersReducedMotion } from '../reducedMotion';
@@ -126,6 +127,7 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
     };
   };
   const side = createSidePanel(els.side);
+  const live = attachLiveDescription(els.canvas);
   // The guide step shown (or, while the guide is fetched, the one the address asked for): kept
   // in the address so "Copy link" reopens it; the guide reports changes through setGuideStep.
   let guideStep: string | null = link.guide;
@@ -157,6 +159,7 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
       if (els.insetStage.dataset.empty !== empty) els.insetStage.dataset.empty = empty;
     }
     side.update(c);
+    live.offer(() => c.describe(runner.paused));
     links.write(false);
   };
   const panel = createPanel(els.gui, {
@@ -264,6 +267,7 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
     active().endDrag();
     links.write(true);
     draw();
+    live.now(() => active().describe(runner.paused));
   };
   const pointer = attachPointer(els.canvas, {
     down(sp, info) {

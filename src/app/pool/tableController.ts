@@ -19,6 +19,7 @@ import { fmt } from '../../render/overlays/draw';
 import { drawTable } from '../../render/pool/tableRender';
 import { encodeTableUrl } from '../poolUrl';
 import { poolSnapshot } from '../snapshots/pool';
+import { describeTable } from './describe';
 import { type DrawInputs, MARK_LABELS, type SceneController, type SideRow } from './controller';
 import type { Target } from './gestures';
 import { History, recordPoolEvents } from './history';
@@ -137,6 +138,7 @@ export function createTableController(initial: TableState, deps: ControllerDeps)
       history.write('re-racked');
     },
     snapshot: (paused) => poolSnapshot(state, paused),
+    describe: (paused) => describeTable(poolSnapshot(state, paused)),
     url(paused) {
       // Paused: this exact moment. Running: the table at the last shot, which replays the same.
       return paused

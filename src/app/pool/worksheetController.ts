@@ -21,6 +21,7 @@ import {
 } from '../../render/pool/worksheetRender';
 import { encodeWorksheetUrl } from '../poolUrl';
 import { worksheetSnapshot } from '../snapshots/worksheet';
+import { describeWorksheet } from './describe';
 import { type DrawInputs, MARK_LABELS, type SceneController, type SideRow } from './controller';
 import type { Target } from './gestures';
 import { History, type HistoryLimits, recordWorksheetEvents } from './history';
@@ -175,6 +176,7 @@ export function createWorksheetController(
       events(r.events);
     },
     snapshot: (paused) => worksheetSnapshot(state, paused, c.hooks),
+    describe: (paused) => describeWorksheet(worksheetSnapshot(state, paused, c.hooks)),
     url(paused) {
       // The scene as it is, at rest, or as it was shot: position at the shot and the shot velocity.
       const spec = worksheetSpecOf(state, paused);

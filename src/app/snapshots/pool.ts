@@ -34,3 +34,5 @@ export function poolSnapshot(state: TableState, paused: boolean) {
     table: { length: state.table.dimensions.length, width: state.table.dimensions.width },
   };
 }
+
+export type PoolSnapshot = ReturnType<typeof poolSnapshot>;
