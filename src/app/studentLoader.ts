@@ -12,7 +12,9 @@ import { showNotice } from './notice';
 import { asksForMine, carriesCode } from './student/useMine';
 import './studentBox.css';
 import type { MountHost, Report, StudentCodeAutomation, Fault } from './student';
+import type { SetOptions } from './student/panelTypes';
 import type { Exercise } from '../student/exercises';
+import type { CSharpCompiled } from '../student/csharp/compile';
 
 type Mounted = Awaited<ReturnType<typeof load>>;
 
@@ -32,7 +34,12 @@ async function load(box: HTMLElement, host: MountHost, prepare?: () => Promise<v
 }
 
 export type LazyStudentCode = Readonly<{
-  automation: StudentCodeAutomation;
+  /** Also `compileCSharp(exercise, source)`: the C# compiler alone (its worker loads on demand). */
+  automation: StudentCodeAutomation & {
+    compileCSharp(exercise: Exercise, source: string): Promise<CSharpCompiled>;
+    /** The four Unity scripts with the saved code of every tab in place. */
+    unityExport(): Promise<{ name: string; text: string }[]>;
+  };
   /** The exercises in use in the scene, or null (also while the panel is not loaded). */
   inUse(): readonly Exercise[] | null;
   fault(f: Fault): void;
@@ -88,7 +95,18 @@ export function lazyStudentCode(
     return loading;
   };
   button.addEventListener('click', () => {
-    open().catch(() => undefined);
+    open()
+      .then(() => {
+        // The pressed button is gone with the box's old content: focus the exercise shown,
+        // so a keyboard user carries on in the panel rather than from the top of the page.
+        const doc = box.ownerDocument;
+        if (doc.activeElement && doc.activeElement !== doc.body) return; // the user moved on
+        const tab =
+          box.querySelector<HTMLElement>('[role="tab"][aria-selected="true"]') ??
+          box.querySelector<HTMLElement>('[role="tab"], button');
+        tab?.focus();
+      })
+      .catch(() => undefined);
   });
   const hash = host.hash ?? OPENED_HASH;
   if (carriesCode(hash)) {
@@ -97,7 +115,7 @@ export function lazyStudentCode(
     if (asksForMine(hash))
       showNotice(
         'This link carries code: it is shown in the editor and runs only when you press Run. Then choose Use my code to play it.',
-        { kind: 'info' },
+        { kind: 'info', timeoutMs: Infinity },
       );
   } else if (asksForMine(hash)) {
     // From the lab's "your code" rows: the scene plays on the student's saved functions.
@@ -108,9 +126,19 @@ export function lazyStudentCode(
 
   return {
     automation: {
-      set: async (exercise: Exercise, source: string): Promise<Report> =>
-        (await open()).automation.set(exercise, source),
+      set: async (exercise: Exercise, source: string, options?: SetOptions): Promise<Report> =>
+        (await open()).automation.set(exercise, source, options),
       use: async (on: boolean) => (await open()).automation.use(on),
+      compileCSharp: async (exercise: Exercise, source: string) =>
+        (await import('./student/csharpCompiler')).compileCSharpInWorker(exercise, source),
+      unityExport: async () => {
+        const [{ unityExportInWorker }, { savedTabs }, { pageStorage }] = await Promise.all([
+          import('./student/csharpCompiler'),
+          import('./student/language'),
+          import('./storage'),
+        ]);
+        return [...(await unityExportInWorker(savedTabs(pageStorage()))).scripts];
+      },
     },
     inUse: () => mounted?.inUse() ?? null,
     fault: (f) => mounted?.fault(f),

@@ -20,7 +20,7 @@ import { byId, el } from '../dom';
 import { workerCount } from '../lab/jobs';
 import { LazyCostChart } from '../lab/lazyCharts';
 import { EngineChoice, ENGINE_IDS, isEngineId } from '../lab/engineChoice';
-import { drawMaps, failureLegend } from '../lab/maps';
+import { caseHref, drawMaps, failureLegend } from '../lab/maps';
 import { GRID_KINDS, planFor, RunPanel } from '../lab/runPanel';
 import { ScalingPanel } from '../lab/scalingPanel';
 import { drawTargets } from '../lab/targets';
@@ -29,10 +29,12 @@ import { mountYourCode } from '../lab/yourCode';
 import { installGlobalErrorHandler, showNotice } from '../notice';
 import { ParamReader, parseNumber } from '../params';
 import { offerOffline } from '../offline';
+import { keepScrollersReachable } from '../scrollRegions';
 
 offerOffline();
 
 installGlobalErrorHandler();
+keepScrollersReachable();
 
 const params = new ParamReader(location.search);
 const firstScene = params.oneOf('scene', SCENE_IDS, 'pong');
@@ -125,7 +127,7 @@ function redraw(): void {
   const s = buildScene(scene(), 0);
   byId('scene-about').textContent = `${s.title}. Models: ${s.models} Leaves out: ${s.notModelled}`;
   const mine = [...rows.values()].filter((r) => r.scene === scene());
-  chart.draw([...mine, ...yourCode.pointRows(scene())]);
+  chart.draw([...mine.map((r) => ({ ...r, href: caseHref(r) })), ...yourCode.pointRows(scene())]);
   drawMaps(byId('maps'), mine);
   drawTargets(byId('targets'), [...rows.values()]);
   panel.label(scene());

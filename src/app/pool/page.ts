@@ -10,7 +10,8 @@ import { type View, createCrispCanvas, fitView } from '../../render/canvas';
 import type { CueDrawing, WorksheetLayers } from '../../render/pool/worksheetRender';
 import { attachPointer, keyBelongsToControl } from '../input';
 import { stepInChunks } from '../loop';
-import { showNotice } from '../notice';
+import { attachLiveDescription } from '../liveDescription';
+import { conditionNotice, showNotice } from '../notice';
 import { type ParsedPoolUrl, type PoolScene, markText } from '../poolUrl';
 import { prefersReducedMotion } from '../reducedMotion';
 import { type SceneController, frameAround } from './controller';
@@ -126,6 +127,7 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
     };
   };
   const side = createSidePanel(els.side);
+  const live = attachLiveDescription(els.canvas);
   // The guide step shown (or, while the guide is fetched, the one the address asked for): kept
   // in the address so "Copy link" reopens it; the guide reports changes through setGuideStep.
   let guideStep: string | null = link.guide;
@@ -157,6 +159,7 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
       if (els.insetStage.dataset.empty !== empty) els.insetStage.dataset.empty = empty;
     }
     side.update(c);
+    live.offer(() => c.describe(runner.paused));
     links.write(false);
   };
   const panel = createPanel(els.gui, {
@@ -238,9 +241,7 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
     panel.sync();
     links.write(true);
   });
-  runner.onBehind((b) => {
-    els.behind.hidden = !b;
-  });
+  runner.onBehind(conditionNotice("Can't keep up: running slower than real time."));
   crisp.onResize(draw);
   inset.onResize(draw);
   for (const [name, tab] of Object.entries(els.tabs)) {
@@ -266,6 +267,7 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
     active().endDrag();
     links.write(true);
     draw();
+    live.now(() => active().describe(runner.paused));
   };
   const pointer = attachPointer(els.canvas, {
     down(sp, info) {
@@ -360,10 +362,7 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
     const run = stepInChunks(runner.loop, link.steps, {
       onProgress: (done, total) => {
         els.behind.hidden = done >= total;
-        els.behind.textContent =
-          done >= total
-            ? "Can't keep up: running slower than real time"
-            : `Advancing to step ${done} of ${total}…`;
+        els.behind.textContent = `Advancing to step ${done} of ${total}…`;
       },
     });
     void run.done.then(() => {
