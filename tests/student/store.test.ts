@@ -55,3 +55,15 @@ describe('share links', () => {
     expect(readShared(hash).kind).toBe('bad');
   });
 });
+
+describe('a link over the size limit', () => {
+  it('says the limit, not "cut short"', () => {
+    const big = 'x'.repeat(1_000_000);
+    const r = readShared(shareHash({ response: big }));
+    expect(r).toEqual({
+      kind: 'bad',
+      message:
+        'The code in this link is 1000 KB long; the limit is 100 KB per exercise, so it was not loaded.',
+    });
+  });
+});

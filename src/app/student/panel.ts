@@ -15,7 +15,8 @@ import { type CodeEditor, createEditor } from './editor';
 import { renderCases, renderReport, stateOf, summaryLine } from './results';
 import { CodeRunner } from './runner';
 import { checkTab } from './checkTab';
-import { loadCode, readShared, saveCode } from './store';
+import { type KeepingContext, followOtherTabs, restoreButtons, saver } from './keeping';
+import { loadCode, readShared } from './store';
 import { fileTools } from './fileTools';
 import { type StudentCodeHandle, type StudentHost, printReport, toReport } from './panelTypes';
 import './student.css';
@@ -70,6 +71,19 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
   // Saved code, then code from a link (shown, not run, not saved until Run).
   const shared = readShared(host.hash ?? globalThis.location?.hash ?? '');
   const notes: string[] = [];
+  const keeping: KeepingContext = {
+    storage: host.storage,
+    exercises: host.exercises,
+    editor: (ex) => editors.get(ex)!,
+    fromLink,
+    select: (ex) => select(ex),
+    say: (text) => say(text),
+    alert: (text) =>
+      notice.prepend(el('p', { className: 'code-warning', text, attrs: { role: 'alert' } })),
+  };
+  const save = saver(keeping);
+  /** Each linked tab's own saved code, when it differs from the link's. */
+  const own = new Map<Exercise, string>();
   for (const ex of host.exercises) {
     const saved = loadCode(host.storage, ex);
     let doc = saved.source ?? STARTERS[ex];
@@ -77,6 +91,7 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
     if (shared.kind === 'ok' && shared.sources[ex] !== undefined) {
       doc = shared.sources[ex];
       fromLink.add(ex);
+      if (saved.source !== null && saved.source !== doc) own.set(ex, saved.source);
     }
     const box = el('div', {
       className: 'code-editor',
@@ -90,9 +105,7 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
         box,
         doc,
         `Your code: ${EXERCISE_INFO[ex].fn}`,
-        (text) => {
-          if (!fromLink.has(ex)) saveCode(host.storage, ex, text);
-        },
+        (text) => save(ex, text),
         keysId,
       ),
     );
@@ -121,9 +134,13 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
     notice.prepend(el('p', { className: 'code-warning', text: notes.join(' ') }));
   if (shared.kind === 'ok') {
     warn(
-      'This code came from a link. Read it first: it runs only when you press Run (your own saved code is kept until then).',
+      own.size > 0
+        ? 'This code came from a link. Read it first: it runs only when you press Run. Your own code is kept: Restore my code brings it back, before or after Run.'
+        : 'This code came from a link. Read it first: it runs only when you press Run.',
+      restoreButtons(keeping, own),
     );
   } else if (shared.kind === 'bad') warn(shared.message);
+  const unfollow = followOtherTabs(keeping);
 
   function select(ex: Exercise): void {
     current = ex;
@@ -165,8 +182,9 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
   let runs = 0;
   async function run(only?: readonly Exercise[]): Promise<void> {
     const mine = ++runs;
-    for (const ex of fromLink) saveCode(host.storage, ex, editors.get(ex)!.text());
+    const linked = [...fromLink];
     fromLink.clear();
+    for (const ex of linked) save(ex, editors.get(ex)!.text());
     say('Checking…');
     const t0 = performance.now();
     // Each tab in its own sandbox, two at a time (a shared machine has few cores).
@@ -367,6 +385,9 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
     fault,
     fallBack,
     runner,
-    dispose: () => runner.stop(),
+    dispose: () => {
+      unfollow();
+      runner.stop();
+    },
   };
 }

@@ -48,12 +48,50 @@ export function loadCode(storage: KeyValueStore, exercise: Exercise): Loaded {
   };
 }
 
-/** Saves `source` for `exercise`. */
-export function saveCode(storage: KeyValueStore, exercise: Exercise, source: string): void {
+/**
+ * Saves `source` for `exercise`; false when it could not be kept past this page (the browser
+ * refused: a full quota, private mode), so the panel can say so at once.
+ */
+export function saveCode(storage: KeyValueStore, exercise: Exercise, source: string): boolean {
   try {
     storage.setItem(codeKey(exercise), JSON.stringify({ version: VERSION, source }));
   } catch {
-    // SafeStorage never throws; a raw store might: the code stays in the editor.
+    return false; // SafeStorage never throws; a raw store might: the code stays in the editor.
+  }
+  return !('kind' in storage) || (storage as { kind: string }).kind === 'local';
+}
+
+/** The source in a saved entry's text (another tab's write, read from a `storage` event). */
+export function savedSource(raw: string | null): string | null {
+  if (raw === null) return null;
+  try {
+    const parsed = JSON.parse(raw) as { version?: unknown; source?: unknown };
+    return parsed && parsed.version === VERSION && typeof parsed.source === 'string'
+      ? parsed.source
+      : null;
+  } catch {
+    return null;
+  }
+}
+
+/** Where the student's own code is kept while a tab shows code from a link. */
+export const mineKey = (exercise: Exercise): string => `${codeKey(exercise)}:mine`;
+
+/** Keeps the student's own code aside (a link's code is about to be shown in its tab). */
+export function keepMine(storage: KeyValueStore, exercise: Exercise, source: string): void {
+  try {
+    storage.setItem(mineKey(exercise), JSON.stringify({ version: VERSION, source }));
+  } catch {
+    // the code is still in the main entry until Run
+  }
+}
+
+/** The student's own code kept aside for `exercise`, or null. */
+export function loadMine(storage: KeyValueStore, exercise: Exercise): string | null {
+  try {
+    return savedSource(storage.getItem(mineKey(exercise)));
+  } catch {
+    return null;
   }
 }
 
@@ -89,10 +127,20 @@ export function readShared(hash: string): Shared {
       return bad;
     }
     const sources: Partial<Record<Exercise, string>> = {};
+    const tooBig: string[] = [];
     for (const [k, s] of Object.entries(parsed.sources)) {
-      if (isExercise(k) && typeof s === 'string' && s.length <= MAX_SOURCE) sources[k] = s;
+      if (!isExercise(k) || typeof s !== 'string') continue;
+      if (s.length > MAX_SOURCE) tooBig.push(`${Math.round(s.length / 1000)} KB`);
+      else sources[k] = s;
     }
-    return Object.keys(sources).length > 0 ? { kind: 'ok', sources } : bad;
+    if (Object.keys(sources).length > 0) return { kind: 'ok', sources };
+    if (tooBig.length > 0) {
+      return {
+        kind: 'bad',
+        message: `The code in this link is ${tooBig.join(' and ')} long; the limit is ${Math.round(MAX_SOURCE / 1000)} KB per exercise, so it was not loaded.`,
+      };
+    }
+    return bad;
   } catch {
     return bad;
   }

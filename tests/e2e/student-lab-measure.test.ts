@@ -1,0 +1,131 @@
+/**
+ * The lab's "Measure your code" against hostile code, in real Chromium: code far too slow gets a
+ * "too slow" row per cell (and the other cells are still measured), code that throws on some cells
+ * marks only those, and replacing performance.now in the student's realm does not change the cost
+ * the page measures (the page times it with its own clock).
+ */
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { type Browser, type Page, launchBrowser, openPage, pageUrl, waitForHook } from './harness';
+
+const IS_COLLIDING = `function isCollidingWith(ball, wall) {
+  const ab = { x: wall.b.x - wall.a.x, y: wall.b.y - wall.a.y };
+  let t = ((ball.position.x - wall.a.x) * ab.x + (ball.position.y - wall.a.y) * ab.y) / (ab.x * ab.x + ab.y * ab.y);
+  t = Math.max(0, Math.min(1, t));
+  return Math.hypot(ball.position.x - (wall.a.x + t * ab.x), ball.position.y - (wall.a.y + t * ab.y)) <= ball.radius;
+}`;
+const RESPONSE = `function collisionResponse(vi, wall) {
+  const n = Vector2.Perpendicular(new Vector2(wall.b.x - wall.a.x, wall.b.y - wall.a.y)).normalized;
+  return Vector2.Project(Vector2.from(vi).negated(), n).times(2).plus(vi);
+}`;
+
+const problems = (all: string[]): string[] => all.filter((p) => !/net::ERR_ABORTED$/.test(p));
+
+let browser: Browser;
+beforeAll(async () => {
+  browser = await launchBrowser();
+});
+afterAll(async () => {
+  await browser?.close();
+});
+
+async function saveOnPool(page: Page, isColliding: string, response: string): Promise<void> {
+  await page.goto(pageUrl(inject('baseUrl'), 'pool.html'));
+  await waitForHook(page);
+  for (const [e, s] of [
+    ['isColliding', isColliding],
+    ['response', response],
+  ] as const) {
+    await page.evaluate(
+      ([e, s]) =>
+        (
+          window.ricochet as unknown as {
+            studentCode: { set(e: string, s: string): Promise<unknown> };
+          }
+        ).studentCode.set(e, s),
+      [e, s] as const,
+    );
+  }
+}
+
+/** Measures and returns the "your code" rows' cells' text. */
+async function measure(page: Page): Promise<string[][]> {
+  await page.goto(pageUrl(inject('baseUrl'), 'lab.html'));
+  await page.getByRole('button', { name: 'Measure your code' }).click();
+  await expect
+    .poll(() => page.locator('#your-code-title + p + button + p').textContent(), {
+      timeout: 120_000,
+    })
+    .toMatch(/^Measured /);
+  return page.$$eval('#your-code-table tr.your-code', (rows) =>
+    rows.map((r) => [...r.children].map((c) => c.textContent ?? '')),
+  );
+}
+
+describe('Measure your code, hostile', () => {
+  it('code far too slow: each cell a "too slow" row, and the page carries on', async () => {
+    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
+    const { page } = opened;
+    try {
+      // Right answers, but each call spins for 20 ms: a run of a cell takes seconds.
+      const slow = IS_COLLIDING.replace(
+        '{\n',
+        '{\n  const until = Date.now() + 20; while (Date.now() < until) {}\n',
+      );
+      await saveOnPool(page, slow, RESPONSE);
+      const rows = await measure(page);
+      expect(rows).toHaveLength(6);
+      for (const r of rows)
+        expect(r.join(' ')).toMatch(/Too slow: one run of this case .* took more than 2 s/);
+      expect(await page.getByRole('button', { name: 'Measure your code' }).isEnabled()).toBe(true);
+      expect(problems(opened.problems())).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  }, 240_000);
+
+  it('a throw on some cells marks those cells, the others are measured', async () => {
+    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
+    const { page } = opened;
+    try {
+      // Throws only when the ball is fast (the 3000 r/s cells).
+      const picky = RESPONSE.replace(
+        '{\n',
+        '{\n  if (Math.hypot(vi.x, vi.y) > 100) throw new RangeError("too fast for me");\n',
+      );
+      await saveOnPool(page, IS_COLLIDING, picky);
+      const rows = await measure(page);
+      expect(rows).toHaveLength(6);
+      const thrown = rows.filter((r) =>
+        /threw RangeError: too fast for me at step \d+/.test(r.join(' ')),
+      );
+      expect(thrown.length).toBeGreaterThan(0);
+      expect(thrown.length).toBeLessThan(6);
+      expect(rows.filter((r) => r[1] === '30').every((r) => !/threw/.test(r.join(' ')))).toBe(true);
+      expect(problems(opened.problems())).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  }, 240_000);
+
+  it('performance.now = () => 0 in the student’s code does not make the cost 0', async () => {
+    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
+    const { page } = opened;
+    try {
+      await saveOnPool(
+        page,
+        `performance.now = () => 0; Date.now = () => 0;\n${IS_COLLIDING}`,
+        RESPONSE,
+      );
+      const rows = await measure(page);
+      expect(rows).toHaveLength(6);
+      for (const r of rows) {
+        const cost = r.at(-1) ?? '';
+        expect(cost, r.join(' | ')).toMatch(/^\d+(\.\d+)? (µs|ms)$/);
+        expect(cost).not.toMatch(/^0(\.0+)? /);
+      }
+      expect(problems(opened.problems())).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  }, 240_000);
+});
