@@ -139,6 +139,7 @@ const loop = createLoop({
         : null,
       hideBall: game.phase === 'win',
       dimScores: debugOpen,
+      hideScores: session.screen === 'menu',
     });
     if (debugOpen) {
       const font = Math.round(

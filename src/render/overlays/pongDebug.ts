@@ -10,6 +10,7 @@
 import type { Aabb, Vec2 } from '../../physics';
 import type { Contact, PongState, StepTrace } from '../../sim/pong';
 import { type Box, type PlacedLabel, layoutLabels, spotsAround } from '../pong/labelLayout';
+import { penetrationLens } from './pongPenetration';
 import {
   COLORS,
   type Draw,
@@ -249,5 +250,8 @@ export function drawPongDebug(d: Draw, data: PongDebugData): DebugLabel[] {
   velocityLayer(d, data.ball, data.state.ball.velocity);
   const out = placeLabels(d, data.state, data.ball, data.paddles);
   queue = [];
+  // Over the labels: it is the bug. The state's own ball and paddles, not the drawn pose (which
+  // trails a step behind while stepping by hand).
+  penetrationLens(d, data.state, data.state.ball.position, data.state.paddles);
   return out;
 }

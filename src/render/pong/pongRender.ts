@@ -30,6 +30,8 @@ export type PongFrameOptions = Readonly<{
   hideBall?: boolean;
   /** Draw the scores faint, so the debug overlay's labels read over them. */
   dimScores?: boolean;
+  /** No scores at all (the menu is over the field: its title sat on the attract game's 0 0). */
+  hideScores?: boolean;
 }>;
 
 /** The interpolated pose between `prev` and `next` at `alpha` ∈ [0, 1); no blending across a reset. */
@@ -111,7 +113,7 @@ export function drawPongFrame(
   // the top wall (turned: by the left edge of the screen).
   const scoreSize = Math.round(Math.max(40, Math.min(140, short * 0.2)));
   const inset = scoreSize * 0.62 + 8;
-  ctx.globalAlpha = options.dimScores ? 0.3 : 1;
+  ctx.globalAlpha = options.hideScores ? 0 : options.dimScores ? 0.3 : 1;
   const scoreAt = (x: number): Vec2 => {
     const p = view.worldToScreen({ x, y: height / 2 });
     return turned ? { x: p.x + inset, y: p.y } : { x: p.x, y: p.y + inset };
