@@ -7,14 +7,15 @@
  */
 import { type BugName, type Difficulty, NO_BUGS, PONG_DT } from '../../sim/pong';
 import { createCrispCanvas } from '../../render/canvas';
-import { type DebugLabel, drawPongDebug } from '../../render/overlays/pongDebug';
-import { drawPongFrame, interpolatePose } from '../../render/pong/pongRender';
+import type { DebugLabel } from '../../render/overlays/pongDebug';
+import { drawField } from '../pong/drawField';
 import { type PongView, pongView } from '../../render/pong/pongView';
 import { byId } from '../dom';
 import { attachLiveDescription } from '../liveDescription';
 import { describePong } from '../pong/describe';
 import { createKeyboard, keyBelongsToControl } from '../input';
-import { createLoop, pauseWhenHidden, wakeOnInput } from '../loop';
+import { createLoop, pauseWhenHidden } from '../loop';
+import { wakeOnInput } from '../wakeOnInput';
 import { conditionNotice, installGlobalErrorHandler, showNotice } from '../notice';
 import { watchReducedMotion } from '../reducedMotion';
 import { pageStorage } from '../storage';
@@ -124,32 +125,8 @@ const loop = createLoop({
   },
   render(alpha) {
     studentCode.flush();
-    crisp.clear('#0a111c');
-    const v = view();
-    const { game, prev } = session;
-    const pose = interpolatePose(prev, game, alpha);
-    const counting = session.screen === 'game' && game.phase === 'countdown';
-    const third = game.config.countdown / 3;
-    drawPongFrame(crisp.ctx, v, game, pose, {
-      centerText: counting
-        ? String(Math.min(3, Math.max(1, Math.ceil(game.countdown / Math.max(third, 1e-9)))))
-        : null,
-      subText: counting
-        ? `${session.playerName(game.server)} ${session.mode === '1p' && game.server === 'left' ? 'serve' : 'serves'}`
-        : null,
-      hideBall: game.phase === 'win',
-      dimScores: debugOpen,
-      hideScores: session.screen === 'menu',
-    });
-    if (debugOpen) {
-      const font = Math.round(
-        Math.max(15, Math.min(24, Math.min(crisp.size.height, crisp.size.width) / 36)),
-      );
-      debugLabels = drawPongDebug(
-        { ctx: crisp.ctx, view: v, font },
-        { state: game, ball: pose.ball, paddles: pose.paddles, traces: session.traces },
-      );
-    }
+    debugLabels = drawField(crisp, view(), session, alpha, debugOpen);
+    const game = session.game;
     for (const f of frameListeners) f(loop.paused);
     live.offer(() =>
       describePong(game, session.screen, session.mode, loop.paused, session.playerName),
