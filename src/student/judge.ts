@@ -12,6 +12,7 @@ import { type Case, casesFor } from './cases';
 import { EXERCISE_INFO, type Exercise } from './exercises';
 import { judge as judgeAnswer } from './hints';
 import { type Outcome, messages, outcome } from './outcome';
+import { forgiveRounding } from './precision';
 import type { Copied, HelperCall, Thrown } from './sandboxProtocol';
 import {
   referenceBoundary,
@@ -69,6 +70,8 @@ export type JudgeOptions = Readonly<{
   /** The student's line for a line of the code that ran (a compiled language maps its own). */
   lineOf?: (at: { line: number; column: number }) => { line: number; column: number } | null;
   log?: readonly string[];
+  /** 'single': the answers were computed in float (precision.ts). */
+  precision?: 'double' | 'single';
 }>;
 
 /** The right answer for a case. */
@@ -231,12 +234,16 @@ export function judgeReplies(
           const m = `${shaped.message} (on the case “${c.name}”).`;
           return fail(m, outcome('value', m, c.name));
         }
-        const verdict = judgeAnswer(c, shaped.value, base.expected);
+        const got =
+          options.precision === 'single'
+            ? forgiveRounding(shaped.value, base.expected)
+            : shaped.value;
+        const verdict = judgeAnswer(c, got, base.expected);
         return {
           ...base,
           ok: verdict.ok,
           status: verdict.ok ? 'pass' : 'fail',
-          got: shaped.value,
+          got,
           hint: verdict.hint,
         };
       }
