@@ -20,7 +20,7 @@ import { type CompiledClass, compileClass, emitClass } from './emitClass';
 import type { ClassInfo } from './model';
 import { Output } from './output';
 import { syntaxError } from './syntax';
-import type { CsParse, CsTree } from './tree';
+import { type CsParse, type CsTree, named } from './tree';
 
 /** The same limit as the JavaScript exercises' (src/student/program.ts MAX_SOURCE). */
 export const MAX_CSHARP_SOURCE = 100_000;
@@ -28,6 +28,8 @@ export const MAX_CSHARP_SOURCE = 100_000;
 export type CSharpCompiled =
   | Readonly<{
       ok: true;
+      /** The script holds nothing but comments and spaces (the built-in answer plays). */
+      empty?: boolean;
       code: string;
       lines: readonly (number | null)[];
       warnings: readonly Diagnostic[];
@@ -41,10 +43,9 @@ export type CSharpCompiled =
       column: number | null;
       diagnostics: readonly Diagnostic[];
       file: string;
+      /** Refused for its length (MAX_CSHARP_SOURCE), not for what it says. */
+      tooBig?: boolean;
     }>;
-
-/** The name of the generated function that returns (and clears) what Debug.Log printed. */
-export const LOGS_FUNCTION = 'unityDebugLogs';
 
 function failed(file: string, diagnostics: Diagnostic[]): CSharpCompiled {
   const sorted = [...diagnostics].sort((a, b) => a.line - b.line || a.column - b.column);
@@ -59,7 +60,7 @@ function failed(file: string, diagnostics: Diagnostic[]): CSharpCompiled {
   };
 }
 
-const plainError = (message: string, file: string): CSharpCompiled => ({
+const plainError = (message: string, file: string): Extract<CSharpCompiled, { ok: false }> => ({
   ok: false,
   message,
   line: null,
@@ -168,6 +169,8 @@ function assemble(
 ): { code: string; lines: (number | null)[] } {
   const out = new Output();
   out.emit(`var $U = (function () {\n'use strict';\n${runtime}\nreturn UNITY;\n})();`, null);
+  // Debug.Log names the script, as Unity's Console does.
+  out.emit(`$U.Debug.script = ${JSON.stringify(ADAPTERS[exercise].file)};`, null);
   for (const c of compiled) {
     // Every method that compiled is there; one that did not is not reachable (else: an error).
     const body = emitClass(c);
@@ -175,7 +178,6 @@ function assemble(
     for (const l of body.lines) out.lines.push(c.cls.builtin ? { text: l.text, line: null } : l);
   }
   for (const text of adapterJs(exercise, bound)) out.emit(text, null);
-  out.emit(`function ${LOGS_FUNCTION}() { return $U.drainLogs(); }`, null);
   // Runtime text may span lines: count them so the map stays aligned.
   const texts: string[] = [];
   const lines: (number | null)[] = [];
@@ -202,10 +204,13 @@ export function compileCSharp(
   const file = spec.file;
   if (typeof source !== 'string') return plainError('The code must be text.', file);
   if (source.length > MAX_CSHARP_SOURCE) {
-    return plainError(
-      `This code is ${Math.round(source.length / 1000)} KB long; the limit is ${MAX_CSHARP_SOURCE / 1000} KB, so it was not run.`,
-      file,
-    );
+    return {
+      ...plainError(
+        `This code is ${Math.round(source.length / 1000)} KB long; the limit is ${MAX_CSHARP_SOURCE / 1000} KB per exercise, so it was not run.`,
+        file,
+      ),
+      tooBig: true,
+    };
   }
   const trees: CsTree[] = [];
   const parseKept = (s: string): CsTree => {
@@ -216,6 +221,9 @@ export function compileCSharp(
   try {
     const errors: Diagnostic[] = [];
     const warnings: Diagnostic[] = [];
+    if (named(parseKept(source).rootNode).length === 0) {
+      return { ok: true, empty: true, code: '', lines: [], warnings: [], file };
+    }
     const classes = readClasses(exercise, source, parseKept, errors, warnings);
     if (!classes || errors.length > 0) return failed(file, errors);
     const bound = new Map<string, { cls: ClassInfo; bound: Bound }>();

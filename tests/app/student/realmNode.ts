@@ -14,6 +14,7 @@ import {
   judgeReplies,
   reportWithout,
 } from '../../../src/student/judge';
+import type { CompileError, CompiledProgram, SourcePosition } from '../../../src/student/language';
 import { compileJavaScript } from '../../../src/student/program';
 import { messages, outcome } from '../../../src/student/outcome';
 import { type FromSandbox, readSandboxMessage } from '../../../src/student/sandboxProtocol';
@@ -81,30 +82,34 @@ export function startNodeSandbox(programs: readonly RealmProgram[]): NodeSandbox
 /** Compiles and checks `source` as the page does, with the sandbox in a vm realm. */
 export function checkInNode(exercise: Exercise, source: string): ExerciseReport {
   const compiled = compileJavaScript(exercise, source);
-  if (!compiled.ok) {
-    return reportWithout(
-      exercise,
-      outcome(
-        compiled.kind,
-        compiled.message,
-        null,
-        compiled.line !== null ? { line: compiled.line, column: compiled.column } : null,
-      ),
-    );
-  }
-  const program = compiled.program;
+  return compiled.ok
+    ? checkProgramInNode(compiled.program)
+    : compileFailedInNode(exercise, compiled);
+}
+
+/** The report for code that did not compile (as realm/checker.ts's compileFailed). */
+export function compileFailedInNode(exercise: Exercise, e: CompileError): ExerciseReport {
+  const at = e.line !== null ? { line: e.line, column: e.column } : null;
+  return reportWithout(exercise, outcome(e.kind, e.message, null, at));
+}
+
+/** Checks a compiled program (any language) as the page does, with the sandbox in a vm realm. */
+export function checkProgramInNode(program: CompiledProgram): ExerciseReport {
+  const exercise = program.exercise;
+  const lineOf = (at: SourcePosition) => (program.toSource ? program.toSource(at) : at);
   if (program.empty) return reportWithout(exercise, outcome('empty', messages.empty(exercise)));
   const sb = startNodeSandbox([{ exercise, code: program.code }]);
   const ready = sb.messages.find((m) => m.t === 'ready');
   const loaded = ready?.t === 'ready' ? ready.loaded[exercise] : undefined;
   if (!loaded?.ok) {
+    const at = loaded?.error.at ? lineOf(loaded.error.at) : null;
     return reportWithout(
       exercise,
       outcome(
         'load-error',
-        loaded ? messages.loadError(exercise, loaded.error, loaded.error.at) : 'not loaded',
+        loaded ? messages.loadError(exercise, loaded.error, at) : 'not loaded',
         null,
-        loaded?.error.at ?? null,
+        at,
       ),
     );
   }
@@ -115,8 +120,13 @@ export function checkInNode(exercise: Exercise, source: string): ExerciseReport 
     );
   const cases = casesFor(exercise);
   const forward = cases.map((c) => sb.call(exercise, c.args));
+  // What the cases printed, once (the reverse run prints it again), as realm/checker.ts.
+  const log = sb.messages.flatMap((m) => (m.t === 'log' ? [m.text] : []));
   const reverse: CaseReply[] = new Array<CaseReply>(cases.length);
   for (let i = cases.length - 1; i >= 0; i--) reverse[i] = sb.call(exercise, cases[i]!.args);
-  const log = sb.messages.flatMap((m) => (m.t === 'log' ? [m.text] : []));
-  return judgeReplies(exercise, cases, forward, reverse, { log });
+  return judgeReplies(exercise, cases, forward, reverse, {
+    log,
+    lineOf,
+    precision: program.precision,
+  });
 }

@@ -166,8 +166,13 @@ describe('not supported in these exercises', () => {
 });
 
 describe('never a crash, never a pass', () => {
+  it('an empty script, or one of comments only, is an empty tab (the judge says so)', async () => {
+    for (const src of ['', '  \n', '// later\n/* much later */']) {
+      const c = await compile('wallVector', src);
+      expect(c.ok && c.empty).toBe(true);
+    }
+  });
   it.each([
-    ['empty', ''],
     ['not C#', 'function wallVector(wall) { return { x: 1, y: 2 }; }'],
     ['binary junk', '\u0000\u0001{{{{)))'],
     ['only a using', 'using UnityEngine;'],

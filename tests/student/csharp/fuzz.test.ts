@@ -42,6 +42,7 @@ function tokensOf(s: string): { start: number; end: number }[] {
 async function checkResult(exercise: Exercise, source: string): Promise<void> {
   const c = await compile(exercise, source);
   // What compiles is valid JavaScript that loads (the runtime, the classes, the function).
+  if (c.ok && c.empty) return void expect(source.trim()).not.toMatch(/^[^/]/);
   if (c.ok) return void expect(() => load(exercise, c)).not.toThrow();
   expect(c.message.length).toBeGreaterThan(0);
   // The compiler's own fault (an exception it did not expect) is a bug, even if reported safely.

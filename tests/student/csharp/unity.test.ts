@@ -141,17 +141,28 @@ describe('the C# subset, construct by construct', () => {
     const { fn } = await build('wallVector', wallScript('int z = 0; int q = 1 / z;'));
     expect(() => fn({ a: { x: 0, y: 0 }, b: { x: 0, y: 1 } })).toThrow(/divide by zero/);
   });
-  it("Debug.Log writes to the console with its line and C#'s formatting", async () => {
+  it("Debug.Log writes to the console with its script, line and C#'s formatting", async () => {
     const { fn, logs } = await build(
       'wallVector',
       wallScript('Debug.Log("v = " + Vector2.up + " " + 0.5f + " " + true); Debug.Log(1 / 3f);'),
     );
     fn({ a: { x: 0, y: 0 }, b: { x: 0, y: 1 } });
-    expect(logs().lines).toEqual([
-      { kind: 'log', text: 'v = (0.00, 1.00) 0.5 True', line: 12 },
-      { kind: 'log', text: '0.3333333', line: 12 },
+    expect(logs()).toEqual([
+      { level: 'log', text: '[Wall2D.cs:12] v = (0.00, 1.00) 0.5 True' },
+      { level: 'log', text: '[Wall2D.cs:12] 0.3333333' },
     ]);
-    expect(logs().lines).toEqual([]);
+    expect(logs()).toEqual([]);
+  });
+  it('Debug.LogWarning and LogError say their level', async () => {
+    const { fn, logs } = await build(
+      'wallVector',
+      wallScript('Debug.LogWarning("short wall");\n        Debug.LogError(wallVec);'),
+    );
+    fn({ a: { x: 0, y: 0 }, b: { x: 0, y: 1 } });
+    expect(logs()).toEqual([
+      { level: 'warn', text: '[Wall2D.cs:12] warning: short wall' },
+      { level: 'error', text: '[Wall2D.cs:13] error: (0.00, 0.00)' },
+    ]);
   });
   it('interpolated strings', async () => {
     const { fn, logs } = await build(
@@ -159,7 +170,7 @@ describe('the C# subset, construct by construct', () => {
       wallScript('float x = 2.5f; Debug.Log($"x is {x}, up is {Vector2.up}");'),
     );
     fn({ a: { x: 0, y: 0 }, b: { x: 0, y: 1 } });
-    expect(logs().lines[0]!.text).toBe('x is 2.5, up is (0.00, 1.00)');
+    expect(logs()[0]!.text).toBe('[Wall2D.cs:12] x is 2.5, up is (0.00, 1.00)');
   });
   it('an exception line maps back to the C# line', async () => {
     const { compile } = await import('./helpers');

@@ -8,8 +8,7 @@ import type { Exercise } from '../../../src/student/exercises';
 import { CSHARP_STARTERS } from '../../../src/student/csharp/starters';
 import { type TabCode, unityExport } from '../../../src/student/csharp/unityExport';
 import { CORRECT } from './solutions';
-import { build, compile, csharpParser } from './helpers';
-import { checkExercise } from '../../../src/student/check';
+import { check, compile, csharpParser } from './helpers';
 
 const cs = (source: string): TabCode => ({ source, language: 'csharp' });
 
@@ -48,8 +47,8 @@ describe('unityExport', () => {
       ['Table2D.cs', ['response']],
     ] as const) {
       for (const e of exercises) {
-        const r = checkExercise(e, (await build(e, text(name))).fn);
-        expect(r.failed, `${name} for ${e}: ${r.error}`).toBe(0);
+        const r = await check(e, text(name));
+        expect(r.outcome.kind, `${name} for ${e}: ${r.error}`).toBe('pass');
       }
     }
   });

@@ -97,6 +97,8 @@ export async function checkProgram(
       forward.push(r);
       if (stops(r)) break;
     }
+    // The console shows what the cases printed once, not again for the reverse run.
+    const printed = sandbox.log.length;
     let reverse: CaseReply[] | null = null;
     if (forward.length === cases.length && !forward.some(stops)) {
       reverse = new Array<CaseReply>(cases.length);
@@ -107,7 +109,8 @@ export async function checkProgram(
     }
     return judgeReplies(ex, cases, forward, reverse, {
       lineOf: (at) => sourceAt(program, at),
-      log: sandbox.log,
+      log: sandbox.log.slice(0, printed),
+      precision: program.precision,
     });
   } finally {
     sandbox.stop();

@@ -84,11 +84,12 @@ function toInt(x) {
   return Math.trunc(x) | 0;
 }
 
-/** What Debug.Log printed, kept for the console under the results (at most LOG_LIMIT lines). */
-const LOG_LIMIT = 200;
+/**
+ * Debug.Log and its kin write one line each to the realm's console (the "Console" under the
+ * results), as Unity's Console shows them: the text C# makes of the value, and where it was
+ * logged (`[Table2D.cs:14] Collision detected`). compile.ts sets `Debug.script`.
+ */
 const TEXT_LIMIT = 500;
-let logs = [];
-let dropped = 0;
 
 /** C#'s string conversion of a value, as string concatenation and Debug.Log use it. */
 function text(v, type) {
@@ -97,15 +98,16 @@ function text(v, type) {
   if (typeof v === 'number') return type === 'double' || type === 'int' ? String(v) : floatText(v);
   return String(v);
 }
+const LEVELS = { log: ['log', ''], warning: ['warn', 'warning: '], error: ['error', 'error: '] };
 function log(kind, v, type, line) {
-  if (logs.length >= LOG_LIMIT) {
-    dropped++;
-    return;
-  }
   const s = text(v, type === undefined ? 'log' : type);
-  logs.push({ kind, text: s.length > TEXT_LIMIT ? `${s.slice(0, TEXT_LIMIT)}…` : s, line });
+  const shown = s.length > TEXT_LIMIT ? `${s.slice(0, TEXT_LIMIT)}…` : s;
+  const [method, label] = LEVELS[kind];
+  const where = Debug.script ? `[${Debug.script}:${line}] ` : `[line ${line}] `;
+  if (typeof console !== 'undefined') console[method](`${where}${label}${shown}`);
 }
 const Debug = {
+  script: '',
   Log: (v, type, line) => log('log', v, type, line),
   LogWarning: (v, type, line) => log('warning', v, type, line),
   LogError: (v, type, line) => log('error', v, type, line),
@@ -113,13 +115,6 @@ const Debug = {
   DrawLine: () => {},
   DrawRay: () => {},
 };
-/** The lines logged since the last call (and how many were dropped past the limit). */
-function drainLogs() {
-  const out = { lines: logs, dropped };
-  logs = [];
-  dropped = 0;
-  return out;
-}
 
 const Time = { deltaTime: f(1 / 60), fixedDeltaTime: f(0.02), time: 0 };
 
@@ -144,26 +139,39 @@ class MonoBehaviour {
   }
 }
 
+/**
+ * The exception, its stack starting at the caller of `from` (V8's Error.captureStackTrace), so
+ * the line the sealed realm reports is the student's line that did it, not this runtime's.
+ */
+function raise(Exception, from) {
+  const e = new Exception();
+  if (typeof Error.captureStackTrace === 'function') Error.captureStackTrace(e, from);
+  return e;
+}
 /** A null check on a member access (C#'s NullReferenceException, not a JavaScript TypeError). */
 function nn(x) {
-  if (x === null || x === undefined) throw new NullReferenceException();
+  if (x === null || x === undefined) throw raise(NullReferenceException, nn);
   return x;
 }
+function inRange(a, i, from) {
+  if (a === null || a === undefined) throw raise(NullReferenceException, from);
+  if (!(i >= 0 && i < a.length)) throw raise(IndexOutOfRangeException, from);
+}
 function at(a, i) {
-  if (!(i >= 0 && i < nn(a).length)) throw new IndexOutOfRangeException();
+  inRange(a, i, at);
   return a[i];
 }
 /** The index of an element assignment, checked like a read. */
 function ix(a, i) {
-  if (!(i >= 0 && i < nn(a).length)) throw new IndexOutOfRangeException();
+  inRange(a, i, ix);
   return i;
 }
 function idiv(a, b) {
-  if (b === 0) throw new DivideByZeroException();
+  if (b === 0) throw raise(DivideByZeroException, idiv);
   return (a / b) | 0;
 }
 function imod(a, b) {
-  if (b === 0) throw new DivideByZeroException();
+  if (b === 0) throw raise(DivideByZeroException, imod);
   return (a % b) | 0;
 }
 
@@ -185,6 +193,5 @@ const UNITY = {
   ix,
   idiv,
   imod,
-  drainLogs,
   NullReferenceException,
 };
