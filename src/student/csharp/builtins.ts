@@ -31,7 +31,9 @@ export const BUILTIN_SOURCES: Readonly<Record<'Wall2D' | 'Ball2D', string>> = {
     {
         Vector2 p = transform.position;
         Vector2 b = other.bottom.position;
-        float t = Mathf.Clamp01(Vector2.Dot(p - b, other.wallVec) / other.wallVec.sqrMagnitude);
+        float length2 = other.wallVec.sqrMagnitude;
+        // A wall of zero length is the point bottom: t = 0 (0 / 0 would make every test false).
+        float t = length2 > 0f ? Mathf.Clamp01(Vector2.Dot(p - b, other.wallVec) / length2) : 0f;
         Vector2 closest = b + t * other.wallVec;
         return Vector2.Distance(p, closest) <= Radius;
     }
