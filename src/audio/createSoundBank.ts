@@ -1,10 +1,5 @@
-import { Howl, Howler } from 'howler';
-import {
-  HowlerSoundBank,
-  type AudioContextLike,
-  type HowlerBankOptions,
-  type HowlerDeps,
-} from './howlerSoundBank';
+import type { HowlerBankOptions } from './howlerTypes';
+import { firstGestureOrAutoplay, LazySoundBank, type LazyBankDeps } from './lazySoundBank';
 import { SilentSoundBank } from './silentSoundBank';
 import {
   clampFinite,
@@ -12,36 +7,6 @@ import {
   type SoundBank,
   type SoundSettings,
 } from './soundBank';
-
-/** The real howler and page, for `HowlerSoundBank`. */
-export function realHowlerDeps(): HowlerDeps {
-  return {
-    createHowl: (spec) => new Howl(spec),
-    // Howler creates its AudioContext with the first Howl, but the bank may create none before
-    // a sound is needed (nothing is downloaded early), so ask for it now: Howler.volume() sets
-    // the context up. Null means HTML5 Audio.
-    audioContext: (): AudioContextLike | null => {
-      if (!Howler.ctx) Howler.volume();
-      return Howler.usingWebAudio && Howler.ctx ? Howler.ctx : null;
-    },
-    onUserGesture: (listener) => {
-      const events = ['pointerdown', 'keydown', 'touchend'] as const;
-      const once = (): void => {
-        remove();
-        // Howler resumes a suspended context on a gesture only once a Howl exists; the bank may
-        // have none yet, so resume it here, inside the gesture the browser requires.
-        const ctx = Howler.ctx as (AudioContext & { state: string }) | null | undefined;
-        if (ctx && ctx.state !== 'running') ctx.resume().catch(() => undefined);
-        listener();
-      };
-      const remove = (): void => {
-        for (const type of events) document.removeEventListener(type, once, true);
-      };
-      for (const type of events) document.addEventListener(type, once, true);
-      return remove;
-    },
-  };
-}
 
 /** Why this environment cannot play sound at all, or undefined if it might. */
 export function audioUnavailableReason(scope: typeof globalThis = globalThis): string | undefined {
@@ -54,7 +19,6 @@ export function audioUnavailableReason(scope: typeof globalThis = globalThis): s
   const hasHtml5Audio = typeof scope.Audio !== 'undefined';
   if (!hasWebAudio && !hasHtml5Audio)
     return 'sound off: this browser has no Web Audio or HTML5 audio';
-  if (Howler.noAudio) return 'sound off: this browser has no audio support';
   return undefined;
 }
 
@@ -70,21 +34,30 @@ function sanitize(settings: Partial<SoundSettings> | undefined): SoundSettings {
   };
 }
 
+/** The page's way to the howler bank: fetched on the first gesture, or at once if audio may play. */
+function pageDeps(options: HowlerBankOptions): LazyBankDeps {
+  return {
+    load: () =>
+      import('./howlerBank').then(
+        ({ createHowlerBank }) =>
+          (settings: SoundSettings) =>
+            createHowlerBank(settings, options),
+      ),
+    whenWanted: (start) => firstGestureOrAutoplay(start),
+  };
+}
+
 /**
- * The page's sound: a howler bank when the browser can play audio, otherwise a silent bank that
- * is 'off' and says why. Never throws.
+ * The page's sound: a howler bank (src/audio/howlerBank.ts, fetched once sound can play) when the
+ * browser can play audio, otherwise a silent bank that is 'off' and says why. Never throws.
  */
 export function createSoundBank(
   settings?: Partial<SoundSettings>,
   options: HowlerBankOptions = {},
+  deps: LazyBankDeps = pageDeps(options),
 ): SoundBank {
   const clean = sanitize(settings);
   const unavailable = audioUnavailableReason();
   if (unavailable !== undefined) return new SilentSoundBank(clean, 'off', unavailable);
-  try {
-    return new HowlerSoundBank(clean, realHowlerDeps(), options);
-  } catch (error) {
-    const detail = error instanceof Error ? error.message : String(error);
-    return new SilentSoundBank(clean, 'off', `sound off: could not start audio (${detail})`);
-  }
+  return new LazySoundBank(clean, deps);
 }

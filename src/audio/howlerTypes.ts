@@ -1,6 +1,6 @@
 /**
  * The parts of howler.js and the page that `HowlerSoundBank` uses, as small interfaces: the real
- * ones are wired in createSoundBank.ts, tests pass fakes (tests/audio/fakeHowler.ts).
+ * ones are wired in howlerBank.ts, tests pass fakes (tests/audio/fakeHowler.ts).
  */
 import type { SoundName } from './soundBank';
 
@@ -41,7 +41,7 @@ export type AudioContextLike = {
   removeEventListener?(type: 'statechange', listener: () => void): void;
 };
 
-/** The bank's window on howler and the page; `realHowlerDeps` in createSoundBank.ts wires the real one. */
+/** The bank's window on howler and the page; `realHowlerDeps` in howlerBank.ts wires the real one. */
 export interface HowlerDeps {
   createHowl(spec: HowlSpec): HowlHandle;
   /** howler's shared AudioContext (`Howler.ctx`), or null when it uses HTML5 Audio. */

@@ -1,7 +1,8 @@
 /**
  * The audio layer: pages import from here.
  *
- *   const sound = createSoundBank({ muted, volume, music }, { sounds: PONG_SOUNDS }); // never throws
+ *   const sound = createSoundBank({ muted, volume, music }, { sounds: PONG_SOUNDS }); // never throws;
+ *   // howler itself is fetched on the first gesture (or at once where autoplay is allowed)
  *   sound.onStatus((status, reason) => ...);                  // show `reason` when 'off'
  *   sound.play('paddle', impactToPlayOptions(speed, maxSpeed)); // from scene events
  *
@@ -18,6 +19,12 @@ export {
   type HowlHandle,
 } from './howlerSoundBank';
 export { createSoundBank, audioUnavailableReason } from './createSoundBank';
+export {
+  LazySoundBank,
+  firstGestureOrAutoplay,
+  type BankFactory,
+  type LazyBankDeps,
+} from './lazySoundBank';
 export {
   pongEventSound,
   poolEventSound,

@@ -25,8 +25,10 @@ vi.mock('howler', () => ({
 }));
 
 const { createSoundBank, audioUnavailableReason } = await import('../../src/audio/createSoundBank');
+const { createHowlerBank } = await import('../../src/audio/howlerBank');
 const { SilentSoundBank } = await import('../../src/audio/silentSoundBank');
 const { HowlerSoundBank } = await import('../../src/audio/howlerSoundBank');
+const { LazySoundBank } = await import('../../src/audio/lazySoundBank');
 
 function stubBrowser(withAudio: boolean): void {
   vi.stubGlobal('window', {});
@@ -40,6 +42,18 @@ afterEach(() => {
   howler.created.length = 0;
   howler.Howler.noAudio = false;
 });
+
+/** A page's trigger under the test's control: `fire()` is the first gesture. */
+function manualStart(): { whenWanted: (start: () => void) => () => void; fire: () => void } {
+  let started: (() => void) | null = null;
+  return {
+    whenWanted: (start) => {
+      started = start;
+      return () => (started = null);
+    },
+    fire: () => started?.(),
+  };
+}
 
 describe('createSoundBank', () => {
   it('falls back to a silent bank that says why when there is no browser (node)', () => {
@@ -64,15 +78,66 @@ describe('createSoundBank', () => {
     expect(howler.created).toEqual([]);
   });
 
+  it('in a browser, waits for the first gesture before it fetches howler', async () => {
+    stubBrowser(true);
+    const trigger = manualStart();
+    let loads = 0;
+    const bank = createSoundBank(
+      { muted: false, volume: 0.5, music: false },
+      { baseUrl: 'audio/', sounds: ['paddle'] },
+      {
+        load: () => {
+          loads++;
+          return import('../../src/audio/howlerBank').then(
+            (m) => (s) => m.createHowlerBank(s, { baseUrl: 'audio/', sounds: ['paddle'] }),
+          );
+        },
+        whenWanted: trigger.whenWanted,
+      },
+    );
+    expect(bank).toBeInstanceOf(LazySoundBank);
+    expect(bank.status).toBe('locked');
+    expect(loads).toBe(0);
+    expect(howler.created).toEqual([]);
+    trigger.fire();
+    expect(bank.status).toBe('loading');
+    await vi.waitFor(() => expect(bank.status).toBe('off'));
+    expect(loads).toBe(1);
+    expect(howler.created[0]?.src).toEqual(['audio/paddle.mp3']);
+    expect(bank.reason).toBe(
+      'sound off: paddle.mp3 failed to load (file missing or format not supported)',
+    );
+  });
+
+  it('repairs corrupt settings instead of passing them on', () => {
+    stubBrowser(true);
+    const bank = createSoundBank(
+      {
+        muted: 'yes' as unknown as boolean,
+        volume: Number.NaN,
+        music: undefined as unknown as boolean,
+      },
+      {},
+      { load: () => new Promise(() => {}), whenWanted: () => () => {} },
+    );
+    expect(bank.muted).toBe(false);
+    expect(bank.volume).toBe(0.8);
+    expect(bank.musicOn).toBe(true);
+  });
+});
+
+describe('createHowlerBank', () => {
   it('falls back when howler found no audio', () => {
     stubBrowser(true);
     howler.Howler.noAudio = true;
-    expect(createSoundBank().reason).toBe('sound off: this browser has no audio support');
+    const bank = createHowlerBank({ muted: false, volume: 0.5, music: true });
+    expect(bank).toBeInstanceOf(SilentSoundBank);
+    expect(bank.reason).toBe('sound off: this browser has no audio support');
   });
 
-  it("builds a howler bank in a browser; a file that fails to load gives 'off' with a reason", () => {
+  it("builds a howler bank; a file that fails to load gives 'off' with a reason", () => {
     stubBrowser(true);
-    const bank = createSoundBank(
+    const bank = createHowlerBank(
       { muted: false, volume: 0.5, music: true },
       { baseUrl: 'audio/', sounds: ['paddle', 'wall'] },
     );
@@ -84,16 +149,5 @@ describe('createSoundBank', () => {
     );
     expect(() => bank.play('paddle', { volume: 1 })).not.toThrow();
     bank.dispose();
-  });
-
-  it('repairs corrupt settings instead of passing them on', () => {
-    const bank = createSoundBank({
-      muted: 'yes' as unknown as boolean,
-      volume: Number.NaN,
-      music: undefined as unknown as boolean,
-    });
-    expect(bank.muted).toBe(false);
-    expect(bank.volume).toBe(0.8);
-    expect(bank.musicOn).toBe(true);
   });
 });
