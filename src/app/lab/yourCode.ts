@@ -271,6 +271,6 @@ export function mountYourCode(after: Element, wiring: YourCodeWiring) {
             Number.isFinite(r.positionError) &&
             Number.isFinite(r.nsPerSimSecond),
         )
-        .map(yourCodePointRow),
+        .map((r) => ({ ...yourCodePointRow(r), href: yourCodeHref(r) })),
   };
 }

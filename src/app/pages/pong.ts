@@ -7,12 +7,15 @@
  */
 import { type BugName, type Difficulty, NO_BUGS, PONG_DT } from '../../sim/pong';
 import { createCrispCanvas } from '../../render/canvas';
-import { type DebugLabel, drawPongDebug } from '../../render/overlays/pongDebug';
-import { drawPongFrame, interpolatePose } from '../../render/pong/pongRender';
+import type { DebugLabel } from '../../render/overlays/pongDebug';
+import { drawField } from '../pong/drawField';
 import { type PongView, pongView } from '../../render/pong/pongView';
 import { byId } from '../dom';
+import { attachLiveDescription } from '../liveDescription';
+import { describePong } from '../pong/describe';
 import { createKeyboard, keyBelongsToControl } from '../input';
 import { createLoop, pauseWhenHidden } from '../loop';
+import { wakeOnInput } from '../wakeOnInput';
 import { conditionNotice, installGlobalErrorHandler, showNotice } from '../notice';
 import { watchReducedMotion } from '../reducedMotion';
 import { pageStorage } from '../storage';
@@ -72,6 +75,7 @@ const announcer = createAnnouncer(byId('announce'));
 const sound = createSoundControls(settings.value, (choice) => save(choice));
 const canvas = byId<HTMLCanvasElement>('canvas');
 const crisp = createCrispCanvas(canvas, { container: byId('stage') });
+const live = attachLiveDescription(canvas);
 // Room under the field for the pause bar, used only when the stage has spare height: a paused
 // rally's lower wall is then not under the bar.
 const view = (): PongView => pongView(session.game.config, crisp.size, 12, true, screens.barRoom());
@@ -108,6 +112,8 @@ const studentCode = attachPongStudentCode({
 
 const loop = createLoop({
   dt: PONG_DT,
+  // Paused, the field sleeps (no frames) until an input wakes it (wakeOnInput below).
+  settled: () => loop.paused,
   update(dt) {
     const keys = keyboard.sample();
     const out = session.tick(
@@ -119,32 +125,12 @@ const loop = createLoop({
   },
   render(alpha) {
     studentCode.flush();
-    crisp.clear('#0a111c');
-    const v = view();
-    const { game, prev } = session;
-    const pose = interpolatePose(prev, game, alpha);
-    const counting = session.screen === 'game' && game.phase === 'countdown';
-    const third = game.config.countdown / 3;
-    drawPongFrame(crisp.ctx, v, game, pose, {
-      centerText: counting
-        ? String(Math.min(3, Math.max(1, Math.ceil(game.countdown / Math.max(third, 1e-9)))))
-        : null,
-      subText: counting
-        ? `${session.playerName(game.server)} ${session.mode === '1p' && game.server === 'left' ? 'serve' : 'serves'}`
-        : null,
-      hideBall: game.phase === 'win',
-      dimScores: debugOpen,
-    });
-    if (debugOpen) {
-      const font = Math.round(
-        Math.max(15, Math.min(24, Math.min(crisp.size.height, crisp.size.width) / 36)),
-      );
-      debugLabels = drawPongDebug(
-        { ctx: crisp.ctx, view: v, font },
-        { state: game, ball: pose.ball, paddles: pose.paddles, traces: session.traces },
-      );
-    }
+    debugLabels = drawField(crisp, view(), session, alpha, debugOpen);
+    const game = session.game;
     for (const f of frameListeners) f(loop.paused);
+    live.offer(() =>
+      describePong(game, session.screen, session.mode, loop.paused, session.playerName),
+    );
     syncScreens();
   },
   // The loop caps the steps per frame; say so rather than let the game crawl unexplained.
@@ -160,6 +146,7 @@ const loop = createLoop({
 });
 
 function syncScreens(): void {
+  loop.wake(); // what the screens show may change the field's picture too
   screens.sync(
     screenModel({
       screen: session.screen,
@@ -228,6 +215,7 @@ const physics = attachPhysicsSwitch({
 });
 if (params.physics === 'engine') void physics.set('engine');
 function syncDebug(): void {
+  loop.wake(); // the debug overlay is drawn on the field
   physics.sync();
   if (debugOpen) {
     panel.sync(session.game, session.bugs, demoNote(session.demo), loop.paused, session.physics);
@@ -378,6 +366,8 @@ start('demo');
 // so the field is laid out once and does not shrink under the student half a second later.
 if (new URLSearchParams(search).has('guide')) showDebug(true);
 pauseWhenHidden(loop, document);
+wakeOnInput(document, () => loop);
+crisp.onResize(() => loop.wake());
 loop.start();
 // The Worksheet guide (src/app/pong/guide.ts): a step's set-up is never saved.
 attachPongGuide({
