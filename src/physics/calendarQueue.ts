@@ -17,18 +17,12 @@
  * interface as EventHeap.
  */
 import { EventHeap } from './eventHeap';
+import { grownInt } from './grown';
 
 /** Buckets in a year. */
 const NB = 1 << 15;
 /** Events a bucket should hold on average (a tiny heap, few empty buckets to walk past). */
 const TARGET_PER_BUCKET = 2;
-
-function grownInt(a: Int32Array<ArrayBuffer>, n: number): Int32Array<ArrayBuffer> {
-  if (a.length >= n) return a;
-  const b = new Int32Array(Math.max(n, 2 * a.length, 16));
-  b.set(a);
-  return b;
-}
 
 export class CalendarQueue {
   length = 0;

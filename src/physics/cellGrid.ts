@@ -11,8 +11,8 @@
  * than 2·rmax by BROAD_PHASE_MARGIN of the sizes (far above those ulps), and each cell lists
  * the walls within rmax plus the same margin of it (on the walls' boxes). Positions past the
  * grid's edge are in its border cells, which reach out for ever (events.ts never crosses out of
- * one), which keeps every touching pair adjacent. CELL_WIDTH (a multiple of 2·rmax, measured in
- * docs/lab.md) trades partners per 3×3 block against crossings per distance travelled.
+ * one), which keeps every touching pair adjacent. CELL_WIDTH (a multiple of 2·rmax) trades
+ * partners per 3×3 block against crossings per distance travelled.
  *
  * The lists only choose which walls are asked; joints.ts decides every touch as it would for
  * the whole array, in increasing wall order. Flat typed arrays throughout, grown by doubling
@@ -23,21 +23,17 @@ import type { Bodies } from './ballsTypes';
 import type { Segment } from './shapes';
 import type { WallIndex } from './wallIndex';
 import { BROAD_PHASE_MARGIN } from './tolerance';
+import { grownInt } from './grown';
 
 /** Cells per axis never exceed this (a sparse scene then gets larger cells, never more). */
 const MAX_CELLS_PER_AXIS = 2048;
 
-/** A cell's width in diameters of the largest ball (docs/lab.md measures the choice). */
-export const CELL_WIDTH = Number(
-  (globalThis as { process?: { env: Record<string, string> } }).process?.env.CELL ?? 1,
-);
-
-function grownInt(a: Int32Array<ArrayBuffer>, n: number): Int32Array<ArrayBuffer> {
-  if (a.length >= n) return a;
-  const b = new Int32Array(Math.max(n, 2 * a.length, 16));
-  b.set(a);
-  return b;
-}
+/**
+ * A cell's width in diameters of the largest ball: the contact range itself, the smallest that
+ * keeps touching pairs adjacent (Rapaport §14.3 takes cells just wider than the interaction
+ * range); a wider cell means more partners per 3×3 block for fewer crossings.
+ */
+const CELL_WIDTH = 1;
 
 export class CellGrid {
   minX = 0;
@@ -62,7 +58,8 @@ export class CellGrid {
   /**
    * Lays the grid over [minX, maxX] × [minY, maxY] for balls 0 … n − 1 of radius at most rmax
    * (none placed yet): cells CELL_WIDTH·2·rmax wide plus the margin (see the module comment),
-   * at most MAX_CELLS_PER_AXIS a side, and every cell's walls.
+   * at most MAX_CELLS_PER_AXIS a side, and every cell's walls; with `one`, a single cell over
+   * everything (no crossings, every ball a partner of every other).
    */
   lay(
     minX: number,
@@ -72,6 +69,7 @@ export class CellGrid {
     rmax: number,
     n: number,
     walls: readonly Segment[],
+    one = false,
   ): void {
     const margin =
       BROAD_PHASE_MARGIN *
@@ -82,6 +80,7 @@ export class CellGrid {
       CELL_WIDTH * 2 * rmax + margin,
       w / MAX_CELLS_PER_AXIS,
       h / MAX_CELLS_PER_AXIS,
+      one ? Math.max(w, h) + margin : 0,
     );
     if (!(c > 0) || !Number.isFinite(c)) c = 1;
     this.minX = minX;

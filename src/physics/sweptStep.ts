@@ -11,6 +11,13 @@ import type { Ball } from './methods';
 import type { SweptScene } from './resolve';
 import { cellBox } from './cellGrid';
 
+/**
+ * Balls up to which a one-call step keeps them in one cell: the pool table's 16. Measured on
+ * the pool break (bench --pool-break, min of 5, load 12): mean step 6.0 µs in one cell, 5.3 µs
+ * in cells 2·rmax wide, 7.0 µs for the grid before cells; on a 16-ball gas, 5.4 against 4.5.
+ */
+export const ONE_CELL_BALLS = 16;
+
 /** The solver every one-call swept step runs on, and whether a step is using it. */
 const oneStepSolver = new SweptSolver();
 let busy = false;
@@ -40,9 +47,11 @@ export function runOneStep(s: SweptSolver, dt: number, maxEvents: number): void 
   const b = s.b;
   const n = b.n;
   // The cells span the walls and the balls where they start (cellGrid.ts); every window ends
-  // with the step.
+  // with the step. Up to ONE_CELL_BALLS, one cell: every pair is predicted from the step's
+  // start or its last contact, with no crossing between, so a pool rack steps to the bits of
+  // an all-pairs test (a link saved from the table replays the same).
   const box = cellBox(b, s.scene.index);
-  s.layCells(box.x0, box.y0, box.x1, box.y1, dt, dt);
+  s.layCells(box.x0, box.y0, box.x1, box.y1, dt, dt, n <= ONE_CELL_BALLS);
   for (let i = 0; i < n; i++) if (b.live[i]) s.predictAll(i, 0, -1, true);
   // No time limit: a prediction now + t·(dt − now) may round an ulp past dt, and is resolved.
   s.run(dt, Infinity, maxEvents);

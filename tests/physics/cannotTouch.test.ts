@@ -6,16 +6,17 @@
  */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { cannotTouch, circlesContact } from '../../src/physics/circleContact';
+import { cannotTouch, circlesContact, newCircleContact } from '../../src/physics/circleContact';
 
-const out = { nx: 0, ny: 0, px: 0, py: 0 };
+const io = newCircleContact();
 
 /** Both functions on one pair, with f, u and R formed as the event loop forms them. */
 function both(a: number[], b: number[]) {
   const [ax, ay, ra, max, may] = a as [number, number, number, number, number];
   const [bx, by, rb, mbx, mby] = b as [number, number, number, number, number];
   const skip = cannotTouch(ax - bx, ay - by, max - mbx, may - mby, ra + rb);
-  const t = circlesContact(ax, ay, ra, max, may, bx, by, rb, mbx, mby, out);
+  Object.assign(io, { ax, ay, ra, max, may, bx, by, rb, mbx, mby });
+  const t = circlesContact(io);
   return { skip, t };
 }
 

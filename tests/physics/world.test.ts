@@ -67,28 +67,36 @@ describe('createBallWorld', () => {
   });
 
   it('steps of changing length, zero among them, still give advanceBalls’ contacts', () => {
-    // A shorter step hands out window ends before those of the step before it (windowEnds.ts
-    // must still find them), and a zero step renews nothing and may resolve contacts due now.
-    const scene = gasScene(200, 8);
-    const walls = createWallIndex(scene.walls);
-    const w = createBallWorld(scene.balls, walls);
-    let balls: readonly Ball[] = scene.balls;
-    const dts = [1 / 30, 1 / 240, 0, 1 / 60, 1 / 500, 1 / 20, 0, 1 / 120];
-    let contacts = 0;
-    for (let k = 0; k < 120; k++) {
-      const dt = dts[k % dts.length]!;
-      const r = advanceBalls(balls, walls, dt, { method: 'swept' });
-      balls = r.balls;
-      contacts += r.hits.length;
-      expect(w.step(dt).hits.length).toBe(r.hits.length);
+    // A shorter step ends before windows handed out by the step before it, and a zero step
+    // predicts nothing and may resolve contacts due now. Every step's contact count must match
+    // advanceBalls' for 120 steps on eight gases. The positions agree to round-off, but a gas
+    // doubles a difference every few contacts (its Lyapunov exponent), so they are compared over
+    // the first 60 steps: measured worst 2.2e-10 (seed 3) for the cell-crossing world and
+    // 2.1e-10 for the windowed one before it; after 120 steps both reach 1.7e-7 on seed 3.
+    for (const seed of [1, 2, 3, 4, 5, 6, 7, 8]) {
+      const scene = gasScene(200, seed);
+      const walls = createWallIndex(scene.walls);
+      const w = createBallWorld(scene.balls, walls);
+      let balls: readonly Ball[] = scene.balls;
+      const dts = [1 / 30, 1 / 240, 0, 1 / 60, 1 / 500, 1 / 20, 0, 1 / 120];
+      let contacts = 0;
+      let worst = 0;
+      for (let k = 0; k < 120; k++) {
+        const dt = dts[k % dts.length]!;
+        const r = advanceBalls(balls, walls, dt, { method: 'swept' });
+        balls = r.balls;
+        contacts += r.hits.length;
+        expect(w.step(dt).hits.length).toBe(r.hits.length);
+        if (k >= 60) continue;
+        w.balls().forEach((x, i) => {
+          const y = balls[i]!;
+          const d = Math.hypot(x.position.x - y.position.x, x.position.y - y.position.y);
+          worst = Math.max(worst, d);
+        });
+      }
+      expect(contacts).toBeGreaterThan(900);
+      expect(worst).toBeLessThan(1e-9);
     }
-    expect(contacts).toBeGreaterThan(50);
-    let worst = 0;
-    w.balls().forEach((x, i) => {
-      const y = balls[i]!;
-      worst = Math.max(worst, Math.hypot(x.position.x - y.position.x, x.position.y - y.position.y));
-    });
-    expect(worst).toBeLessThan(1e-8);
   });
 
   it("a step shorter than the rounding of the world's clock still simulates its whole dt", () => {
@@ -166,13 +174,12 @@ describe('createBallWorld', () => {
     expect(on.balls()[0]!.position.y).toBeCloseTo(1 + 2 * 0.5, 12);
   });
 
-  it('renews windows from its queue of window ends with the very bits of the scan it replaced', () => {
-    // Until this change every step looked at every ball for a window ending within it; now the
-    // ends wait in a priority queue and are renewed in ball order, as the scan did. These hashes
-    // of every step's contacts, captures and caps and the final balls were computed with the
-    // scan (commit 9d4e2ce's world.ts): a gas over a forced rebuild (300 > 256 steps), balls
-    // captured by a sensor (their stale entries stay queued), and a cap of 4 contacts a step
-    // with windows of 3 steps (a rebuild after almost every step).
+  it('gives the pinned bits over rebuilds, captures and caps', () => {
+    // Hashes of every step's contacts, captures and caps and the final balls, computed with the
+    // cell-crossing world (events.ts): a gas over a forced rebuild (300 > 256 steps), balls
+    // captured by a sensor (taken out of their cells, their queued events stale), and a cap of
+    // 4 contacts a step with windows of 3 steps (a rebuild after almost every step). A change
+    // to any rounding in the event loop moves them; one that is meant says why in its commit.
     const trace = (n: number, seed: number, steps: number, options: object) => {
       const scene = gasScene(n, seed);
       const w = createBallWorld(scene.balls, scene.walls, options);
@@ -190,9 +197,9 @@ describe('createBallWorld', () => {
       return hashState(out);
     };
     const sensors: Segment[] = [{ a: { x: 0, y: -20 }, b: { x: 0, y: 20 } }];
-    expect(trace(400, 5, 300, {})).toBe('3282cfbb');
-    expect(trace(60, 2, 200, { sensors })).toBe('223dd387');
-    expect(trace(200, 3, 40, { maxEvents: 4, lookahead: 2 })).toBe('4386c767');
+    expect(trace(400, 5, 300, {})).toBe('8e12398c');
+    expect(trace(60, 2, 200, { sensors })).toBe('32c2bbc7');
+    expect(trace(200, 3, 40, { maxEvents: 4, lookahead: 2 })).toBe('5adf5c09');
   });
 
   it('gives the balls as flat arrays, reused, equal to balls() to the bit', () => {
