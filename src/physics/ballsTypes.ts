@@ -167,6 +167,22 @@ export const DEFAULT_CONTACT_DURATION = 1e-6;
  * pins it within 3 times that floor.
  */
 export function bouncePair(b: Bodies, i: number, j: number, nx: number, ny: number, e: number) {
+  pairArgs[0] = nx;
+  pairArgs[1] = ny;
+  pairArgs[2] = e;
+  return bouncePairOf(b, i, j, pairArgs);
+}
+
+const pairArgs = new Float64Array(3);
+
+/**
+ * bouncePair with n and e read from `args` (nx, ny, e): the event loop's form, whose doubles
+ * stay in a typed array instead of being boxed as the arguments of a call not inlined.
+ */
+export function bouncePairOf(b: Bodies, i: number, j: number, args: Float64Array): boolean {
+  const nx = args[0]!;
+  const ny = args[1]!;
+  const e = args[2]!;
   const wx = b.vx[i]! - b.vx[j]!;
   const wy = b.vy[i]! - b.vy[j]!;
   if (!(wx * nx + wy * ny < 0)) return false;

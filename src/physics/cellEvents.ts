@@ -82,11 +82,12 @@ export class CellEvents extends EventStore {
   }
 
   /**
-   * When ball i, at its position at `now`, next leaves its cell, and by which side (into
-   * `crossSide`); for a ball that leaves by no side, maxWindow from now (STAY); the horizon
-   * (and −1) when that comes first.
+   * When ball i, predicted at time `at`, next leaves its cell (into crossAt), and by which side
+   * (crossSide); for a ball that leaves by no side, maxWindow from `at` (STAY); the horizon (and
+   * −1) when that comes first.
    */
-  protected crossing(i: number, now: number): number {
+  protected crossing(i: number): void {
+    const now = this.at;
     this.crossSide = STAY;
     let t = Infinity;
     if (this.useCells) {
@@ -137,11 +138,13 @@ export class CellEvents extends EventStore {
     } else at = t > now ? t : now;
     if (!(at < this.horizon)) {
       this.crossSide = -1;
-      return this.horizon;
+      at = this.horizon;
     }
-    return at;
+    this.crossAt = at;
   }
 
+  /** crossing's answer: when, and by which side. */
+  protected crossAt = 0;
   protected crossSide = -1;
 
   /** The 3×3 block of cells around ball i's (clipped to the grid) into bi0 … bj1. */

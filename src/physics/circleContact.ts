@@ -33,23 +33,52 @@ export function rayEntersCircle(
   ra: number,
   rb: number,
 ): number {
-  const mx = max - mbx;
-  const my = may - mby;
+  const io = rayScratch;
+  io.ax = px;
+  io.ay = py;
+  io.bx = qx;
+  io.by = qy;
+  io.max = max;
+  io.may = may;
+  io.mbx = mbx;
+  io.mby = mby;
+  io.ra = ra;
+  io.rb = rb;
+  enterTime(io);
+  return io.t;
+}
+
+/**
+ * rayEntersCircle on the fields of `io` (a at ax, ay moving by max, may; b likewise; radii ra,
+ * rb), its time into io.t: the event loop's form, whose doubles are never the arguments of a
+ * call (a call the engine does not inline boxes each one into a new heap number).
+ */
+function enterTime(io: CircleContact): void {
+  const px = io.ax;
+  const py = io.ay;
+  const qx = io.bx;
+  const qy = io.by;
+  const mx = io.max - io.mbx;
+  const my = io.may - io.mby;
   const fx = px - qx;
   const fy = py - qy;
   const h = fx * mx + fy * my;
-  if (h >= 0) return Infinity;
-  const R = ra + rb;
+  io.t = Infinity;
+  if (h >= 0) return;
+  const R = io.ra + io.rb;
   const c = fx * fx + fy * fy - R * R;
-  if (c <= 0) return 0; // touching to within rounding (the caller's own test said not), approaching
+  if (c <= 0) {
+    io.t = 0; // touching to within rounding (the caller's own test said not), approaching
+    return;
+  }
   const cr = fx * my - fy * mx;
   let disc = (mx * mx + my * my) * (R * R) - cr * cr;
   if (R === 0 || !(Math.abs(disc) >= NEAR_TANGENT_RATIO * (cr * cr))) {
-    disc = ddDiscriminant(px, py, qx, qy, max, may, mbx, mby, ra, rb);
+    disc = ddDiscriminant(px, py, qx, qy, io.max, io.may, io.mbx, io.mby, io.ra, io.rb);
   }
-  if (disc < 0 || (disc === 0 && R > 0)) return Infinity;
+  if (disc < 0 || (disc === 0 && R > 0)) return;
   const t = c / (-h + Math.sqrt(disc));
-  return t > 1 ? Infinity : t;
+  if (!(t > 1)) io.t = t;
 }
 
 /**
@@ -89,7 +118,8 @@ export type CircleContact = {
   rb: number;
   mbx: number;
   mby: number;
-  /** Out: the normal (b → a) and the point on b at the touch. */
+  /** Out: the time of the touch, the normal (b → a) and the point on b then. */
+  t: number;
   nx: number;
   ny: number;
   px: number;
@@ -108,6 +138,7 @@ export function newCircleContact(): CircleContact {
     rb: 0,
     mbx: 0,
     mby: 0,
+    t: 0,
     nx: 0,
     ny: 0,
     px: 0,
@@ -117,14 +148,15 @@ export function newCircleContact(): CircleContact {
 
 /**
  * sweepCircles' maths on plain numbers (inputs checked) for the event loop, without its four
- * objects per pair: t ∈ [0, 1] of the first touch of circle a (centre, radius, motion: the ax …
- * may fields of `io`) with circle b (bx … mby), or −1; the normal and the point on b into io;
- * the operations of sweepCircles before this split (unitOrNull written out), so the same bits.
+ * objects per pair: true when circle a (centre, radius, motion: the ax … may fields of `io`)
+ * touches circle b (bx … mby), with the time t ∈ [0, 1] of the first touch, the normal and the
+ * point on b in io (a boolean and fields, so no double is boxed to return it); the operations
+ * of sweepCircles (unitOrNull written out), so the same bits.
  * Two radius-0 balls at exactly the same point are no contact: points have no inside, so
  * coincident points are parting whichever way they move (they meet head-on only, and are then
  * coincident just after their bounce, which would otherwise repeat at t = 0 for ever).
  */
-export function circlesContact(io: CircleContact): number {
+export function circlesContact(io: CircleContact): boolean {
   const ax = io.ax;
   const ay = io.ay;
   const ra = io.ra;
@@ -151,14 +183,15 @@ export function circlesContact(io: CircleContact): number {
       ux = fx;
       uy = fy;
     } else {
-      if (R === 0) return -1;
+      if (R === 0) return false;
       ux = -mx;
       uy = -my;
     }
     t = 0;
   } else {
-    t = rayEntersCircle(ax, ay, bx, by, max, may, mbx, mby, ra, rb);
-    if (t === Infinity) return -1;
+    enterTime(io);
+    t = io.t;
+    if (t === Infinity) return false;
     if (R > 0) {
       ux = fx + t * mx;
       uy = fy + t * my;
@@ -168,19 +201,25 @@ export function circlesContact(io: CircleContact): number {
     }
   }
   // unitOrNull(ux, uy): scaled by the larger component first, so no overflow or underflow.
+  // One of sx, sy is then ±1 exactly, so the length is √(sx² + sy²) in [1, √2], correctly
+  // rounded by IEEE 754 in every engine: the value V8's Math.hypot gives here (its Kahan sum
+  // of two squares, the first compensation 0, then ×1), without hypot's boxed arguments.
   const m = Math.max(Math.abs(ux), Math.abs(uy));
-  if (m === 0 || !Number.isFinite(m)) return -1;
+  if (m === 0 || !Number.isFinite(m)) return false;
   const sx = ux / m;
   const sy = uy / m;
-  const len = Math.hypot(sx, sy);
+  const len = Math.sqrt(sx * sx + sy * sy);
   const nx = sx / len;
   const ny = sy / len;
-  if (touching && nx * mx + ny * my >= 0) return -1;
+  if (touching && nx * mx + ny * my >= 0) return false;
   const px = bx + t * mbx;
   const py = by + t * mby;
   out.nx = nx;
   out.ny = ny;
   out.px = px + nx * rb;
   out.py = py + ny * rb;
-  return t;
+  out.t = t;
+  return true;
 }
+
+const rayScratch: CircleContact = newCircleContact();

@@ -135,6 +135,18 @@ export class EventStore extends Resolver {
     this.free[this.freeTop++] = id;
   }
 
+  /** moveTo(i, at). */
+  protected moveToAt(i: number): void {
+    const b = this.b;
+    const t = this.at;
+    const h = t - this.tl[i]!;
+    if (h !== 0) {
+      b.px[i] = b.px[i]! + b.vx[i]! * h;
+      b.py[i] = b.py[i]! + b.vy[i]! * h;
+    }
+    this.tl[i] = t;
+  }
+
   /** Moves ball i to time t along its straight path. */
   moveTo(i: number, t: number): void {
     const b = this.b;

@@ -57,16 +57,15 @@ export class SweptSolver extends CellEvents {
   stoppedAt = 0;
 
   /**
-   * Predicts ball i (its position is at `now`, it is in its cell): walls, sensors and movers
+   * Predicts ball i at time `at` (now, below; it is in its cell): walls, sensors and movers
    * until it leaves the cell (until[i], set here) or the horizon, its crossing then, and the
    * balls in cells [i0, i1] × [j0, j1] (all of the 3×3 block around it after a contact; the
    * newly adjacent row or column after a crossing; none with −1) until the horizon or
    * PAIR_SPAN. `skip` is not tried; with `onlyAbove`, only balls of larger index (the first
    * prediction of every ball).
    */
-  predict(
+  private predict(
     i: number,
-    now: number,
     skip: number,
     onlyAbove: boolean,
     i0: number,
@@ -76,8 +75,10 @@ export class SweptSolver extends CellEvents {
   ): void {
     const b = this.b;
     const scene = this.scene;
+    const now = this.at;
     this.predictions++;
-    const end = this.crossing(i, now);
+    this.crossing(i);
+    const end = this.crossAt;
     const side = this.crossSide;
     this.until[i] = end;
     const left = end - now;
@@ -175,13 +176,12 @@ export class SweptSolver extends CellEvents {
       f[k + 3] = sqy;
       this.heap.push(id);
     }
-    if (this.useCells && i0 >= 0) this.predictPairs(i, now, skip, onlyAbove, i0, i1, j0, j1);
+    if (this.useCells && i0 >= 0) this.predictPairs(i, skip, onlyAbove, i0, i1, j0, j1);
   }
 
   /** predict's ball–ball part over the cells [i0, i1] × [j0, j1]. */
   private predictPairs(
     i: number,
-    now: number,
     skip: number,
     onlyAbove: boolean,
     i0: number,
@@ -192,6 +192,7 @@ export class SweptSolver extends CellEvents {
     const b = this.b;
     const { head, next, nx: cols } = this.cells;
     const { tl } = this;
+    const now = this.at;
     const left = this.horizon < Infinity ? this.horizon - now : PAIR_SPAN;
     if (!(left > 0)) return;
     const r = b.r[i]!;
@@ -241,8 +242,8 @@ export class SweptSolver extends CellEvents {
           io.rb = rj;
           io.mbx = mjx;
           io.mby = mjy;
-          const t = circlesContact(io);
-          if (t >= 0) {
+          if (circlesContact(io)) {
+            const t = io.t;
             const id = this.newEvent(i, j, -1);
             this.times.of[id] = now + t * left;
             const f = this.evF;
@@ -259,28 +260,34 @@ export class SweptSolver extends CellEvents {
     this.pairTests += tests;
   }
 
-  /** Predicts ball i against everything around it (after a contact, or to start with). */
+  /** Predicts ball i at time `now` against everything around it (to start with). */
   predictAll(i: number, now: number, skip: number, onlyAbove: boolean): void {
+    this.at = now;
+    this.predictAround(i, skip, onlyAbove);
+  }
+
+  /** predictAll at time `at` (after a contact). */
+  private predictAround(i: number, skip: number, onlyAbove: boolean): void {
     if (!this.useCells) {
-      this.predict(i, now, skip, onlyAbove, -1, -1, -1, -1);
+      this.predict(i, skip, onlyAbove, -1, -1, -1, -1);
       return;
     }
     this.block(i);
-    this.predict(i, now, skip, onlyAbove, this.bi0, this.bi1, this.bj0, this.bj1);
+    this.predict(i, skip, onlyAbove, this.bi0, this.bi1, this.bj0, this.bj1);
   }
 
   /**
-   * Ball a's window ends at t by `side`: into the next cell and predicted there, against only
+   * Ball a's window ends at `at` by `side`: into the next cell and predicted there, against only
    * the cells that have just become adjacent (its other pairs stay predicted); STAY, its walls
    * and sensors predicted again where it is.
    */
-  private cross(a: number, side: number, t: number): void {
+  private cross(a: number, side: number): void {
     if (side === STAY) {
-      this.predict(a, t, -1, false, -1, -1, -1, -1);
+      this.predict(a, -1, false, -1, -1, -1, -1);
       return;
     }
     this.enter(a, side);
-    this.predict(a, t, -1, false, this.bi0, this.bi1, this.bj0, this.bj1);
+    this.predict(a, -1, false, this.bi0, this.bi1, this.bj0, this.bj1);
   }
 
   /**
@@ -311,12 +318,16 @@ export class SweptSolver extends CellEvents {
       const t = this.times.of[id]!;
       if (other === CROSS) {
         // Only the last crossing predicted is live (a later prediction moves until[a]).
-        if (t === this.until[a]) this.cross(a, which, t);
+        if (t === this.until[a]) {
+          this.at = t;
+          this.cross(a, which);
+        }
         continue;
       }
       if (other === SENSOR) {
-        this.moveTo(a, t);
-        this.capture(a, which, t, f[k + 2]!, f[k + 3]!);
+        this.at = t;
+        this.moveToAt(a);
+        this.capture(a, which, f[k + 2]!, f[k + 3]!);
         continue;
       }
       if (resolved >= maxEvents) {
@@ -325,36 +336,45 @@ export class SweptSolver extends CellEvents {
         break;
       }
       resolved++;
-      this.moveTo(a, t);
+      this.at = t;
+      this.moveToAt(a);
+      const hit = this.hit;
       const nx = f[k]!;
       const ny = f[k + 1]!;
-      const qx = f[k + 2]!;
-      const qy = f[k + 3]!;
+      hit[0] = nx;
+      hit[1] = ny;
+      hit[2] = f[k + 2]!;
+      hit[3] = f[k + 3]!;
       if (other === WALL || other === MOVER) {
-        if (other === WALL) this.resolveWall(a, which, t, nx, ny, qx, qy);
-        else this.resolveMover(a, which, t, nx, ny, qx, qy);
+        if (other === WALL) this.resolveWall(a, which);
+        else this.resolveMover(a, which);
         this.count[a]!++;
-        this.predictAll(a, t, -1, false);
+        this.predictAround(a, -1, false);
         continue;
       }
-      this.moveTo(other, t);
+      this.moveToAt(other);
       if (other < a) {
         // Named lower index first (whichever ball's prediction found it): the normal turns
         // round, and the point is on the other ball, the one predicted here.
-        this.resolvePair(other, a, t, -nx, -ny, b.px[a]! - nx * b.r[a]!, b.py[a]! - ny * b.r[a]!);
-      } else this.resolvePair(a, other, t, nx, ny, qx, qy);
+        hit[0] = -nx;
+        hit[1] = -ny;
+        hit[2] = b.px[a]! - nx * b.r[a]!;
+        hit[3] = b.py[a]! - ny * b.r[a]!;
+        this.resolvePair(other, a);
+      } else this.resolvePair(a, other);
       this.count[a]!++;
       this.count[other]!++;
-      this.predictAll(a, t, other, false);
-      this.predictAll(other, t, a, false);
+      this.predictAround(a, other, false);
+      this.predictAround(other, a, false);
     }
     if (capped) for (let i = 0; i < b.n; i++) if (b.live[i]) this.moveTo(i, stoppedAt);
     this.capped = capped;
     this.stoppedAt = stoppedAt;
   }
 
-  /** Ball a's centre crossed sensor s at time t at (x, y): it stops taking part there. */
-  private capture(a: number, s: number, t: number, x: number, y: number): void {
+  /** Ball a's centre crossed sensor s at time `at` at (x, y): it stops taking part there. */
+  private capture(a: number, s: number, x: number, y: number): void {
+    const t = this.at;
     const b = this.b;
     b.live[a] = 0;
     b.px[a] = x;

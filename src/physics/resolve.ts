@@ -17,7 +17,7 @@
  *   sweep reads the side it is on correctly and neither bounces again at t = 0 nor slips
  *   through. Any ball of a size above the rounding is left exactly where it touched.
  */
-import { Bodies, type Capture, bouncePair } from './ballsTypes';
+import { Bodies, type Capture, bouncePairOf } from './ballsTypes';
 import {
   HIT_BALL,
   HIT_MOVER,
@@ -56,9 +56,20 @@ export class Resolver {
   /** Each ball's last contact time (absolute), for the TC model. */
   last = new Float64Array(0);
   scene!: SweptScene;
+  /**
+   * The time the loop is at (the event being resolved, or the time a prediction is made
+   * from), and the contact's normal and point (nx, ny, qx, qy) in `hit`: the event loop's
+   * methods read them here, not as arguments, since a double passed to a call the engine does
+   * not inline is boxed into a new heap number, and a double field or typed array is written in
+   * place.
+   */
+  at = 0;
+  readonly hit = new Float64Array(4);
+  private readonly pairArgs = new Float64Array(3);
 
-  /** The restitution of a contact of ball a (and b ≥ 0) at time t, by the TC model. */
-  private restitution(e: number, a: number, other: number, t: number): number {
+  /** The restitution of a contact of ball a (and b ≥ 0) at time `at`, by the TC model. */
+  private restitution(e: number, a: number, other: number): number {
+    const t = this.at;
     const tc = this.scene.contactDuration;
     if (tc > 0 && (t - this.last[a]! < tc || (other >= 0 && t - this.last[other]! < tc))) {
       return 1;
@@ -80,24 +91,20 @@ export class Resolver {
     }
   }
 
-  /** Logs contact h's own ball: position, velocity before and after. */
-  private logBall(h: number, a: number, bx: number, by: number, px: number, py: number): void {
-    const log = this.log;
-    const b = this.b;
-    log.set(h, LOG_POSITION, px, py);
-    log.set(h, LOG_BEFORE, bx, by);
-    log.set(h, LOG_AFTER, b.vx[a]!, b.vy[a]!);
-  }
-
-  /** Ball a (already at time t) bounces off wall w at (qx, qy) with normal (nx, ny). */
-  resolveWall(a: number, w: number, t: number, nx: number, ny: number, qx: number, qy: number) {
+  /** Ball a (already at time `at`) bounces off wall w at `hit`'s point (qx, qy), normal (nx, ny). */
+  resolveWall(a: number, w: number): void {
+    const t = this.at;
+    const nx = this.hit[0]!;
+    const ny = this.hit[1]!;
+    const qx = this.hit[2]!;
+    const qy = this.hit[3]!;
     const b = this.b;
     const vx = b.vx[a]!;
     const vy = b.vy[a]!;
     const px = b.px[a]!;
     const py = b.py[a]!;
     // vec2's bounce, v − (1 + e)(v·n)n, written out (the same operations, so the same bits).
-    const k = (1 + this.restitution(this.scene.wallE, a, -1, t)) * (vx * nx + vy * ny);
+    const k = (1 + this.restitution(this.scene.wallE, a, -1)) * (vx * nx + vy * ny);
     b.vx[a] = vx - k * nx;
     b.vy[a] = vy - k * ny;
     this.last[a] = t;
@@ -113,11 +120,18 @@ export class Resolver {
     const h = this.log.add(t, a, HIT_WALL, w);
     this.log.set(h, LOG_POINT, qx, qy);
     this.log.set(h, LOG_NORMAL, nx, ny);
-    this.logBall(h, a, vx, vy, px, py);
+    this.log.set(h, LOG_POSITION, px, py);
+    this.log.set(h, LOG_BEFORE, vx, vy);
+    this.log.set(h, LOG_AFTER, this.b.vx[a]!, this.b.vy[a]!);
   }
 
-  /** Ball a (at time t) meets mover k at (qx, qy), normal (nx, ny): the mover's response. */
-  resolveMover(a: number, k: number, t: number, nx: number, ny: number, qx: number, qy: number) {
+  /** Ball a (at time `at`) meets mover k at `hit`'s point, along its normal: the mover's response. */
+  resolveMover(a: number, k: number): void {
+    const t = this.at;
+    const nx = this.hit[0]!;
+    const ny = this.hit[1]!;
+    const qx = this.hit[2]!;
+    const qy = this.hit[3]!;
     const b = this.b;
     const m = this.scene.movers[k]!;
     const vx = b.vx[a]!;
@@ -150,24 +164,37 @@ export class Resolver {
     const h = this.log.add(t, a, HIT_MOVER, k);
     this.log.set(h, LOG_POINT, qx, qy);
     this.log.set(h, LOG_NORMAL, nx, ny);
-    this.logBall(h, a, vx, vy, px, py);
+    this.log.set(h, LOG_POSITION, px, py);
+    this.log.set(h, LOG_BEFORE, vx, vy);
+    this.log.set(h, LOG_AFTER, this.b.vx[a]!, this.b.vy[a]!);
   }
 
-  /** Balls a and o (both at time t) bounce off each other along (nx, ny), o → a. */
-  resolvePair(a: number, o: number, t: number, nx: number, ny: number, qx: number, qy: number) {
+  /** Balls a and o (both at time `at`) bounce off each other along `hit`'s normal, o → a. */
+  resolvePair(a: number, o: number): void {
+    const t = this.at;
+    const nx = this.hit[0]!;
+    const ny = this.hit[1]!;
+    const qx = this.hit[2]!;
+    const qy = this.hit[3]!;
     const b = this.b;
     const vx = b.vx[a]!;
     const vy = b.vy[a]!;
     const ox = b.vx[o]!;
     const oy = b.vy[o]!;
-    bouncePair(b, a, o, nx, ny, this.restitution(this.scene.ballE, a, o, t));
+    const args = this.pairArgs;
+    args[0] = nx;
+    args[1] = ny;
+    args[2] = this.restitution(this.scene.ballE, a, o);
+    bouncePairOf(b, a, o, args);
     this.last[a] = t;
     this.last[o] = t;
     const h = this.log.add(t, a, HIT_BALL, o);
     const log = this.log;
     log.set(h, LOG_POINT, qx, qy);
     log.set(h, LOG_NORMAL, nx, ny);
-    this.logBall(h, a, vx, vy, b.px[a]!, b.py[a]!);
+    this.log.set(h, LOG_POSITION, b.px[a]!, b.py[a]!);
+    this.log.set(h, LOG_BEFORE, vx, vy);
+    this.log.set(h, LOG_AFTER, this.b.vx[a]!, this.b.vy[a]!);
     log.set(h, LOG_OTHER_POSITION, b.px[o]!, b.py[o]!);
     log.set(h, LOG_OTHER_BEFORE, ox, oy);
     log.set(h, LOG_OTHER_AFTER, b.vx[o]!, b.vy[o]!);

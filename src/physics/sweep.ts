@@ -212,8 +212,8 @@ export function sweepCircles(a: Circle, motionA: Vec2, b: Circle, motionB: Vec2)
   out.rb = rb;
   out.mbx = motionB.x;
   out.mby = motionB.y;
-  const t = circlesContact(out);
-  if (t < 0) return null;
+  if (!circlesContact(out)) return null;
+  const t = out.t;
   return { t, point: { x: out.px, y: out.py }, normal: { x: out.nx, y: out.ny } };
 }
 

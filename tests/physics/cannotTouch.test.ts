@@ -16,7 +16,7 @@ function both(a: number[], b: number[]) {
   const [bx, by, rb, mbx, mby] = b as [number, number, number, number, number];
   const skip = cannotTouch(ax - bx, ay - by, max - mbx, may - mby, ra + rb);
   Object.assign(io, { ax, ay, ra, max, may, bx, by, rb, mbx, mby });
-  const t = circlesContact(io);
+  const t = circlesContact(io) ? io.t : -1;
   return { skip, t };
 }
 
