@@ -23,7 +23,7 @@
  *                                          CPU-second on the gas (scripts/benchWorld.ts),
  *                                          optionally side by side with another checkout's
  *                                          src/lab/methods.ts, final balls compared to the bit
- *   --gas [--ns 100,1000] [--fractions 0.3,0.6] [--methods swept,box2d,rapier]
+ *   --gas [--ns 100,1000] [--fractions 0.3,0.6] [--methods swept,box2d,rapier] [--against PATH]
  *         [--repeats 3] [--warmup 0.5] [--seconds 2]
  *                                          only the gas table (scripts/benchGas.ts): Ricochet's
  *                                          world against box2d-wasm, Rapier, matter-js and planck
@@ -50,7 +50,8 @@ import { checkOut, parseBenchArgs } from './benchArgs';
 import { clockOf, runJobs } from './benchJobs';
 import { printScaling, runScaling, type ScalingReport } from './benchScaling';
 import { runWorld, worldTable } from './benchWorld';
-import { GAS_CASES, GAS_METHODS, gasTables, runGas } from './benchGas';
+import { type AgainstModule, GAS_CASES, GAS_METHODS, gasTables, runGas } from './benchGas';
+import { loadAgainst } from './benchAgainst';
 import { loadEngines } from '../src/lab/engineLoad';
 import { useNodeEngines } from './nodeEngines';
 
@@ -223,9 +224,12 @@ async function main(): Promise<void> {
     await loadOrFail(methods);
     const cases = gasCases(args.ns, args.fractions);
     if (cases.length === 0) throw new Error('--fractions left no gas case (give --ns too)');
+    const against =
+      args.against === null ? null : await loadAgainst<AgainstModule>(args.against, ['methodSpec']);
     const report = runGas({
       cases,
       methods,
+      against,
       repeats: args.repeats ?? (args.quick ? 1 : 3),
       warmup: args.warmup ?? 0.5,
       seconds: args.seconds ?? (args.quick ? 0.5 : 2),

@@ -22,8 +22,8 @@ export type BenchArgs = {
   warmup: number | null;
   seconds: number | null;
   /**
-   * --pool-break: another checkout's src/sim/pool/index.ts; --world: its src/lab/methods.ts;
-   * timed side by side.
+   * --pool-break: another checkout's src/sim/pool/index.ts; --world and --gas: its
+   * src/lab/methods.ts; timed side by side.
    */
   against: string | null;
   /**
@@ -131,10 +131,8 @@ export function parseBenchArgs(argv: readonly string[]): BenchArgs {
   if (args.repeats !== null && !args.poolBreak && !args.world && !args.gas) {
     throw new Error('--repeats goes with --pool-break, --world or --gas');
   }
-  if (args.against !== null && !args.poolBreak && !args.world) {
-    throw new Error(
-      '--against and --repeats go with --pool-break or --world (--repeats also with --gas)',
-    );
+  if (args.against !== null && !args.poolBreak && !args.world && !args.gas) {
+    throw new Error('--against goes with --pool-break, --world or --gas');
   }
   if ([args.poolBreak, args.world, args.gas].filter(Boolean).length > 1) {
     throw new Error('--pool-break, --world and --gas run one at a time');

@@ -20,12 +20,20 @@
  * radii; ≤ 0 is none), sampled every `SAMPLE_EVERY` steps and at the end outside the timed
  * span, and the energy drift |E_end − E_0| / E_0 over the whole run (exactly 0 for e = 1 hard
  * discs). Ricochet's world also counts its contacts, so the table gives collisions per
- * CPU-second.
+ * CPU-second, and bytes allocated per collision in the timed spans (allocatedBy: the used heap's
+ * growth plus what each GC freed; for the engines only their JavaScript side).
+ *
+ * `--against PATH` adds another checkout's `swept` (its src/lab/methods.ts, e.g. main as a
+ * `git worktree add --detach` with node_modules linked) as one more column, interleaved with
+ * the rest, so a change to the core is measured side by side under the same load.
  */
 import { cpus, loadavg } from 'node:os';
+import { GCProfiler } from 'node:v8';
 import { kineticEnergy } from '../src/lab/reference';
 import { overlapOf, GAS_DT, gasScene } from '../src/lab/scaling';
 import { methodSpec } from '../src/lab/methods';
+import type { LabScene } from '../src/lab/scenes';
+import type { Simulation } from '../src/lab/simulation';
 import type { MethodName } from '../src/lab/names';
 import { clockOf } from './benchJobs';
 
@@ -62,13 +70,29 @@ export type GasOptions = Readonly<{
   warmup: number;
   seconds: number;
   seed: number;
+  /** Another checkout's src/lab/methods.ts, whose `swept` runs beside ours (`--against`). */
+  against?: AgainstModule | null;
   onRun?: (text: string) => void;
+}>;
+
+/** The part of another checkout's src/lab/methods.ts the bench needs. */
+export type AgainstModule = Readonly<{
+  methodSpec: (name: 'swept') => { create: (scene: LabScene) => Simulation };
+}>;
+
+/** A column of the table: a method of ours, or the --against checkout's swept. */
+type Entry = Readonly<{
+  method: MethodName;
+  label: string;
+  create: (scene: LabScene) => Simulation;
 }>;
 
 export type GasRow = Readonly<{
   n: number;
   fraction: number;
   method: MethodName;
+  /** The column's name: the method's, or `swept (--against)`. */
+  label: string;
   /** CPU seconds per simulated second, each repeat, then their min and median. */
   costs: number[];
   min: number;
@@ -79,6 +103,8 @@ export type GasRow = Readonly<{
   /** Contacts in the timed span (Ricochet's methods; 0 for engines, which do not say). */
   contacts: number;
   contactsPerCpuSecond: number;
+  /** Bytes allocated per contact in the timed spans (best repeat; NaN without contacts). */
+  bytesPerContact: number;
   error?: string;
 }>;
 
@@ -92,24 +118,45 @@ export type GasReport = Readonly<{
 
 const cpu = clockOf('cpu');
 
-type Run = { cost: number; overlap: number; drift: number; contacts: number };
+type Run = { cost: number; overlap: number; drift: number; contacts: number; bytes: number };
 
-/** One run of `method` on the scene (see the module comment). */
-function runOnce(method: MethodName, c: GasCase, o: GasOptions): Run {
+/**
+ * Bytes allocated on the JavaScript heap while `f` runs: the growth of the used heap plus what
+ * every garbage collection in between freed (v8.GCProfiler reports each one's used size before
+ * and after). Exact for the heap (engines' WebAssembly memory is not in it).
+ */
+function allocatedBy(f: () => void): number {
+  const profiler = new GCProfiler();
+  profiler.start();
+  const u0 = process.memoryUsage().heapUsed;
+  f();
+  const u1 = process.memoryUsage().heapUsed;
+  let freed = 0;
+  for (const gc of profiler.stop().statistics) {
+    freed += gc.beforeGC.heapStatistics.usedHeapSize - gc.afterGC.heapStatistics.usedHeapSize;
+  }
+  return u1 - u0 + freed;
+}
+
+/** One run of `entry` on the scene (see the module comment). */
+function runOnce(entry: Entry, c: GasCase, o: GasOptions): Run {
   const scene = gasScene(c.n, o.seed, c.fraction);
   const warm = Math.round(o.warmup / GAS_DT);
   const timed = Math.round(o.seconds / GAS_DT);
-  const sim = methodSpec(method).create(scene);
+  const sim = entry.create(scene);
   try {
     for (let k = 0; k < warm; k++) sim.step(GAS_DT);
     const before = sim.stats().contacts ?? 0;
     let overlap = -Infinity;
     let ms = 0;
+    let bytes = 0;
     for (let k = 0; k < timed; k += SAMPLE_EVERY) {
-      const t0 = cpu();
       const end = Math.min(timed, k + SAMPLE_EVERY);
-      for (let j = k; j < end; j++) sim.step(GAS_DT);
-      ms += cpu() - t0;
+      bytes += allocatedBy(() => {
+        const t0 = cpu();
+        for (let j = k; j < end; j++) sim.step(GAS_DT);
+        ms += cpu() - t0;
+      });
       overlap = Math.max(overlap, overlapOf(sim.balls(), scene.walls));
     }
     const e0 = kineticEnergy(scene.balls);
@@ -118,6 +165,7 @@ function runOnce(method: MethodName, c: GasCase, o: GasOptions): Run {
       overlap,
       drift: Math.abs(kineticEnergy(sim.balls()) - e0) / e0,
       contacts: (sim.stats().contacts ?? 0) - before,
+      bytes,
     };
   } finally {
     sim.dispose();
@@ -134,39 +182,52 @@ const median = (xs: readonly number[]) => {
 export function runGas(o: GasOptions): GasReport {
   const load = loadavg();
   const rows: GasRow[] = [];
+  const entries: Entry[] = o.methods.map((method) => ({
+    method,
+    label: label(method),
+    create: (scene) => methodSpec(method).create(scene),
+  }));
+  const against = o.against;
+  if (against) {
+    entries.push({
+      method: 'swept',
+      label: 'swept (--against)',
+      create: (scene) => against.methodSpec('swept').create(scene),
+    });
+  }
   for (const c of o.cases) {
-    const runs = o.methods.map(() => [] as Run[]);
-    const errors: (string | undefined)[] = o.methods.map(() => undefined);
+    const runs = entries.map(() => [] as Run[]);
+    const errors: (string | undefined)[] = entries.map(() => undefined);
     // Untimed runs of every method on this size first, until each has had WARM_CPU_MS of CPU:
     // the JIT compiles (and re-specialises) on the scene it is timed on. One run is not enough
     // for a small gas on a loaded machine: V8 optimises on background threads, which the load
     // starves, and n = 100 runs last a few ms each.
-    o.methods.forEach((method, m) => {
+    entries.forEach((entry, m) => {
       try {
         const t0 = cpu();
-        do runOnce(method, c, o);
+        do runOnce(entry, c, o);
         while (cpu() - t0 < WARM_CPU_MS);
       } catch (err) {
         errors[m] = err instanceof Error ? err.message : String(err);
       }
     });
     for (let r = 0; r < o.repeats; r++) {
-      for (let k = 0; k < o.methods.length; k++) {
-        const m = (k + r) % o.methods.length;
+      for (let k = 0; k < entries.length; k++) {
+        const m = (k + r) % entries.length;
         if (errors[m] !== undefined) continue;
-        const method = o.methods[m]!;
+        const entry = entries[m]!;
         try {
-          const run = runOnce(method, c, o);
+          const run = runOnce(entry, c, o);
           runs[m]!.push(run);
           o.onRun?.(
-            `  n=${c.n} @${c.fraction} ${method} #${r + 1}: ${run.cost.toPrecision(3)} CPU-s/s`,
+            `  n=${c.n} @${c.fraction} ${entry.label} #${r + 1}: ${run.cost.toPrecision(3)} CPU-s/s`,
           );
         } catch (err) {
           errors[m] = err instanceof Error ? err.message : String(err);
         }
       }
     }
-    o.methods.forEach((method, m) => {
+    entries.forEach(({ method, label }, m) => {
       const rs = runs[m]!;
       const costs = rs.map((x) => x.cost);
       const best = rs.reduce<Run | null>((a, x) => (a === null || x.cost < a.cost ? x : a), null);
@@ -174,6 +235,7 @@ export function runGas(o: GasOptions): GasReport {
         n: c.n,
         fraction: c.fraction,
         method,
+        label,
         costs,
         min: costs.length > 0 ? Math.min(...costs) : NaN,
         median: costs.length > 0 ? median(costs) : NaN,
@@ -181,6 +243,7 @@ export function runGas(o: GasOptions): GasReport {
         drift: rs.length > 0 ? Math.max(...rs.map((x) => x.drift)) : NaN,
         contacts: best?.contacts ?? 0,
         contactsPerCpuSecond: best ? best.contacts / (best.cost * o.seconds) : NaN,
+        bytesPerContact: best && best.contacts > 0 ? best.bytes / best.contacts : NaN,
         ...(errors[m] !== undefined ? { error: errors[m] } : {}),
       });
     });
@@ -222,20 +285,20 @@ const e = (x: number) => (!Number.isFinite(x) ? String(x) : x === 0 ? '0' : x.to
 export function gasTables(report: GasReport): string {
   const { options: o } = report;
   const cases = [...new Map(report.rows.map((r) => [`${r.n}@${r.fraction}`, r])).values()];
-  const methods = [...new Set(report.rows.map((r) => r.method))];
+  const methods = [...new Set(report.rows.map((r) => r.label))];
   const base = methods[0]!;
-  const row = (c: GasRow, m: MethodName) =>
-    report.rows.find((r) => r.n === c.n && r.fraction === c.fraction && r.method === m);
+  const row = (c: GasRow, m: string) =>
+    report.rows.find((r) => r.n === c.n && r.fraction === c.fraction && r.label === m);
   const load = (l: number[]) => l.map((x) => x.toFixed(1)).join(', ');
   const lines = [
     `Gas, CPU seconds per simulated second (process.cpuUsage), min (median) of ${o.repeats} ` +
       `interleaved repeats after ${WARM_CPU_MS} ms of untimed runs on each size; each run ${o.warmup} s warm-up, then ${o.seconds} s ` +
       `timed; discs of radius 1, e = 1, dt 1/60, seed ${o.seed}. Ratios are min over ` +
-      `${label(base)}'s min, side by side in this run. ${report.machine.cpu}, ` +
+      `${base}'s min, side by side in this run. ${report.machine.cpu}, ` +
       `${report.machine.cores} cores, node ${report.machine.node}, ${report.machine.date.slice(0, 16).replace('T', ' ')} UTC; ` +
       `load average ${load(report.load)} before, ${load(report.loadAfter)} after.`,
     '',
-    `| gas | ${methods.map(label).join(' | ')} |`,
+    `| gas | ${methods.join(' | ')} |`,
     `| --- | ${methods.map(() => '---:').join(' | ')} |`,
   ];
   for (const c of cases) {
@@ -250,13 +313,14 @@ export function gasTables(report: GasReport): string {
   }
   lines.push(
     '',
-    '| gas | method | max overlap / r | energy drift | contacts timed | contacts per CPU-s |',
-    '| --- | --- | ---: | ---: | ---: | ---: |',
+    '| gas | method | max overlap / r | energy drift | contacts timed | contacts per CPU-s | bytes per contact |',
+    '| --- | --- | ---: | ---: | ---: | ---: | ---: |',
   );
   for (const r of report.rows) {
     lines.push(
-      `| n = ${r.n}, area ${r.fraction} | ${label(r.method)} | ${r.error ? `error: ${r.error}` : g(r.overlap)} | ` +
-        `${e(r.drift)} | ${r.contacts || ''} | ${r.contacts ? e(r.contactsPerCpuSecond) : ''} |`,
+      `| n = ${r.n}, area ${r.fraction} | ${r.label} | ${r.error ? `error: ${r.error}` : g(r.overlap)} | ` +
+        `${e(r.drift)} | ${r.contacts || ''} | ${r.contacts ? e(r.contactsPerCpuSecond) : ''} | ` +
+        `${r.contacts ? g(r.bytesPerContact) : ''} |`,
     );
   }
   return lines.join('\n');

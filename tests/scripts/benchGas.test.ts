@@ -84,6 +84,30 @@ describe('runGas', () => {
     expect(text).toContain('| n = 16, area 0.3 | box2d-wasm |');
   });
 
+  it('adds an --against checkout as a column, and says bytes per contact', async () => {
+    // Our own methods.ts loaded as the other checkout: the same contacts, the same core.
+    const against = await import('../../src/lab/methods');
+    const r = runGas({
+      cases: [{ n: 100, fraction: 0.3 }],
+      methods: ['swept'],
+      against,
+      repeats: 1,
+      warmup: 0.1,
+      seconds: 0.5,
+      seed: 1,
+    });
+    expect(r.rows.map((x) => x.label)).toEqual(['Ricochet world', 'swept (--against)']);
+    expect(r.rows[1]!.contacts).toBe(r.rows[0]!.contacts);
+    for (const row of r.rows) {
+      expect(row.bytesPerContact).toBeGreaterThan(0);
+      expect(Number.isFinite(row.bytesPerContact)).toBe(true);
+    }
+    const text = gasTables(r);
+    expect(text).toContain('| gas | Ricochet world | swept (--against) |');
+    expect(text).toContain('bytes per contact |');
+    expect(parseBenchArgs(['--gas', '--against', 'x.ts']).against).toBe('x.ts');
+  });
+
   it('reports a method that throws as an error row, and runs the rest', () => {
     const r = runGas({
       cases: [{ n: 16, fraction: 0.3 }],
