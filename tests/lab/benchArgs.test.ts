@@ -44,7 +44,9 @@ describe('bench arguments', () => {
       21,
     ]);
     expect(parseBenchArgs(['--pool-break']).repeats).toBeNull();
-    expect(() => parseBenchArgs(['--against', 'x.ts'])).toThrow(/goes with --pool-break, --world or --gas/);
+    expect(() => parseBenchArgs(['--against', 'x.ts'])).toThrow(
+      /goes with --pool-break, --world or --gas/,
+    );
     expect(() => parseBenchArgs(['--pool-break', '--repeats', '0'])).toThrow(/--repeats/);
     expect(() => parseBenchArgs(['--pool-break', '--repeats', '2.5'])).toThrow(/--repeats/);
   });
