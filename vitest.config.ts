@@ -1,20 +1,41 @@
 import { defineConfig } from 'vitest/config';
 
-// Projects: `unit` (pure maths, rules, lab; node) and `browser` (the built site served locally
-// and driven in Debian's Chromium through playwright-core) make `npm test`; `soak` (long runs:
-// a million Pong steps, 100,000 pool steps) is `npm run test:soak`, run by .ci/run.
+// Projects (docs/testing.md):
+// - `unit`: the pure layers (physics, sim, lab, student, render) and the checks over the tree
+//   (architecture, harness, scripts). No isolation: the files share one module graph per
+//   worker, so the physics is imported once, not once per file; these tests keep no global state.
+// - `unit-isolated`: the app shell and audio, which stub browser globals (window, document,
+//   AudioContext) and mock modules (howler): each file gets a fresh module graph. Any other
+//   folder under tests/ lands here too until it is listed in PURE.
+// - `browser`: the built site served locally and driven in Debian's Chromium through
+//   playwright-core; one Chromium for the run, a fresh context per page (tests/e2e/harness.ts).
+// `npm test` runs these three; `soak` (a million Pong steps, 100,000 pool steps) is
+// `npm run test:soak`, run by .ci/run.
+const PURE = ['physics', 'sim', 'lab', 'student', 'render', 'architecture', 'harness', 'scripts'];
+
+// Property and fuzz suites run for seconds; on a loaded 2-core machine the 5 s default was hit
+// by a test that takes 3 s when quiet. Behaviour, not speed, is asserted here.
+const UNIT_TIMEOUT = 30_000;
+
 export default defineConfig({
   test: {
     projects: [
       {
         test: {
           name: 'unit',
-          include: ['tests/**/*.test.ts'],
-          exclude: ['tests/e2e/**', 'tests/soak/**', 'node_modules/**'],
+          include: PURE.map((dir) => `tests/${dir}/**/*.test.ts`),
           environment: 'node',
-          // Property and fuzz suites run for seconds; on a loaded 2-core machine the 5 s default
-          // was hit by a test that takes 3 s when quiet. Behaviour, not speed, is asserted here.
-          testTimeout: 30_000,
+          isolate: false,
+          testTimeout: UNIT_TIMEOUT,
+        },
+      },
+      {
+        test: {
+          name: 'unit-isolated',
+          include: ['tests/**/*.test.ts'],
+          exclude: [...PURE.map((dir) => `tests/${dir}/**`), 'tests/e2e/**', 'tests/soak/**'],
+          environment: 'node',
+          testTimeout: UNIT_TIMEOUT,
         },
       },
       {

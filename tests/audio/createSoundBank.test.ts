@@ -24,6 +24,9 @@ vi.mock('howler', () => ({
   },
 }));
 
+// A fresh module graph, so the audio modules below bind the stand-in even in a worker that has
+// already imported the real howler for another file.
+vi.resetModules();
 const { createSoundBank, audioUnavailableReason } = await import('../../src/audio/createSoundBank');
 const { SilentSoundBank } = await import('../../src/audio/silentSoundBank');
 const { HowlerSoundBank } = await import('../../src/audio/howlerSoundBank');
