@@ -26,6 +26,11 @@ export type RicochetHook = {
   readonly settingsKey?: string;
   /** Optional (set by hookForLoop): fixed steps run so far, live. */
   readonly ticks?: number;
+  /**
+   * Optional (set by hookForLoop): frames the loop has run so far, paused or not, live. A test
+   * that checks nothing moved waits for this to grow, so it knows the page really ran meanwhile.
+   */
+  readonly frames?: number;
   /** Optional (set by hookForLoop): the fixed step in seconds. */
   readonly dt?: number;
 };
@@ -50,8 +55,8 @@ export type HookParts = Readonly<{
 /**
  * Builds a hook whose pause state and stepping are the loop's own (`paused` and `ticks` stay
  * live). Pass a function for a page whose active loop changes (pool.html has one per scene):
- * every member then follows the loop active at the time of the call. The reliability e2e tests
- * rely on `ticks` to see that the loop runs.
+ * every member then follows the loop active at the time of the call. The e2e tests rely on
+ * `ticks` to see that the loop steps and on `frames` to see that it runs while paused.
  */
 export function hookForLoop(loop: Loop | (() => Loop), parts: HookParts): RicochetHook {
   const current = typeof loop === 'function' ? loop : () => loop;
@@ -66,6 +71,9 @@ export function hookForLoop(loop: Loop | (() => Loop), parts: HookParts): Ricoch
     },
     get ticks() {
       return current().ticks;
+    },
+    get frames() {
+      return current().frames;
     },
     get dt() {
       return current().dt;

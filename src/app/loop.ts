@@ -70,6 +70,11 @@ export type Loop = {
   readonly accumulator: number;
   /** Fixed steps run since creation. */
   readonly ticks: number;
+  /**
+   * Frames run since creation, paused or not (each renders once): proof that the loop is alive
+   * while nothing moves, which `ticks` cannot give for a paused scene.
+   */
+  readonly frames: number;
   readonly dt: number;
   /** Multiplies real time: 1 normal, 0.25 and 0.0625 slow motion. Must be finite and > 0. */
   timeScale: number;
@@ -119,6 +124,7 @@ export function createLoop(options: LoopOptions): Loop {
   let last: number | null = null; // clock reading at the previous frame; null = restart timing
   let accumulator = 0;
   let ticks = 0;
+  let frames = 0;
   let paused = false;
   let pauseReason: PauseReason | null = null;
   let timeScale = 1;
@@ -205,6 +211,7 @@ export function createLoop(options: LoopOptions): Loop {
           setBehind(true);
         } else if (behind && ++keptUp >= CAUGHT_UP_FRAMES) setBehind(false);
       }
+      frames++;
       render(accumulator / dt);
     },
     get paused() {
@@ -221,6 +228,9 @@ export function createLoop(options: LoopOptions): Loop {
     },
     get ticks() {
       return ticks;
+    },
+    get frames() {
+      return frames;
     },
     get behind() {
       return behind;

@@ -39,6 +39,11 @@ describe('hookForLoop', () => {
     expect(hook.ticks).toBe(3);
     loop.step(2); // steps taken elsewhere are counted too
     expect(hook.ticks).toBe(5);
+    expect(hook.frames).toBe(0);
+    loop.frame(); // a frame while paused: counted, nothing stepped
+    loop.frame();
+    expect(hook.frames).toBe(2);
+    expect(hook.ticks).toBe(5);
   });
 
   it('follows whichever loop is active when given a function (pool.html has one per scene)', () => {

@@ -113,6 +113,28 @@ describe('createLoop', () => {
     expect(updates).toHaveLength(2);
   });
 
+  it('counts every frame it runs, paused or not, but not a step(n) between frames', () => {
+    // `frames` is what a browser test waits on to know a paused page really ran meanwhile.
+    const { time, loop, updates, alphas } = setup(1 / 100);
+    loop.start();
+    time.advance(0);
+    time.advance(20);
+    expect(loop.frames).toBe(2);
+    expect(loop.ticks).toBe(2);
+    loop.pause();
+    time.advance(50);
+    time.advance(50);
+    expect(loop.frames).toBe(4); // frames went on...
+    expect(loop.ticks).toBe(2); // ...while nothing was simulated
+    expect(updates).toHaveLength(2);
+    loop.step(3); // renders once, but is not a frame of the loop
+    expect(loop.frames).toBe(4);
+    expect(alphas).toHaveLength(5);
+    loop.stop();
+    time.advance(50); // stopped: no frame runs
+    expect(loop.frames).toBe(4);
+  });
+
   it('step(n) advances exactly n fixed steps while paused, pausing first if running', () => {
     const { time, loop, updates, alphas } = setup(1 / 100);
     loop.start();

@@ -28,16 +28,31 @@ const RIGHT = Object.fromEntries(WORKSHEET_PLAY.map((e) => [e, load(e, SOLUTIONS
   Record<Exercise, unknown>
 >;
 
-/** A code worker stand-in: the worker's logic, answering on a later task; `hold` delays replies. */
+/** Yields one task at a time (every queued microtask runs in between) until `done()` holds. */
+async function until(done: () => boolean, what: string): Promise<void> {
+  for (let tasks = 0; !done(); tasks++) {
+    if (tasks >= 1000) throw new Error(`${what}: not so after 1000 tasks`);
+    await new Promise<void>((r) => setImmediate(r));
+  }
+}
+
+/**
+ * A code worker stand-in: the worker's logic, answering on a later task; `hold` delays replies.
+ * `settled()` waits until no batch is out (a reply's follow-up request would be out by then);
+ * `sent()` until one is.
+ */
 function fakeWorker(fns: Partial<Record<Exercise, unknown>>, options: { timeout?: boolean } = {}) {
   const held: (() => void)[] = [];
   let hold = false;
+  let out = 0;
   const batches: number[] = [];
   const runner = {
     worksheet(b: Omit<WorksheetBatch, 'type' | 'id'>) {
       batches.push(b.steps);
+      out++;
       return new Promise((resolve, reject) => {
         const answer = () => {
+          out--;
           if (options.timeout) {
             reject(
               new TimeoutError('isCollidingWith(ball, wall) during play did not finish within 1 s'),
@@ -64,17 +79,18 @@ function fakeWorker(fns: Partial<Record<Exercise, unknown>>, options: { timeout?
       hold = on;
       if (!on) for (const a of held.splice(0)) a();
     },
+    async settled(): Promise<void> {
+      // One task first, so steps and probes asked for just now have been sent.
+      await new Promise<void>((r) => setImmediate(r));
+      await until(() => out === 0, 'every batch answered');
+    },
+    sent: () => until(() => out > 0, 'a batch is out'),
   };
 }
 
 /** What the page draws and state() returns: the controller's snapshot, typed. */
 const snap = (c: { state: WorksheetState; hooks: WorksheetHooks | undefined }) =>
   worksheetSnapshot(c.state, true, c.hooks);
-
-const tick = () => new Promise<void>((r) => setTimeout(r, 0));
-async function settle(): Promise<void> {
-  for (let i = 0; i < 5; i++) await tick();
-}
 
 function setUp(fns: Partial<Record<Exercise, unknown>>, options: { timeout?: boolean } = {}) {
   const c = createWorksheetController(
@@ -111,7 +127,7 @@ describe('the worksheet played through the code worker', () => {
     for (let frame = 0; frame < 50; frame++) {
       c.step(c.dt);
       c.step(c.dt); // two steps a frame, as at 100 Hz on a 50 Hz screen
-      await settle();
+      await worker.settled();
       for (let i = 0; i < 2; i++) ref = stepWorksheet(ref, ref.dt).state;
       expect(c.state.steps).toBe(ref.steps);
       const d = Math.hypot(
@@ -130,7 +146,7 @@ describe('the worksheet played through the code worker', () => {
     const { c, play, worker } = setUp(wrong);
     const steps = c.state.steps;
     play.use(worker.fns);
-    await settle();
+    await worker.settled();
     expect(snap(c).overlay.normal).toEqual({ x: 0, y: 2 });
     expect(c.state.steps).toBe(steps);
     play.use(null);
@@ -141,18 +157,18 @@ describe('the worksheet played through the code worker', () => {
   it('a drag while a batch is out wins: the late answer is refused, and the probe follows the ball', async () => {
     const { c, play, worker } = setUp(RIGHT);
     play.use(worker.fns);
-    await settle();
+    await worker.settled();
     c.shoot({ x: 10, y: 1 });
     worker.hold(true);
     c.step(c.dt);
-    await tick(); // the batch is out
+    await worker.sent(); // the batch is out
     c.drag({ kind: 'ball', id: 0 }, { x: 4, y: 0 }); // onto the wall
     worker.hold(false);
-    await settle();
+    await worker.settled();
     expect(c.state.ball.position).toEqual({ x: 4, y: 0 });
     // The status asks the student's IsCollidingWith through the probe: colliding on the wall.
     snap(c);
-    await settle();
+    await worker.settled();
     expect(snap(c).colliding).toBe(true);
   });
 
@@ -163,14 +179,16 @@ describe('the worksheet played through the code worker', () => {
     c.shoot({ x: 10, y: 1 });
     for (let f = 0; f < 120 && faults.length === 0; f++) {
       c.step(c.dt);
-      await settle();
+      await worker.settled();
     }
     expect(faults).toHaveLength(1);
     expect(faults[0]!.call).toBe('collisionResponse(vi, wall)');
     const at = c.state;
+    const sent = worker.batches.length;
     c.step(c.dt);
-    await settle();
+    await worker.settled();
     expect(c.state).toBe(at);
+    expect(worker.batches.length, 'the step was refused, not sent to the worker').toBe(sent);
   });
 
   it('a watchdog timeout hands the scene back to the built-in code', async () => {
@@ -178,7 +196,7 @@ describe('the worksheet played through the code worker', () => {
     play.use(worker.fns);
     c.shoot({ x: 10, y: 1 });
     c.step(c.dt);
-    await settle();
+    await worker.settled();
     expect(fallbacks).toEqual([
       'isCollidingWith(ball, wall) during play did not finish within 1 s',
     ]);
