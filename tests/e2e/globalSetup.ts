@@ -1,10 +1,14 @@
 /**
- * Global setup for the `browser` Vitest project: builds the site ONCE, then serves it twice —
+ * Global setup for the `browser` Vitest project: builds the site ONCE, then serves it twice, and
+ * starts the run's Chromium —
  *
  *   inject('baseUrl')     `vite preview` at the server root, e.g. http://127.0.0.1:41234/
  *   inject('subpathUrl')  a tiny node static server under a deep sub-path,
  *                         e.g. http://127.0.0.1:41235/some/class/ricochet/ (what a class host does)
  *   inject('distDir')     the built folder on disk
+ *   inject('chromiumEndpoints')  two Chromium servers (default flags, and AUDIO_ARGS) that every
+ *                         test file's launchBrowser() connects to (harness.ts): one browser start
+ *                         for the run instead of one or two per file
  *
  * Both URLs end with '/', so `new URL('pong.html', baseUrl)` works. The build goes to a fresh
  * folder under the OS temp dir (several people share this work tree; a shared dist/ would be
@@ -18,7 +22,7 @@ import { tmpdir } from 'node:os';
 import { extname, join, normalize, resolve, sep } from 'node:path';
 import { build, preview } from 'vite';
 import type { TestProject } from 'vitest/node';
-import { findChromium } from './harness';
+import { findChromium, launchBrowserServer } from './harness';
 
 declare module 'vitest' {
   export interface ProvidedContext {
@@ -113,6 +117,13 @@ export default async function setup(project: TestProject): Promise<() => Promise
   // paths tried and CHROMIUM_PATH).
   const browserPath = findChromium();
   console.log(`browser tests drive ${browserPath}`);
+  // The browsers start while the site builds.
+  const browsers = Promise.all([launchBrowserServer(), launchBrowserServer({ audio: true })]);
+  browsers.catch(() => undefined); // a failed start is thrown where it is awaited, below
+  const closeBrowsers = async (): Promise<void> => {
+    const started = await browsers.catch(() => []);
+    await Promise.all(started.map((b) => b.close()));
+  };
   const prebuilt = process.env.RICOCHET_E2E_PREBUILT;
   let outDir: string;
   let madeDir: string | null = null;
@@ -130,9 +141,11 @@ export default async function setup(project: TestProject): Promise<() => Promise
       });
     } catch (err) {
       await rm(madeDir, { recursive: true, force: true });
+      await closeBrowsers();
       throw err;
     }
   }
+  const [plain, audio] = await browsers;
 
   const previewServer = await preview({
     root,
@@ -153,6 +166,7 @@ export default async function setup(project: TestProject): Promise<() => Promise
   project.provide('baseUrl', baseUrl);
   project.provide('subpathUrl', subpathUrl);
   project.provide('distDir', outDir);
+  project.provide('chromiumEndpoints', { plain: plain.wsEndpoint(), audio: audio.wsEndpoint() });
 
   return async () => {
     await new Promise<void>((ok) => {
@@ -160,6 +174,7 @@ export default async function setup(project: TestProject): Promise<() => Promise
       staticServer.close(() => ok());
     });
     await previewServer.close();
+    await closeBrowsers();
     if (madeDir) await rm(madeDir, { recursive: true, force: true });
   };
 }

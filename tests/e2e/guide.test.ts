@@ -9,10 +9,12 @@ import {
   type Browser,
   type OpenedPage,
   type Page,
+  downloadedBytes,
   launchBrowser,
   openPage,
   pageUrl,
   waitForHook,
+  waitForLoopFrames,
 } from './harness';
 import { type V, dragWorld, snap } from './pool-helpers';
 
@@ -84,8 +86,12 @@ describe('guide links on pool.html', () => {
     const o = await open('pool.html?guide=q4d');
     try {
       const before = await snap<WsSnap>(o.page);
-      await o.page.evaluate(() => new Promise((r) => setTimeout(r, 300)));
-      expect((await snap<WsSnap>(o.page)).ball.position).toEqual(before.ball.position);
+      const ticks = await o.page.evaluate(() => window.ricochet!.ticks);
+      await waitForLoopFrames(o.page, 20); // the page runs on (a third of a second at 60 fps)…
+      const after = await snap<WsSnap>(o.page);
+      expect(after.ball.position).toEqual(before.ball.position); // …and the ball stays put,
+      expect(after.paused).toBe(true);
+      expect(await o.page.evaluate(() => window.ricochet!.ticks)).toBe(ticks); // nothing stepped
       expect(await o.page.locator('#status').textContent()).toMatch(/no collision/);
       // The wall's middle is (4, 0): drag the ball's centre there.
       await dragWorld(o.page, before.ball.position, { x: 4, y: 0 });
@@ -293,9 +299,7 @@ describe('typed values', () => {
         page.locator('#save-png').click(),
       ]);
       expect(download.suggestedFilename()).toBe('ricochet-construction.png');
-      const path = await download.path();
-      const { readFile } = await import('node:fs/promises');
-      const bytes = await readFile(path);
+      const bytes = await downloadedBytes(download);
       expect([...bytes.subarray(0, 8)]).toEqual([137, 80, 78, 71, 13, 10, 26, 10]);
       const width = bytes.readUInt32BE(16);
       const sceneWidth = await page.evaluate(

@@ -6,8 +6,15 @@
  * Chrome and Chromium on Linux, macOS and Windows). If none is found the run stops with a message
  * naming every path it tried.
  *
- * Usage in a test file under tests/e2e/ (the `browser` Vitest project builds and serves the site
- * once, see globalSetup.ts):
+ * One Chromium for the whole run: the `browser` Vitest project's global setup (globalSetup.ts)
+ * builds and serves the site once and starts two Chromium servers (`chromium.launchServer`), one
+ * with the default flags and one with `AUDIO_ARGS`. `launchBrowser()` connects to the matching one
+ * (Playwright's own protocol over a WebSocket, so every feature the tests use works as on a
+ * launched browser: fake clocks, routes, offline, service workers, CDP sessions); its `close()`
+ * closes this file's contexts and disconnects, leaving the browser to the next file. Outside that
+ * project (no server to connect to), or if the shared browser has gone, it launches one of its own.
+ *
+ * Usage in a test file under tests/e2e/:
  *
  *   import { afterAll, beforeAll, expect, inject, it } from 'vitest';
  *   import { launchBrowser, openPage, pageUrl, type Browser } from './harness';
@@ -31,12 +38,28 @@
  *   Options: `viewport`, `deviceScaleFactor`, `initScript` (runs before any page script),
  *   `reducedMotion`, `waitUntil`, `bypassCSP`, `fakeClock`, `serviceWorkers` (blocked unless 'allow').
  * - `problems()` returns human-readable lines; `expect(opened.problems()).toEqual([])` prints them.
+ * - `downloadedBytes(download)` reads a download's file (a connected browser has no local path).
  */
 import { existsSync } from 'node:fs';
 import { join } from 'node:path';
-import { chromium, type Browser, type BrowserContext, type Page } from 'playwright-core';
+import {
+  chromium,
+  type Browser,
+  type BrowserContext,
+  type BrowserServer,
+  type Download,
+  type Page,
+} from 'playwright-core';
+import { inject } from 'vitest';
 
 export type { Browser, BrowserContext, Page };
+
+declare module 'vitest' {
+  export interface ProvidedContext {
+    /** WebSocket endpoints of the run's shared Chromium servers (globalSetup.ts). */
+    chromiumEndpoints: { plain: string; audio: string };
+  }
+}
 
 /** Where Chrome or Chromium usually lives on this platform, most likely first. */
 export function chromiumCandidates(
@@ -110,12 +133,54 @@ export const CHROMIUM_ARGS = [
 
 export const AUDIO_ARGS = ['--autoplay-policy=no-user-gesture-required', '--mute-audio'];
 
-/** Starts Chromium with a fresh profile. Close it in afterAll. */
-export async function launchBrowser(options: { audio?: boolean } = {}): Promise<Browser> {
+export type BrowserOptions = Readonly<{ audio?: boolean }>;
+
+const argsFor = (options: BrowserOptions): string[] => [
+  ...CHROMIUM_ARGS,
+  ...(options.audio ? AUDIO_ARGS : []),
+];
+
+/**
+ * Starts a Chromium server with a fresh profile for other processes to `connect` to (the global
+ * setup runs one per flag set for the whole browser run). Close it when the run ends.
+ */
+export function launchBrowserServer(options: BrowserOptions = {}): Promise<BrowserServer> {
+  return chromium.launchServer({
+    executablePath: findChromium(),
+    headless: true,
+    args: argsFor(options),
+  });
+}
+
+/** The shared server's endpoint for these options, when the global setup started one. */
+function sharedEndpoint(options: BrowserOptions): string | undefined {
+  let endpoints: { plain: string; audio: string } | undefined;
+  try {
+    endpoints = inject('chromiumEndpoints');
+  } catch {
+    return undefined; // not inside a Vitest worker
+  }
+  return options.audio ? endpoints?.audio : endpoints?.plain;
+}
+
+/**
+ * The run's shared Chromium (`{ audio: true }`: the one started with `AUDIO_ARGS`), or, with no
+ * shared one to connect to, a Chromium of its own with a fresh profile. Close it in afterAll: a
+ * shared browser only loses this file's contexts and the connection.
+ */
+export async function launchBrowser(options: BrowserOptions = {}): Promise<Browser> {
+  const endpoint = sharedEndpoint(options);
+  if (endpoint) {
+    try {
+      return await chromium.connect(endpoint, { timeout: 30_000 });
+    } catch (err) {
+      console.warn(`the shared Chromium did not answer (${String(err)}); launching one here`);
+    }
+  }
   return chromium.launch({
     executablePath: findChromium(),
     headless: true,
-    args: [...CHROMIUM_ARGS, ...(options.audio ? AUDIO_ARGS : [])],
+    args: argsFor(options),
   });
 }
 
@@ -230,6 +295,22 @@ export async function waitForHook(page: Page, timeout = 15_000): Promise<void> {
   await page.waitForFunction(() => window.ricochet !== undefined, undefined, { timeout });
 }
 
+/**
+ * Waits until the page's game loop has run `n` more frames (`window.ricochet.frames`, counted
+ * paused or not) and returns the count reached. A test that checks nothing moved or nothing was
+ * fetched waits on this, so it knows the page ran all the while (a sleep passes on a dead page).
+ */
+export async function waitForLoopFrames(page: Page, n: number, timeout = 15_000): Promise<number> {
+  const start = await page.evaluate(() => window.ricochet?.frames);
+  if (typeof start !== 'number') {
+    throw new Error('window.ricochet.frames is missing: build the hook with hookForLoop(loop, …)');
+  }
+  await page.waitForFunction((target) => (window.ricochet?.frames ?? 0) >= target, start + n, {
+    timeout,
+  });
+  return start + n;
+}
+
 /** Waits for `n` animation frames in the page (lets the loop run). */
 export async function frames(page: Page, n = 2): Promise<void> {
   await page.evaluate(
@@ -269,4 +350,11 @@ export function colourPixels(
     },
     { id, rgb },
   );
+}
+
+/** The bytes of a finished download (read through Playwright: a connected browser's files are not local). */
+export async function downloadedBytes(download: Download): Promise<Buffer> {
+  const chunks: Buffer[] = [];
+  for await (const chunk of await download.createReadStream()) chunks.push(chunk as Buffer);
+  return Buffer.concat(chunks);
 }

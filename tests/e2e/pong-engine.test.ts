@@ -14,6 +14,7 @@ import {
   openPage,
   pageUrl,
   waitForHook,
+  waitForLoopFrames,
 } from './harness';
 
 type Vec = { x: number; y: number };
@@ -59,8 +60,17 @@ describe('engine Pong', () => {
     try {
       await waitForHook(plain.page);
       expect((await snap(plain.page)).physics).toBe('hand-written');
-      await plain.page.evaluate(() => new Promise((r) => setTimeout(r, 300)));
-      expect(engineJs).toEqual([]); // the default page never asks for the engine
+      // The default page never asks for the engine: not while it loads, nor as its game runs.
+      await plain.page.waitForLoadState('networkidle');
+      const steps = (await snap(plain.page)).steps;
+      await waitForLoopFrames(plain.page, 20);
+      expect((await snap(plain.page)).steps, 'the game ran meanwhile').toBeGreaterThan(steps);
+      expect(engineJs).toEqual([]);
+      const fetched = await plain.page.evaluate(() =>
+        performance.getEntriesByType('resource').map((e) => e.name),
+      );
+      expect(fetched.some((u) => /\/assets\/[^/]*\.js$/.test(u))).toBe(true); // the list is real
+      expect(fetched.filter((u) => /\/assets\/engine-[^/]*\.js$/.test(u))).toEqual([]);
       await plain.page.selectOption('#physics', 'engine');
       await expect.poll(async () => (await snap(plain.page)).physics).toBe('engine');
       expect(engineJs.length).toBe(1);

@@ -41,7 +41,10 @@ afterAll(async () => {
 
 type Pt = { x: number; y: number };
 
-/** Opens a game page with Playwright's fake clock, paused, and waits for its hook. */
+/**
+ * Opens a game page with Playwright's fake clock and waits for its hook while the clock flows,
+ * then pauses the clock: from here on the test moves time itself.
+ */
 async function openGame(
   name: string,
   options: Parameters<typeof openPage>[2] = {},
@@ -49,16 +52,9 @@ async function openGame(
 ): Promise<OpenedPage> {
   const url = pageUrl(inject('baseUrl'), name) + query;
   const opened = await openPage(browser, url, { ...options, fakeClock: true });
+  await waitForHook(opened.page);
   const now = await opened.page.evaluate(() => Date.now());
-  await opened.page.clock.pauseAt(now + 1000); // a little ahead: real time flows until then
-  await opened.page.clock.runFor(100);
-  // Poll from here: waiting in the page would rely on timers that the paused clock holds back.
-  for (let i = 0; ; i++) {
-    if (await opened.page.evaluate(() => window.ricochet !== undefined)) break;
-    if (i >= 150) throw new Error(`${name} never installed window.ricochet`);
-    await opened.page.clock.runFor(50);
-    await new Promise((r) => setTimeout(r, 50));
-  }
+  await opened.page.clock.pauseAt(now + 1000);
   await opened.page.clock.runFor(100); // a few frames: start-up, first resize, first render
   return opened;
 }
@@ -147,13 +143,19 @@ async function mainCanvas(page: Page): Promise<CanvasInfo> {
 /** Backing store matches CSS size × DPR (within a pixel) and the ball is drawn on the canvas. */
 async function expectCrispAndMapped(page: Page, dpr: number): Promise<void> {
   // Resize events and ResizeObserver callbacks come with the browser's real rendering frames,
-  // which the fake clock does not drive: give real time (up to 5 s) for them to arrive.
+  // which the fake clock does not drive: poll until the canvas has followed (each poll also
+  // runs a frame of the page's loop), up to 5 s.
   const crisp = (c: CanvasInfo): boolean =>
     c.dpr === dpr && Math.abs(c.w - c.cssW * dpr) <= 1.5 && Math.abs(c.h - c.cssH * dpr) <= 1.5;
-  for (let i = 0; i < 100 && !crisp(await mainCanvas(page)); i++) {
-    await page.clock.runFor(16);
-    await new Promise((r) => setTimeout(r, 50));
-  }
+  await expect
+    .poll(
+      async () => {
+        await page.clock.runFor(16);
+        return mainCanvas(page);
+      },
+      { timeout: 5_000, message: `the canvas's backing store follows its CSS size × DPR ${dpr}` },
+    )
+    .toSatisfy(crisp);
   await page.clock.runFor(16); // one more frame so the page redraws with the new view
   const c = await mainCanvas(page);
   expect(c.dpr).toBe(dpr);

@@ -5,9 +5,16 @@
  * link round-trips on Pool (the page's own address rewrite used to drop the hash, so a shared
  * link's code never arrived), and Report prints only the report, with each case's picture.
  */
-import { readFile } from 'node:fs/promises';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { type Browser, type Page, launchBrowser, openPage, pageUrl, waitForHook } from './harness';
+import {
+  type Browser,
+  type Page,
+  downloadedBytes,
+  launchBrowser,
+  openPage,
+  pageUrl,
+  waitForHook,
+} from './harness';
 
 let browser: Browser;
 beforeAll(async () => {
@@ -65,7 +72,7 @@ describe('keeping your code on the Pool page', () => {
         page.getByRole('button', { name: 'Download .ts' }).click(),
       ]);
       expect(download.suggestedFilename()).toBe('collisionResponse.ts');
-      expect(await readFile((await download.path())!, 'utf8')).toBe(RESPONSE);
+      expect((await downloadedBytes(download)).toString('utf8')).toBe(RESPONSE);
 
       // Load: a file replaces the editor's text (not yet run), and says so.
       const file = page.locator('.code-panel input[type=file]');
