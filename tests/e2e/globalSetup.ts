@@ -129,6 +129,14 @@ export default async function setup(project: TestProject): Promise<() => Promise
   let madeDir: string | null = null;
   if (prebuilt) {
     outDir = resolve(root, prebuilt);
+    const built = await stat(join(outDir, 'index.html')).catch(() => null);
+    if (!built?.isFile()) {
+      await closeBrowsers();
+      throw new Error(
+        `RICOCHET_E2E_PREBUILT=${prebuilt}: there is no built site there (no index.html in ` +
+          `${outDir}). Build it first: npx vite build --outDir ${prebuilt}`,
+      );
+    }
   } else {
     madeDir = await mkdtemp(join(tmpdir(), 'ricochet-e2e-'));
     outDir = join(madeDir, 'dist');
