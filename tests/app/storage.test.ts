@@ -133,8 +133,9 @@ describe('loadSettings / saveSettings', () => {
     });
   }
 
-  it('survives a validator that throws', () => {
-    const s = createStorage(() => fakeStore({ [KEY]: '{"version":1,"value":{}}' }));
+  it('survives a validator that throws: the defaults, a notice saying why, the entry replaced', () => {
+    const backing = fakeStore({ [KEY]: '{"version":1,"value":{}}', 'ricochet:other': 'keep me' });
+    const s = createStorage(() => backing);
     const got = loadSettings(
       KEY,
       1,
@@ -144,8 +145,14 @@ describe('loadSettings / saveSettings', () => {
       DEFAULTS,
       s,
     );
-    expect(got.value).toEqual(DEFAULTS);
-    expect(got.notice).toBeDefined();
+    expect(got).toEqual({
+      value: DEFAULTS,
+      notice: 'Saved settings had values out of range, so the defaults are used.',
+    });
+    // The entry that made it throw is gone, so the notice shows once; nothing else was touched.
+    expect(JSON.parse(backing.data.get(KEY)!)).toEqual({ version: 1, value: DEFAULTS });
+    expect(backing.data.get('ricochet:other')).toBe('keep me');
+    expect(loadSettings(KEY, 1, validate, DEFAULTS, s)).toEqual({ value: DEFAULTS });
   });
 
   it('never overwrites settings saved by a newer version', () => {

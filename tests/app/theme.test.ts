@@ -52,10 +52,69 @@ describe('theme.css contrast', () => {
     expect(contrast(token('bg'), token('secondary'))).toBeGreaterThanOrEqual(4.5);
   });
 
-  it('has a projector mode with larger type than the default', () => {
-    const base = /html\s*\{[^}]*font-size:\s*(\d+)px/.exec(css)?.[1];
-    const projector = /html\.projector\s*\{[^}]*font-size:\s*(\d+)px/.exec(css)?.[1];
-    expect(Number(projector)).toBeGreaterThan(Number(base));
-    expect(css).toMatch(/html\.projector button[^{]*\{[^}]*min-height:\s*56px/);
+  it('has a projector mode with larger type than the default, on every screen width', () => {
+    // The root size each rule sets, read rule by rule (comments dropped, @media blocks kept
+    // apart): a commented-out or later-overridden value cannot pass.
+    for (const media of ['', '(max-width: 700px)']) {
+      const base = px(declared('html', 'font-size', media));
+      const projector = px(declared('html.projector', 'font-size', media));
+      expect(projector, `html.projector font-size ${media || 'by default'}`).toBeGreaterThan(base);
+    }
+    // Bigger hit areas for every kind of control, so the back row can aim at them.
+    for (const control of ['button', '.button', 'select', 'input']) {
+      expect(px(declared(`html.projector ${control}`, 'min-height'))).toBeGreaterThanOrEqual(56);
+    }
   });
 });
+
+type Rule = { media: string; selectors: string[]; decls: Map<string, string> };
+
+/** theme.css as rules: each with its selectors, declarations and enclosing @media ('' if none). */
+function rules(text: string): Rule[] {
+  const out: Rule[] = [];
+  const body = text.replace(/\/\*[\s\S]*?\*\//g, '');
+  const parse = (chunk: string, media: string): void => {
+    let i = 0;
+    while (i < chunk.length) {
+      const open = chunk.indexOf('{', i);
+      if (open < 0) return;
+      const head = chunk.slice(i, open).trim();
+      let depth = 1;
+      let j = open + 1;
+      for (; j < chunk.length && depth > 0; j++) {
+        if (chunk[j] === '{') depth++;
+        else if (chunk[j] === '}') depth--;
+      }
+      const inner = chunk.slice(open + 1, j - 1);
+      if (head.startsWith('@media')) parse(inner, head.slice('@media'.length).trim());
+      else if (!head.startsWith('@')) {
+        const decls = new Map<string, string>();
+        for (const d of inner.split(';')) {
+          const colon = d.indexOf(':');
+          if (colon > 0) decls.set(d.slice(0, colon).trim(), d.slice(colon + 1).trim());
+        }
+        out.push({ media, selectors: head.split(',').map((x) => x.trim()), decls });
+      }
+      i = j;
+    }
+  };
+  parse(body, '');
+  return out;
+}
+
+/** The value the last rule for `selector` (in `media`, or outside any @media) gives `property`. */
+function declared(selector: string, property: string, media = ''): string {
+  const hits = rules(css).filter(
+    (r) => r.media === media && r.selectors.includes(selector) && r.decls.has(property),
+  );
+  const value = hits.at(-1)?.decls.get(property);
+  if (value === undefined)
+    throw new Error(`theme.css sets no ${property} for ${selector} ${media}`);
+  return value;
+}
+
+function px(value: string): number {
+  const m = /^(\d+(?:\.\d+)?)px$/.exec(value);
+  if (!m) throw new Error(`${value} is not a px length`);
+  return Number(m[1]);
+}

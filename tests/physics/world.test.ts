@@ -182,6 +182,51 @@ describe('createBallWorld', () => {
     expect(trace(200, 3, 40, { maxEvents: 4, lookahead: 2 })).toBe('4386c767');
   });
 
+  it('in those runs the balls keep their energy, stay inside the box and never overlap', () => {
+    // What the hashes above pin is also right: the gas is elastic (e = 1, no friction), so the
+    // energy stays; no ball leaves the walls or sinks into another, across the forced rebuild
+    // and under a cap of 4 contacts a step.
+    const check = (n: number, seed: number, steps: number, options: object) => {
+      const scene = gasScene(n, seed);
+      const w = createBallWorld(scene.balls, scene.walls, options);
+      const xs = scene.walls.flatMap((s) => [s.a.x, s.b.x]);
+      const half = Math.max(...xs);
+      const e0 = energy(scene.balls);
+      let contacts = 0;
+      let capped = 0;
+      let drift = 0;
+      let deepest = -Infinity;
+      for (let k = 0; k < steps; k++) {
+        const r = w.step(1 / 60);
+        contacts += r.hits.length;
+        if (r.capped) capped++;
+        const balls = w.balls();
+        drift = Math.max(drift, Math.abs(energy(balls) - e0) / e0);
+        // Pairs by a sweep along x (radius 1: only balls less than 2 apart in x can touch).
+        const byX = [...balls].sort((p, q) => p.position.x - q.position.x);
+        for (let i = 0; i < byX.length; i++) {
+          const a = byX[i]!;
+          const out = Math.max(Math.abs(a.position.x), Math.abs(a.position.y)) - (half - a.radius);
+          deepest = Math.max(deepest, out);
+          for (let j = i + 1; j < byX.length; j++) {
+            const b = byX[j]!;
+            if (b.position.x - a.position.x >= a.radius + b.radius) break;
+            const d = Math.hypot(a.position.x - b.position.x, a.position.y - b.position.y);
+            deepest = Math.max(deepest, a.radius + b.radius - d);
+          }
+        }
+      }
+      expect(drift, 'relative energy drift').toBeLessThan(1e-12);
+      expect(deepest, 'deepest overlap or escape').toBeLessThan(1e-9);
+      return { contacts, capped, stats: w.stats() };
+    };
+    const gas = check(400, 5, 300, {});
+    expect(gas.contacts).toBeGreaterThan(300);
+    expect(gas.stats.rebuilds).toBeGreaterThanOrEqual(2); // the run crossed a forced rebuild
+    const tight = check(200, 3, 40, { maxEvents: 4, lookahead: 2 });
+    expect(tight.capped).toBeGreaterThan(0); // the cap was reached, and nothing went wrong
+  });
+
   it('gives the balls as flat arrays, reused, equal to balls() to the bit', () => {
     const scene = gasScene(50, 6);
     const w = createBallWorld(scene.balls, scene.walls);

@@ -66,6 +66,56 @@ describe('default rules: today’s table exactly', () => {
     expect(poolDeterminism(3, 2)).toBe('77c0659c');
   });
 
+  it('the breaks that hash replays are right: nothing escapes, overlaps or gains energy', () => {
+    // poolDeterminism(3, 2)'s two shots, step by step: every ball on the cloth or pocketed,
+    // finite, never sunk into a ball or a cushion, and the table's energy never up (cloth
+    // friction and e < 1 only take it away; a potted ball takes its share with it).
+    for (const k of [0, 1]) {
+      let state = rackBreak({ seed: 3 + k });
+      const rad = ((((3 * 7 + k * 13) % 11) - 5) * Math.PI) / 180;
+      const speed = 6 + ((3 + k) % 5);
+      const cue = state.balls.find((b) => b.id === 0)!.position;
+      const apex = state.balls.find((b) => b.id === 1)!.position;
+      const len = Math.hypot(apex.x - cue.x, apex.y - cue.y);
+      const [dx, dy] = [(apex.x - cue.x) / len, (apex.y - cue.y) / len];
+      const aim = {
+        x: dx * Math.cos(rad) - dy * Math.sin(rad),
+        y: dx * Math.sin(rad) + dy * Math.cos(rad),
+      };
+      state = applyPoolAction(state, {
+        type: 'shoot',
+        velocity: { x: aim.x * speed, y: aim.y * speed },
+      }).state;
+      const e0 = kineticEnergy(state);
+      expect(e0).toBeCloseTo(0.5 * speed * speed, 9);
+      let last = e0;
+      let contacts = 0;
+      let rises = 0; // steps whose energy went up
+      let deepest = -Infinity;
+      const bad: string[] = [];
+      for (let i = 0; i < 3000 && last > 0; i++) {
+        const r = stepTable(state);
+        state = r.state;
+        contacts += r.events.filter((e) => e.type === 'contact').length;
+        const e = kineticEnergy(state);
+        if (e > last * (1 + 1e-12)) rises++;
+        last = e;
+        deepest = Math.max(deepest, maxOverlap(state));
+        for (const b of state.balls) {
+          const finite = Number.isFinite(b.position.x + b.position.y + b.velocity.x + b.velocity.y);
+          if (!finite || (!b.pocketed && Math.abs(b.position.y) >= HY))
+            bad.push(`step ${i}: ball ${b.id} at ${JSON.stringify(b.position)}`);
+        }
+      }
+      expect(rises).toBe(0);
+      expect(deepest).toBeLessThan(1e-6);
+      expect(bad).toEqual([]);
+      expect(state.escapes).toBe(0);
+      expect(contacts).toBeGreaterThan(15); // the rack was really broken
+      expect(last).toBeLessThan(e0 / 10);
+    }
+  });
+
   it('rules given explicitly as the default give the same bits as no rules', () => {
     let a = rackBreak({ speed: 9, seed: 5 });
     let b = rackBreak({ speed: 9, seed: 5, rules: { ...DEFAULT_TABLE_RULES } });
