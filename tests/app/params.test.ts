@@ -132,6 +132,13 @@ describe('ParamReader notices stay short (issue 10, item 19)', () => {
 describe('numbers a double cannot hold are refused, never rounded quietly (issue 10, item 24)', () => {
   // The bug: Number('1e-400') is 0, a whole number in range, so `seed=1e-400` silently became
   // seed 0 with no notice. The text names a positive number; storing it as 0 is a different value.
+  it("a link's jobs=2.0000000000000001 (lab.html's rule) gives the fallback and says why", () => {
+    const p = new ParamReader('?jobs=2.0000000000000001');
+    expect(p.number('jobs', 0, { min: 1, max: 16, integer: true })).toBe(0);
+    expect(p.summary()).toContain('jobs="2.0000000000000001"');
+    expect(p.summary()).toContain('not exactly a whole number');
+  });
+
   it('underflow to 0 is refused with a reason; a real 0 in any spelling is still 0', () => {
     for (const t of ['1e-400', '-1e-400', '0.000001e-330', '.5e-999']) {
       const r = parseNumber(t, { min: 0, max: 2 ** 31, integer: true });

@@ -1,7 +1,8 @@
 /**
  * The lab's workers in real Chromium. A page's CSP <meta> does not reach a worker, so the worker
  * guards itself (src/lab/workerGuard.ts): inside it, code from strings and the network are off.
- * And the page runs a grid on a pool of workers with exactly the rows of a single worker.
+ * And the page runs a grid on a pool of workers, every case once (that the rows are a single
+ * worker's, whatever the job order, is tests/app/lab/jobs.test.ts).
  */
 import { readdir } from 'node:fs/promises';
 import { join } from 'node:path';
@@ -122,28 +123,21 @@ describe("the lab's worker", () => {
     }
   });
 
-  it('gives the same rows on a pool of workers as on one (timings aside)', async () => {
-    const rowsWith = async (jobs: number): Promise<Map<string, Partial<Row>>> => {
-      const opened = await openPage(browser, lab(`?scene=paper-wall&grid=scene&jobs=${jobs}`));
-      try {
-        await runToEnd(opened.page);
-        expect(await opened.page.evaluate(() => window.ricochetLab!.workers)).toBe(jobs);
-        const rows = await opened.page.evaluate(() => window.ricochetLab!.rows());
-        expect(opened.problems()).toEqual([]);
-        return new Map(
-          rows.map((r) => {
-            const rest: { -readonly [K in keyof Row]?: Row[K] } = { ...r };
-            delete rest.nsPerSimSecond;
-            return [`${r.scene}|${r.method}|${r.speed}|${r.dt}`, rest];
-          }),
-        );
-      } finally {
-        await opened.close();
-      }
-    };
-    const one = await rowsWith(1);
-    const two = await rowsWith(2);
-    expect(one.size).toBe(24);
-    expect(two).toEqual(one);
-  }, 240_000); // two runs of 24 cases; the shared machine ran at load 20–27 here
+  it('runs a grid on a pool of two workers: every case once, as rows, with no error', async () => {
+    // That a pool gives exactly the rows of one worker, whatever the job order, is checked in
+    // node with the page's own job split (tests/app/lab/jobs.test.ts); here, the page's pool.
+    const opened = await openPage(browser, lab('?scene=paper-wall&grid=scene&jobs=2'));
+    try {
+      await runToEnd(opened.page);
+      expect(await opened.page.evaluate(() => window.ricochetLab!.workers)).toBe(2);
+      const rows: Row[] = await opened.page.evaluate(() => window.ricochetLab!.rows());
+      const cases = new Set(rows.map((r) => `${r.scene}|${r.method}|${r.speed}|${r.dt}`));
+      expect(rows).toHaveLength(24);
+      expect(cases.size).toBe(24);
+      expect(rows.every((r) => r.scene === 'paper-wall')).toBe(true);
+      expect(opened.problems()).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
 });

@@ -9,6 +9,7 @@
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type {} from '../../src/app/lab/hook'; // window.ricochetLab
 import { parseWorksheetUrl } from '../../src/app/poolUrl';
+import { GLOSSARY } from '../../src/app/lab/glossary';
 import { ALL_METHODS } from '../../src/lab/plans';
 import { buildScene } from '../../src/lab/scenes';
 import {
@@ -193,13 +194,14 @@ describe('lab.html', () => {
     const opened = await openPage(browser, lab());
     const { page } = opened;
     try {
-      const covered = await page
+      // The glossary's content is checked as data (tests/app/lab/glossary.test.ts); here, that
+      // the page shows every entry, each with its methods and its pseudo-code.
+      const shown = await page
         .locator('#glossary .glossary-entry')
-        .evaluateAll((els) => els.flatMap((e) => (e as HTMLElement).dataset.methods!.split(' ')));
-      expect(covered.slice().sort()).toEqual([...ALL_METHODS].sort());
+        .evaluateAll((els) => els.map((e) => (e as HTMLElement).dataset.methods));
+      expect(shown).toEqual(GLOSSARY.map((e) => e.methods.join(' ')));
       const codes = await page.locator('#glossary pre.pseudo').allTextContents();
-      expect(codes.length).toBe(await page.locator('#glossary .glossary-entry').count());
-      for (const c of codes) expect(c.split('\n').length).toBeGreaterThanOrEqual(3);
+      expect(codes.map((c) => c.split('\n').length)).toEqual(GLOSSARY.map((e) => e.code.length));
       // The plain-language findings are on the page, and the full findings are a built page.
       expect(await page.textContent('main')).toMatch(/What we found, in plain words/);
       const link = page.locator('a[href="./findings.html"]').first();

@@ -2,10 +2,19 @@
  * Works offline in class: after one visit, each page runs with no network. In Chromium, with
  * service workers allowed: visit a page, wait until src/app/offline.ts reports the site cached
  * ("available offline" on screen), go offline (context.setOffline), reload, and check the page
- * runs — from the server root and from the deep sub-path a class host uses.
+ * runs: every page from the server root; from the deep sub-path a class host uses, Pong and the
+ * index (the worker's scope and cache follow the folder the site is served from).
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { launchBrowser, openPage, pageUrl, waitForHook, type Browser, type Page } from './harness';
+import {
+  launchBrowser,
+  openPage,
+  pageUrl,
+  waitForHook,
+  type Browser,
+  type OpenedPage,
+  type Page,
+} from './harness';
 
 let browser: Browser;
 beforeAll(async () => {
@@ -45,31 +54,54 @@ const RUNS: Record<string, (page: Page) => Promise<void>> = {
   },
 };
 
-const BASES = [
-  ['the server root', 'baseUrl'],
-  ['the deep sub-path', 'subpathUrl'],
-] as const;
+/**
+ * Visits pong.html from `base` with service workers allowed and waits until the site is cached
+ * and the page says so; checks the worker's scope is `base` itself.
+ */
+async function visitOnce(base: string): Promise<OpenedPage> {
+  const opened = await openPage(browser, pageUrl(base, 'pong.html'), { serviceWorkers: 'allow' });
+  const { page } = opened;
+  // The first visit installs the worker, which caches the whole site, and says so.
+  await expect
+    .poll(() => page.evaluate(() => document.documentElement.dataset.offline), {
+      timeout: 30_000,
+    })
+    .toBe('ready');
+  await expect
+    .poll(() => page.locator('.notice').allTextContents())
+    .toContainEqual(expect.stringMatching(/available offline on this device/));
+  const scope = await page.evaluate(async () => (await navigator.serviceWorker.ready).scope);
+  expect(scope).toBe(base); // from the sub-path: the sub-path, not the server root
+  return opened;
+}
 
-describe.each(BASES)('offline, served from %s', (_name, key) => {
-  it('after one visit, every page reloads and runs with the network off', async () => {
-    const base = inject(key);
-    const opened = await openPage(browser, pageUrl(base, 'pong.html'), {
-      serviceWorkers: 'allow',
-    });
+describe('offline, served from the deep sub-path', () => {
+  // The smoke test of the sub-path: the worker's scope and cache follow the folder the site is
+  // in. That every page runs offline is checked from the server root, below.
+  it('after one visit, Pong reloads and runs, and the index opens, with the network off', async () => {
+    const base = inject('subpathUrl');
+    const opened = await visitOnce(base);
     const { page, context } = opened;
     try {
-      // The first visit installs the worker, which caches the whole site, and says so.
-      await expect
-        .poll(() => page.evaluate(() => document.documentElement.dataset.offline), {
-          timeout: 30_000,
-        })
-        .toBe('ready');
-      await expect
-        .poll(() => page.locator('.notice').allTextContents())
-        .toContainEqual(expect.stringMatching(/available offline on this device/));
-      const scope = await page.evaluate(async () => (await navigator.serviceWorker.ready).scope);
-      expect(scope).toBe(base); // the sub-path, not the server root
+      await context.setOffline(true);
+      await page.reload();
+      await RUNS['pong.html']!(page);
+      await page.goto(pageUrl(base, 'index.html'));
+      await RUNS['index.html']!(page);
+      await context.setOffline(false);
+      expect(opened.pageErrors).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+});
 
+describe('offline, served from the server root', () => {
+  it('after one visit, every page reloads and runs with the network off', async () => {
+    const base = inject('baseUrl');
+    const opened = await visitOnce(base);
+    const { page, context } = opened;
+    try {
       await context.setOffline(true);
       for (const [name, runs] of Object.entries(RUNS)) {
         // Each page with parameters too: the cache ignores them (a shared link works offline).

@@ -1,7 +1,8 @@
 /**
  * A link's number that a double cannot hold gets a visible notice and the fallback (issue 10,
  * item 24): `pong.html?seed=1e-400` used to become seed 0 silently, because Number('1e-400') is
- * 0, a whole number in range. Now the page says why it ignored it and plays with seed 1.
+ * 0, a whole number in range. The readers and their wording are unit tests
+ * (tests/app/params.test.ts, tests/app/pong/pageConfig.test.ts); here, each page shows it.
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launchBrowser, openPage, pageUrl, type Browser } from './harness';
@@ -20,10 +21,7 @@ describe('numbers a double cannot hold, in a link', () => {
     try {
       const notice = opened.page.locator('.notice', { hasText: 'seed=' });
       await expect.poll(() => notice.count(), { timeout: 20_000 }).toBe(1);
-      const text = (await notice.textContent()) ?? '';
-      expect(text).toContain('seed="1e-400"');
-      expect(text).toContain('too close to 0');
-      expect(text).toContain('using 1');
+      expect(await notice.textContent()).toContain('seed="1e-400"');
       expect(await notice.isVisible()).toBe(true);
     } finally {
       await opened.close();
@@ -38,7 +36,7 @@ describe('numbers a double cannot hold, in a link', () => {
     try {
       const notice = opened.page.locator('.notice', { hasText: 'jobs=' });
       await expect.poll(() => notice.count(), { timeout: 20_000 }).toBe(1);
-      expect(await notice.textContent()).toContain('not exactly a whole number');
+      expect(await notice.textContent()).toContain('jobs="2.0000000000000001"');
       expect(await notice.isVisible()).toBe(true);
     } finally {
       await opened.close();

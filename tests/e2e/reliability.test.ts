@@ -14,6 +14,7 @@
  * - garbage URL parameters (NaN, Infinity, negative dt, broken percent-encoding, markup): a
  *   visible "ignored …" notice and the defaults.
  *
+ * Checks of code the pages share run on one page (SHARED_CODE_PAGE says which and why).
  * Time is driven by Playwright's fake clock (`page.clock`), so the loop's frame times are exact
  * and these tests do not depend on how busy the machine is.
  */
@@ -30,6 +31,16 @@ import {
 
 /** Pages that run a game loop and expose window.ricochet (docs/architecture.md: every game page). */
 export const GAME_PAGES = ['pong.html', 'pool.html'] as const;
+
+/**
+ * The page that alone runs the checks of code every game page shares, where the other page adds
+ * nothing: the sound bank without Web Audio (src/audio; Pong has the music and the effects), the
+ * first sizing at devicePixelRatio 2 (each page's sizing is also checked on both pages by the
+ * live resize and DPR change), the uncaught-error notice (src/app/notice.ts, also checked on the
+ * index and the lab) and reduced motion (src/app/theme.css). Each page's own wiring (its loop,
+ * canvas, settings, address and sound status) is checked on both.
+ */
+const SHARED_CODE_PAGE = 'pong.html';
 
 let browser: Browser;
 beforeAll(async () => {
@@ -144,7 +155,8 @@ async function mainCanvas(page: Page): Promise<CanvasInfo> {
 async function expectCrispAndMapped(page: Page, dpr: number): Promise<void> {
   // Resize events and ResizeObserver callbacks come with the browser's real rendering frames,
   // which the fake clock does not drive: poll until the canvas has followed (each poll also
-  // runs a frame of the page's loop), up to 5 s.
+  // runs a frame of the page's loop). The wait ends as soon as it has; the long timeout is for
+  // a loaded machine, where one poll (a frame and a read of the canvas) can take a second.
   const crisp = (c: CanvasInfo): boolean =>
     c.dpr === dpr && Math.abs(c.w - c.cssW * dpr) <= 1.5 && Math.abs(c.h - c.cssH * dpr) <= 1.5;
   await expect
@@ -153,7 +165,7 @@ async function expectCrispAndMapped(page: Page, dpr: number): Promise<void> {
         await page.clock.runFor(16);
         return mainCanvas(page);
       },
-      { timeout: 5_000, message: `the canvas's backing store follows its CSS size × DPR ${dpr}` },
+      { timeout: 30_000, message: `the canvas's backing store follows its CSS size × DPR ${dpr}` },
     )
     .toSatisfy(crisp);
   await page.clock.runFor(16); // one more frame so the page redraws with the new view
@@ -185,6 +197,11 @@ async function visibleNotices(page: Page): Promise<string[]> {
 }
 
 describe.each(GAME_PAGES)('%s', (name) => {
+  /** `it` on SHARED_CODE_PAGE, nothing on the other page. */
+  const itOnSharedCodePage = (title: string, fn: () => Promise<void>): void => {
+    if (name === SHARED_CODE_PAGE) it(title, fn);
+  };
+
   it('starts cleanly, runs its fixed-step loop and owns touch on its canvas', async () => {
     const opened = await openGame(name);
     try {
@@ -205,7 +222,7 @@ describe.each(GAME_PAGES)('%s', (name) => {
     }
   });
 
-  it('keeps working with no Web Audio (HTML5 audio only)', async () => {
+  itOnSharedCodePage('keeps working with no Web Audio (HTML5 audio only)', async () => {
     const opened = await openGame(name, {
       initScript: () => {
         const w = window as unknown as Record<string, unknown>;
@@ -298,7 +315,7 @@ describe.each(GAME_PAGES)('%s', (name) => {
     }
   });
 
-  it('opens crisp at devicePixelRatio 2 and at a projector size', async () => {
+  itOnSharedCodePage('opens crisp at devicePixelRatio 2 and at a projector size', async () => {
     const opened = await openGame(name, {
       viewport: { width: 1920, height: 1080 },
       deviceScaleFactor: 2,
@@ -372,34 +389,37 @@ describe.each(GAME_PAGES)('%s', (name) => {
     }
   });
 
-  it('shows an unexpected error as a visible message and keeps running', async () => {
-    const opened = await openGame(name);
-    try {
-      // An exception in an event listener is reported to window 'error' like any uncaught
-      // error (a timer would be rethrown by the fake clock instead).
-      await opened.page.evaluate(() => {
-        const target = new EventTarget();
-        target.addEventListener('boom', () => {
-          throw new Error('deliberate failure from the test');
+  itOnSharedCodePage(
+    'shows an unexpected error as a visible message and keeps running',
+    async () => {
+      const opened = await openGame(name);
+      try {
+        // An exception in an event listener is reported to window 'error' like any uncaught
+        // error (a timer would be rethrown by the fake clock instead).
+        await opened.page.evaluate(() => {
+          const target = new EventTarget();
+          target.addEventListener('boom', () => {
+            throw new Error('deliberate failure from the test');
+          });
+          target.dispatchEvent(new Event('boom'));
         });
-        target.dispatchEvent(new Event('boom'));
-      });
-      await opened.page.clock.runFor(50);
-      const errors = await opened.page
-        .locator('.notice[data-kind="error"]:visible')
-        .allInnerTexts();
-      expect(errors.join('\n')).toMatch(/deliberate failure from the test/);
-      await expectRunning(opened.page);
-      // The one page error is the deliberate one; nothing else went wrong.
-      expect(opened.pageErrors).toEqual(['Error: deliberate failure from the test']);
-      expect(opened.consoleErrors).toEqual([]);
-      expect(opened.failedRequests).toEqual([]);
-    } finally {
-      await opened.close();
-    }
-  });
+        await opened.page.clock.runFor(50);
+        const errors = await opened.page
+          .locator('.notice[data-kind="error"]:visible')
+          .allInnerTexts();
+        expect(errors.join('\n')).toMatch(/deliberate failure from the test/);
+        await expectRunning(opened.page);
+        // The one page error is the deliberate one; nothing else went wrong.
+        expect(opened.pageErrors).toEqual(['Error: deliberate failure from the test']);
+        expect(opened.consoleErrors).toEqual([]);
+        expect(opened.failedRequests).toEqual([]);
+      } finally {
+        await opened.close();
+      }
+    },
+  );
 
-  it('honours prefers-reduced-motion and still runs', async () => {
+  itOnSharedCodePage('honours prefers-reduced-motion and still runs', async () => {
     const opened = await openGame(name, { reducedMotion: 'reduce' });
     try {
       const { reduce, transition } = await opened.page.evaluate(() => {

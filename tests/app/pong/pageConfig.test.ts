@@ -37,6 +37,15 @@ describe('readPongParams', () => {
     expect(bad.notice).toMatch(/difficulty="insane"/);
   });
 
+  it('a seed a double cannot hold (1e-400 reads as 0) is refused with a notice; seed 1 is used', () => {
+    // Number('1e-400') is 0, a whole number in range, so a plain check would take it silently.
+    const p = readPongParams('?seed=1e-400', D);
+    expect(p.seed).toBe(1);
+    expect(p.notice).toContain('seed="1e-400"');
+    expect(p.notice).toContain('too close to 0');
+    expect(p.notice).toContain('using 1');
+  });
+
   it('500 unknown parameters give one short notice (issue 10, item 19)', () => {
     const q = Array.from({ length: 500 }, (_, i) => `junk${i}=1`).join('&');
     const p = readPongParams(`?${q}`, D);

@@ -2,6 +2,7 @@
 import { describe, expect, it } from 'vitest';
 import { NO_BUGS, PONG_DT, paddleCenterY } from '../../../src/sim/pong';
 import { createPongSession, type PongSession } from '../../../src/app/pong/session';
+import { createEnginePong } from '../../../src/sim/pong/engine';
 
 const NONE = new Set<string>();
 const keys = (...codes: string[]) => ({ down: new Set(codes) });
@@ -110,5 +111,30 @@ describe('Pong session', () => {
     expect(s.game.config.bugs.checkBeforeMove).toBe(true);
     s.start('2p');
     expect(s.game.config.bugs.checkBeforeMove).toBe(true);
+  });
+});
+
+describe('Pong session on the engine', () => {
+  it('watch, on the engine: the computers play a whole match to 11 and the ball never leaves the field', () => {
+    // What pong.html does for ?physics=engine&seed=11 and Watch (the browser keeps a short smoke
+    // test of the same wiring, tests/e2e/pong-engine.test.ts): the page's session, the engine's
+    // mover, ticked until someone wins.
+    const s = createPongSession({ seed: 11, target: 11, difficulty: 'medium', traceKeep: 5 });
+    s.setPhysics(createEnginePong().move);
+    s.start('watch');
+    expect(s.physics).toBe('engine');
+    const { height, ballRadius } = s.game.config;
+    const limit = height / 2 - ballRadius + 0.01; // Box2D's slop is 0.005
+    let worst = 0;
+    let ticks = 0;
+    for (; s.game.phase !== 'win' && ticks < 250_000; ticks++) {
+      s.tick({ down: NONE }, PONG_DT);
+      worst = Math.max(worst, Math.abs(s.game.ball.position.y));
+    }
+    expect(s.game.phase).toBe('win');
+    expect(Math.max(...s.game.score)).toBe(11);
+    expect(worst).toBeLessThanOrEqual(limit);
+    expect(s.game.hits).toBeGreaterThan(20); // a match of rallies, not of missed serves
+    expect(s.physics).toBe('engine');
   });
 });
