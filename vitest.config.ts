@@ -1,3 +1,5 @@
+import { readdirSync } from 'node:fs';
+import { join } from 'node:path';
 import { defineConfig } from 'vitest/config';
 
 // Projects (docs/testing.md):
@@ -12,6 +14,18 @@ import { defineConfig } from 'vitest/config';
 // `npm test` runs these three; `soak` (a million Pong steps, 100,000 pool steps) is
 // `npm run test:soak`, run by .ci/run.
 const PURE = ['physics', 'sim', 'lab', 'student', 'render', 'architecture', 'harness', 'scripts'];
+/**
+ * Files in those folders that set state other files would see, so they run isolated:
+ * enginesLoad swaps the loaders that src/lab/engineLoad.ts keeps for the whole program (the
+ * wasm engines are loaded once per worker, by design) for failing ones.
+ */
+const ISOLATED_FILES = ['tests/lab/enginesLoad.test.ts'];
+/** The pure folders' test files as they are now, bar ISOLATED_FILES (the isolated project skips them). */
+const PURE_FILES = PURE.flatMap((dir) =>
+  readdirSync(join(import.meta.dirname, 'tests', dir), { recursive: true, encoding: 'utf8' })
+    .filter((f) => f.endsWith('.test.ts'))
+    .map((f) => `tests/${dir}/${f.split('\\').join('/')}`),
+).filter((f) => !ISOLATED_FILES.includes(f));
 
 // Property and fuzz suites run for seconds; on a loaded 2-core machine the 5 s default was hit
 // by a test that takes 3 s when quiet. Behaviour, not speed, is asserted here.
@@ -24,6 +38,7 @@ export default defineConfig({
         test: {
           name: 'unit',
           include: PURE.map((dir) => `tests/${dir}/**/*.test.ts`),
+          exclude: ISOLATED_FILES,
           environment: 'node',
           isolate: false,
           testTimeout: UNIT_TIMEOUT,
@@ -33,7 +48,7 @@ export default defineConfig({
         test: {
           name: 'unit-isolated',
           include: ['tests/**/*.test.ts'],
-          exclude: [...PURE.map((dir) => `tests/${dir}/**`), 'tests/e2e/**', 'tests/soak/**'],
+          exclude: [...PURE_FILES, 'tests/e2e/**', 'tests/soak/**'],
           environment: 'node',
           testTimeout: UNIT_TIMEOUT,
         },

@@ -10,7 +10,15 @@
  *   both pages at the three sizes a class uses.
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { type Browser, type Page, launchBrowser, openPage, pageUrl, waitForHook } from './harness';
+import {
+  type Browser,
+  type Page,
+  launchBrowser,
+  openPage,
+  pageUrl,
+  waitForHook,
+  waitForLoopFrames,
+} from './harness';
 
 const SIZES = [
   { width: 1280, height: 720 },
@@ -84,11 +92,11 @@ describe('the game canvas does not move or resize', () => {
             { timeout: 40_000, polling: 100 },
           );
           // Close every notice with its ×, as a student would, and let a few frames pass.
-          await page.evaluate(async () => {
+          await page.evaluate(() => {
             for (const b of document.querySelectorAll<HTMLButtonElement>('.notice-close'))
               b.click();
-            await new Promise((done) => setTimeout(done, 300));
           });
+          await waitForLoopFrames(page, 20);
           const log = await page.evaluate(() => (window as unknown as { __calm: Sample[] }).__calm);
           const from = loaded + 500;
           const settled = log.filter((s) => s.t <= from).pop() ?? log[0]!;

@@ -10,7 +10,6 @@ import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type {} from '../../src/app/lab/hook'; // window.ricochetLab
 import { parseWorksheetUrl } from '../../src/app/poolUrl';
 import { GLOSSARY } from '../../src/app/lab/glossary';
-import { ALL_METHODS } from '../../src/lab/plans';
 import { BUILT_IN_METHODS } from '../../src/lab/names';
 import { buildScene } from '../../src/lab/scenes';
 import {

@@ -67,13 +67,23 @@ describe('Content-Security-Policy', () => {
   it('blocks what it should: an injected inline script does not run and is reported', async () => {
     const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
     try {
-      const ran = await opened.page.evaluate(async () => {
+      const { ran, refused } = await opened.page.evaluate(async () => {
+        // The browser's refusal is an event: wait for it, not for a while.
+        const violation = new Promise<string>((done) =>
+          document.addEventListener('securitypolicyviolation', (e) => done(e.effectiveDirective), {
+            once: true,
+          }),
+        );
         const s = document.createElement('script');
         s.textContent = 'window.__inlineRan = true';
         document.body.append(s);
-        await new Promise((r) => setTimeout(r, 50));
-        return (window as unknown as { __inlineRan?: boolean }).__inlineRan === true;
+        const refused = await violation;
+        return {
+          ran: (window as unknown as { __inlineRan?: boolean }).__inlineRan === true,
+          refused,
+        };
       });
+      expect(refused).toMatch(/^script-src/);
       expect(ran).toBe(false);
       expect(opened.consoleErrors.join('\n')).toMatch(/Content Security Policy/);
     } finally {
