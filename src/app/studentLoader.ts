@@ -12,7 +12,9 @@ import { showNotice } from './notice';
 import { asksForMine, carriesCode } from './student/useMine';
 import './studentBox.css';
 import type { MountHost, Report, StudentCodeAutomation, Fault } from './student';
+import type { SetOptions } from './student/panelTypes';
 import type { Exercise } from '../student/exercises';
+import type { CSharpCompiled } from '../student/csharp/compile';
 
 type Mounted = Awaited<ReturnType<typeof load>>;
 
@@ -32,7 +34,12 @@ async function load(box: HTMLElement, host: MountHost, prepare?: () => Promise<v
 }
 
 export type LazyStudentCode = Readonly<{
-  automation: StudentCodeAutomation;
+  /** Also `compileCSharp(exercise, source)`: the C# compiler alone (its worker loads on demand). */
+  automation: StudentCodeAutomation & {
+    compileCSharp(exercise: Exercise, source: string): Promise<CSharpCompiled>;
+    /** The four Unity scripts with the saved code of every tab in place. */
+    unityExport(): Promise<{ name: string; text: string }[]>;
+  };
   /** The exercises in use in the scene, or null (also while the panel is not loaded). */
   inUse(): readonly Exercise[] | null;
   fault(f: Fault): void;
@@ -119,9 +126,19 @@ export function lazyStudentCode(
 
   return {
     automation: {
-      set: async (exercise: Exercise, source: string): Promise<Report> =>
-        (await open()).automation.set(exercise, source),
+      set: async (exercise: Exercise, source: string, options?: SetOptions): Promise<Report> =>
+        (await open()).automation.set(exercise, source, options),
       use: async (on: boolean) => (await open()).automation.use(on),
+      compileCSharp: async (exercise: Exercise, source: string) =>
+        (await import('./student/csharpCompiler')).compileCSharpInWorker(exercise, source),
+      unityExport: async () => {
+        const [{ unityExportInWorker }, { savedTabs }, { pageStorage }] = await Promise.all([
+          import('./student/csharpCompiler'),
+          import('./student/language'),
+          import('./storage'),
+        ]);
+        return [...(await unityExportInWorker(savedTabs(pageStorage()))).scripts];
+      },
     },
     inUse: () => mounted?.inUse() ?? null,
     fault: (f) => mounted?.fault(f),

@@ -6,8 +6,15 @@ import type { PointStyle } from 'chart.js';
 import type { MethodName } from '../../lab/methods';
 import type { RowFailure } from '../../lab/run';
 
-/** Colours and point shapes per method: shape and colour both differ, for colour-blind readers. */
-export const METHOD_STYLE: Record<MethodName, { color: string; point: PointStyle }> = {
+/**
+ * Colours and point shapes per method: shape and colour both differ, for colour-blind readers.
+ * `rotation` (degrees) turns a shape: Rapier's ▶, Box2D's ◈ (planck's ▣, turned: the same
+ * engine's family).
+ */
+export const METHOD_STYLE: Record<
+  MethodName,
+  { color: string; point: PointStyle; rotation?: number }
+> = {
   discrete: { color: '#ef476f', point: 'circle' },
   pushout: { color: '#f78c6b', point: 'rect' },
   'substep-2': { color: '#d0bfff', point: 'triangle' },
@@ -20,10 +27,10 @@ export const METHOD_STYLE: Record<MethodName, { color: string; point: PointStyle
   'matter-js-substep': { color: '#adb5bd', point: 'crossRot' },
   planck: { color: '#ff922b', point: 'rectRounded' },
   'planck-bullet': { color: '#ffc078', point: 'rectRounded' },
-  rapier: { color: '#74c0fc', point: 'line' },
-  'rapier-ccd': { color: '#a5d8ff', point: 'line' },
-  box2d: { color: '#e8590c', point: 'dash' },
-  'box2d-bullet': { color: '#ffa94d', point: 'dash' },
+  rapier: { color: '#339af0', point: 'triangle', rotation: 90 },
+  'rapier-ccd': { color: '#a5d8ff', point: 'triangle', rotation: 90 },
+  box2d: { color: '#f76707', point: 'rectRounded', rotation: 45 },
+  'box2d-bullet': { color: '#ffd8a8', point: 'rectRounded', rotation: 45 },
 };
 
 /** The student's method's series name on the chart, its legend and its tables (issue 11, item 4). */
@@ -107,4 +114,46 @@ export function durationLabel(seconds: number): string {
   const min = seconds / 60;
   if (min < 90) return `about ${Math.max(1, Math.round(min))} min`;
   return `about ${Math.round(min / 6) / 10} h`;
+}
+
+/**
+ * A cost in nanoseconds of computer time as a student reads a duration: "25 µs", "1.5 ms",
+ * "3 s". Three significant figures, the largest unit that keeps the number at 1 or more.
+ */
+export function timeLabel(ns: number): string {
+  if (!Number.isFinite(ns) || ns < 0) return String(ns);
+  const units: ReadonlyArray<readonly [number, string]> = [
+    [1e9, 's'],
+    [1e6, 'ms'],
+    [1e3, 'µs'],
+    [1, 'ns'],
+  ];
+  for (const [scale, unit] of units) {
+    if (ns >= scale) return `${Number((ns / scale).toPrecision(3))} ${unit}`;
+  }
+  return ns === 0 ? '0 ns' : `${Number(ns.toPrecision(3))} ns`;
+}
+
+const SUPERSCRIPT: Record<string, string> = {
+  '-': '⁻',
+  '0': '⁰',
+  '1': '¹',
+  '2': '²',
+  '3': '³',
+  '4': '⁴',
+  '5': '⁵',
+  '6': '⁶',
+  '7': '⁷',
+  '8': '⁸',
+  '9': '⁹',
+};
+
+/** 10 to the power `k` as a student writes it: 1000, 1, 0.01, 10⁻⁶. */
+export function powerText(k: number): string {
+  if (k >= 0 && k <= 4) return String(10 ** k);
+  if (k < 0 && k >= -3) return (10 ** k).toFixed(-k);
+  return `10${String(k)
+    .split('')
+    .map((c) => SUPERSCRIPT[c] ?? c)
+    .join('')}`;
 }
