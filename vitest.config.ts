@@ -1,20 +1,56 @@
+import { readdirSync } from 'node:fs';
+import { join } from 'node:path';
 import { defineConfig } from 'vitest/config';
 
-// Projects: `unit` (pure maths, rules, lab; node) and `browser` (the built site served locally
-// and driven in Debian's Chromium through playwright-core) make `npm test`; `soak` (long runs:
-// a million Pong steps, 100,000 pool steps) is `npm run test:soak`, run by .ci/run.
+// Projects (docs/testing.md):
+// - `unit`: the pure layers (physics, sim, lab, student, render) and the checks over the tree
+//   (architecture, harness, scripts). No isolation: the files share one module graph per
+//   worker, so the physics is imported once, not once per file; these tests keep no global state.
+// - `unit-isolated`: the app shell and audio, which stub browser globals (window, document,
+//   AudioContext) and mock modules (howler): each file gets a fresh module graph. Any other
+//   folder under tests/ lands here too until it is listed in PURE.
+// - `browser`: the built site served locally and driven in Debian's Chromium through
+//   playwright-core; one Chromium for the run, a fresh context per page (tests/e2e/harness.ts).
+// `npm test` runs these three; `soak` (a million Pong steps, 100,000 pool steps) is
+// `npm run test:soak`, run by .ci/run.
+const PURE = ['physics', 'sim', 'lab', 'student', 'render', 'architecture', 'harness', 'scripts'];
+/**
+ * Files in those folders that set state other files would see, so they run isolated:
+ * enginesLoad swaps the loaders that src/lab/engineLoad.ts keeps for the whole program (the
+ * wasm engines are loaded once per worker, by design) for failing ones.
+ */
+const ISOLATED_FILES = ['tests/lab/enginesLoad.test.ts'];
+/** The pure folders' test files as they are now, bar ISOLATED_FILES (the isolated project skips them). */
+const PURE_FILES = PURE.flatMap((dir) =>
+  readdirSync(join(import.meta.dirname, 'tests', dir), { recursive: true, encoding: 'utf8' })
+    .filter((f) => f.endsWith('.test.ts'))
+    .map((f) => `tests/${dir}/${f.split('\\').join('/')}`),
+).filter((f) => !ISOLATED_FILES.includes(f));
+
+// Property and fuzz suites run for seconds; on a loaded 2-core machine the 5 s default was hit
+// by a test that takes 3 s when quiet. Behaviour, not speed, is asserted here.
+const UNIT_TIMEOUT = 30_000;
+
 export default defineConfig({
   test: {
     projects: [
       {
         test: {
           name: 'unit',
-          include: ['tests/**/*.test.ts'],
-          exclude: ['tests/e2e/**', 'tests/soak/**', 'node_modules/**'],
+          include: PURE.map((dir) => `tests/${dir}/**/*.test.ts`),
+          exclude: ISOLATED_FILES,
           environment: 'node',
-          // Property and fuzz suites run for seconds; on a loaded 2-core machine the 5 s default
-          // was hit by a test that takes 3 s when quiet. Behaviour, not speed, is asserted here.
-          testTimeout: 30_000,
+          isolate: false,
+          testTimeout: UNIT_TIMEOUT,
+        },
+      },
+      {
+        test: {
+          name: 'unit-isolated',
+          include: ['tests/**/*.test.ts'],
+          exclude: [...PURE_FILES, 'tests/e2e/**', 'tests/soak/**'],
+          environment: 'node',
+          testTimeout: UNIT_TIMEOUT,
         },
       },
       {
