@@ -31,6 +31,11 @@ export type RicochetHook = {
    * that checks nothing moved waits for this to grow, so it knows the page really ran meanwhile.
    */
   readonly frames?: number;
+  /**
+   * Optional (set by hookForLoop): true while the loop sleeps (its scene at rest, it requests no
+   * frames until an input wakes it). A sleeping loop has run and found nothing to do.
+   */
+  readonly sleeping?: boolean;
   /** Optional (set by hookForLoop): the fixed step in seconds. */
   readonly dt?: number;
 };
@@ -74,6 +79,9 @@ export function hookForLoop(loop: Loop | (() => Loop), parts: HookParts): Ricoch
     },
     get frames() {
       return current().frames;
+    },
+    get sleeping() {
+      return current().sleeping;
     },
     get dt() {
       return current().dt;

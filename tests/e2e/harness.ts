@@ -297,18 +297,25 @@ export async function waitForHook(page: Page, timeout = 15_000): Promise<void> {
 
 /**
  * Waits until the page's game loop has run `n` more frames (`window.ricochet.frames`, counted
- * paused or not) and returns the count reached. A test that checks nothing moved or nothing was
- * fetched waits on this, so it knows the page ran all the while (a sleep passes on a dead page).
+ * paused or not), or has gone to sleep (`window.ricochet.sleeping`: a settled scene, paused or at
+ * rest, requests no frames until an input wakes it), and returns the frame count then. Either way
+ * the loop has run and looked: a test that checks nothing moved or nothing was fetched waits on
+ * this, so it knows the page was alive all the while (a sleep passes on a dead page).
  */
 export async function waitForLoopFrames(page: Page, n: number, timeout = 15_000): Promise<number> {
   const start = await page.evaluate(() => window.ricochet?.frames);
   if (typeof start !== 'number') {
     throw new Error('window.ricochet.frames is missing: build the hook with hookForLoop(loop, …)');
   }
-  await page.waitForFunction((target) => (window.ricochet?.frames ?? 0) >= target, start + n, {
-    timeout,
-  });
-  return start + n;
+  await page.waitForFunction(
+    (target) => {
+      const hook = window.ricochet;
+      return (hook?.frames ?? 0) >= target || (hook?.sleeping === true && (hook.frames ?? 0) > 0);
+    },
+    start + n,
+    { timeout },
+  );
+  return page.evaluate(() => window.ricochet?.frames ?? 0);
 }
 
 /** Waits for `n` animation frames in the page (lets the loop run). */

@@ -247,9 +247,12 @@ describe('your code on the lab page', () => {
                 }
                 original.call(this, text, x, y);
               };
-              // One whole frame: from the start of one animation frame to the next.
+              // One whole frame: from the start of one animation frame to the next. A paused
+              // scene's loop sleeps; an input (here a pointer move on the document, off the
+              // canvas) wakes it for that next frame, as a student's mouse would.
               requestAnimationFrame(() => {
                 out.length = 0;
+                document.dispatchEvent(new Event('pointermove'));
                 requestAnimationFrame(() => {
                   proto.fillText = original;
                   done(out);

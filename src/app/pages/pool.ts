@@ -66,6 +66,7 @@ const studentCode = main
       worksheet: pool.worksheet,
       after: main,
       pause: () => window.ricochet?.pause(),
+      redraw: () => pool.loop.wake(),
       scene: () => pool.scene(),
       stage: document.getElementById('stage'),
     })

@@ -20,6 +20,8 @@ export type PoolStudentParts = Readonly<{
   after: Element;
   /** Pauses the scene's loop. */
   pause(): void;
+  /** Draws the scene again (wakes its loop if it sleeps). */
+  redraw?(): void;
   /** The scene on screen now. */
   scene(): string;
   /** The scene's stage (its canvas box): the "your code plays" badge goes on it. */
@@ -69,6 +71,7 @@ export function attachPoolStudentCode(parts: PoolStudentParts) {
       const { createStudentWorksheet } = await import('../student/worksheetPlay');
       play = createStudentWorksheet(parts.worksheet, {
         onFault: (f) => lazy.fault(f),
+        onAnswer: () => parts.redraw?.(),
         onFallback: (message) => {
           lazy.fallBack(message);
           showNotice(`${message} The built-in code plays the scene now.`, { kind: 'warning' });

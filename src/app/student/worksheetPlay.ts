@@ -80,6 +80,11 @@ export function createStudentWorksheet(
   deps: Readonly<{
     onFault(fault: Fault): void;
     onFallback(message: string): void;
+    /**
+     * The worker's answer arrived (steps taken, or a fresh probe to draw with): a paused scene's
+     * sleeping loop must draw again, as no input will wake it.
+     */
+    onAnswer?(): void;
   }>,
 ): StudentWorksheet {
   let fns: StudentFunctions | null = null;
@@ -121,6 +126,7 @@ export function createStudentWorksheet(
         workerMs += r.ms;
         target.applyStep(from, r.state, r.steps);
         if (r.probe) probe = r.probe; // kept even when refused: the freshest answers to draw with
+        deps.onAnswer?.();
         if (r.fault) {
           stopped = true;
           queued = 0;

@@ -104,12 +104,14 @@ function setUp(fns: Partial<Record<Exercise, unknown>>, options: { timeout?: boo
   );
   const faults: Fault[] = [];
   const fallbacks: string[] = [];
+  const answers = { count: 0 };
   const play = createStudentWorksheet(c, {
     onFault: (f) => faults.push(f),
     onFallback: (m) => fallbacks.push(m),
+    onAnswer: () => void answers.count++,
   });
   const worker = fakeWorker(fns, options);
-  return { c, play, worker, faults, fallbacks };
+  return { c, play, worker, faults, fallbacks, answers };
 }
 
 describe('the worksheet played through the code worker', () => {
@@ -143,10 +145,13 @@ describe('the worksheet played through the code worker', () => {
 
   it("draws the student's normal from the probe, while paused (no step taken)", async () => {
     const wrong = { ...RIGHT, normalVector: () => ({ x: 0, y: 2 }) };
-    const { c, play, worker } = setUp(wrong);
+    const { c, play, worker, answers } = setUp(wrong);
     const steps = c.state.steps;
     play.use(worker.fns);
     await worker.settled();
+    // The page is told, so a paused scene's sleeping loop draws the probe's answers: no input
+    // comes to wake it, and the picture would keep the built-in normal.
+    expect(answers.count).toBeGreaterThan(0);
     expect(snap(c).overlay.normal).toEqual({ x: 0, y: 2 });
     expect(c.state.steps).toBe(steps);
     play.use(null);
