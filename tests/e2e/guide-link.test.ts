@@ -153,7 +153,7 @@ describe('the guide step in the pool address', () => {
       const { page } = o;
       await expect.poll(() => step(page)).toBe('q4a');
       // Seven presses in one task (faster than any frame or the address's rate limit), then
-      // three more through the real mouse; q4a + 10 steps stops at the last step, `predict`.
+      // three more through the real mouse; q4a + 10 steps stops at Pool's last step, `reflection`.
       await page.evaluate(() => {
         const b = [...document.querySelectorAll<HTMLButtonElement>('.guide-nav button')].find((x) =>
           x.textContent?.includes('Next'),
@@ -161,8 +161,8 @@ describe('the guide step in the pool address', () => {
         for (let i = 0; i < 7; i++) b!.click();
       });
       for (let i = 0; i < 3; i++) await next(page).click({ force: true });
-      await expect.poll(() => step(page)).toBe('predict');
-      await expect.poll(() => addressGuide(page)).toBe('predict');
+      await expect.poll(() => step(page)).toBe('reflection');
+      await expect.poll(() => addressGuide(page)).toBe('reflection');
       // Quick Back presses, then the step list: the last choice wins.
       await page.evaluate(() => {
         const b = [...document.querySelectorAll<HTMLButtonElement>('.guide-nav button')].find((x) =>
