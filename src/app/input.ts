@@ -76,8 +76,8 @@ const CAPTURE = { capture: true } as const;
  * - text fields, textareas, selects and contenteditable: every key (typing, choosing);
  * - a button (or link, summary, checkbox, radio, colour or file input): Space and Enter press it;
  * - a range slider and a radio group: the arrow, Home/End and Page keys move it.
- * Every other key goes to the game, so W, S, P or "." work after any click in a panel (issue 10,
- * item 2: after ticking a lil-gui checkbox the keyboard used to stop working).
+ * Every other key goes to the game, so W, S, P or "." work after any click in a panel (ticking a
+ * lil-gui checkbox must not take the keyboard away from the game).
  */
 export function keyBelongsToControl(target: unknown, code: string): boolean {
   const el = target as ControlLike | null;

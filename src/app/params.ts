@@ -77,8 +77,8 @@ const DECIMAL = /^([+-]?)(?:(\d+)\.?(\d*)|\.(\d+))(?:e([+-]?\d+))?$/i;
 /**
  * Parses one finite number with the rule, or returns a reason it is not acceptable. Text whose
  * number a double cannot hold is refused with that reason, never rounded quietly: a value too
- * large (1e999 → Infinity), one too close to 0 (1e-400 → 0, issue 10 item 24: a seed of 1e-400
- * silently became 0), and, for a whole-number rule, text that is not exactly a whole number a
+ * large (1e999 → Infinity), one too close to 0 (1e-400 → 0: a seed of 1e-400 must not silently
+ * become 0), and, for a whole-number rule, text that is not exactly a whole number a
  * double holds (2.0000000000000001, 9007199254740993).
  */
 export function parseNumber(text: string, rule: NumberRule = {}): number | { error: string } {
@@ -203,8 +203,8 @@ export class ParamReader {
 
   /**
    * Records one problem naming the parameters present that no reader method asked for: up to
-   * three names (each shortened), then "and N more" (issue 10, item 19: 500 unknown parameters
-   * made 500 notices).
+   * three names (each shortened), then "and N more" (500 unknown parameters make one notice,
+   * not 500).
    */
   reportUnknown(): void {
     const unknown = [...new Set(this.params.keys())].filter((name) => !this.read.has(name));

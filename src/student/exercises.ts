@@ -1,6 +1,6 @@
 /**
  * The worksheet's "write it yourself" exercises: which function each one asks for, where it sits
- * in the worksheet, and the plain shapes it takes and returns (issue 11, item 7). Pure data.
+ * in the worksheet, and the plain shapes it takes and returns. Pure data.
  */
 import type { Vec2 } from '../physics';
 

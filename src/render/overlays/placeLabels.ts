@@ -1,5 +1,5 @@
 /**
- * Label placement (issue 10, item 7): each label starts at its anchor and is nudged, nearest spot
+ * Label placement: each label starts at its anchor and is nudged, nearest spot
  * first, until it covers no other label, no obstacle (the ball, the handles, the power meter)
  * and no drawn arrow or line, and lies inside the bounds. Pure; boxes in CSS px, y down.
  *

@@ -4,8 +4,8 @@
  * contact with its normal and, under engine physics, the contacts Box2D itself holds — each
  * labelled with live numbers. Labels are queued and placed last by layoutLabels
  * (src/render/pong/labelLayout.ts): inside the field on screen, none covering another or the
- * ball (issue 10, item 7: the velocity label covered "n = (1, 0)" in the discrete-step demo, and
- * the contact label left the field at 390 px wide).
+ * ball (so the velocity label never covers "n = (1, 0)" in the discrete-step demo, nor the contact
+ * label leaves the field at 390 px wide).
  */
 import type { Aabb, Vec2 } from '../../physics';
 import type { Contact, PongState, StepTrace } from '../../sim/pong';

@@ -1,5 +1,5 @@
 /**
- * One side of the side-by-side view (issue 14, item 2): the field as the game draws it, the
+ * One side of the side-by-side view: the field as the game draws it, the
  * ball's whole trajectory for the serve, and each contact of the run marked, in the side's colour.
  */
 import type { CompareRun } from '../../sim/pong';

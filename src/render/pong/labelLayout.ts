@@ -1,5 +1,5 @@
 /**
- * Where the Pong debug overlay's labels go (issue 10, item 7): each label is a box on screen
+ * Where the Pong debug overlay's labels go: each label is a box on screen
  * (CSS px) near its anchor; in priority order, each takes the first of its candidate spots that,
  * once moved inside `bounds` (the field on screen), covers no label placed before it. A spot is
  * tried as given, then a line up or down (±1…±3 lines); then every line the bounds hold, nearest

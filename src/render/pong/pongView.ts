@@ -1,7 +1,7 @@
 /**
  * The view for Pong's field: the field (with a small margin) fitted into the canvas, turned a
- * quarter turn on a tall screen so a phone held upright gets a field that fills it (issue 10,
- * item 9: in portrait the flat field used a fifth of the screen). Turned, the left player's goal
+ * quarter turn on a tall screen so a phone held upright gets a field that fills it (in portrait
+ * the flat field would use a fifth of the screen). Turned, the left player's goal
  * is at the bottom and the right player's at the top; world +x points up the screen and world +y
  * to the left, a rotation (not a mirror), so nothing is drawn back to front.
  */

@@ -216,8 +216,8 @@ export function drawBounceInset(
 
 /** Draws one frame of the worksheet scene. */
 export function drawWorksheet(ctx: CanvasRenderingContext2D, f: WorksheetFrame): void {
-  // Labels keep off the ball and the handles as well as off one another: "distance" used to sit
-  // on the ball and "vf" under it (issue 10, item 7).
+  // Labels keep off the ball and the handles as well as off one another ("distance" is never on
+  // the ball, nor "vf" under it).
   const d: Draw = {
     ctx,
     view: f.view,

@@ -66,5 +66,5 @@ export interface EngineAdapter {
   createWorld(options?: EngineWorldOptions): EngineWorld;
 }
 
-/** Metres per radius in the lab and the bench (issue 22's reference used the same). */
+/** Metres per radius in the lab and the bench, as the engines' reference scenes use. */
 export const LAB_METRES_PER_RADIUS = 0.5;

@@ -43,8 +43,8 @@ export type AiProfile = Readonly<{
 /**
  * The ladder. Hard is the original top level, unchanged (the determinism hashes play hard vs
  * hard); the others were tuned so each step up is a clear but not a sudden change against the
- * modelled players of players.ts (issue 10, item 13: a "decent" player used to win every point
- * against Medium and lose every one against Hard). Tough fills that gap; Beginner is below Easy.
+ * modelled players of players.ts (a "decent" player must neither win every point against Medium
+ * nor lose every one against Hard). Tough fills that gap; Beginner is below Easy.
  */
 export const AI_PROFILES: Readonly<Record<Difficulty, AiProfile>> = {
   beginner: {

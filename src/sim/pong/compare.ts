@@ -1,5 +1,5 @@
 /**
- * Side by side (issue 14, item 2): the same serve played twice, once by the hand-written rules
+ * Side by side: the same serve played twice, once by the hand-written rules
  * and once by an engine, with the same computer players (same difficulty and seeds), and what
  * each run did counted: the trajectory, the speed drift (how far the ball's speed changed in
  * steps where no paddle touched it — the rules change speed only at a paddle, so by hand it is

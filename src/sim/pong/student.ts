@@ -1,5 +1,5 @@
 /**
- * The student-code hook (issue 11): a student's `boundary` function can take over the top and
+ * The student-code hook: a student's `boundary` function can take over the top and
  * bottom walls, the worksheet's way (Part 2, Q3: `HandleBoundaryCollision` in FixedUpdate).
  *
  *   stepPong(state, input, dt, { student: { boundary, order: 'move-then-check' } })

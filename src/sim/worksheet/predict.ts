@@ -1,5 +1,5 @@
 /**
- * Predict, then reveal (issue 14, item 4): the student types n, P and vf for the coming bounce;
+ * Predict, then reveal: the student types n, P and vf for the coming bounce;
  * this checks each against the worksheet's construction and, when wrong, names the usual mistake.
  * Pure: no DOM, no state.
  *

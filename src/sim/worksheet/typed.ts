@@ -1,5 +1,5 @@
 /**
- * Typed values (issue 14, item 5): the ball's position and velocity and the wall's ends typed as
+ * Typed values: the ball's position and velocity and the wall's ends typed as
  * text (to match a worksheet or a lecture slide), checked field by field. Pure. A bad field gives
  * a sentence naming it and the scene is not touched: the caller applies only an `ok` result.
  */
