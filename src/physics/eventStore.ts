@@ -147,14 +147,9 @@ export class EventStore extends Resolver {
     this.tl[i] = t;
   }
 
-  /** Moves ball i to time t along its straight path. */
+  /** Moves ball i to time t along its straight path (the loop is then at t). */
   moveTo(i: number, t: number): void {
-    const b = this.b;
-    const h = t - this.tl[i]!;
-    if (h !== 0) {
-      b.px[i] = b.px[i]! + b.vx[i]! * h;
-      b.py[i] = b.py[i]! + b.vy[i]! * h;
-    }
-    this.tl[i] = t;
+    this.at = t;
+    this.moveToAt(i);
   }
 }
