@@ -1,0 +1,155 @@
+/**
+ * Makes every picture the docs show (scripts/screenshotList.ts) from the built site:
+ *
+ *   npm run screenshots                      # build into a temporary folder, serve it, shoot
+ *   npm run screenshots -- --dist /tmp/d     # shoot an existing build
+ *   npm run screenshots -- --only pong-debug.png,pool-break.png
+ *
+ * Each picture is taken in a fresh browser context of the tests' Chromium (tests/e2e/harness.ts
+ * findChromium and its flags) at the shot's window size, after its steps, and written to
+ * docs/screenshots/<file>. Nothing else is written there; tests/scripts/screenshots.test.ts
+ * checks that the list, the docs' image links and the folder hold the same files.
+ */
+import { mkdtemp, rm } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
+import { join, resolve } from 'node:path';
+import { chromium, type Page } from 'playwright-core';
+import { build, preview } from 'vite';
+import { CHROMIUM_ARGS, findChromium } from '../tests/e2e/harness';
+import { SHOTS, type Shot, type ShotStep } from './screenshotList';
+
+function argValue(name: string): string | undefined {
+  const i = process.argv.indexOf(name);
+  return i >= 0 ? process.argv[i + 1] : undefined;
+}
+
+type Vec = { x: number; y: number };
+
+/** The window point (CSS px) for a world point, through the automation hook. */
+const toScreen = (page: Page, p: Vec): Promise<Vec> =>
+  page.evaluate((q) => window.ricochet!.worldToScreen(q), p);
+
+/**
+ * Polls `source` in the page until it is true. (Playwright's waitForFunction with text compiles
+ * it inside the page, which the pages' Content-Security-Policy forbids; evaluate does not.)
+ */
+async function until(page: Page, source: string, timeoutMs: number): Promise<void> {
+  const end = Date.now() + timeoutMs;
+  while (!(await page.evaluate(source))) {
+    if (Date.now() > end) throw new Error(`still not true after ${timeoutMs} ms: ${source}`);
+    await page.waitForTimeout(200);
+  }
+}
+
+async function runStep(page: Page, step: ShotStep): Promise<void> {
+  switch (step.kind) {
+    case 'hook':
+      await page.waitForFunction(() => window.ricochet !== undefined, null, { timeout: 30_000 });
+      return;
+    case 'click':
+      await page.locator(step.selector).first().click();
+      return;
+    case 'select':
+      await page.selectOption(step.selector, step.value);
+      return;
+    case 'run':
+      await page.evaluate(step.source);
+      return;
+    case 'visible':
+      await page.locator(step.selector).first().waitFor({ state: 'visible', timeout: 30_000 });
+      return;
+    case 'until':
+      await until(page, step.source, step.timeoutMs ?? 30_000);
+      return;
+    case 'shootCue': {
+      const state = (await page.evaluate(() => window.ricochet!.state())) as {
+        balls: { id: number; position: Vec }[];
+      };
+      const cue = state.balls.find((b) => b.id === 0)!.position;
+      // Pressed on the cloth a little behind the cue ball (not on it: that would drag the ball).
+      const a = await toScreen(page, { x: cue.x - 0.5, y: cue.y });
+      const b = await toScreen(page, { x: cue.x - 0.5 - step.pull, y: cue.y });
+      await page.mouse.move(a.x, a.y);
+      await page.mouse.down();
+      await page.mouse.move(b.x, b.y, { steps: 8 });
+      await page.mouse.up();
+      return;
+    }
+    case 'settle':
+      await page.waitForTimeout(step.ms);
+      return;
+  }
+}
+
+async function shoot(
+  browser: Awaited<ReturnType<typeof chromium.launch>>,
+  base: string,
+  shot: Shot,
+  outDir: string,
+): Promise<void> {
+  const context = await browser.newContext({
+    viewport: { width: shot.width, height: shot.height },
+    reducedMotion: 'no-preference',
+  });
+  const page = await context.newPage();
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  try {
+    await page.goto(new URL(shot.path, base).href, { waitUntil: 'load' });
+    for (const step of shot.steps) await runStep(page, step);
+    const path = join(outDir, shot.file);
+    if (shot.element) await page.locator(shot.element).first().screenshot({ path });
+    else await page.screenshot({ path });
+    if (errors.length > 0) throw new Error(`the page reported errors: ${errors.join('; ')}`);
+    console.log(`  ${shot.file}  ${shot.width}×${shot.height}  ${shot.path}`);
+  } finally {
+    await context.close();
+  }
+}
+
+async function main(): Promise<void> {
+  const root = resolve(import.meta.dirname, '..');
+  const outDir = join(root, 'docs', 'screenshots');
+  const only = argValue('--only')?.split(',');
+  const shots = only ? SHOTS.filter((s) => only.includes(s.file)) : SHOTS;
+  if (only && shots.length !== only.length) {
+    const known = new Set(SHOTS.map((s) => s.file));
+    throw new Error(`no such shot: ${only.filter((f) => !known.has(f)).join(', ')}`);
+  }
+  let dist = argValue('--dist');
+  let made: string | null = null;
+  if (!dist) {
+    made = dist = await mkdtemp(join(tmpdir(), 'ricochet-screenshots-'));
+    await build({ root, logLevel: 'warn', build: { outDir: dist, emptyOutDir: true } });
+  }
+  const server = await preview({
+    root,
+    logLevel: 'warn',
+    build: { outDir: dist },
+    preview: { host: '127.0.0.1', port: 0, strictPort: false },
+  });
+  const base = server.resolvedUrls?.local[0] ?? '';
+  const browser = await chromium.launch({ executablePath: findChromium(), args: CHROMIUM_ARGS });
+  let failed = 0;
+  try {
+    console.log(`Screenshots from ${base} into docs/screenshots`);
+    for (const shot of shots) {
+      try {
+        await shoot(browser, base, shot, outDir);
+      } catch (e) {
+        failed++;
+        console.error(`  ${shot.file}: FAILED: ${e instanceof Error ? e.message : String(e)}`);
+      }
+    }
+  } finally {
+    await browser.close();
+    await new Promise<void>((done) => server.httpServer.close(() => done()));
+    if (made) await rm(made, { recursive: true, force: true });
+  }
+  if (failed > 0) {
+    console.error(`${failed} of ${shots.length} pictures failed`);
+    process.exitCode = 1;
+  }
+}
+
+await main();
