@@ -14,6 +14,21 @@ export default tseslint.config(
     },
   },
   {
+    // The site's code with its types (each file in the TypeScript project that owns it): a
+    // promise is awaited, returned, or handed on with `void` on purpose, never dropped.
+    files: ['src/**/*.ts'],
+    languageOptions: {
+      parserOptions: {
+        project: ['./tsconfig.core.json', './tsconfig.worker.json', './tsconfig.app.json'],
+        tsconfigRootDir: import.meta.dirname,
+      },
+    },
+    rules: {
+      '@typescript-eslint/no-floating-promises': 'error',
+      '@typescript-eslint/no-misused-promises': ['error', { checksVoidReturn: false }],
+    },
+  },
+  {
     // The physics layer is pure: no DOM, no timers, no randomness.
     files: ['src/physics/**/*.ts'],
     rules: {
