@@ -132,12 +132,11 @@ export function lazyStudentCode(
       compileCSharp: async (exercise: Exercise, source: string) =>
         (await import('./student/csharpCompiler')).compileCSharpInWorker(exercise, source),
       unityExport: async () => {
-        const [{ unityExportInWorker }, { savedTabs }, { pageStorage }] = await Promise.all([
-          import('./student/csharpCompiler'),
-          import('./student/language'),
+        const [{ unityScripts, tabsForUnity }, { pageStorage }] = await Promise.all([
+          import('./student/unityDownload'),
           import('./storage'),
         ]);
-        return [...(await unityExportInWorker(savedTabs(pageStorage()))).scripts];
+        return [...(await unityScripts(tabsForUnity(pageStorage()))).scripts];
       },
     },
     inUse: () => mounted?.inUse() ?? null,

@@ -96,7 +96,10 @@ public class Ball2D : MonoBehaviour
 }
 `;
       const scripts = await o.page.evaluate(async (source) => {
-        localStorage.setItem('ricochet:code:isColliding', JSON.stringify({ version: 1, source }));
+        localStorage.setItem(
+          'ricochet:code:isColliding:csharp',
+          JSON.stringify({ version: 1, source }),
+        );
         localStorage.setItem('ricochet:lang:isColliding', 'csharp');
         localStorage.setItem(
           'ricochet:code:response',

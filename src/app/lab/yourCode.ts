@@ -208,7 +208,7 @@ export function mountYourCode(after: Element, wiring: YourCodeWiring) {
       status.textContent = 'Loading your code…';
       const storage = pageStorage();
       const { loadCode } = await import('../student/store');
-      const { STARTERS } = await import('../../student/starters');
+      const { loadLanguage, starterFor } = await import('../student/language');
       const { compileIn } = await import('../student/checkTab');
       const { measureCells } = await import('./yourCodeRun');
       const programs = [];
@@ -216,11 +216,12 @@ export function mountYourCode(after: Element, wiring: YourCodeWiring) {
       const problems: string[] = [];
       let unreadable = false;
       for (const ex of USE) {
-        const saved = loadCode(storage, ex);
+        const language = loadLanguage(storage, ex);
+        const saved = loadCode(storage, ex, language);
         if (saved.source === null)
           starters.push(ex === 'isColliding' ? 'IsCollidingWith' : 'the response');
         if (saved.notice) unreadable = true;
-        const compiled = await compileIn(ex, saved.source ?? STARTERS[ex], 'javascript');
+        const compiled = await compileIn(ex, saved.source ?? starterFor(ex, language), language);
         if (compiled.ok) programs.push(compiled.program);
         else problems.push(compiled.message);
       }

@@ -15,6 +15,7 @@ import {
 import { loadedKinds } from '../../student/outcome';
 import { compileJavaScript } from '../../student/program';
 import { checkProgram, compileFailed } from './realm/checker';
+import './csharpLanguage';
 
 export type TabChecked = Readonly<{ report: ExerciseReport; program: CompiledProgram | null }>;
 

@@ -25,6 +25,8 @@ import {
   lineNumbers,
 } from '@codemirror/view';
 import { tags as t } from '@lezer/highlight';
+import { errorMark } from './errorMark';
+import { todoMark } from './todoMark';
 
 const style = HighlightStyle.define([
   { tag: t.keyword, color: '#ff9fd1' },
@@ -61,6 +63,9 @@ const theme = EditorView.theme(
     '.cm-activeLine': { backgroundColor: '#1e2d4a80' },
     '.cm-activeLineGutter': { backgroundColor: '#1e2d4a' },
     '.cm-cursor': { borderLeftColor: '#ffd166' },
+    '.cm-todo': { backgroundColor: '#4a3b0f', color: '#ffe08a', borderRadius: '3px' },
+    '.cm-error-line': { backgroundColor: '#5c1f2a', boxShadow: 'inset 4px 0 #ff6b6b' },
+    '.cm-error-mark': { textDecoration: 'underline wavy #ff6b6b', textUnderlineOffset: '3px' },
     '&.cm-focused .cm-selectionBackground, .cm-selectionBackground': { backgroundColor: '#35507d' },
   },
   { dark: true },
@@ -72,6 +77,11 @@ export type CodeEditor = Readonly<{
   view: EditorView;
   text(): string;
   setText(text: string): void;
+  /**
+   * Shows another document (the tab's code in another language): a fresh undo history, so
+   * Ctrl+Z never brings one language's text into the other. Not an edit: nothing is saved.
+   */
+  replaceDocument(text: string): void;
   /** Highlights the text as `language` (C#'s mode is fetched the first time it is asked for). */
   setLanguage(language: EditorLanguage): Promise<void>;
 }>;
@@ -102,10 +112,10 @@ export function createEditor(
 ): CodeEditor {
   const language = new Compartment();
   let wanted: EditorLanguage = 'javascript';
-  const view = new EditorView({
-    parent,
-    state: EditorState.create({
-      doc,
+  let mode: Extension = javascript({ typescript: true });
+  const stateOf = (text: string) =>
+    EditorState.create({
+      doc: text,
       extensions: [
         lineNumbers(),
         highlightActiveLineGutter(),
@@ -115,8 +125,10 @@ export function createEditor(
         bracketMatching(),
         history(),
         keymap.of([...defaultKeymap, ...historyKeymap, indentWithTab]),
-        language.of(javascript({ typescript: true })),
+        language.of(mode),
         syntaxHighlighting(style),
+        errorMark,
+        todoMark,
         theme,
         EditorView.contentAttributes.of({
           'aria-label': label,
@@ -129,19 +141,24 @@ export function createEditor(
           if (u.docChanged) onChange(u.state.doc.toString());
         }),
       ],
-    }),
-  });
+    });
+  const view = new EditorView({ parent, state: stateOf(doc) });
   return {
     view,
     text: () => view.state.doc.toString(),
     setText(text) {
       view.dispatch({ changes: { from: 0, to: view.state.doc.length, insert: text } });
     },
+    replaceDocument(text) {
+      view.setState(stateOf(text));
+    },
     async setLanguage(lang) {
       wanted = lang;
-      const mode = lang === 'csharp' ? await loadCSharp() : javascript({ typescript: true });
+      const next = lang === 'csharp' ? await loadCSharp() : javascript({ typescript: true });
       // A later choice made while C# was loading wins.
-      if (wanted === lang) view.dispatch({ effects: language.reconfigure(mode) });
+      if (wanted !== lang) return;
+      mode = next;
+      view.dispatch({ effects: language.reconfigure(next) });
     },
   };
 }

@@ -1,14 +1,17 @@
 /**
- * The panel's file tools: Download .ts (the tab's code, named after its function), Load .ts (a
- * file into the tab, refused with the limit when it is too big to be one function's code, never
- * run until Run) and Share link (the code in the address hash; whoever opens it sees the code
- * before it runs).
+ * The panel's file tools: Download (the tab's code, named after its function, `wallVector.ts`,
+ * or in C# after its Unity script, `Wall2D.cs`), Load (a file into the tab, refused with the
+ * limit when it is too big to be one function's code, never run until Run; a `.cs` file makes
+ * the tab C#, a `.ts` or `.js` file JavaScript) and Share link (the code and each tab's language
+ * in the address hash; whoever opens it sees the code before it runs).
  */
 import { EXERCISE_INFO, type Exercise } from '../../student/exercises';
 import { MAX_SOURCE } from '../../student/program';
 import { el } from '../dom';
 import type { CodeEditor } from './editor';
 import { shareHash } from './store';
+import { fileFor, languageOfFile } from './language';
+import type { TabLanguages } from './tabLanguage';
 
 export type FileToolsContext = Readonly<{
   button(text: string, onClick: () => void): HTMLElement;
@@ -18,19 +21,25 @@ export type FileToolsContext = Readonly<{
   current(): Exercise;
   editor(): CodeEditor;
   sources(): Partial<Record<Exercise, string>>;
+  langs: TabLanguages;
 }>;
 
 export function fileTools(ctx: FileToolsContext) {
   const { button, fileInput, notice, say } = ctx;
   const download = button('Download .ts', () => {
     const blob = new Blob([ctx.editor().text()], { type: 'text/plain' });
-    const a = el('a', {
-      attrs: { href: URL.createObjectURL(blob), download: `${EXERCISE_INFO[ctx.current()].fn}.ts` },
-    });
+    const name = fileFor(ctx.current(), ctx.langs.of(ctx.current()));
+    const a = el('a', { attrs: { href: URL.createObjectURL(blob), download: name } });
     a.click();
     setTimeout(() => URL.revokeObjectURL(a.getAttribute('href')!), 1000);
   });
   const load = button('Load .ts', () => fileInput.click());
+  // The buttons name the tab's file type; Load takes either (a .cs file makes the tab C#).
+  ctx.langs.onShow((language) => {
+    const ext = language === 'csharp' ? '.cs' : '.ts';
+    download.textContent = `Download ${ext}`;
+    load.textContent = `Load ${ext}`;
+  });
   fileInput.addEventListener('change', () => {
     const file = fileInput.files?.[0];
     fileInput.value = '';
@@ -40,17 +49,19 @@ export function fileTools(ctx: FileToolsContext) {
         `${file.name} is too big (${Math.round(file.size / 1000)} KB) to be code for one function: the limit is ${Math.round(MAX_SOURCE / 1000)} KB.`,
       );
     const into = ctx.current();
-    const editor = ctx.editor();
     file.text().then(
       (text) => {
-        editor.setText(text);
-        say(`Loaded ${file.name} into ${EXERCISE_INFO[into].title}. Press Run to check it.`);
+        const language = languageOfFile(file.name);
+        ctx.langs.put(into, language ?? ctx.langs.of(into), text);
+        say(
+          `Loaded ${file.name} into ${EXERCISE_INFO[into].title}${language === 'csharp' ? ' (C#)' : ''}. Press Run to check it.`,
+        );
       },
       () => say(`${file.name} could not be read.`),
     );
   });
   const share = button('Share link', () => {
-    const url = `${location.href.split('#')[0]}${shareHash(ctx.sources())}`;
+    const url = `${location.href.split('#')[0]}${shareHash(ctx.sources(), ctx.langs.all())}`;
     const field = el('input', {
       className: 'code-share',
       attrs: { type: 'text', readonly: '', value: url, 'aria-label': 'Share link' },

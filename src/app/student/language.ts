@@ -1,25 +1,50 @@
 /**
  * Which language each exercise's tab is written in, remembered per exercise as
  * `ricochet:lang:<exercise>` = 'javascript' | 'csharp' (anything else reads as JavaScript, the
- * default, and is left as it is). The starter for a tab follows its language.
+ * default, and is left as it is). Each language keeps its own saved code (store.ts), so a tab
+ * switched to C# and back finds the student's JavaScript where they left it. The starter, the
+ * file name and the file types follow the language.
  */
-import { type Exercise, EXERCISES } from '../../student/exercises';
+import { EXERCISE_INFO, type Exercise } from '../../student/exercises';
+import type { Language } from '../../student/language';
+import { ADAPTERS } from '../../student/csharp/adapters';
 import { CSHARP_STARTERS } from '../../student/csharp/starters';
 import { STARTERS } from '../../student/starters';
 import type { KeyValueStore } from '../storage';
-import { loadCode } from './store';
 
-export type Language = 'javascript' | 'csharp';
+export type { Language };
 
 export const languageKey = (exercise: Exercise): string => `ricochet:lang:${exercise}`;
 
-export function loadLanguage(storage: KeyValueStore, exercise: Exercise): Language {
+export const LANGUAGE_NAMES: Readonly<Record<Language, string>> = {
+  javascript: 'JavaScript',
+  csharp: 'C#',
+};
+
+export type LoadedLanguage = Readonly<{ language: Language; notice?: string }>;
+
+/**
+ * The tab's saved language; a value that is not a language (a hand-edited or corrupt entry)
+ * reads as JavaScript, with a notice that says so (the entry is left as it is).
+ */
+export function readLanguage(storage: KeyValueStore, exercise: Exercise): LoadedLanguage {
+  let raw: string | null;
   try {
-    return storage.getItem(languageKey(exercise)) === 'csharp' ? 'csharp' : 'javascript';
+    raw = storage.getItem(languageKey(exercise));
   } catch {
-    return 'javascript';
+    return { language: 'javascript' };
   }
+  if (raw === null || raw === 'javascript') return { language: 'javascript' };
+  if (raw === 'csharp') return { language: 'csharp' };
+  const shown = raw.length > 40 ? `${raw.slice(0, 40)}…` : raw;
+  return {
+    language: 'javascript',
+    notice: `The saved language ${JSON.stringify(shown)} is not one this page knows, so this tab is in JavaScript (choose C# to switch; your code in each language is kept).`,
+  };
 }
+
+export const loadLanguage = (storage: KeyValueStore, exercise: Exercise): Language =>
+  readLanguage(storage, exercise).language;
 
 export function saveLanguage(storage: KeyValueStore, exercise: Exercise, language: Language): void {
   try {
@@ -32,14 +57,13 @@ export function saveLanguage(storage: KeyValueStore, exercise: Exercise, languag
 export const starterFor = (exercise: Exercise, language: Language): string =>
   language === 'csharp' ? CSHARP_STARTERS[exercise] : STARTERS[exercise];
 
-/** Every exercise's saved code and language (the starter where nothing is saved). */
-export function savedTabs(
-  storage: KeyValueStore,
-): Record<Exercise, { source: string; language: Language }> {
-  const out = {} as Record<Exercise, { source: string; language: Language }>;
-  for (const e of EXERCISES) {
-    const language = loadLanguage(storage, e);
-    out[e] = { source: loadCode(storage, e).source ?? starterFor(e, language), language };
-  }
-  return out;
+/** The file a tab downloads as: the Unity script (`Wall2D.cs`) or the function (`wallVector.ts`). */
+export const fileFor = (exercise: Exercise, language: Language): string =>
+  language === 'csharp' ? ADAPTERS[exercise].file : `${EXERCISE_INFO[exercise].fn}.ts`;
+
+/** The language a loaded file is in, by its name (`.cs` is C#), or null for "as the tab is". */
+export function languageOfFile(name: string): Language | null {
+  if (/\.cs$/i.test(name)) return 'csharp';
+  if (/\.(ts|js|mjs|tsx|jsx)$/i.test(name)) return 'javascript';
+  return null;
 }

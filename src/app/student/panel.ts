@@ -6,19 +6,35 @@
  */
 import { EXERCISE_INFO, type Exercise } from '../../student/exercises';
 import type { ExerciseReport } from '../../student/judge';
-import { type CompiledProgram, type Language, isLanguage } from '../../student/language';
+import type { CompiledProgram, Language } from '../../student/language';
 import type { Fault } from '../../student/protocol';
-import { MAX_SOURCE, sizeMessage } from '../../student/program';
-import { STARTERS } from '../../student/starters';
 import { el } from '../dom';
 import { type CodeEditor, createEditor } from './editor';
 import { renderCases, renderReport, stateOf, summaryLine } from './results';
 import { CodeRunner } from './runner';
 import { checkTab } from './checkTab';
-import { type KeepingContext, followOtherTabs, restoreButtons, saver } from './keeping';
+import {
+  type KeepingContext,
+  followOtherTabs,
+  linkedTab,
+  restoreButtons,
+  saver,
+  showSavedText,
+} from './keeping';
 import { loadCode, readShared } from './store';
 import { fileTools } from './fileTools';
-import { type StudentCodeHandle, type StudentHost, printReport, toReport } from './panelTypes';
+import { starterFor } from './language';
+import { faultText, playSwitch } from './playSwitch';
+import { markReport } from './errorMark';
+import { tabLanguages } from './tabLanguage';
+import { unityDownload } from './unityDownload';
+import {
+  type StudentCodeHandle,
+  type StudentHost,
+  refuseSet,
+  reportButton,
+  toReport,
+} from './panelTypes';
 import './student.css';
 
 export type { Report, StudentCodeHandle, StudentFunctions, StudentHost } from './panelTypes';
@@ -35,7 +51,7 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
     attrs: { role: 'tablist', 'aria-label': 'Exercises' },
   });
   const fileInput = el('input', {
-    attrs: { type: 'file', accept: '.ts,.js,.txt,text/plain', hidden: '' },
+    attrs: { type: 'file', accept: '.ts,.js,.cs,.txt,text/plain', hidden: '' },
   }) as HTMLInputElement;
 
   const keysId = `code-keys-${host.scene}`;
@@ -52,7 +68,19 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
   const programs = new Map<Exercise, CompiledProgram | null>();
   /** The text each tab's last check ran (a tab edited since is checked again before it plays). */
   const checkedText = new Map<Exercise, string>();
-  const languages = new Map<Exercise, Language>();
+  const langs = tabLanguages({
+    storage: host.storage,
+    exercises: host.exercises,
+    editor: (ex) => editors.get(ex),
+    say: (text) => say(text),
+    save: (ex, text) => save(ex, text),
+    switched: (ex) => {
+      if (fromLink.delete(ex))
+        keeping.alert(
+          `${EXERCISE_INFO[ex].title} shows your own code now, not the link's (open the link again to see it).`,
+        );
+    },
+  });
   const fromLink = new Set<Exercise>();
   let current: Exercise = host.exercises[0]!;
   let using: readonly Exercise[] | null = null;
@@ -70,11 +98,12 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
 
   // Saved code, then code from a link (shown, not run, not saved until Run).
   const shared = readShared(host.hash ?? globalThis.location?.hash ?? '');
-  const notes: string[] = [];
+  const notes: string[] = [...langs.notices];
   const keeping: KeepingContext = {
     storage: host.storage,
     exercises: host.exercises,
     editor: (ex) => editors.get(ex)!,
+    langs,
     fromLink,
     select: (ex) => select(ex),
     say: (text) => say(text),
@@ -82,16 +111,22 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
       notice.prepend(el('p', { className: 'code-warning', text, attrs: { role: 'alert' } })),
   };
   const save = saver(keeping);
-  /** Each linked tab's own saved code, when it differs from the link's. */
-  const own = new Map<Exercise, string>();
+  /** Each linked tab's own code, when the link would change it. */
+  const own = new Map<Exercise, { language: Language; source: string }>();
   for (const ex of host.exercises) {
-    const saved = loadCode(host.storage, ex);
-    let doc = saved.source ?? STARTERS[ex];
+    const saved = loadCode(host.storage, ex, langs.of(ex));
+    let doc = saved.source ?? starterFor(ex, langs.of(ex));
     if (saved.notice) notes.push(`${EXERCISE_INFO[ex].title}: ${saved.notice}`);
     if (shared.kind === 'ok' && shared.sources[ex] !== undefined) {
       doc = shared.sources[ex];
-      fromLink.add(ex);
-      if (saved.source !== null && saved.source !== doc) own.set(ex, saved.source);
+      const mine = linkedTab(
+        keeping,
+        ex,
+        doc,
+        shared.languages?.[ex] ?? 'javascript',
+        saved.source,
+      );
+      if (mine) own.set(ex, mine);
     }
     const box = el('div', {
       className: 'code-editor',
@@ -109,18 +144,8 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
         keysId,
       ),
     );
-    if (saved.unreadable !== undefined) {
-      const raw = saved.unreadable;
-      const show = el('button', {
-        className: 'button',
-        text: `Show saved text (${EXERCISE_INFO[ex].title})`,
-      });
-      show.addEventListener('click', () => {
-        select(ex);
-        editors.get(ex)!.setText(raw);
-      });
-      notice.append(show);
-    }
+    langs.attach(ex);
+    if (saved.unreadable !== undefined) notice.append(showSavedText(keeping, ex, saved.unreadable));
     const b = el('button', {
       className: 'code-tab',
       text: EXERCISE_INFO[ex].title,
@@ -146,6 +171,7 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
     current = ex;
     for (const [id, box] of boxes) box.hidden = id !== ex;
     for (const [id, b] of tabButtons) b.setAttribute('aria-selected', String(id === ex));
+    langs.show(ex);
     showResults();
   }
 
@@ -184,7 +210,10 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
     const mine = ++runs;
     const linked = [...fromLink];
     fromLink.clear();
-    for (const ex of linked) save(ex, editors.get(ex)!.text());
+    for (const ex of linked) {
+      save(ex, editors.get(ex)!.text());
+      langs.remember(ex);
+    }
     say('Checking…');
     const t0 = performance.now();
     // Each tab in its own sandbox, two at a time (a shared machine has few cores).
@@ -193,7 +222,7 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
     const worker = async () => {
       for (let ex = queue.shift(); ex !== undefined; ex = queue.shift()) {
         const text = editors.get(ex)!.text();
-        const r = await checkTab(ex, text, languages.get(ex) ?? 'javascript');
+        const r = await checkTab(ex, text, langs.of(ex));
         checked.set(ex, { ...r, text });
       }
     };
@@ -203,6 +232,8 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
       reports.set(ex, r.report);
       programs.set(ex, r.program);
       checkedText.set(ex, r.text);
+      // Marked only while the text is the one checked (an edit since clears a mark anyway).
+      if (editors.get(ex)!.text() === r.text) markReport(editors.get(ex)!.view, r.report);
     }
     say(`Checked in ${Math.round(performance.now() - t0)} ms.`);
     showResults();
@@ -260,8 +291,7 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
   }
 
   function fault(f: Fault): void {
-    const where = f.line !== null ? ` (line ${f.line})` : '';
-    const text = `${f.call}${where}: ${f.message}${f.input ? ` — called with ${f.input.length > 200 ? `${f.input.slice(0, 200)}…` : f.input}` : ''}`;
+    const text = faultText(f, programs.get(f.exercise));
     host.pause(text);
     const builtIn = el('button', { className: 'button primary', text: 'Use the built-in code' });
     builtIn.addEventListener('click', () => void use(false));
@@ -280,7 +310,7 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
   };
 
   const reset = button('Reset to starter', () => {
-    editors.get(current)!.setText(STARTERS[current]);
+    editors.get(current)!.setText(starterFor(current, langs.of(current)));
     say(`${EXERCISE_INFO[current].title}: back to the starter (Ctrl+Z brings your code back).`);
   });
   const { download, load, share } = fileTools({
@@ -291,51 +321,33 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
     current: () => current,
     editor: () => editors.get(current)!,
     sources,
+    langs,
   });
-  const report = button('Report', () => {
-    const open = reportHost.hidden;
-    reportHost.hidden = !open;
-    if (open) {
-      const printBtn = button('Print', () => printReport(reportHost), true);
-      reportHost.replaceChildren(
-        printBtn,
-        renderReport(
-          host.scene,
-          host.exercises.map((ex) => ({
-            exercise: ex,
-            source: editors.get(ex)!.text(),
-            report: reports.get(ex) ?? null,
-          })),
-        ),
-      );
-    }
-  });
-  const runBtn = button('Run', () => void run(), true);
-  // Which code plays the scene: two buttons, the one in force pressed (and said in the status).
-  const mineBtn = button('Use my code', () => void use(true));
-  const builtInBtn = button('Use built-in', () => void use(false));
-  const switchBox = el(
-    'div',
-    {
-      className: 'code-switch',
-      attrs: { role: 'group', 'aria-label': 'Which code plays the scene' },
-    },
-    [mineBtn, builtInBtn],
+  const unity = unityDownload({ button, notice, say, storage: host.storage, langs, editors });
+  const report = reportButton(button, reportHost, () =>
+    renderReport(
+      host.scene,
+      host.exercises.map((ex) => ({
+        exercise: ex,
+        source: editors.get(ex)!.text(),
+        language: langs.of(ex),
+        report: reports.get(ex) ?? null,
+      })),
+    ),
   );
-  function syncSwitch(): void {
-    mineBtn.setAttribute('aria-pressed', String(using !== null));
-    builtInBtn.setAttribute('aria-pressed', String(using === null));
-  }
-  syncSwitch();
+  const runBtn = button('Run', () => void run(), true);
+  const playing = playSwitch(button, (on) => void use(on));
+  const syncSwitch = () => playing.sync(using !== null);
 
   container.classList.add('code-panel');
   container.replaceChildren(
     el('h2', { text: 'Your code' }),
     el('p', {
       className: 'code-intro',
-      text: 'Write the worksheet’s functions here, check them case by case, then play the scene with them. Plain { x, y } objects work; so does Vector2 (Vector2.Perpendicular, .normalized, Vector2.Dot, .magnitude, Vector2.Project, .plus, .minus, .times).',
+      text: 'Write the worksheet’s functions here, check them case by case, then play the scene with them. In JavaScript, plain { x, y } objects work; so does Vector2 (Vector2.Perpendicular, .normalized, Vector2.Dot, .magnitude, Vector2.Project, .plus, .minus, .times). In C#, write the worksheet’s Unity script, as in Unity.',
     }),
     tabs,
+    langs.element,
     editorsHost,
     keys,
     el('div', { className: 'toolbar code-toolbar' }, [
@@ -344,8 +356,9 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
       download,
       load,
       share,
+      unity,
       report,
-      ...(host.canPlay === false ? [] : [switchBox]),
+      ...(host.canPlay === false ? [] : [playing.element]),
       fileInput,
     ]),
     status,
@@ -358,23 +371,10 @@ export function mountPanel(container: HTMLElement, host: StudentHost): StudentCo
 
   return {
     async set(exercise, source, options = {}) {
-      if (!host.exercises.includes(exercise)) {
-        return toReport(
-          undefined,
-          `${exercise} is not an exercise of this scene (${host.exercises.join(', ')}).`,
-        );
-      }
-      const text = String(source);
-      if (text.length > MAX_SOURCE) {
-        // Refused before it reaches the editor: a megabyte in the editor stalls the page.
-        return toReport(undefined, sizeMessage(text.length));
-      }
-      if (options.language !== undefined && !isLanguage(options.language)) {
-        return toReport(undefined, `Unknown language ${JSON.stringify(options.language)}.`);
-      }
-      if (options.language) languages.set(exercise, options.language);
+      const refused = refuseSet(host.exercises, exercise, source, options);
+      if (refused) return refused;
       select(exercise);
-      editors.get(exercise)!.setText(text);
+      langs.put(exercise, options.language ?? 'javascript', String(source));
       await run([exercise]);
       const r = reports.get(exercise);
       return toReport(r, r?.error ?? null);

@@ -4,7 +4,8 @@
  */
 import type { ExerciseReport } from '../../student/judge';
 import type { OutcomeKind } from '../../student/outcome';
-import type { Language } from '../../student/language';
+import { type Language, isLanguage } from '../../student/language';
+import { MAX_SOURCE, sizeMessage } from '../../student/program';
 import type { Exercise } from '../../student/exercises';
 import type { Fault } from '../../student/protocol';
 import { el } from '../dom';
@@ -79,6 +80,48 @@ export function toReport(r: ExerciseReport | undefined, error: string | null): R
       hint: c.hint,
     })),
   };
+}
+
+/**
+ * Why `set(exercise, source, options)` is refused before anything reaches the editor (not this
+ * scene's exercise, too big, an unknown language), or null.
+ */
+export function refuseSet(
+  exercises: readonly Exercise[],
+  exercise: Exercise,
+  source: string,
+  options: SetOptions,
+): Report | null {
+  if (!exercises.includes(exercise)) {
+    return toReport(
+      undefined,
+      `${exercise} is not an exercise of this scene (${exercises.join(', ')}).`,
+    );
+  }
+  const text = String(source);
+  // A megabyte in the editor stalls the page.
+  if (text.length > MAX_SOURCE) return toReport(undefined, sizeMessage(text.length));
+  if (options.language !== undefined && !isLanguage(options.language)) {
+    return toReport(undefined, `Unknown language ${JSON.stringify(options.language)}.`);
+  }
+  return null;
+}
+
+/** The Report button: shows (and hides) the printable report `render` makes, with Print. */
+export function reportButton(
+  button: (text: string, onClick: () => void, primary?: boolean) => HTMLElement,
+  reportHost: HTMLElement,
+  render: () => HTMLElement,
+): HTMLElement {
+  return button('Report', () => {
+    const open = reportHost.hidden;
+    reportHost.hidden = !open;
+    if (open)
+      reportHost.replaceChildren(
+        button('Print', () => printReport(reportHost), true),
+        render(),
+      );
+  });
 }
 
 /** Prints only the report: a copy of it at the top of the body, removed after printing. */

@@ -10,6 +10,8 @@ import { el } from '../dom';
 import { drawCase, PRINT_COLORS } from './pictures';
 import { reflectionReport } from '../guide/reflectionReport';
 import { pageStorage } from '../storage';
+import { consoleText } from './console';
+import { type Language, fileFor } from './language';
 
 /** How a tab's last check is marked: only a pass is 'pass' (never a time-out or an empty tab). */
 export function stateOf(r: ExerciseReport): 'pass' | 'fail' | 'error' | 'empty' {
@@ -124,7 +126,7 @@ export function renderCases(r: ExerciseReport, all = false): HTMLElement {
   if (r.log.length > 0) {
     box.append(
       el('h4', { className: 'code-console-title', text: 'Console' }),
-      el('pre', { className: 'code-console', text: r.log.join('\n') }),
+      el('pre', { className: 'code-console', text: consoleText(r.log) }),
     );
   }
   return box;
@@ -133,7 +135,12 @@ export function renderCases(r: ExerciseReport, all = false): HTMLElement {
 /** The printable report: for each exercise, the code and every case's result and picture. */
 export function renderReport(
   scene: string,
-  entries: readonly { exercise: Exercise; source: string; report: ExerciseReport | null }[],
+  entries: readonly {
+    exercise: Exercise;
+    source: string;
+    language?: Language;
+    report: ExerciseReport | null;
+  }[],
 ): HTMLElement {
   const when = new Date().toISOString().slice(0, 16).replace('T', ' ');
   const root = el('section', { className: 'code-report', attrs: { 'aria-label': 'Report' } }, [
@@ -143,6 +150,14 @@ export function renderReport(
     const info = EXERCISE_INFO[e.exercise];
     root.append(
       el('h3', { text: `${info.title} — ${info.question}` }),
+      ...(e.language === 'csharp'
+        ? [
+            el('p', {
+              className: 'code-report-language',
+              text: `In C#: ${fileFor(e.exercise, 'csharp')}`,
+            }),
+          ]
+        : []),
       el('pre', { className: 'code-report-source', text: e.source }),
       e.report
         ? el('div', {}, [el('p', { text: summaryLine(e.report) }), renderCases(e.report, true)])

@@ -1,28 +1,34 @@
 /**
  * The student's code, saved per exercise in the page's safe storage as
- * `ricochet:code:<exercise>` = JSON { version: 1, source }. Nothing saved is ever lost: an entry
+ * `ricochet:code:<exercise>` = JSON { version: 1, source } (C# code, kept apart so switching a
+ * tab's language loses neither: `ricochet:code:<exercise>:csharp`). Nothing saved is ever lost: an entry
  * that cannot be read is kept as it is under `…:unreadable` before anything else is written,
  * and the panel says so and offers it back. Share links carry code in the address hash
  * (lz-string), never saved until the student presses Run.
  */
 import { compressToEncodedURIComponent, decompressFromEncodedURIComponent } from 'lz-string';
 import { type Exercise, isExercise } from '../../student/exercises';
+import { type Language, isLanguage } from '../../student/language';
 import { MAX_SOURCE } from '../../student/program';
 import type { KeyValueStore } from '../storage';
 
 const VERSION = 1;
 
-export function codeKey(exercise: Exercise): string {
-  return `ricochet:code:${exercise}`;
+export function codeKey(exercise: Exercise, language: Language = 'javascript'): string {
+  return `ricochet:code:${exercise}${language === 'javascript' ? '' : `:${language}`}`;
 }
 
 export type Loaded = Readonly<{ source: string | null; notice?: string; unreadable?: string }>;
 
-/** The saved code for `exercise`, null when nothing is saved. */
-export function loadCode(storage: KeyValueStore, exercise: Exercise): Loaded {
+/** The saved code for `exercise` (in `language`), null when nothing is saved. */
+export function loadCode(
+  storage: KeyValueStore,
+  exercise: Exercise,
+  language: Language = 'javascript',
+): Loaded {
   let raw: string | null;
   try {
-    raw = storage.getItem(codeKey(exercise));
+    raw = storage.getItem(codeKey(exercise, language));
   } catch {
     return { source: null, notice: 'Saved code could not be read (storage refused).' };
   }
@@ -35,7 +41,7 @@ export function loadCode(storage: KeyValueStore, exercise: Exercise): Loaded {
   } catch {
     // handled below
   }
-  const aside = `${codeKey(exercise)}:unreadable`;
+  const aside = `${codeKey(exercise, language)}:unreadable`;
   try {
     if (storage.getItem(aside) === null) storage.setItem(aside, raw);
   } catch {
@@ -49,12 +55,17 @@ export function loadCode(storage: KeyValueStore, exercise: Exercise): Loaded {
 }
 
 /**
- * Saves `source` for `exercise`; false when it could not be kept past this page (the browser
- * refused: a full quota, private mode), so the panel can say so at once.
+ * Saves `source` for `exercise` (in `language`); false when it could not be kept past this page
+ * (the browser refused: a full quota, private mode), so the panel can say so at once.
  */
-export function saveCode(storage: KeyValueStore, exercise: Exercise, source: string): boolean {
+export function saveCode(
+  storage: KeyValueStore,
+  exercise: Exercise,
+  source: string,
+  language: Language = 'javascript',
+): boolean {
   try {
-    storage.setItem(codeKey(exercise), JSON.stringify({ version: VERSION, source }));
+    storage.setItem(codeKey(exercise, language), JSON.stringify({ version: VERSION, source }));
   } catch {
     return false; // SafeStorage never throws; a raw store might: the code stays in the editor.
   }
@@ -75,34 +86,60 @@ export function savedSource(raw: string | null): string | null {
 }
 
 /** Where the student's own code is kept while a tab shows code from a link. */
-export const mineKey = (exercise: Exercise): string => `${codeKey(exercise)}:mine`;
+export const mineKey = (exercise: Exercise, language: Language = 'javascript'): string =>
+  `${codeKey(exercise, language)}:mine`;
 
 /** Keeps the student's own code aside (a link's code is about to be shown in its tab). */
-export function keepMine(storage: KeyValueStore, exercise: Exercise, source: string): void {
+export function keepMine(
+  storage: KeyValueStore,
+  exercise: Exercise,
+  source: string,
+  language: Language = 'javascript',
+): void {
   try {
-    storage.setItem(mineKey(exercise), JSON.stringify({ version: VERSION, source }));
+    storage.setItem(mineKey(exercise, language), JSON.stringify({ version: VERSION, source }));
   } catch {
     // the code is still in the main entry until Run
   }
 }
 
-/** The student's own code kept aside for `exercise`, or null. */
-export function loadMine(storage: KeyValueStore, exercise: Exercise): string | null {
+/** The student's own code kept aside for `exercise` (in `language`), or null. */
+export function loadMine(
+  storage: KeyValueStore,
+  exercise: Exercise,
+  language: Language = 'javascript',
+): string | null {
   try {
-    return savedSource(storage.getItem(mineKey(exercise)));
+    return savedSource(storage.getItem(mineKey(exercise, language)));
   } catch {
     return null;
   }
 }
 
-/** The hash fragment that shares these sources: `#code=…`. */
-export function shareHash(sources: Partial<Record<Exercise, string>>): string {
-  return `#code=${compressToEncodedURIComponent(JSON.stringify({ v: VERSION, sources }))}`;
+/**
+ * The hash fragment that shares these sources: `#code=…`; `languages` names the tabs not in
+ * JavaScript (a link without them is all JavaScript).
+ */
+export function shareHash(
+  sources: Partial<Record<Exercise, string>>,
+  languages: Partial<Record<Exercise, Language>> = {},
+): string {
+  const other = Object.fromEntries(Object.entries(languages).filter(([, l]) => l !== 'javascript'));
+  const payload =
+    Object.keys(other).length > 0
+      ? { v: VERSION, sources, languages: other }
+      : { v: VERSION, sources };
+  return `#code=${compressToEncodedURIComponent(JSON.stringify(payload))}`;
 }
 
 export type Shared =
   | { kind: 'none' }
-  | { kind: 'ok'; sources: Partial<Record<Exercise, string>> }
+  | {
+      kind: 'ok';
+      sources: Partial<Record<Exercise, string>>;
+      /** The tabs written in another language than JavaScript (absent: none). */
+      languages?: Partial<Record<Exercise, Language>>;
+    }
   | { kind: 'bad'; message: string };
 
 /** Reads code from an address hash; a broken or cut-short link says so. */
@@ -122,7 +159,7 @@ export function readShared(hash: string): Shared {
   }
   if (!text) return bad;
   try {
-    const parsed = JSON.parse(text) as { v?: unknown; sources?: unknown };
+    const parsed = JSON.parse(text) as { v?: unknown; sources?: unknown; languages?: unknown };
     if (parsed.v !== VERSION || typeof parsed.sources !== 'object' || parsed.sources === null) {
       return bad;
     }
@@ -133,14 +170,23 @@ export function readShared(hash: string): Shared {
       if (s.length > MAX_SOURCE) tooBig.push(`${Math.round(s.length / 1000)} KB`);
       else sources[k] = s;
     }
-    if (Object.keys(sources).length > 0) return { kind: 'ok', sources };
-    if (tooBig.length > 0) {
+    if (Object.keys(sources).length === 0) {
+      if (tooBig.length === 0) return bad;
       return {
         kind: 'bad',
         message: `The code in this link is ${tooBig.join(' and ')} long; the limit is ${Math.round(MAX_SOURCE / 1000)} KB per exercise, so it was not loaded.`,
       };
     }
-    return bad;
+    const languages: Partial<Record<Exercise, Language>> = {};
+    const named = typeof parsed.languages === 'object' && parsed.languages !== null;
+    for (const [k, l] of Object.entries(named ? parsed.languages! : {})) {
+      // An unknown language reads as JavaScript, the default.
+      if (isExercise(k) && sources[k] !== undefined && isLanguage(l) && l !== 'javascript')
+        languages[k] = l;
+    }
+    return Object.keys(languages).length > 0
+      ? { kind: 'ok', sources, languages }
+      : { kind: 'ok', sources };
   } catch {
     return bad;
   }
