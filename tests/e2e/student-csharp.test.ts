@@ -277,31 +277,40 @@ describe('the language switch, Share link and files', () => {
       // Both languages' code survives switching back and forth; Ctrl+Z after a switch never
       // brings the other language's text in (each language has its own undo history).
       const editor = page.locator('#code-tab-worksheet-response .cm-content');
-      await editor.click();
-      await page.keyboard.press('Control+End');
+      // What is saved is the truth (CodeMirror draws only the lines near the view).
+      const saved = (key: string) => page.evaluate((k) => localStorage.getItem(k) ?? '', key);
+      const JS_KEY = 'ricochet:code:response';
+      const CS_KEY = 'ricochet:code:response:csharp';
+      const atEnd = async () => {
+        await editor.click();
+        await page.keyboard.press('Control+End');
+        return editor.textContent();
+      };
+      await atEnd();
       await page.keyboard.type('\n// js note');
       await cs.click();
       await expect.poll(() => editor.textContent()).toContain('public class Table2D');
       // The starter's lines to complete are marked.
-      expect(await editor.locator('.cm-todo').first().textContent()).toMatch(
-        /^\/\/ TODO Question 5/,
-      );
-      await editor.click();
-      await page.keyboard.press('Control+End');
+      await expect
+        .poll(() => editor.locator('.cm-todo').first().textContent())
+        .toMatch(/^\/\/ TODO Question 5/);
+      await atEnd();
       await page.keyboard.type('\n// cs note');
       await js.click();
-      await expect.poll(() => editor.textContent()).toContain('// js note');
-      expect(await editor.textContent()).not.toContain('// cs note');
+      await expect.poll(atEnd).toContain('// js note');
+      expect(await editor.textContent()).not.toContain('public class Table2D');
       await cs.click();
-      await expect.poll(() => editor.textContent()).toContain('// cs note');
-      await editor.click();
-      await page.keyboard.press('Control+z');
-      await page.keyboard.press('Control+z');
-      expect(await editor.textContent()).toContain('public class Table2D');
+      await expect.poll(atEnd).toContain('// cs note');
       expect(await editor.textContent()).not.toContain('// js note');
-      await page.keyboard.press('Control+Shift+z');
-      await page.keyboard.press('Control+Shift+z');
-      await expect.poll(() => editor.textContent()).toContain('// cs note');
+      // Undo all the way in C#'s own history: the C# starter, never the JavaScript.
+      for (let i = 0; i < 4; i++) await page.keyboard.press('Control+z');
+      await expect.poll(() => saved(CS_KEY)).not.toContain('// cs note');
+      expect(await saved(CS_KEY)).toContain('public class Table2D');
+      expect(await saved(CS_KEY)).not.toContain('// js note');
+      for (let i = 0; i < 4; i++) await page.keyboard.press('Control+y');
+      await expect.poll(() => saved(CS_KEY)).toContain('// cs note');
+      expect(await saved(JS_KEY)).toContain('// js note');
+      expect(await saved(JS_KEY)).not.toContain('// cs note');
 
       // An endless loop in C# times out (the sandbox is stopped), never passes; the next
       // correct script passes in the fresh sandbox.
@@ -349,10 +358,11 @@ describe('the language switch, Share link and files', () => {
       await page.getByRole('button', { name: 'Open the code editor' }).click();
       await page.getByRole('tab', { name: /^Response/ }).click();
       expect(await cs.getAttribute('aria-pressed')).toBe('true');
-      await expect.poll(() => editor.textContent()).toContain('// cs note');
+      await expect.poll(atEnd).toContain('// cs note');
       await js.click();
-      await expect.poll(() => editor.textContent()).toContain('// js note');
-      expect(o.problems()).toEqual([]);
+      await expect.poll(atEnd).toContain('// js note');
+      // A reload may cut the favicon's request short; nothing else may go wrong.
+      expect(o.problems().filter((p) => !/favicon\.svg: net::ERR_ABORTED$/.test(p))).toEqual([]);
     } finally {
       await o.close();
     }

@@ -78,10 +78,12 @@ export type CodeEditor = Readonly<{
   text(): string;
   setText(text: string): void;
   /**
-   * Shows another document (the tab's code in another language): a fresh undo history, so
-   * Ctrl+Z never brings one language's text into the other. Not an edit: nothing is saved.
+   * Shows another document, `to` (the tab's code in another language), keeping the one shown as
+   * `from`: each has its own undo history, so Ctrl+Z never brings one language's text into the
+   * other. Coming back to a kept document whose text is still `text` brings back its history;
+   * otherwise the history starts fresh. Not an edit: nothing is saved.
    */
-  replaceDocument(text: string): void;
+  swapDocument(text: string, from: string, to: string): void;
   /** Highlights the text as `language` (C#'s mode is fetched the first time it is asked for). */
   setLanguage(language: EditorLanguage): Promise<void>;
 }>;
@@ -128,6 +130,8 @@ export function createEditor(
         language.of(mode),
         syntaxHighlighting(style),
         errorMark,
+        // A Unity script's lines are long for a phone: wrapped, never cut off at the edge.
+        EditorView.lineWrapping,
         todoMark,
         theme,
         EditorView.contentAttributes.of({
@@ -143,14 +147,17 @@ export function createEditor(
       ],
     });
   const view = new EditorView({ parent, state: stateOf(doc) });
+  const kept = new Map<string, EditorState>();
   return {
     view,
     text: () => view.state.doc.toString(),
     setText(text) {
       view.dispatch({ changes: { from: 0, to: view.state.doc.length, insert: text } });
     },
-    replaceDocument(text) {
-      view.setState(stateOf(text));
+    swapDocument(text, from, to) {
+      kept.set(from, view.state);
+      const back = kept.get(to);
+      view.setState(back && back.doc.toString() === text ? back : stateOf(text));
     },
     async setLanguage(lang) {
       wanted = lang;

@@ -118,9 +118,10 @@ export function tabLanguages(host: TabLanguageHost): TabLanguages {
     switchTo(ex, language) {
       if (of(ex) === language) return;
       const editor = host.editor(ex);
+      const was = of(ex);
       api.set(ex, language);
       const saved = loadCode(host.storage, ex, language).source;
-      editor?.replaceDocument(saved ?? starterFor(ex, language));
+      editor?.swapDocument(saved ?? starterFor(ex, language), was, language);
       host.switched(ex);
       const other = LANGUAGE_NAMES[language === 'csharp' ? 'javascript' : 'csharp'];
       host.say(
@@ -132,8 +133,9 @@ export function tabLanguages(host: TabLanguageHost): TabLanguages {
         host.editor(ex)?.setText(text);
         return;
       }
+      const was = of(ex);
       api.set(ex, language);
-      host.editor(ex)?.replaceDocument(text);
+      host.editor(ex)?.swapDocument(text, was, language);
       host.save(ex, text);
       host.switched(ex);
     },
