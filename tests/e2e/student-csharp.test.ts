@@ -401,7 +401,34 @@ describe('the language switch, Share link and files', () => {
       await expect
         .poll(() => p.page.locator('.code-summary').textContent(), { timeout: 60_000 })
         .toMatch(/Response: \d+ of \d+ passed ✓/);
-      expect(p.problems()).toEqual([]);
+
+      // The student's own Response is JavaScript: the C# link opened again replaces neither
+      // their code nor their language for good; Restore my code puts back both.
+      const mine = '// my own JavaScript\n' + SOLUTIONS.response;
+      await p.page.evaluate((source) => {
+        localStorage.setItem('ricochet:code:response', JSON.stringify({ version: 1, source }));
+        localStorage.setItem('ricochet:lang:response', 'javascript');
+      }, mine);
+      // The page drops the hash once open: the link is opened again, as a new load.
+      await p.page.goto('about:blank');
+      await p.page.goto(url!);
+      await waitForHook(p.page);
+      const restore = p.page.getByRole('button', { name: 'Restore my code (Response)' });
+      await restore.click();
+      const group = p.page.getByRole('group', { name: 'Language of Response' });
+      expect(
+        await group.getByRole('button', { name: 'JavaScript' }).getAttribute('aria-pressed'),
+      ).toBe('true');
+      await expect
+        .poll(() => p.page.locator('#code-tab-worksheet-response .cm-content').textContent())
+        .toContain('// my own JavaScript');
+      expect(
+        await p.page.evaluate(() => [
+          localStorage.getItem('ricochet:lang:response'),
+          JSON.parse(localStorage.getItem('ricochet:code:response')!).source,
+        ]),
+      ).toEqual(['javascript', mine]);
+      expect(p.problems().filter((x) => !/favicon\.svg: net::ERR_ABORTED$/.test(x))).toEqual([]);
     } finally {
       await p.close();
     }
