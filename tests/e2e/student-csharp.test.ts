@@ -4,7 +4,10 @@
  * a wrong Unity answer fails with the JavaScript hint; a syntax error and an unsupported feature
  * read as Unity's Console; Debug.Log shows in the Console under the results; "Use my code" plays
  * the scene on the C# code; a Share link carries the language; "Download for Unity" gives the
- * four scripts with the code in place and names a tab still in JavaScript.
+ * four scripts with the code in place and names a tab still in JavaScript. Hostile: a corrupt
+ * saved language falls back to JavaScript with a notice; an endless C# loop times out; a syntax
+ * error's line is marked; switching back and forth (and undoing after it) keeps both languages'
+ * code; Restore my code after a C# link puts back the student's JavaScript and language.
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { type Browser, type Page, launchBrowser, openPage, pageUrl, waitForHook } from './harness';
