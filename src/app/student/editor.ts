@@ -25,6 +25,8 @@ import {
   lineNumbers,
 } from '@codemirror/view';
 import { tags as t } from '@lezer/highlight';
+import { errorMark } from './errorMark';
+import { todoMark } from './todoMark';
 
 const style = HighlightStyle.define([
   { tag: t.keyword, color: '#ff9fd1' },
@@ -61,6 +63,9 @@ const theme = EditorView.theme(
     '.cm-activeLine': { backgroundColor: '#1e2d4a80' },
     '.cm-activeLineGutter': { backgroundColor: '#1e2d4a' },
     '.cm-cursor': { borderLeftColor: '#ffd166' },
+    '.cm-todo': { backgroundColor: '#4a3b0f', color: '#ffe08a', borderRadius: '3px' },
+    '.cm-error-line': { backgroundColor: '#5c1f2a', boxShadow: 'inset 4px 0 #ff6b6b' },
+    '.cm-error-mark': { textDecoration: 'underline wavy #ff6b6b', textUnderlineOffset: '3px' },
     '&.cm-focused .cm-selectionBackground, .cm-selectionBackground': { backgroundColor: '#35507d' },
   },
   { dark: true },
@@ -72,6 +77,13 @@ export type CodeEditor = Readonly<{
   view: EditorView;
   text(): string;
   setText(text: string): void;
+  /**
+   * Shows another document, `to` (the tab's code in another language), keeping the one shown as
+   * `from`: each has its own undo history, so Ctrl+Z never brings one language's text into the
+   * other. Coming back to a kept document whose text is still `text` brings back its history;
+   * otherwise the history starts fresh. Not an edit: nothing is saved.
+   */
+  swapDocument(text: string, from: string, to: string): void;
   /** Highlights the text as `language` (C#'s mode is fetched the first time it is asked for). */
   setLanguage(language: EditorLanguage): Promise<void>;
 }>;
@@ -102,10 +114,10 @@ export function createEditor(
 ): CodeEditor {
   const language = new Compartment();
   let wanted: EditorLanguage = 'javascript';
-  const view = new EditorView({
-    parent,
-    state: EditorState.create({
-      doc,
+  let mode: Extension = javascript({ typescript: true });
+  const stateOf = (text: string) =>
+    EditorState.create({
+      doc: text,
       extensions: [
         lineNumbers(),
         highlightActiveLineGutter(),
@@ -115,8 +127,12 @@ export function createEditor(
         bracketMatching(),
         history(),
         keymap.of([...defaultKeymap, ...historyKeymap, indentWithTab]),
-        language.of(javascript({ typescript: true })),
+        language.of(mode),
         syntaxHighlighting(style),
+        errorMark,
+        // A Unity script's lines are long for a phone: wrapped, never cut off at the edge.
+        EditorView.lineWrapping,
+        todoMark,
         theme,
         EditorView.contentAttributes.of({
           'aria-label': label,
@@ -129,19 +145,27 @@ export function createEditor(
           if (u.docChanged) onChange(u.state.doc.toString());
         }),
       ],
-    }),
-  });
+    });
+  const view = new EditorView({ parent, state: stateOf(doc) });
+  const kept = new Map<string, EditorState>();
   return {
     view,
     text: () => view.state.doc.toString(),
     setText(text) {
       view.dispatch({ changes: { from: 0, to: view.state.doc.length, insert: text } });
     },
+    swapDocument(text, from, to) {
+      kept.set(from, view.state);
+      const back = kept.get(to);
+      view.setState(back && back.doc.toString() === text ? back : stateOf(text));
+    },
     async setLanguage(lang) {
       wanted = lang;
-      const mode = lang === 'csharp' ? await loadCSharp() : javascript({ typescript: true });
+      const next = lang === 'csharp' ? await loadCSharp() : javascript({ typescript: true });
       // A later choice made while C# was loading wins.
-      if (wanted === lang) view.dispatch({ effects: language.reconfigure(mode) });
+      if (wanted !== lang) return;
+      mode = next;
+      view.dispatch({ effects: language.reconfigure(next) });
     },
   };
 }
