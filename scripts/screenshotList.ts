@@ -133,6 +133,24 @@ export const SHOTS: readonly Shot[] = [
     steps: [hook, { kind: 'visible', selector: '.guide-nav' }, { kind: 'settle', ms: 500 }],
   },
   {
+    // The worksheet's Wall2D.cs in the editor, Run: the starter's missing normal fails its cases.
+    file: 'pool-csharp-1280x720.png',
+    path: 'pool.html?scene=worksheet',
+    width: 1280,
+    height: 720,
+    element: '.student-code-box',
+    steps: [
+      hook,
+      { kind: 'click', selector: 'button:has-text("Open the code editor")' },
+      { kind: 'click', selector: '[role="tab"]:has-text("normalVec")' },
+      { kind: 'click', selector: 'button:has-text("C# (Unity)")' },
+      { kind: 'visible', selector: '.cm-content:has-text("MonoBehaviour")' },
+      { kind: 'click', selector: 'button:text-is("Run")' },
+      { kind: 'visible', selector: '.code-results' },
+      { kind: 'settle', ms: 500 },
+    ],
+  },
+  {
     file: 'findings-1280x720.png',
     path: 'findings.html',
     width: 1280,
