@@ -37,3 +37,12 @@ export function el<K extends keyof HTMLElementTagNameMap>(
   if (children.length > 0) node.append(...children);
   return node;
 }
+
+/**
+ * Shows every part of the page marked `data-building` (theme.css keeps them unpainted while the
+ * script builds them). Also called on an uncaught error (notice.ts), so a page whose script
+ * failed half way shows what it has rather than an empty column.
+ */
+export function revealBuilt(doc: Document = document): void {
+  for (const part of doc.querySelectorAll('[data-building]')) part.removeAttribute('data-building');
+}

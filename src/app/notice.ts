@@ -11,6 +11,8 @@
  * its × is pressed. A timer waits while the pointer or the focus is on the message.
  */
 
+import { revealBuilt } from './dom';
+
 export type NoticeKind = 'info' | 'warning' | 'error';
 
 export type NoticeOptions = Readonly<{
@@ -139,6 +141,7 @@ function describeError(err: unknown): string {
  */
 export function installGlobalErrorHandler(win: Window = window): () => void {
   const show = (what: string): void => {
+    revealBuilt(win.document);
     showNotice(
       `Something went wrong: ${what}. Reload the page to start again.`,
       { kind: 'error' },

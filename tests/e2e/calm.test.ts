@@ -8,6 +8,11 @@
  *   read in the page on every animation frame, so a shift that lasts one frame is caught.
  * - The guide's Back and Next are inside the window and on top (nothing covers their centre) on
  *   both pages at the three sizes a class uses.
+ * - Nothing else on the page moves while it is built: the browser's own layout-shift entries
+ *   (the Layout Instability API, what Lighthouse's "cumulative layout shift" adds up), summed from
+ *   navigation to 6 s after the load event, stay within 0.02 on every page a class opens, at
+ *   1280×720 and 390×844. A side column or a control row filled in by script after the first
+ *   paint (the guide's header, the live numbers, the lab's scene line) scores 0.1 to 0.6 here.
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import {
@@ -166,6 +171,85 @@ describe("the guide's Back and Next are on screen and not covered", () => {
               )
               .toBe('on screen');
           }
+          expect(opened.problems()).toEqual([]);
+        } finally {
+          await opened.close();
+        }
+      });
+    }
+  }
+});
+
+/** Lighthouse's target for cumulative layout shift (docs/testing.md). */
+const SHIFT_BUDGET = 0.02;
+
+const SHIFT_PAGES = [
+  'index.html',
+  'pong.html',
+  'pong.html?physics=engine&guide=part1',
+  'pool.html',
+  'pool.html?scene=pool',
+  'pool.html?guide=q4d',
+  'lab.html',
+  'findings.html',
+  'teacher.html',
+] as const;
+
+type Shift = { t: number; value: number; input: boolean; sources: string[] };
+
+/** Runs before the page's scripts: keeps every layout-shift entry with what moved. */
+function recordShifts(): void {
+  const log: Shift[] = [];
+  (window as unknown as { __shifts: Shift[] }).__shifts = log;
+  type Entry = PerformanceEntry & {
+    value: number;
+    hadRecentInput: boolean;
+    sources: { node: Node | null; previousRect: DOMRectReadOnly; currentRect: DOMRectReadOnly }[];
+  };
+  new PerformanceObserver((list) => {
+    for (const e of list.getEntries() as Entry[]) {
+      log.push({
+        t: e.startTime,
+        value: e.value,
+        input: e.hadRecentInput,
+        sources: e.sources.map((s) => {
+          const n = s.node as Element | null;
+          const name = n?.id ? `#${n.id}` : `${n?.nodeName ?? '?'}.${n?.className ?? ''}`;
+          const [a, b] = [s.previousRect, s.currentRect];
+          return `${name} (${a.x},${a.y} ${a.width}×${a.height}) → (${b.x},${b.y} ${b.width}×${b.height})`;
+        }),
+      });
+    }
+  }).observe({ type: 'layout-shift', buffered: true });
+}
+
+describe(`layout shift from load to 6 s stays within ${SHIFT_BUDGET}`, () => {
+  for (const path of SHIFT_PAGES) {
+    for (const size of [SIZES[0], SIZES[2]]) {
+      it(`${path} at ${size.width}×${size.height}`, async () => {
+        const opened = await openPage(browser, pageUrl(inject('baseUrl'), path), {
+          viewport: size,
+          initScript: recordShifts,
+          waitUntil: 'load',
+        });
+        const { page } = opened;
+        try {
+          const loaded = await loadEnd(page);
+          await page.waitForFunction((until) => performance.now() > until, loaded + 6000, {
+            timeout: 30_000,
+            polling: 100,
+          });
+          const shifts = await page.evaluate(
+            () => (window as unknown as { __shifts: Shift[] }).__shifts,
+          );
+          const counted = shifts.filter((s) => !s.input);
+          const total = counted.reduce((sum, s) => sum + s.value, 0);
+          expect(
+            total,
+            counted
+              .map((s) => `${Math.round(s.t)} ms, ${s.value.toFixed(3)}: ${s.sources.join('; ')}`)
+              .join('\n'),
+          ).toBeLessThanOrEqual(SHIFT_BUDGET);
           expect(opened.problems()).toEqual([]);
         } finally {
           await opened.close();

@@ -5,7 +5,10 @@
  * (tests/e2e/weight.test.ts) and nothing of the guide's steps is fetched by a student who never
  * opens it. `window.ricochet.guide` exists from the start (step() null while closed); once the
  * panel is mounted, mount.ts replaces it with the panel's own. A fetch that fails (a class network
- * dropping a file) says so in a notice; the page works on without the guide.
+ * dropping a file) says so in a notice; the page works on without the guide. The promise it
+ * returns settles when the guide has taken its first place on the page: at once for the closed
+ * header, or once a `?guide=` step is mounted (or could not be), so the page can show its side
+ * column whole (src/app/dom.ts revealBuilt).
  */
 import { el } from '../dom';
 import { showNotice } from '../notice';
@@ -18,7 +21,7 @@ export function mountGuideOnDemand(
   into: HTMLElement,
   load: () => Promise<readonly [Mount, GuideHost]>,
   search: string,
-): void {
+): Promise<void> {
   const open = el('button', {
     className: 'primary',
     text: 'Open',
@@ -35,12 +38,12 @@ export function mountGuideOnDemand(
   if (hook && !wanted) hook.guide = { step: () => null, setup: () => null };
 
   let loading = false;
-  const fetchGuide = (openFirst: boolean): void => {
-    if (loading) return;
+  const fetchGuide = (openFirst: boolean): Promise<void> => {
+    if (loading) return Promise.resolve();
     loading = true;
     open.disabled = true;
     open.textContent = 'Loading…';
-    load().then(
+    return load().then(
       ([{ mountGuide }, host]) => {
         const panel = mountGuide({ replace: stub }, host, search);
         if (openFirst && panel.step() === null) panel.openFirst();
@@ -58,6 +61,6 @@ export function mountGuideOnDemand(
       },
     );
   };
-  open.addEventListener('click', () => fetchGuide(true));
-  if (wanted) fetchGuide(false);
+  open.addEventListener('click', () => void fetchGuide(true));
+  return wanted ? fetchGuide(false) : Promise.resolve();
 }

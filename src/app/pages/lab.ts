@@ -16,7 +16,7 @@ import { SCENE_IDS, buildScene, type SceneId } from '../../lab/scenes';
 import type { Row } from '../../lab/run';
 import { glossaryElement } from '../lab/glossary';
 import type { LabHook } from '../lab/hook';
-import { byId, el } from '../dom';
+import { byId, el, revealBuilt } from '../dom';
 import { workerCount } from '../lab/jobs';
 import { LazyCostChart } from '../lab/lazyCharts';
 import { EngineChoice, ENGINE_IDS, isEngineId } from '../lab/engineChoice';
@@ -240,3 +240,6 @@ const hook: LabHook = {
 window.ricochetLab = hook;
 setState('idle');
 redraw();
+// The sections lab.html marks `data-building` are shown now that they are filled, all at once,
+// so nothing under the intro moves while the page is built (tests/e2e/calm.test.ts).
+revealBuilt();

@@ -10,7 +10,7 @@ import { createCrispCanvas } from '../../render/canvas';
 import type { DebugLabel } from '../../render/overlays/pongDebug';
 import { drawField } from '../pong/drawField';
 import { type PongView, pongView } from '../../render/pong/pongView';
-import { byId } from '../dom';
+import { byId, revealBuilt } from '../dom';
 import { attachLiveDescription } from '../liveDescription';
 import { describePong } from '../pong/describe';
 import { createKeyboard, keyBelongsToControl } from '../input';
@@ -369,8 +369,11 @@ pauseWhenHidden(loop, document);
 wakeOnInput(document, () => loop);
 crisp.onResize(() => loop.wake());
 loop.start();
-// The Worksheet guide (src/app/pong/guide.ts): a step's set-up is never saved.
-attachPongGuide({
+// The Worksheet guide (src/app/pong/guide.ts): a step's set-up is never saved. The menu and the
+// debugger column (pong.html marks them `data-building`) are shown once the guide is in its
+// place, so a guide link's column does not grow, and the menu over a field that has just made
+// room for it does not jump, under the student.
+void attachPongGuide({
   into: byId('side'),
   search,
   watch: () => start('watch'),
@@ -381,4 +384,4 @@ attachPongGuide({
     syncDebug();
     syncScreens();
   },
-});
+}).finally(() => revealBuilt());

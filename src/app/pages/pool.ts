@@ -3,7 +3,7 @@
  * hold the rules; src/app/pool builds the page from its parts (scene controllers, loops, pointer
  * gestures, panels, links) in an order where nothing can reach a part not built yet.
  */
-import { byId } from '../dom';
+import { byId, revealBuilt } from '../dom';
 import { installGlobalErrorHandler } from '../notice';
 import { parseWorksheetUrl } from '../poolUrl';
 import { startPoolPage } from '../pool/page';
@@ -88,8 +88,10 @@ attachPrintTitle({
 // Type the numbers, save a PNG, print (issue 14, item 5), under the live numbers.
 mountTypedPanel(byId('typed-host'), pool);
 // The Worksheet guide (src/app/guide, issue 14): Q4 and Q5 here; `?guide=STEP` opens a step.
-// Fetched on demand (src/app/guide/onDemand.ts): on Open, or at once for `?guide=`.
-mountGuideOnDemand(
+// Fetched on demand (src/app/guide/onDemand.ts): on Open, or at once for `?guide=`. The status
+// line and the side column are shown once they are built and the guide is in its place
+// (pool.html marks them `data-building`), so nothing in them moves while the page is built.
+void mountGuideOnDemand(
   byId('guide-host'),
   async () => {
     try {
@@ -104,4 +106,4 @@ mountGuideOnDemand(
     }
   },
   search,
-);
+).finally(() => revealBuilt());

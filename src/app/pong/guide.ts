@@ -22,8 +22,9 @@ export type PongGuidePage = Readonly<{
   showDemo(name: BugName): void;
 }>;
 
-export function attachPongGuide(p: PongGuidePage): void {
-  mountGuideOnDemand(
+/** Settles once the guide has its first place (src/app/guide/onDemand.ts). */
+export function attachPongGuide(p: PongGuidePage): Promise<void> {
+  return mountGuideOnDemand(
     p.into,
     async () => {
       const [mount, { pongGuideHost }] = await Promise.all([
