@@ -5,6 +5,7 @@
  *   npm run lighthouse -- --dist /tmp/d    # audit an existing build
  *   npm run lighthouse -- --runs 3         # the median of 3 runs per page and form factor
  *   npm run lighthouse -- --pages pong.html,pool.html --forms desktop
+ *   npm run lighthouse -- --why            # also the two scripts busiest on the main thread
  *
  * Prints, per page and form factor, the performance, accessibility, best-practices and SEO
  * scores, cumulative layout shift and total blocking time, with the load average before and
@@ -42,6 +43,10 @@ type Scores = {
   seo: number;
   cls: number;
   tbtMs: number;
+  fcpMs: number;
+  lcpMs: number;
+  /** The main thread's longest tasks' owners, for finding what blocks (bootup-time). */
+  busiest: string;
 };
 
 function argValue(name: string): string | undefined {
@@ -92,7 +97,21 @@ async function audit(url: string, port: number, form: Form): Promise<Scores> {
     seo: score('seo'),
     cls: audits['cumulative-layout-shift']?.numericValue ?? NaN,
     tbtMs: audits['total-blocking-time']?.numericValue ?? NaN,
+    fcpMs: audits['first-contentful-paint']?.numericValue ?? NaN,
+    lcpMs: audits['largest-contentful-paint']?.numericValue ?? NaN,
+    busiest: busiestScripts(audits['bootup-time']?.details),
   };
+}
+
+/** The two scripts with the most main-thread time (bootup-time's table), as "file 123 ms". */
+function busiestScripts(details: unknown): string {
+  const items = (details as { items?: { url?: string; total?: number }[] } | undefined)?.items;
+  return (items ?? [])
+    .slice()
+    .sort((a, b) => (b.total ?? 0) - (a.total ?? 0))
+    .slice(0, 2)
+    .map((i) => `${(i.url ?? '?').split('/').pop()} ${Math.round(i.total ?? 0)} ms`)
+    .join(', ');
 }
 
 /** The targets a page misses, in words (none: []). */
@@ -128,7 +147,7 @@ async function main(): Promise<void> {
   let failed = 0;
   try {
     console.log(`Lighthouse on ${base} (${runs} run${runs === 1 ? '' : 's'} each, median)`);
-    console.log('page | form | perf | a11y | best | seo | CLS | TBT ms');
+    console.log('page | form | perf | a11y | best | seo | CLS | TBT ms | FCP ms | LCP ms');
     for (const page of pages) {
       for (const form of forms) {
         const all: Scores[] = [];
@@ -141,12 +160,16 @@ async function main(): Promise<void> {
           seo: median(all.map((s) => s.seo)),
           cls: median(all.map((s) => s.cls)),
           tbtMs: median(all.map((s) => s.tbtMs)),
+          fcpMs: median(all.map((s) => s.fcpMs)),
+          lcpMs: median(all.map((s) => s.lcpMs)),
+          busiest: all[0]!.busiest,
         };
         const miss = misses(m, form);
         if (miss.length > 0) failed++;
         console.log(
-          `${page} | ${form} | ${m.performance} | ${m.accessibility} | ${m.bestPractices} | ${m.seo} | ${m.cls.toFixed(3)} | ${Math.round(m.tbtMs)}${miss.length ? `  MISSES: ${miss.join('; ')}` : ''}`,
+          `${page} | ${form} | ${m.performance} | ${m.accessibility} | ${m.bestPractices} | ${m.seo} | ${m.cls.toFixed(3)} | ${Math.round(m.tbtMs)} | ${Math.round(m.fcpMs)} | ${Math.round(m.lcpMs)}${miss.length ? `  MISSES: ${miss.join('; ')}` : ''}`,
         );
+        if (process.argv.includes('--why')) console.log(`  main thread: ${m.busiest}`);
       }
     }
   } finally {
