@@ -6,6 +6,7 @@
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import {
+  frames,
   type Browser,
   type OpenedPage,
   type Page,
@@ -14,7 +15,6 @@ import {
   openPage,
   pageUrl,
   waitForHook,
-  waitForLoopFrames,
 } from './harness';
 import { type V, dragWorld, snap } from './pool-helpers';
 
@@ -87,7 +87,8 @@ describe('guide links on pool.html', () => {
     try {
       const before = await snap<WsSnap>(o.page);
       const ticks = await o.page.evaluate(() => window.ricochet!.ticks);
-      await waitForLoopFrames(o.page, 20); // the page runs on (a third of a second at 60 fps)…
+      // A third of a second of animation frames passes (the paused loop sleeps through them)…
+      await frames(o.page, 20);
       const after = await snap<WsSnap>(o.page);
       expect(after.ball.position).toEqual(before.ball.position); // …and the ball stays put,
       expect(after.paused).toBe(true);
