@@ -80,8 +80,12 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
   // 3. The loops.
   const runner = createRunner(
     {
-      worksheet: { dt: worksheet.dt, update: (dt) => worksheet.step(dt) },
-      pool: { dt: table.dt, update: (dt) => table.step(dt) },
+      worksheet: {
+        dt: worksheet.dt,
+        update: (dt) => worksheet.step(dt),
+        atRest: () => worksheet.atRest(),
+      },
+      pool: { dt: table.dt, update: (dt) => table.step(dt), atRest: () => table.atRest() },
     },
     link.scene,
     { paused: link.spec.paused || link.steps > 0, timeScale: cfg().timeScale },
@@ -383,6 +387,7 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
       links.write(true);
     },
     changed() {
+      runner.loop.wake(); // a scene loaded from outside may move: a loop at rest sleeps
       panel.sync();
       side.show(active());
       links.write(true);
