@@ -179,6 +179,10 @@ const calibration = new AbortController();
 let calibrated: Awaited<ReturnType<typeof calibrate>> | null = null;
 setTimeout(() => {
   calibrate(() => performance.now(), {
+    // Chunks of 1000 steps: a few ms each once optimised, under 50 ms even before, so the timing
+    // never blocks the page (5000-step chunks ran 190 ms each, unoptimised, on a busy machine).
+    chunkSteps: 1000,
+    budgetMs: 200,
     signal: calibration.signal,
     pause: () => new Promise((resolve) => setTimeout(resolve, 0)),
   }).then(
