@@ -16,13 +16,13 @@
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import {
-  frames,
   type Browser,
   type Page,
   launchBrowser,
   openPage,
   pageUrl,
   waitForHook,
+  waitForLoopFrames,
 } from './harness';
 
 const SIZES = [
@@ -101,7 +101,7 @@ describe('the game canvas does not move or resize', () => {
             for (const b of document.querySelectorAll<HTMLButtonElement>('.notice-close'))
               b.click();
           });
-          await frames(page, 20); // a pool scene at rest sleeps: page frames, not the loop's
+          await waitForLoopFrames(page, 20);
           const log = await page.evaluate(() => (window as unknown as { __calm: Sample[] }).__calm);
           const from = loaded + 500;
           const settled = log.filter((s) => s.t <= from).pop() ?? log[0]!;
@@ -256,57 +256,5 @@ describe(`layout shift from load to 6 s stays within ${SHIFT_BUDGET}`, () => {
         }
       });
     }
-  }
-});
-
-describe('a pool scene at rest costs nothing', () => {
-  for (const scene of ['worksheet', 'pool'] as const) {
-    it(`${scene}: the loop sleeps while nothing moves, and a shot wakes it`, async () => {
-      const opened = await openPage(
-        browser,
-        pageUrl(inject('baseUrl'), `pool.html?scene=${scene}`),
-        {
-          viewport: SIZES[0],
-        },
-      );
-      const { page } = opened;
-      type Snap = { paused: boolean; ball?: { position: { x: number; y: number } } };
-      try {
-        await waitForHook(page);
-        // Unpaused, at rest: after a first frame the loop requests no more, however many pass.
-        const loopFrames = () => page.evaluate(() => window.ricochet!.frames ?? 0);
-        await expect
-          .poll(async () => {
-            const before = await loopFrames();
-            await frames(page, 5);
-            return (await loopFrames()) === before;
-          })
-          .toBe(true);
-        const asleep = await loopFrames();
-        await frames(page, 30);
-        expect(await loopFrames()).toBe(asleep);
-        expect(((await page.evaluate(() => window.ricochet!.state())) as Snap).paused).toBe(false);
-        // A shot (press beside the cue ball, pull back, release) wakes it, and it runs while the
-        // balls roll.
-        const state = (await page.evaluate(() => window.ricochet!.state())) as Snap & {
-          balls?: { position: { x: number; y: number } }[];
-        };
-        const ball = state.ball?.position ?? state.balls![0]!.position;
-        // Off the ball (radius 0.5 on the worksheet, 0.028 m on the table), left of it.
-        const off = scene === 'worksheet' ? 1.5 : 0.1;
-        const at = await page.evaluate((p) => window.ricochet!.worldToScreen!(p), {
-          x: ball.x - off,
-          y: ball.y,
-        });
-        await page.mouse.move(at.x, at.y);
-        await page.mouse.down();
-        await page.mouse.move(at.x - 120, at.y, { steps: 6 });
-        await page.mouse.up();
-        await expect.poll(loopFrames).toBeGreaterThan(asleep + 20);
-        expect(opened.problems()).toEqual([]);
-      } finally {
-        await opened.close();
-      }
-    });
   }
 });

@@ -46,12 +46,6 @@ export interface SceneController {
   lastContact(): Vec2 | null;
   /** Advances one fixed step. */
   step(dt: number): void;
-  /**
-   * True when a step would change nothing on screen: no ball moves and no contact mark is still
-   * fading. The page's loop sleeps then (src/app/loop.ts `settled`) until an input or a change
-   * from outside wakes it, so a scene at rest costs no CPU.
-   */
-  atRest(): boolean;
   /** What lies under world point `p` (a ball, or a wall handle), with where it is now. */
   hitTest(p: Vec2, view: View): { target: Target; origin: Vec2 } | null;
   /** Moves a ball or a handle (refused moves are shown, not thrown). */

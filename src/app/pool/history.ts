@@ -63,11 +63,6 @@ export class History {
     this.logVersion++;
   }
 
-  /** True while a contact mark is younger than `life` seconds of scene time (still drawn). */
-  anyFading(now: number, life: number): boolean {
-    return this.marks.some((m) => now - m.time < life);
-  }
-
   /** The contact marks with their age as a fraction of `life` seconds of scene time. */
   fading(now: number, life: number): Array<{ point: Vec2; normal: Vec2; age: number }> {
     return this.marks.map((m) => ({

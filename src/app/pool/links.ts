@@ -17,24 +17,12 @@ const MIN_INTERVAL_MS = 300;
 export function linkWriter(search: () => string): LinkWriter {
   let last = '';
   let lastAt = -Infinity;
-  let trailing: ReturnType<typeof setTimeout> | null = null;
-  const writer: LinkWriter = {
+  return {
     write(now) {
       const s = search();
       if (s === last) return;
       const t = performance.now();
-      const wait = MIN_INTERVAL_MS - (t - lastAt);
-      if (!now && wait > 0) {
-        // Rate-limited: write once the interval is over, so the last change is never lost to a
-        // loop that goes to sleep (a paused or resting scene draws no more frames to ask again).
-        trailing ??= setTimeout(() => {
-          trailing = null;
-          writer.write(true);
-        }, wait);
-        return;
-      }
-      if (trailing !== null) clearTimeout(trailing);
-      trailing = null;
+      if (!now && t - lastAt < MIN_INTERVAL_MS) return;
       last = s;
       lastAt = t;
       try {
@@ -47,7 +35,6 @@ export function linkWriter(search: () => string): LinkWriter {
       return new URL(search(), location.href).href;
     },
   };
-  return writer;
 }
 
 export function copyLink(links: LinkWriter): void {

@@ -80,12 +80,8 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
   // 3. The loops.
   const runner = createRunner(
     {
-      worksheet: {
-        dt: worksheet.dt,
-        update: (dt) => worksheet.step(dt),
-        atRest: () => worksheet.atRest(),
-      },
-      pool: { dt: table.dt, update: (dt) => table.step(dt), atRest: () => table.atRest() },
+      worksheet: { dt: worksheet.dt, update: (dt) => worksheet.step(dt) },
+      pool: { dt: table.dt, update: (dt) => table.step(dt) },
     },
     link.scene,
     { paused: link.spec.paused || link.steps > 0, timeScale: cfg().timeScale },
@@ -387,7 +383,6 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
       links.write(true);
     },
     changed() {
-      runner.loop.wake(); // a scene loaded from outside may move: a loop at rest sleeps
       panel.sync();
       side.show(active());
       links.write(true);

@@ -27,9 +27,7 @@ export type Runner = {
 };
 
 export function createRunner(
-  scenes: Readonly<
-    Record<PoolScene, Readonly<{ dt: number; update(dt: number): void; atRest(): boolean }>>
-  >,
+  scenes: Readonly<Record<PoolScene, Readonly<{ dt: number; update(dt: number): void }>>>,
   initial: PoolScene,
   options: Readonly<{ paused: boolean; timeScale: number }>,
 ): Runner {
@@ -37,11 +35,10 @@ export function createRunner(
   const changeFns: Array<() => void> = [];
   const behindFns: Array<(b: boolean) => void> = [];
   let scene = initial;
-  // A paused scene, or one at rest (nothing moves, no mark fading), sleeps (no frames) until an
-  // input wakes it (`wakeOnInput`) or the page does after a change from outside.
+  // A paused scene sleeps (no frames) until an input wakes it: see `wakeOnInput`.
   const make = (s: PoolScene): Loop => {
     const loop: Loop = createLoop({
-      settled: () => loop.paused || scenes[s].atRest(),
+      settled: () => loop.paused,
       dt: scenes[s].dt,
       update: (dt) => scenes[s].update(dt),
       render: () => {

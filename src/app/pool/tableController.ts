@@ -84,10 +84,6 @@ export function createTableController(initial: TableState, deps: ControllerDeps)
       }
       if (wasRolling && state.phase !== 'rolling') atShot = state;
     },
-    atRest: () =>
-      state.phase !== 'rolling' &&
-      state.balls.every((b) => b.pocketed || (b.velocity.x === 0 && b.velocity.y === 0)) &&
-      !history.anyFading(state.time, c.markLife),
     hitTest(p: Vec2, view: View) {
       const slop = view.toWorldLength(BALL_SLOP_PX);
       let best: { target: Target; origin: Vec2 } | null = null;

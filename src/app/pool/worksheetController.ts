@@ -134,7 +134,6 @@ export function createWorksheetController(
       events(r.events);
       if (moving()) history.trail(0, state.ball.position);
     },
-    atRest: () => !moving() && !history.anyFading(state.time, c.markLife),
     hitTest(p: Vec2, view: View) {
       const b = state.ball;
       const slop = view.toWorldLength(BALL_SLOP_PX);
