@@ -8,7 +8,8 @@
  * dropping a file) says so in a notice; the page works on without the guide. The promise it
  * returns settles when the guide has taken its first place on the page: at once for the closed
  * header, or once a `?guide=` step is mounted (or could not be), so the page can show its side
- * column whole (src/app/dom.ts revealBuilt).
+ * column whole (src/app/dom.ts revealBuilt); but no later than `GUIDE_WAIT_MS`, so on a slow
+ * network the rest of the column (Copy link, the numbers) is not held back by the guide.
  */
 import { el } from '../dom';
 import { showNotice } from '../notice';
@@ -16,6 +17,9 @@ import type { GuideHost } from './host';
 import './guide.css';
 
 type Mount = typeof import('./mount');
+
+/** The longest a page waits for a `?guide=` step before it shows its side column without it. */
+export const GUIDE_WAIT_MS = 1000;
 
 export function mountGuideOnDemand(
   into: HTMLElement,
@@ -62,5 +66,7 @@ export function mountGuideOnDemand(
     );
   };
   open.addEventListener('click', () => void fetchGuide(true));
-  return wanted ? fetchGuide(false) : Promise.resolve();
+  if (!wanted) return Promise.resolve();
+  const mounted = fetchGuide(false);
+  return Promise.race([mounted, new Promise<void>((done) => setTimeout(done, GUIDE_WAIT_MS))]);
 }
