@@ -16,7 +16,7 @@ import { SCENE_IDS, buildScene, type SceneId } from '../../lab/scenes';
 import type { Row } from '../../lab/run';
 import { glossaryElement } from '../lab/glossary';
 import type { LabHook } from '../lab/hook';
-import { byId, el } from '../dom';
+import { byId, el, revealBuilt } from '../dom';
 import { workerCount } from '../lab/jobs';
 import { LazyCostChart } from '../lab/lazyCharts';
 import { EngineChoice, ENGINE_IDS, isEngineId } from '../lab/engineChoice';
@@ -179,6 +179,10 @@ const calibration = new AbortController();
 let calibrated: Awaited<ReturnType<typeof calibrate>> | null = null;
 setTimeout(() => {
   calibrate(() => performance.now(), {
+    // Chunks of 1000 steps: a few ms each once optimised, under 50 ms even before, so the timing
+    // never blocks the page (5000-step chunks ran 190 ms each, unoptimised, on a busy machine).
+    chunkSteps: 1000,
+    budgetMs: 200,
     signal: calibration.signal,
     pause: () => new Promise((resolve) => setTimeout(resolve, 0)),
   }).then(
@@ -240,3 +244,6 @@ const hook: LabHook = {
 window.ricochetLab = hook;
 setState('idle');
 redraw();
+// The sections lab.html marks `data-building` are shown now that they are filled, all at once,
+// so nothing under the intro moves while the page is built (tests/e2e/calm.test.ts).
+revealBuilt();
