@@ -1,5 +1,5 @@
 /**
- * The "Your code" panel, loaded on demand (issue 10, "Light pages"; issue 11). The editor and
+ * The "Your code" panel, loaded on demand. The editor and
  * the TypeScript stripper are about 700 KB (210 KB compressed), more than a whole page may
  * weigh before the player touches anything, so a page shows a small "Your code" box and
  * fetches the panel when the student opens it — or at once when the address carries shared

@@ -1,6 +1,5 @@
 /**
- * A short calibration of this machine's speed (issue 10 item 8: the lab's first time estimates
- * were guesses). It steps one ball with src/physics `advanceBall` (swept, the exact method) round
+ * A short calibration of this machine's speed, for the lab's first time estimates. It steps one ball with src/physics `advanceBall` (swept, the exact method) round
  * the bounce house at 3000 radii per second, the collision maths every lab case spends its time
  * in, and counts the steps it does per second. The lab page runs it on its own thread in short
  * chunks when the page is idle (its code is already loaded: the grids' workers are not started,

@@ -1,7 +1,7 @@
 /**
  * Scale: the "gas" scene family (n equal discs in a square box at about 20 % area fraction,
  * random speeds, e = 1) run by every method, measured for cost per simulated second, contacts
- * per CPU-second, overlaps, escapes and energy drift (issue 12 item 5). Pure and clock-injected,
+ * per CPU-second, overlaps, escapes and energy drift. Pure and clock-injected,
  * so the bench (node, --jobs N) and the lab page (a pool of workers) call the same functions:
  *
  *   const cases = planScaling();                  // n × method, in a fixed order

@@ -1,5 +1,5 @@
 /**
- * Timing a lab case with a clock of any resolution (issue 10 item 8): runs are batched until one
+ * Timing a lab case with a clock of any resolution: runs are batched until one
  * measured span covers many ticks, so a 0.1 ms browser clock measures a 30 µs run as well as
  * node's microsecond clock does, without repeating it thousands of times. Clock-injected and
  * DOM-free: the bench (node) and the lab's workers call the same code.
@@ -66,11 +66,10 @@ export function clockResolution(now: () => number, maxReads = 200_000): number {
 }
 
 /**
- * The median time of one run (ms), timed as issue 10 item 8 asked: the old timer timed each run
- * on its own and summed them, but with a 0.1 ms clock a 30 µs run reads 0 or 0.1 ms, so a case
- * that read 0 was repeated 1000 times per sample (3000 runs of a 30 µs case, and a Quick grid
- * three times slower than in node) while one that read 0.1 ms got 10 runs and a ±50 % figure.
- * Now runs are batched: the batch grows until one measured span lasts at least `minSpanMs`
+ * The median time of one run (ms). Timing each run on its own fails with a coarse clock: with a
+ * 0.1 ms clock a 30 µs run reads 0 or 0.1 ms, so a case that read 0 would be repeated 1000 times
+ * per sample while one that read 0.1 ms got 10 runs and a ±50 % figure. So runs are batched:
+ * the batch grows until one measured span lasts at least `minSpanMs`
  * (≥ MIN_TICKS ticks of the clock); the first `repeats` batches that do are the samples, and
  * the first run is the warm-up. `minSpanMs` 0 times single runs (tests with fake clocks).
  */

@@ -1,5 +1,5 @@
 /**
- * The "Worksheet" guide panel (issue 14, item 3): one step at a time in the worksheet's order,
+ * The "Worksheet" guide panel: one step at a time in the worksheet's order,
  * with what to do, a "why", the step's link and its "Your code" exercise. A step of this page sets
  * the scene up (through the page's GuideHost); a step of the other page is shown with a link to
  * it. Built with text nodes only (src/app/dom.ts `el`), so nothing from the address becomes markup.

@@ -1,5 +1,5 @@
 /**
- * Predict, then reveal (issue 14, item 4): boxes for n, P and vf, checked by
+ * Predict, then reveal: boxes for n, P and vf, checked by
  * src/sim/worksheet/predict.ts with a hint per wrong field, then a Reveal that runs the bounce.
  */
 import { type Prediction, type WorksheetState, checkPrediction } from '../../sim/worksheet';

@@ -1,5 +1,5 @@
 /**
- * `?guide=STEP` (issue 14, item 3): which guide step a link opens. Parsed here (through
+ * `?guide=STEP`: which guide step a link opens. Parsed here (through
  * ./ids.ts `readGuideParam`, which the pool page also uses to keep the step in its address), not
  * in the pages' own parameter readers (they only mark the name as known). DOM-free.
  */

@@ -1,6 +1,6 @@
 /**
- * How long a grid should take on this machine before it has been run here (issue 10 item 8: the
- * first estimates were guesses; "Quick (about 10 s)" took 70 s). When the page opens it times
+ * How long a grid should take on this machine before it has been run here, measured, not
+ * guessed. When the page opens it times
  * src/lab/calibrate.ts (advanceBall steps per second, on the page's thread, about 0.15 s); a
  * grid's estimate is its work, in calibration steps of one worker, divided by that rate and by
  * the workers it can keep busy.

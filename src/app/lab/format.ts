@@ -33,7 +33,7 @@ export const METHOD_STYLE: Record<
   'box2d-bullet': { color: '#ffd8a8', point: 'rectRounded', rotation: 45 },
 };
 
-/** The student's method's series name on the chart, its legend and its tables (issue 11, item 4). */
+/** The student's method's series name on the chart, its legend and its tables. */
 export const YOUR_CODE = 'your code';
 
 /** A series on the cost-against-error chart: one of the lab's methods, or the student's. */

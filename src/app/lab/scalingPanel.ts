@@ -1,5 +1,5 @@
 /**
- * The lab page's "more balls" experiment (issue 12 item 5): the gas scenes of src/lab/scaling.ts
+ * The lab page's "more balls" experiment: the gas scenes of src/lab/scaling.ts
  * (planScaling, measureScalingCase, called in the workers) for every method at the chosen sizes,
  * run on the page's worker pool with progress and a cancel, drawn as cost against n (log–log, one line per
  * method; the chart loads on demand) and listed in a table (the same numbers, without Chart.js).

@@ -1,5 +1,5 @@
 /**
- * "Your code" on the lab page (issue 11, item 4): the student's isCollidingWith and
+ * "Your code" on the lab page: the student's isCollidingWith and
  * collisionResponse, as saved by the Your-code panel on the pool page, measured on the lab's
  * single-ball scenes (bounce house, paper wall, grazing; the Quick grid's 30 and 3000 r/s at
  * dt 1/60) in the code worker (src/student/labMethod.ts; the lab's own workers refuse student

@@ -110,7 +110,7 @@ const pool = new WorkerPool(
 
 const rows = new Map<string, Row>();
 const keyOf = (r: Row) => `${r.scene}|${r.method}|${r.speed}|${r.dt}`;
-// Your code (issue 11): the student's IsCollidingWith and response as a lab method, measured in
+// Your code: the student's IsCollidingWith and response as a lab method, measured in
 // the code worker, beside the lab's rows (src/app/lab/yourCode.ts).
 const scene = (): SceneId => sceneSelect.value as SceneId;
 const yourCode = mountYourCode(byId('chart').closest('section')!, {

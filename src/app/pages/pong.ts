@@ -56,7 +56,7 @@ const save = (patch: Parameters<typeof settings.update>[0]): void => {
   }
 };
 
-// Touch devices get touch hints, not key hints (issue 10, item 9).
+// Touch devices get touch hints, not key hints.
 const touch = matchMedia('(pointer: coarse)').matches && !matchMedia('(pointer: fine)').matches;
 document.documentElement.dataset.input = touch ? 'touch' : 'keys';
 let reducedMotion = false;
@@ -96,7 +96,7 @@ const drags = attachPaddleDrags(canvas, {
   onPress: () => canvas.focus({ preventScroll: true }),
 });
 
-// Student code (issue 11): the "Your code" panel under the game (src/app/pong/studentCode.ts).
+// Student code: the "Your code" panel under the game (src/app/pong/studentCode.ts).
 const studentCode = attachPongStudentCode({
   session,
   after: byId('layout'),
@@ -266,8 +266,8 @@ function toggleDebug(): void {
 function showDebug(open: boolean): void {
   if (open === debugOpen) return;
   debugOpen = open;
-  // Opening the debugger mid-rally pauses it, so no point is lost while the panel opens
-  // (issue 10, item 1: at projector widths the field used to vanish while the game ran on).
+  // Opening the debugger mid-rally pauses it, so no point is lost while the panel opens (at
+  // projector widths the panel can push the field out of view).
   if (debugOpen && session.screen === 'game' && session.game.phase === 'play' && !loop.paused) {
     loop.pause('user');
     pauseNote = 'Paused while the debugger opened.';

@@ -58,7 +58,7 @@ const pool = startPoolPage(
   parseWorksheetUrl(search),
 );
 
-// Student code (issue 11): the "Your code" box under the scene, loaded on demand; "Use my code"
+// Student code: the "Your code" box under the scene, loaded on demand; "Use my code"
 // plays the worksheet scene on the student's functions (src/app/pool/studentCode.ts).
 const main = document.querySelector('main');
 const studentCode = main
@@ -86,9 +86,9 @@ attachPrintTitle({
   },
 });
 
-// Type the numbers, save a PNG, print (issue 14, item 5), under the live numbers.
+// Type the numbers, save a PNG, print, under the live numbers.
 mountTypedPanel(byId('typed-host'), pool);
-// The Worksheet guide (src/app/guide, issue 14): Q4 and Q5 here; `?guide=STEP` opens a step.
+// The Worksheet guide (src/app/guide): Q4 and Q5 here; `?guide=STEP` opens a step.
 // Fetched on demand (src/app/guide/onDemand.ts): on Open, or at once for `?guide=`. The status
 // line and the side column are shown once they are built and the guide is in its place
 // (pool.html marks them `data-building`), so nothing in them moves while the page is built.

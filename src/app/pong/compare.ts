@@ -1,5 +1,5 @@
 /**
- * The side-by-side view (issue 14, item 2): one serve played under both physics at once
+ * The side-by-side view: one serve played under both physics at once
  * (src/sim/pong/compare.ts), each on its own canvas with its trajectory, and under each the
  * counters — speed drift, missed hits, paddle hits. It runs its own fixed-step animation while
  * open; the game underneath is paused. The engine loads on demand (src/app/pong/physics.ts); if

@@ -2,7 +2,7 @@
  * The Worksheet guide on the Pong page (Part 1 and Q3 a–c; the guide itself is src/app/guide/),
  * fetched on demand (src/app/guide/onDemand.ts): on Open, or at once for `?guide=STEP`.
  *
- * A step's set-up is for this visit only, like an address's parameters (issue 10, item 18): it
+ * A step's set-up is for this visit only, like an address's parameters: it
  * opens the debugger without saving that, so nothing the user saved changes and the next plain
  * visit opens as they left it. (It used to press the D key's toggle, which saves `debug: true`.)
  */

@@ -61,7 +61,7 @@ export function installPongHook(h: PongHookParts): void {
             throw new RangeError(`setPhysics: 'hand-written' or 'engine' (got ${String(p)})`);
           return h.physics.set(p);
         },
-        /** Student code: set(exercise, source) → Report, use(on) (issue 11). */
+        /** Student code: set(exercise, source) → Report, use(on). */
         studentCode: h.studentCode.automation,
         /** The sound bank's status (kept out of state(), which must not change while paused). */
         sound: () => ({
@@ -73,7 +73,7 @@ export function installPongHook(h: PongHookParts): void {
         }),
         /** Side by side: open(serve), close(), hold(on), step(n), state(). */
         compare: h.compare,
-        /** The debug overlay's labels as placed last frame (issue 10, item 7). */
+        /** The debug overlay's labels as placed last frame. */
         debugLabels: () => h.debugLabels(),
         /** Whether the field is turned a quarter turn (a tall screen). */
         view: () => ({ rotated: view().rotated, scale: view().scale }),

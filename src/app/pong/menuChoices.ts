@@ -1,7 +1,7 @@
 /**
  * The menu's choices: the computer's difficulty (buttons, pressed state shown) and the score to
  * play to (a select; a URL's odd target is added as an option). Choosing saves; opening the page
- * only shows what is in force and writes nothing (issue 10, item 18).
+ * only shows what is in force and writes nothing.
  */
 import { DIFFICULTIES, type Difficulty } from '../../sim/pong';
 import { byId, el } from '../dom';

@@ -1,7 +1,7 @@
 /**
  * Pong's saved settings and its address's parameters, kept apart: the settings are what the
  * player chose (saved with src/app/settings.ts), the parameters change this visit only and are
- * never saved (issue 10, item 18: `?debug=1` once used to stick for every later visit).
+ * never saved.
  *
  * URL parameters: seed (whole number), debug (true/false), target (1–99), difficulty (a level),
  * physics (`hand-written` or `engine`: Box2D via planck.js; a bad value keeps hand-written).

@@ -258,7 +258,7 @@ export function createPongSession(options: SessionOptions) {
       const restart = game.phase === 'win' && (restartRequested || mode === 'demo');
       restartRequested = false;
       if (stepper?.({ left, right, restart }, dt)) {
-        // The code worker takes this step (student code, issue 11); its answer comes back
+        // The code worker takes this step (student code); its answer comes back
         // through applyStep, which does the same bookkeeping as a local step.
         return { events: [], announcements: [], stepped: true };
       }
@@ -291,8 +291,8 @@ export function createPongSession(options: SessionOptions) {
     /**
      * Loads the "Show me" moment for `name`, paused by the page. The game under way is kept aside
      * and comes back as it was (mode, computer, score, switches) when the demo ends (the page
-     * calls endDemo when play resumes). Issue 10, item 12: demos used to turn a 1-player game into
-     * a 2-player one, reset the score and leave the demo's bug on.
+     * calls endDemo when play resumes): a demo never turns a 1-player game into a 2-player one,
+     * resets the score or leaves the demo's bug on.
      */
     showDemo(name: BugName): string {
       const d = bugDemo(name, saved().game.config);

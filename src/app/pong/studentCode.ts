@@ -1,5 +1,5 @@
 /**
- * The "Your code" panel on the Pong page (issue 11), loaded on demand (src/app/studentLoader.ts).
+ * The "Your code" panel on the Pong page, loaded on demand (src/app/studentLoader.ts).
  * With "Play with my code" on, the code worker takes the match's fixed steps with the student's
  * boundary and update order (src/app/student/pongPlay.ts); its answers become the session's
  * state through `session.applyStep`, with the same events a local step has.

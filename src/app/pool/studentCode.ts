@@ -1,5 +1,5 @@
 /**
- * The "Your code" panel on the pool page (issue 11), loaded on demand (src/app/studentLoader.ts).
+ * The "Your code" panel on the pool page, loaded on demand (src/app/studentLoader.ts).
  * With "Use my code", the worksheet scene plays on the student's wallVector, normalVector,
  * isCollidingWith and collisionResponse: the code worker takes the controller's steps through its
  * stepper seam and the overlay draws the worker's answers (src/app/student/worksheetPlay.ts).

@@ -1,5 +1,5 @@
 /**
- * "Type the numbers" (issue 14, item 5): the ball's position and velocity and the wall's ends
+ * "Type the numbers": the ball's position and velocity and the wall's ends
  * as boxes beside the scene, applied with Apply (or Enter); a bad box gets an inline message and
  * the scene is left as it was. Also "Save image" (a PNG with the numbers drawn in) and "Print".
  */

@@ -1,5 +1,5 @@
 /**
- * The lab's independent truth (issue 13 item 3): solveTruth at TRUTH_DIGITS, checked against a
+ * The lab's independent truth: solveTruth at TRUTH_DIGITS, checked against a
  * second solve at CHECK_DIGITS, so that the truth also says how long it is itself to be trusted.
  *
  * Why the check: in a chaotic case (a break, a ball among corners) an error grows by a constant
