@@ -22,8 +22,8 @@ import { mkdtemp, rm } from 'node:fs/promises';
 import { loadavg, tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import lighthouse, { desktopConfig } from 'lighthouse';
-import { build, preview } from 'vite';
 import { CHROMIUM_ARGS, findChromium } from '../tests/e2e/harness';
+import { serveBuild } from './serveBuild';
 
 const PAGES = [
   'index.html',
@@ -128,19 +128,8 @@ async function main(): Promise<void> {
   const runs = Math.max(1, Number(argValue('--runs') ?? 1));
   const pages = argValue('--pages')?.split(',') ?? PAGES;
   const forms = (argValue('--forms')?.split(',') ?? ['desktop', 'mobile']) as Form[];
-  let dist = argValue('--dist');
-  let made: string | null = null;
-  if (!dist) {
-    made = dist = await mkdtemp(join(tmpdir(), 'ricochet-lighthouse-'));
-    await build({ root, logLevel: 'warn', build: { outDir: dist, emptyOutDir: true } });
-  }
-  const server = await preview({
-    root,
-    logLevel: 'warn',
-    build: { outDir: dist },
-    preview: { host: '127.0.0.1', port: 0, strictPort: false },
-  });
-  const base = server.resolvedUrls?.local[0] ?? '';
+  const site = await serveBuild(root, argValue('--dist'));
+  const base = site.base;
   const profile = await mkdtemp(join(tmpdir(), 'ricochet-lighthouse-profile-'));
   const chrome = await startChromium(profile);
   const loadBefore = loadavg();
@@ -176,8 +165,7 @@ async function main(): Promise<void> {
     chrome.proc.kill();
     await new Promise((done) => chrome.proc.once('exit', done));
     await rm(profile, { recursive: true, force: true });
-    await new Promise<void>((done) => server.httpServer.close(() => done()));
-    if (made) await rm(made, { recursive: true, force: true });
+    await site.close();
   }
   const loadAfter = loadavg();
   console.log(

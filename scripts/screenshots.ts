@@ -10,13 +10,11 @@
  * docs/screenshots/<file>. Nothing else is written there; tests/scripts/screenshots.test.ts
  * checks that the list, the docs' image links and the folder hold the same files.
  */
-import { mkdtemp, rm } from 'node:fs/promises';
-import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { chromium, type Page } from 'playwright-core';
-import { build, preview } from 'vite';
 import { CHROMIUM_ARGS, findChromium } from '../tests/e2e/harness';
 import { SHOTS, type Shot, type ShotStep } from './screenshotList';
+import { serveBuild } from './serveBuild';
 
 function argValue(name: string): string | undefined {
   const i = process.argv.indexOf(name);
@@ -116,19 +114,8 @@ async function main(): Promise<void> {
     const known = new Set(SHOTS.map((s) => s.file));
     throw new Error(`no such shot: ${only.filter((f) => !known.has(f)).join(', ')}`);
   }
-  let dist = argValue('--dist');
-  let made: string | null = null;
-  if (!dist) {
-    made = dist = await mkdtemp(join(tmpdir(), 'ricochet-screenshots-'));
-    await build({ root, logLevel: 'warn', build: { outDir: dist, emptyOutDir: true } });
-  }
-  const server = await preview({
-    root,
-    logLevel: 'warn',
-    build: { outDir: dist },
-    preview: { host: '127.0.0.1', port: 0, strictPort: false },
-  });
-  const base = server.resolvedUrls?.local[0] ?? '';
+  const site = await serveBuild(root, argValue('--dist'));
+  const base = site.base;
   const browser = await chromium.launch({ executablePath: findChromium(), args: CHROMIUM_ARGS });
   let failed = 0;
   try {
@@ -143,8 +130,7 @@ async function main(): Promise<void> {
     }
   } finally {
     await browser.close();
-    await new Promise<void>((done) => server.httpServer.close(() => done()));
-    if (made) await rm(made, { recursive: true, force: true });
+    await site.close();
   }
   if (failed > 0) {
     console.error(`${failed} of ${shots.length} pictures failed`);
