@@ -20,6 +20,7 @@
 import { spawn, type ChildProcess } from 'node:child_process';
 import { mkdtemp, rm } from 'node:fs/promises';
 import { loadavg, tmpdir } from 'node:os';
+import { parseArgs } from 'node:util';
 import { join, resolve } from 'node:path';
 import lighthouse, { desktopConfig } from 'lighthouse';
 import { CHROMIUM_ARGS, findChromium } from '../tests/e2e/harness';
@@ -49,10 +50,18 @@ type Scores = {
   busiest: string;
 };
 
-function argValue(name: string): string | undefined {
-  const i = process.argv.indexOf(name);
-  return i >= 0 ? process.argv[i + 1] : undefined;
-}
+const { values: args } = parseArgs({
+  options: {
+    runs: { type: 'string' },
+    pages: { type: 'string' },
+    forms: { type: 'string' },
+    dist: { type: 'string' },
+    why: { type: 'boolean' },
+  },
+  strict: false,
+});
+const argValue = (name: 'runs' | 'pages' | 'forms' | 'dist'): string | undefined =>
+  typeof args[name] === 'string' ? args[name] : undefined;
 
 /** The median of `xs` (the middle value; the lower middle for an even count). */
 function median(xs: readonly number[]): number {
@@ -125,10 +134,10 @@ export function misses(s: Scores, form: Form): string[] {
 
 async function main(): Promise<void> {
   const root = resolve(import.meta.dirname, '..');
-  const runs = Math.max(1, Number(argValue('--runs') ?? 1));
-  const pages = argValue('--pages')?.split(',') ?? PAGES;
-  const forms = (argValue('--forms')?.split(',') ?? ['desktop', 'mobile']) as Form[];
-  const site = await serveBuild(root, argValue('--dist'));
+  const runs = Math.max(1, Number(argValue('runs') ?? 1));
+  const pages = argValue('pages')?.split(',') ?? PAGES;
+  const forms = (argValue('forms')?.split(',') ?? ['desktop', 'mobile']) as Form[];
+  const site = await serveBuild(root, argValue('dist'));
   const base = site.base;
   const profile = await mkdtemp(join(tmpdir(), 'ricochet-lighthouse-profile-'));
   const chrome = await startChromium(profile);
@@ -158,7 +167,7 @@ async function main(): Promise<void> {
         console.log(
           `${page} | ${form} | ${m.performance} | ${m.accessibility} | ${m.bestPractices} | ${m.seo} | ${m.cls.toFixed(3)} | ${Math.round(m.tbtMs)} | ${Math.round(m.fcpMs)} | ${Math.round(m.lcpMs)}${miss.length ? `  MISSES: ${miss.join('; ')}` : ''}`,
         );
-        if (process.argv.includes('--why')) console.log(`  main thread: ${m.busiest}`);
+        if (args.why === true) console.log(`  main thread: ${m.busiest}`);
       }
     }
   } finally {

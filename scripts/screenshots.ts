@@ -11,21 +11,19 @@
  * checks that the list, the docs' image links and the folder hold the same files.
  */
 import { join, resolve } from 'node:path';
+import { parseArgs } from 'node:util';
 import { chromium, type Page } from 'playwright-core';
 import { CHROMIUM_ARGS, findChromium } from '../tests/e2e/harness';
+import { dragWorld, snap, type PoolBall } from '../tests/e2e/pool-helpers';
 import { SHOTS, type Shot, type ShotStep } from './screenshotList';
 import { serveBuild } from './serveBuild';
 
-function argValue(name: string): string | undefined {
-  const i = process.argv.indexOf(name);
-  return i >= 0 ? process.argv[i + 1] : undefined;
-}
-
-type Vec = { x: number; y: number };
-
-/** The window point (CSS px) for a world point, through the automation hook. */
-const toScreen = (page: Page, p: Vec): Promise<Vec> =>
-  page.evaluate((q) => window.ricochet!.worldToScreen(q), p);
+const { values: args } = parseArgs({
+  options: { dist: { type: 'string' }, only: { type: 'string' } },
+  strict: false,
+});
+const argValue = (name: 'dist' | 'only'): string | undefined =>
+  typeof args[name] === 'string' ? args[name] : undefined;
 
 /**
  * Polls `source` in the page until it is true. (Playwright's waitForFunction with text compiles
@@ -60,17 +58,11 @@ async function runStep(page: Page, step: ShotStep): Promise<void> {
       await until(page, step.source, step.timeoutMs ?? 30_000);
       return;
     case 'shootCue': {
-      const state = (await page.evaluate(() => window.ricochet!.state())) as {
-        balls: { id: number; position: Vec }[];
-      };
+      const state = await snap<{ balls: PoolBall[] }>(page);
       const cue = state.balls.find((b) => b.id === 0)!.position;
       // Pressed on the cloth a little behind the cue ball (not on it: that would drag the ball).
-      const a = await toScreen(page, { x: cue.x - 0.5, y: cue.y });
-      const b = await toScreen(page, { x: cue.x - 0.5 - step.pull, y: cue.y });
-      await page.mouse.move(a.x, a.y);
-      await page.mouse.down();
-      await page.mouse.move(b.x, b.y, { steps: 8 });
-      await page.mouse.up();
+      const from = { x: cue.x - 0.5, y: cue.y };
+      await dragWorld(page, from, { x: from.x - step.pull, y: cue.y });
       return;
     }
     case 'settle':
@@ -108,13 +100,13 @@ async function shoot(
 async function main(): Promise<void> {
   const root = resolve(import.meta.dirname, '..');
   const outDir = join(root, 'docs', 'screenshots');
-  const only = argValue('--only')?.split(',');
+  const only = argValue('only')?.split(',');
   const shots = only ? SHOTS.filter((s) => only.includes(s.file)) : SHOTS;
   if (only && shots.length !== only.length) {
     const known = new Set(SHOTS.map((s) => s.file));
     throw new Error(`no such shot: ${only.filter((f) => !known.has(f)).join(', ')}`);
   }
-  const site = await serveBuild(root, argValue('--dist'));
+  const site = await serveBuild(root, argValue('dist'));
   const base = site.base;
   const browser = await chromium.launch({ executablePath: findChromium(), args: CHROMIUM_ARGS });
   let failed = 0;

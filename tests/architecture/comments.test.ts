@@ -2,17 +2,13 @@
  * Comments in src/ say what the code is and why, never which issue asked for it: an issue number
  * belongs in the commit message (`git log -S` finds it), where it cannot go stale.
  */
-import { readFileSync, readdirSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import { join, relative } from 'node:path';
 import { describe, expect, it } from 'vitest';
+import { filesUnder, ROOT } from './sourceFiles';
 
-const ROOT = join(import.meta.dirname, '..', '..');
-const SRC = join(ROOT, 'src');
 const ISSUE = /\b[Ii]ssues? #?\d+/;
-
-const sources = readdirSync(SRC, { recursive: true, encoding: 'utf8' })
-  .filter((f) => /\.(ts|js|css|html)$/.test(f))
-  .map((f) => join(SRC, f));
+const sources = filesUnder(join(ROOT, 'src'), ['.ts', '.js', '.css', '.html']);
 
 /** The lines of `text` that cite an issue by number, as "path:line: text". */
 function issueCitations(path: string, text: string): string[] {

@@ -3,25 +3,15 @@
  * are where a second concern hides; the limit makes the split happen when the second one comes.
  * Counts every .ts file under src/ by its lines, independently of any tool.
  */
-import { readdirSync, readFileSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import { join, relative } from 'node:path';
 import { describe, expect, it } from 'vitest';
+import { filesUnder, ROOT as root } from './sourceFiles';
 
-const root = join(import.meta.dirname, '..', '..');
 const LIMIT = 400;
 
-function sources(dir: string): string[] {
-  return readdirSync(dir, { withFileTypes: true }).flatMap((e) =>
-    e.isDirectory()
-      ? sources(join(dir, e.name))
-      : e.name.endsWith('.ts')
-        ? [join(dir, e.name)]
-        : [],
-  );
-}
-
 describe('source files stay short', () => {
-  const files = sources(join(root, 'src'));
+  const files = filesUnder(join(root, 'src'), ['.ts']);
 
   it('finds the sources (a walk that found nothing would pass vacuously)', () => {
     expect(files.length).toBeGreaterThan(100);
