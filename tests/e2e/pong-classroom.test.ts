@@ -450,8 +450,11 @@ describe('pong.html in a classroom', () => {
       await page.locator('#side .guide button.primary', { hasText: 'Open' }).click();
       await expect.poll(() => page.locator('#guide-step').count(), { timeout: 15_000 }).toBe(1);
       await page.selectOption('#guide-step', 'q3b');
-      await expect.poll(async () => (await snap(page)).demo).toBe('noPositionCorrection');
-      await expect.poll(() => page.locator('#side').isVisible()).toBe(true);
+      // The step loads its bug demo (a moment: the demo's code is fetched on demand).
+      await expect
+        .poll(async () => (await snap(page)).demo, { timeout: 15_000 })
+        .toBe('noPositionCorrection');
+      await expect.poll(() => page.locator('#side').isVisible(), { timeout: 15_000 }).toBe(true);
       expect(await stored()).toBe(saved);
       await page.goto(url());
       await waitForHook(page);
