@@ -10,7 +10,7 @@
  * distance ±r from the wall) within the segment's extent, or through one of the two end discs.
  * A line enters a convex set once, so the first of these is the touch.
  */
-import { rayEntersCircle } from './circleContact';
+import { type CircleContact, enterTime, newCircleContact } from './circleContact';
 import {
   BROAD_PHASE_MARGIN,
   FACE_END_MARGIN,
@@ -25,11 +25,23 @@ export const END_A = 1;
 export const END_B = 2;
 
 /**
- * A touch, written by capsuleTouch (no allocation): t ∈ [0, 1]; the feature; the centre at the
- * touch (cx, cy); for FACE the unit face normal on the centre's side (nx, ny) and the contact
- * point on the wall (qx, qy); for an end, (qx, qy) is that end.
+ * A touch test's record. In: the circle's centre (px, py), radius r and motion (mx, my), and the
+ * wall's ends (ax, ay), (bx, by). Out, written by capsuleTouchNear: t ∈ [0, 1]; the feature; the
+ * centre at the touch (cx, cy); for FACE the unit face normal on the centre's side (nx, ny) and
+ * the contact point on the wall (qx, qy); for an end, (qx, qy) is that end. Fields, not
+ * arguments: a double passed to or returned from a call the engine does not inline is boxed
+ * into a new heap number, and this test runs for every wall near every prediction.
  */
 export type Touch = {
+  px: number;
+  py: number;
+  r: number;
+  mx: number;
+  my: number;
+  ax: number;
+  ay: number;
+  bx: number;
+  by: number;
   t: number;
   feature: number;
   cx: number;
@@ -41,12 +53,31 @@ export type Touch = {
 };
 
 export function newTouch(): Touch {
-  return { t: 0, feature: FACE, cx: 0, cy: 0, nx: 0, ny: 0, qx: 0, qy: 0 };
+  return {
+    px: 0,
+    py: 0,
+    r: 0,
+    mx: 0,
+    my: 0,
+    ax: 0,
+    ay: 0,
+    bx: 0,
+    by: 0,
+    t: 0,
+    feature: FACE,
+    cx: 0,
+    cy: 0,
+    nx: 0,
+    ny: 0,
+    qx: 0,
+    qy: 0,
+  };
 }
 
 /**
  * The first touch of the circle (p, r) moving by m over t ∈ [0, 1] with the capsule of wall
- * (a, b), written into `out`; returns t, or −1 for none. Inputs are finite (the callers check).
+ * (a, b): the inputs and the touch written into `out`; true for a touch (its t in out.t), false
+ * for none. Inputs are finite (the callers check).
  *
  * - Starting touched or overlapped (t = 0): beside the face (0 < u0 < 1 with u0 the parameter
  *   of the centre's foot, Ericson §5.1.2) when |s0| ≤ r, s0 the signed distance from the line;
@@ -74,7 +105,7 @@ export function capsuleTouch(
   by: number,
   out: Touch,
   startOnly = false,
-): number {
+): boolean {
   // Broad phase: the box around the whole swept circle against the segment's box (padded by r
   // and BROAD_PHASE_MARGIN for the round-off of the sums, so no touch is lost). With
   // `startOnly` the motion only names the side a centre on the line came from: the box is the
@@ -89,28 +120,35 @@ export function capsuleTouch(
     (bmy < 0 ? py + bmy : py) - pad > (ay > by ? ay : by) ||
     (bmy < 0 ? py : py + bmy) + pad < (ay < by ? ay : by)
   ) {
-    return -1;
+    return false;
   }
-  return capsuleTouchNear(px, py, r, mx, my, ax, ay, bx, by, out, startOnly);
+  out.px = px;
+  out.py = py;
+  out.r = r;
+  out.mx = mx;
+  out.my = my;
+  out.ax = ax;
+  out.ay = ay;
+  out.bx = bx;
+  out.by = by;
+  return capsuleTouchNear(out, startOnly);
 }
 
 /**
- * capsuleTouch without its broad phase, for a caller that has rejected the walls whose boxes
- * miss the swept box itself (wallContacts.ts earliestWall, with the same pad).
+ * capsuleTouch without its broad phase, on the inputs in `out`, for a caller that has rejected
+ * the walls whose boxes miss the swept box itself (wallContacts.ts earliestWall, with the same
+ * pad): true for a touch, its t in out.t.
  */
-export function capsuleTouchNear(
-  px: number,
-  py: number,
-  r: number,
-  mx: number,
-  my: number,
-  ax: number,
-  ay: number,
-  bx: number,
-  by: number,
-  out: Touch,
-  startOnly: boolean,
-): number {
+export function capsuleTouchNear(out: Touch, startOnly: boolean): boolean {
+  const px = out.px;
+  const py = out.py;
+  const r = out.r;
+  const mx = out.mx;
+  const my = out.my;
+  const ax = out.ax;
+  const ay = out.ay;
+  const bx = out.bx;
+  const by = out.by;
   const dx = bx - ax;
   const dy = by - ay;
   const dd = dx * dx + dy * dy;
@@ -143,7 +181,7 @@ export function capsuleTouchNear(
     const fy = py - ey;
     if (fx * fx + fy * fy - r * r <= 0) return end(out, 0, atA ? END_A : END_B, px, py, ex, ey);
   }
-  if (startOnly) return -1;
+  if (startOnly) return false;
 
   // The flat side the centre is outside of, and where (along the wall) it would be crossed.
   let tFace = -1;
@@ -167,9 +205,28 @@ export function capsuleTouchNear(
     }
   }
 
-  // The end discs: the first entry into the capsule is the earlier entry into either.
-  const ta = rayEntersCircle(px, py, ax, ay, mx, my, 0, 0, r, 0);
-  const tb = dd > 0 ? rayEntersCircle(px, py, bx, by, mx, my, 0, 0, r, 0) : Infinity;
+  // The end discs: the first entry into the capsule is the earlier entry into either
+  // (rayEntersCircle's maths on a record: enterTime).
+  const ray = rayScratch;
+  ray.ax = px;
+  ray.ay = py;
+  ray.max = mx;
+  ray.may = my;
+  ray.mbx = 0;
+  ray.mby = 0;
+  ray.ra = r;
+  ray.rb = 0;
+  ray.bx = ax;
+  ray.by = ay;
+  enterTime(ray);
+  const ta = ray.t;
+  let tb = Infinity;
+  if (dd > 0) {
+    ray.bx = bx;
+    ray.by = by;
+    enterTime(ray);
+    tb = ray.t;
+  }
   if (tFace >= 0) {
     // Past the end by |u|·|d| (or (u − 1)·|d|) while that end's disc is missed, or the ball is
     // a point (its "disc" is the end point itself, met only by a path through it, which in
@@ -198,7 +255,7 @@ export function capsuleTouchNear(
     }
   }
   const t = ta <= tb ? ta : tb;
-  if (t === Infinity) return -1;
+  if (t === Infinity) return false;
   const atA = ta <= tb;
   return end(out, t, atA ? END_A : END_B, px + t * mx, py + t * my, atA ? ax : bx, atA ? ay : by);
 }
@@ -222,7 +279,7 @@ function face(
   ny: number,
   qx: number,
   qy: number,
-): number {
+): boolean {
   out.t = t;
   out.feature = FACE;
   out.cx = cx;
@@ -231,7 +288,7 @@ function face(
   out.ny = ny;
   out.qx = qx;
   out.qy = qy;
-  return t;
+  return true;
 }
 
 function end(
@@ -242,7 +299,7 @@ function end(
   cy: number,
   qx: number,
   qy: number,
-): number {
+): boolean {
   out.t = t;
   out.feature = feature;
   out.cx = cx;
@@ -251,5 +308,7 @@ function end(
   out.ny = 0;
   out.qx = qx;
   out.qy = qy;
-  return t;
+  return true;
 }
+
+const rayScratch: CircleContact = newCircleContact();

@@ -53,7 +53,7 @@ export function rayEntersCircle(
  * rb), its time into io.t: the event loop's form, whose doubles are never the arguments of a
  * call (a call the engine does not inline boxes each one into a new heap number).
  */
-function enterTime(io: CircleContact): void {
+export function enterTime(io: CircleContact): void {
   const px = io.ax;
   const py = io.ay;
   const qx = io.bx;
@@ -74,11 +74,33 @@ function enterTime(io: CircleContact): void {
   const cr = fx * my - fy * mx;
   let disc = (mx * mx + my * my) * (R * R) - cr * cr;
   if (R === 0 || !(Math.abs(disc) >= NEAR_TANGENT_RATIO * (cr * cr))) {
-    disc = ddDiscriminant(px, py, qx, qy, io.max, io.may, io.mbx, io.mby, io.ra, io.rb);
+    nearTangent(io);
+    disc = io.disc;
   }
   if (disc < 0 || (disc === 0 && R > 0)) return;
   const t = c / (-h + Math.sqrt(disc));
   if (!(t > 1)) io.t = t;
+}
+
+/**
+ * ddDiscriminant of io's inputs, into io.disc. Read back from a field, enterTime's `disc` stays
+ * an unboxed double: merged with a call's result, it was boxed into a new heap number on every
+ * call that got that far (16 bytes per candidate pair, most of the world's garbage), the call
+ * itself being rare.
+ */
+function nearTangent(io: CircleContact): void {
+  io.disc = ddDiscriminant(
+    io.ax,
+    io.ay,
+    io.bx,
+    io.by,
+    io.max,
+    io.may,
+    io.mbx,
+    io.mby,
+    io.ra,
+    io.rb,
+  );
 }
 
 /**
@@ -124,6 +146,8 @@ export type CircleContact = {
   ny: number;
   px: number;
   py: number;
+  /** Scratch: the near-tangent discriminant (enterTime). */
+  disc: number;
 };
 
 export function newCircleContact(): CircleContact {
@@ -143,6 +167,7 @@ export function newCircleContact(): CircleContact {
     ny: 0,
     px: 0,
     py: 0,
+    disc: 0,
   };
 }
 

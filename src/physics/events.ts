@@ -28,6 +28,7 @@
  */
 import { STAY, CellEvents } from './cellEvents';
 import { type CircleContact, cannotTouch, circlesContact, newCircleContact } from './circleContact';
+import { newTouch } from './capsule';
 import { CROSS, EF, EI, MOVER, SENSOR, WALL } from './eventStore';
 import { type MoverTouch, moverTouch } from './movers';
 import { sensorCrossing } from './sensors';
@@ -52,6 +53,8 @@ export class SweptSolver extends CellEvents {
   pairTests = 0;
   private readonly scratch = new WallList();
   private readonly wallHit = newWallTouch();
+  /** The wall tests' record: the ball's motion in, each touch out (capsule.ts Touch). */
+  private readonly probe = newTouch();
   /** What the last run did: stopped by the cap, and when it stopped. */
   capped = false;
   stoppedAt = 0;
@@ -105,31 +108,23 @@ export class SweptSolver extends CellEvents {
       const mx = vx * left;
       const my = vy * left;
       const w = this.wallHit;
-      let t: number;
+      const q = this.probe;
+      q.px = px;
+      q.py = py;
+      q.r = r;
+      q.mx = mx;
+      q.my = my;
+      let found: boolean;
       if (this.useCells) {
         const cells = this.cells;
         const c = cells.cellOf[i]!;
         const from = cells.wallStart[c]!;
         const to = cells.wallStart[c + 1]!;
-        t =
-          to > from
-            ? earliestAmong(
-                scene.walls,
-                scene.index,
-                cells.wallIds,
-                from,
-                to,
-                px,
-                py,
-                r,
-                mx,
-                my,
-                null,
-                w,
-              )
-            : -1;
-      } else t = earliestWall(scene.walls, scene.index, px, py, r, mx, my, this.scratch, w);
-      if (t >= 0 && now + t * left <= selfT) {
+        found =
+          to > from && earliestAmong(scene.walls, scene.index, cells.wallIds, from, to, q, null, w);
+      } else found = earliestWall(scene.walls, scene.index, q, this.scratch, w);
+      const t = w.t;
+      if (found && now + t * left <= selfT) {
         selfT = now + t * left;
         selfKind = WALL;
         selfWhich = w.wall;

@@ -74,20 +74,20 @@ export function neighboursAt(
 const joined: number[] = [];
 
 /**
- * Decides capsuleTouch's `touch` of wall k for a ball of radius r moving by (mx, my): writes the
- * contact into `out` and returns true for a hit (approaching), false for none. See the module
- * comment for the rule.
+ * Decides capsuleTouch's `touch` of wall k (the ball's radius r and motion (mx, my) are the
+ * touch's inputs): writes the contact into `out` and returns true for a hit (approaching), false
+ * for none. See the module comment for the rule.
  */
 export function decideTouch(
   walls: readonly Segment[],
   index: WallIndex | null,
   k: number,
   touch: Touch,
-  r: number,
-  mx: number,
-  my: number,
   out: Decided,
 ): boolean {
+  const r = touch.r;
+  const mx = touch.mx;
+  const my = touch.my;
   if (touch.feature === FACE) {
     out.nx = touch.nx;
     out.ny = touch.ny;

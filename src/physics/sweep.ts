@@ -70,8 +70,8 @@ export function sweepCircleSegment(c: Circle, motion: Vec2, s: Segment): Hit | n
   }
 
   const wall = [s];
-  if (capsuleTouch(px, py, r, mx, my, ax, ay, bx, by, touch) < 0) return null;
-  if (!decideTouch(wall, null, 0, touch, r, mx, my, decided)) return null;
+  if (!capsuleTouch(px, py, r, mx, my, ax, ay, bx, by, touch)) return null;
+  if (!decideTouch(wall, null, 0, touch, decided)) return null;
   return {
     t: touch.t,
     point: { x: decided.qx, y: decided.qy },

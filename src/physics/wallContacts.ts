@@ -56,9 +56,8 @@ export function discreteWall(
 ): WallContact | null {
   const w = walls[k]!;
   const { px, py, r } = b;
-  const t = capsuleTouch(px, py, r, b.vx, b.vy, w.a.x, w.a.y, w.b.x, w.b.y, touch, true);
-  if (t < 0) return null;
-  if (!decideTouch(walls, index, k, touch, r, b.vx, b.vy, decided)) return null;
+  if (!capsuleTouch(px, py, r, b.vx, b.vy, w.a.x, w.a.y, w.b.x, w.b.y, touch, true)) return null;
+  if (!decideTouch(walls, index, k, touch, decided)) return null;
   const n = { x: decided.nx, y: decided.ny };
   const point = { x: decided.qx, y: decided.qy };
   const before = { x: b.vx, y: b.vy };
@@ -87,37 +86,36 @@ export function newWallTouch(): WallTouch {
 }
 
 /**
- * The earliest hit over the walls while the centre moves from (px, py) by (mx, my): each wall's
- * touch (capsuleTouch), decided (decideTouch), the earliest kept (the lower wall on a tie, as
- * the walls are asked in increasing order either way). Written into `out`; returns its t, or −1
- * for none. With an index of more than ASK_EVERY_WALL walls, only the walls in the cells of the
- * swept box are asked; `scratch` holds that list (WallList, wallIndex.ts).
+ * The earliest hit over the walls while the centre moves from (q.px, q.py) by (q.mx, q.my), a
+ * ball of radius q.r (q is capsuleTouchNear's record, its wall fields and outputs overwritten
+ * here): each wall's touch (capsuleTouch), decided (decideTouch), the earliest kept (the lower
+ * wall on a tie, as the walls are asked in increasing order either way). Written into `out`;
+ * true for a hit (its t in out.t), false for none. With an index of more than ASK_EVERY_WALL
+ * walls, only the walls in the cells of the swept box are asked; `scratch` holds that list
+ * (WallList, wallIndex.ts).
  */
 export function earliestWall(
   walls: readonly Segment[],
   index: WallIndex | null,
-  px: number,
-  py: number,
-  r: number,
-  mx: number,
-  my: number,
+  q: Touch,
   scratch: WallList,
   out: WallTouch,
-): number {
-  const box = sweptBox(px, py, r, mx, my);
+): boolean {
+  const box = sweptBox(q);
   if (index !== null && walls.length > ASK_EVERY_WALL) {
     const m = scratch.query(index, box.x0, box.y0, box.x1, box.y1);
-    return earliestAmong(walls, index, scratch.ids, 0, m, px, py, r, mx, my, box, out);
+    return earliestAmong(walls, index, scratch.ids, 0, m, q, box, out);
   }
-  return earliestAmong(walls, index, null, 0, walls.length, px, py, r, mx, my, box, out);
+  return earliestAmong(walls, index, null, 0, walls.length, q, box, out);
 }
 
 /** The swept box of a ball's move, padded by r and the round-off margin (boxPad). */
 type Box = { x0: number; y0: number; x1: number; y1: number };
 const boxScratch: Box = { x0: 0, y0: 0, x1: 0, y1: 0 };
 
-function sweptBox(px: number, py: number, r: number, mx: number, my: number): Box {
-  const pad = boxPad(r, Math.abs(px) + Math.abs(py) + Math.abs(mx) + Math.abs(my));
+function sweptBox(q: Touch): Box {
+  const { px, py, mx, my } = q;
+  const pad = boxPad(q.r, Math.abs(px) + Math.abs(py) + Math.abs(mx) + Math.abs(my));
   const b = boxScratch;
   b.x0 = (mx < 0 ? px + mx : px) - pad;
   b.x1 = (mx < 0 ? px : px + mx) + pad;
@@ -137,15 +135,11 @@ export function earliestAmong(
   ids: Int32Array | null,
   from: number,
   to: number,
-  px: number,
-  py: number,
-  r: number,
-  mx: number,
-  my: number,
+  q: Touch,
   box: Box | null,
   out: WallTouch,
-): number {
-  const b = box ?? sweptBox(px, py, r, mx, my);
+): boolean {
+  const b = box ?? sweptBox(q);
   const { x0, y0, x1, y1 } = b;
   let best = Infinity;
   for (let c = from; c < to; c++) {
@@ -163,9 +157,14 @@ export function earliestAmong(
     ) {
       continue;
     }
-    const t = capsuleTouchNear(px, py, r, mx, my, ax, ay, bx, by, touch, false);
-    if (t < 0 || !(t < best)) continue;
-    if (!decideTouch(walls, index, k, touch, r, mx, my, decided)) continue;
+    q.ax = ax;
+    q.ay = ay;
+    q.bx = bx;
+    q.by = by;
+    if (!capsuleTouchNear(q, false)) continue;
+    const t = q.t;
+    if (!(t < best)) continue;
+    if (!decideTouch(walls, index, k, q, decided)) continue;
     best = t;
     out.t = t;
     out.wall = decided.wall;
@@ -175,7 +174,7 @@ export function earliestAmong(
     out.qy = decided.qy;
     if (t === 0) break;
   }
-  return best === Infinity ? -1 : best;
+  return best !== Infinity;
 }
 
 /**
