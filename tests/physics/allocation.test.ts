@@ -11,14 +11,14 @@
  * background thread, so the code is warmed first and the best of several windows is judged
  * (the steady state is the cheapest window; the boxing costs every window the same).
  */
+import { execFileSync } from 'node:child_process';
+import { fileURLToPath } from 'node:url';
 import { GCProfiler } from 'node:v8';
 import { describe, expect, it } from 'vitest';
 import { circlesContact, newCircleContact } from '../../src/physics/circleContact';
-import { createBallWorld } from '../../src/physics/index';
 import { earliestAmong, newWallTouch } from '../../src/physics/wallContacts';
 import { newTouch } from '../../src/physics/capsule';
 import { boxEdges } from '../../src/lab/scenes';
-import { gasScene } from '../../src/lab/scaling';
 
 function allocatedBy(f: () => void): number {
   const profiler = new GCProfiler();
@@ -107,17 +107,15 @@ describe('allocation in steady state', () => {
   });
 
   it('a gas of 1000 discs allocates under 64 bytes per contact', () => {
-    // The bench's measure (docs/lab.md "The cell-crossing core"), on a smaller gas: with the
-    // boxing above it was over 400 bytes per contact here (80–90 run by tsx), without it 25–30 (10 by tsx).
-    const scene = gasScene(1000, 1, 0.3);
-    const world = createBallWorld(scene.balls, scene.walls, { hits: false });
-    const STEPS = 30;
-    const run = () => {
-      let contacts = 0;
-      for (let k = 0; k < STEPS; k++) contacts += world.step(1 / 60).contacts;
-      return contacts;
-    };
-    for (let k = 0; k < 12; k++) run();
-    expect(bestBytesPer(8, run)).toBeLessThan(64);
+    // The bench's measure (docs/lab.md "The cell-crossing core") on a smaller gas, in a fresh
+    // process (allocationProbe.ts says why): with the boxing above it was 80–90 bytes per
+    // contact here, without it about 3.
+    const probe = fileURLToPath(new URL('./allocationProbe.ts', import.meta.url));
+    const out = execFileSync(process.execPath, ['--import', 'tsx', probe, '1000'], {
+      encoding: 'utf8',
+    });
+    const { bytesPerContact } = JSON.parse(out) as { bytesPerContact: number };
+    expect(bytesPerContact).toBeGreaterThan(0);
+    expect(bytesPerContact).toBeLessThan(64);
   });
 });
