@@ -47,6 +47,9 @@ export type PoolBreakReport = Readonly<{
   rows: PoolBreakTiming[];
 }>;
 
+/** Steps after which a break is cut off (every break here settles well before). */
+const MAX_BREAK_STEPS = 4000;
+
 /** The 20 seeded breaks of the issue: seed k at 6 + (k mod 7) m/s, (k mod 5) − 2 degrees. */
 export function breakStates(pool: PoolModule, breaks = 20): unknown[] {
   const states: unknown[] = [];
@@ -200,23 +203,34 @@ export async function playPoolBreaks(
     }
   });
   observer.observe({ entryTypes: ['gc'] });
-  const starts: number[] = [];
-  const ends: number[] = [];
-  const cpus: number[] = [];
-  const where: [number, number][] = [];
+  // The record of every step goes into typed arrays sized up front, so the harness itself
+  // makes (almost) no garbage while the steps are timed: what the collector does is the game's.
+  const cap = breaks * MAX_BREAK_STEPS;
+  const t0s = new Float64Array(cap);
+  const t1s = new Float64Array(cap);
+  const cpuUs = new Float64Array(cap);
+  const seeds = new Int32Array(cap);
+  const stepsIn = new Int32Array(cap);
+  let count = 0;
   for (let seed = 1; seed <= breaks; seed++) {
     let s = pool.rackBreak({ seed, speed: 6 + (seed % 7), angle: (seed % 5) - 2 });
-    for (let i = 0; i < 4000 && !pool.isSettled(s as never); i++) {
+    for (let i = 0; i < MAX_BREAK_STEPS && !pool.isSettled(s as never); i++) {
       const c0 = process.cpuUsage();
       const t0 = performance.now();
       s = pool.stepTable(s as never).state;
-      ends.push(performance.now());
+      t1s[count] = performance.now();
       const c = process.cpuUsage(c0);
-      cpus.push(c.user + c.system);
-      starts.push(t0);
-      where.push([seed, i]);
+      cpuUs[count] = c.user + c.system;
+      t0s[count] = t0;
+      seeds[count] = seed;
+      stepsIn[count] = i;
+      count++;
     }
   }
+  const starts = Array.from(t0s.subarray(0, count));
+  const ends = Array.from(t1s.subarray(0, count));
+  const cpus = Array.from(cpuUs.subarray(0, count));
+  const where = Array.from({ length: count }, (_, k): [number, number] => [seeds[k]!, stepsIn[k]!]);
   // GC entries are delivered asynchronously: let the observer's queue drain.
   await new Promise((resolve) => setTimeout(resolve, 50));
   observer.disconnect();

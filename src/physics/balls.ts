@@ -60,7 +60,7 @@ export function advanceBalls(
       separateCoincident(s.b);
       runOneStep(s, dt, checked.maxEvents);
       return {
-        balls: s.b.toBalls(),
+        balls: s.b.toBalls(balls),
         hits: s.log.ballHits(0),
         captured: s.captures.slice(),
         capped: s.capped,
@@ -84,7 +84,7 @@ export function advanceBalls(
     method === 'pushout',
     scene.sensors,
   );
-  return { balls: bodies.toBalls(), ...result };
+  return { balls: bodies.toBalls(balls), ...result };
 }
 
 /**
@@ -145,6 +145,14 @@ export function separateCoincident(b: Bodies): void {
   }
 }
 
+/** advanceBall's checks of dt and the options, run on a ball and walls that always pass. */
+const RESTING_BALL: Ball = Object.freeze({
+  position: Object.freeze({ x: 0, y: 0 }),
+  velocity: Object.freeze({ x: 0, y: 0 }),
+  radius: 0,
+});
+const NO_WALLS: readonly Segment[] = Object.freeze([]);
+
 /**
  * The checks advanceBalls and createBallWorld share, RangeError naming the field: the balls (a
  * fast path of finite checks, the messages built only on failure), the walls (an array or a
@@ -180,7 +188,7 @@ export function checkBallsInput(
     requireVec(`balls[${i}].velocity`, b.velocity);
     requireNonNegative(`balls[${i}].radius`, b.radius);
   }
-  validateOne({ position: { x: 0, y: 0 }, velocity: { x: 0, y: 0 }, radius: 0 }, [], dt, {
+  validateOne(RESTING_BALL, NO_WALLS, dt, {
     method: options?.method,
     substeps: options.substeps,
     restitution: options.restitution,

@@ -2,7 +2,7 @@
  * Types and shared pieces of advanceBalls (balls.ts), its swept solver (events.ts) and its
  * discrete family (discreteBalls.ts): the options, the result, and the bounce of two balls.
  */
-import type { Method } from './methods';
+import type { Ball, Method } from './methods';
 import type { Segment } from './shapes';
 import type { Vec2 } from './vec2';
 
@@ -59,7 +59,11 @@ export type BallHit = Readonly<{
 export type Capture = Readonly<{ ball: number; sensor: number; time: number; position: Vec2 }>;
 
 export type BallsResult = Readonly<{
-  /** Every ball after the step, in the order given (a captured ball stays where it crossed). */
+  /**
+   * Every ball after the step, in the order given (a captured ball stays where it crossed). A
+   * ball the step left unchanged, bit for bit (at rest and untouched), is the given object
+   * itself, and an unchanged position or velocity the given vector: all are read-only.
+   */
   balls: readonly {
     readonly position: Vec2;
     readonly velocity: Vec2;
@@ -129,13 +133,32 @@ export class Bodies {
     this.live[0] = 1;
   }
 
-  /** The balls as objects (positions and velocities as they are now). */
-  toBalls(): { position: Vec2; velocity: Vec2; radius: number }[] {
-    const out = [];
+  /**
+   * The balls as objects (positions and velocities as they are now). With `from`, the balls
+   * they were loaded from: a position or velocity whose bits are unchanged (Object.is, so −0
+   * stays −0) is `from`'s own object, not a copy (all are read-only), and a ball unchanged in
+   * both is `from`'s ball itself: a ball at rest makes no objects, and a step of a table whose
+   * balls are mostly at rest allocates little.
+   */
+  toBalls(from?: readonly Ball[]): Ball[] {
+    const out: Ball[] = [];
     for (let i = 0; i < this.n; i++) {
+      const px = this.px[i]!;
+      const py = this.py[i]!;
+      const vx = this.vx[i]!;
+      const vy = this.vy[i]!;
+      const was = from?.[i];
+      const p = was?.position;
+      const v = was?.velocity;
+      const sameP = p !== undefined && Object.is(p.x, px) && Object.is(p.y, py);
+      const sameV = v !== undefined && Object.is(v.x, vx) && Object.is(v.y, vy);
+      if (sameP && sameV && was!.radius === this.r[i]) {
+        out.push(was!);
+        continue;
+      }
       out.push({
-        position: { x: this.px[i]!, y: this.py[i]! },
-        velocity: { x: this.vx[i]!, y: this.vy[i]! },
+        position: sameP ? p : { x: px, y: py },
+        velocity: sameV ? v : { x: vx, y: vy },
         radius: this.r[i]!,
       });
     }

@@ -152,4 +152,14 @@ export class EventStore extends Resolver {
     this.at = t;
     this.moveToAt(i);
   }
+
+  /**
+   * moveTo(i, t) for every live ball: one call, so t is boxed (a double argument of a call the
+   * engine does not inline) once a step, not once a ball.
+   */
+  moveLiveTo(t: number): void {
+    this.at = t;
+    const live = this.b.live;
+    for (let i = 0; i < this.b.n; i++) if (live[i]) this.moveToAt(i);
+  }
 }

@@ -362,7 +362,7 @@ export class SweptSolver extends CellEvents {
       this.predictAround(a, other, false);
       this.predictAround(other, a, false);
     }
-    if (capped) for (let i = 0; i < b.n; i++) if (b.live[i]) this.moveTo(i, stoppedAt);
+    if (capped) this.moveLiveTo(stoppedAt);
     this.capped = capped;
     this.stoppedAt = stoppedAt;
   }

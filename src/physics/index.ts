@@ -15,6 +15,7 @@ export {
   dot,
   cross,
   length,
+  hypot,
   lengthSquared,
   distance,
   normalize,

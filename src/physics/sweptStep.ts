@@ -55,5 +55,5 @@ export function runOneStep(s: SweptSolver, dt: number, maxEvents: number): void 
   for (let i = 0; i < n; i++) if (b.live[i]) s.predictAll(i, 0, -1, true);
   // No time limit: a prediction now + t·(dt − now) may round an ulp past dt, and is resolved.
   s.run(dt, Infinity, maxEvents);
-  for (let i = 0; i < n; i++) if (b.live[i]) s.moveTo(i, s.stoppedAt);
+  s.moveLiveTo(s.stoppedAt);
 }

@@ -54,6 +54,28 @@ export function length(v: Vec2): number {
   return Math.hypot(v.x, v.y);
 }
 
+/**
+ * √(x² + y²) as V8's Math.hypot computes it, bit for bit, without its call: the builtin copies
+ * its arguments into a new array on every call (and the engine does not inline it), which in a
+ * table step of sixteen balls was a tenth of the garbage. V8's algorithm (src/builtins/math.tq
+ * MathHypot): Infinity if either is ±Infinity, else NaN if either is NaN, else 0 if both are 0;
+ * otherwise each |a| is divided by the larger, m, and the squares summed with Kahan's
+ * compensation, then √sum · m. For two numbers the first compensation is exactly 0, so the sum
+ * is one addition of the two scaled squares (one of them exactly 1). Tested against Math.hypot
+ * over every magnitude (tests/physics/vec2.test.ts).
+ */
+export function hypot(x: number, y: number): number {
+  const ax = Math.abs(x);
+  const ay = Math.abs(y);
+  if (ax === Infinity || ay === Infinity) return Infinity;
+  if (ax !== ax || ay !== ay) return NaN;
+  const m = ax > ay ? ax : ay;
+  if (m === 0) return 0;
+  const nx = ax / m;
+  const ny = ay / m;
+  return Math.sqrt(nx * nx + ny * ny) * m;
+}
+
 /** |v|², cheaper than length when only comparing. */
 export function lengthSquared(v: Vec2): number {
   return v.x * v.x + v.y * v.y;

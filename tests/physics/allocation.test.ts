@@ -20,6 +20,15 @@ import { earliestAmong, newWallTouch } from '../../src/physics/wallContacts';
 import { newTouch } from '../../src/physics/capsule';
 import { boxEdges } from '../../src/lab/scenes';
 
+/** allocationProbe.ts run in a fresh node process: its figure. */
+function probe(...args: string[]): number {
+  const file = fileURLToPath(new URL('./allocationProbe.ts', import.meta.url));
+  const out = execFileSync(process.execPath, ['--import', 'tsx', file, ...args], {
+    encoding: 'utf8',
+  });
+  return (JSON.parse(out) as { bytes: number }).bytes;
+}
+
 function allocatedBy(f: () => void): number {
   const profiler = new GCProfiler();
   profiler.start();
@@ -110,12 +119,17 @@ describe('allocation in steady state', () => {
     // The bench's measure (docs/lab.md "The cell-crossing core") on a smaller gas, in a fresh
     // process (allocationProbe.ts says why): with the boxing above it was 80–90 bytes per
     // contact here, without it about 3.
-    const probe = fileURLToPath(new URL('./allocationProbe.ts', import.meta.url));
-    const out = execFileSync(process.execPath, ['--import', 'tsx', probe, '1000'], {
-      encoding: 'utf8',
-    });
-    const { bytesPerContact } = JSON.parse(out) as { bytesPerContact: number };
+    const bytesPerContact = probe('gas', '1000');
     expect(bytesPerContact).toBeGreaterThan(0);
     expect(bytesPerContact).toBeLessThan(64);
+  });
+
+  it('a pool break allocates under 8 KB a table step', () => {
+    // The table's step is pure (a new state each step), so it cannot reach zero; it made about
+    // 12 KB a step when every ball was copied every step (three quarters of them are at rest
+    // in a break), and about 6 KB now: a ball at rest is kept, not copied.
+    const bytesPerStep = probe('pool');
+    expect(bytesPerStep).toBeGreaterThan(0);
+    expect(bytesPerStep).toBeLessThan(8 * 1024);
   });
 });

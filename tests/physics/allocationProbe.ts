@@ -1,35 +1,61 @@
 /**
- * Run by allocation.test.ts in a fresh node process (`node --import tsx`): a gas of N discs
- * stepped by a BallWorld, then the fewest bytes allocated per contact over a few windows of
- * steady state, measured as the bench does (scripts/benchGas.ts allocatedBy), printed as JSON.
+ * Run by allocation.test.ts in a fresh node process (`node --import tsx`), printing JSON:
+ * - `gas N`: a gas of N discs stepped by a BallWorld; the fewest bytes allocated per contact
+ *   over a few windows of steady state, measured as the bench does (benchGas.ts allocatedBy);
+ * - `pool`: twenty seeded breaks of the pool table (src/sim/pool stepTable) from the rack to
+ *   rest, after twenty to warm up; bytes allocated per step.
  * A process of its own, because the test files of the unit project share one worker: the
  * others leave their garbage and their type feedback in it, and either can swamp a window.
  */
 import { GCProfiler } from 'node:v8';
 import { createBallWorld } from '../../src/physics/index';
 import { gasScene } from '../../src/lab/scaling';
+import { isSettled, rackBreak, stepTable } from '../../src/sim/pool';
 
-const n = Number(process.argv[2] ?? 1000);
-const scene = gasScene(n, 1, 0.3);
-const world = createBallWorld(scene.balls, scene.walls, { hits: false });
-const STEPS = 30;
-const run = (): number => {
-  let contacts = 0;
-  for (let k = 0; k < STEPS; k++) contacts += world.step(1 / 60).contacts;
-  return contacts;
-};
-for (let k = 0; k < 20; k++) run();
-let best = Infinity;
-for (let w = 0; w < 8; w++) {
+function allocatedBy(f: () => void): number {
   const profiler = new GCProfiler();
   profiler.start();
   const u0 = process.memoryUsage().heapUsed;
-  const contacts = run();
+  f();
   const u1 = process.memoryUsage().heapUsed;
   let freed = 0;
   for (const gc of profiler.stop().statistics) {
     freed += gc.beforeGC.heapStatistics.usedHeapSize - gc.afterGC.heapStatistics.usedHeapSize;
   }
-  best = Math.min(best, (u1 - u0 + freed) / contacts);
+  return u1 - u0 + freed;
 }
-process.stdout.write(`${JSON.stringify({ n, bytesPerContact: best })}\n`);
+
+function gas(n: number): number {
+  const scene = gasScene(n, 1, 0.3);
+  const world = createBallWorld(scene.balls, scene.walls, { hits: false });
+  const STEPS = 30;
+  let contacts = 0;
+  const run = () => {
+    contacts = 0;
+    for (let k = 0; k < STEPS; k++) contacts += world.step(1 / 60).contacts;
+  };
+  for (let k = 0; k < 20; k++) run();
+  let best = Infinity;
+  for (let w = 0; w < 8; w++) best = Math.min(best, allocatedBy(run) / contacts);
+  return best;
+}
+
+function pool(): number {
+  let steps = 0;
+  const play = () => {
+    for (let seed = 1; seed <= 20; seed++) {
+      let s = rackBreak({ seed, speed: 6 + (seed % 7), angle: (seed % 5) - 2 });
+      for (let i = 0; i < 4000 && !isSettled(s); i++) {
+        s = stepTable(s).state;
+        steps++;
+      }
+    }
+  };
+  play();
+  steps = 0;
+  return allocatedBy(play) / steps;
+}
+
+const [mode, arg] = process.argv.slice(2);
+const value = mode === 'pool' ? pool() : gas(Number(arg ?? 1000));
+process.stdout.write(`${JSON.stringify({ mode, bytes: value })}\n`);

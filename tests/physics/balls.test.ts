@@ -297,3 +297,33 @@ describe('bouncePair at a huge tangential-to-normal ratio', () => {
     expect(worst).toBeLessThan(3 * floor);
   });
 });
+
+describe('advanceBalls keeps what a step left unchanged', () => {
+  it.each(METHODS)('%s: a ball at rest is the given object; a moved one is new', (method) => {
+    const resting = ball(-5, 0, 0, 0);
+    const negZero = ball(-0, 5, 0, -0);
+    const sliding = ball(5, 0, 0, 1);
+    const before = JSON.stringify([resting, negZero, sliding]);
+    const r = advanceBalls([resting, negZero, sliding], box(20, 20), 0.1, { method });
+    expect(r.balls[0]).toBe(resting);
+    // Unchanged means bit for bit: a step moves a resting ball by −0 + 0·t = +0, and x === −0
+    // would have kept the −0 the step did not give.
+    expect(r.balls[1]).not.toBe(negZero);
+    expect(Object.is(r.balls[1]!.position.x, 0)).toBe(true);
+    expect(r.balls[1]!.velocity).toBe(negZero.velocity);
+    expect(r.balls[2]).not.toBe(sliding);
+    expect(r.balls[2]!.position).not.toBe(sliding.position);
+    // Its velocity did not change: the given vector, read-only like the rest.
+    expect(r.balls[2]!.velocity).toBe(sliding.velocity);
+    expect(r.balls[2]!.position.y).toBeCloseTo(0.1, 15);
+    expect(JSON.stringify([resting, negZero, sliding])).toBe(before);
+  });
+
+  it('a ball at rest that is hit is new, and so is its velocity', () => {
+    const target = ball(0, 0, 0, 0);
+    const r = advanceBalls([target, ball(-3, 0, 20, 0)], box(20, 20), 0.5, { method: 'swept' });
+    expect(r.hits.length).toBeGreaterThan(0);
+    expect(r.balls[0]).not.toBe(target);
+    expect(r.balls[0]!.velocity.x).toBeGreaterThan(0);
+  });
+});

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import {
+  hypot,
   add,
   bounce,
   cross,
@@ -106,5 +107,43 @@ describe('bounce with restitution: v − (1 + e)(v·n)n', () => {
 
   it('e = 0.5 halves the normal part', () => {
     expect(bounce(vec2(3, -4), vec2(0, 1), 0.5)).toBeVec(3, 2);
+  });
+});
+
+describe('hypot (V8 Math.hypot, bit for bit, without the call)', () => {
+  it('agrees with Math.hypot over every magnitude, signs, zeros and non-finite values', () => {
+    // A seeded spread of exponents from subnormal to near overflow, both signs, plus the edge
+    // values; Object.is, so −0, NaN and every last bit count.
+    let seed = 12345;
+    const random = () => {
+      seed = (Math.imul(seed, 1103515245) + 12345) >>> 0;
+      return seed / 2 ** 32;
+    };
+    const edges = [0, -0, 1, -1, 5e-324, -5e-324, 1.7976931348623157e308, Infinity, -Infinity, NaN];
+    const values: number[] = [...edges];
+    for (let k = 0; k < 4000; k++) {
+      const e = Math.floor(random() * 2098) - 1074;
+      values.push((random() < 0.5 ? -1 : 1) * (1 + random()) * 2 ** e);
+    }
+    let compared = 0;
+    for (let i = 0; i < values.length; i++) {
+      for (let j = i % 50; j < values.length; j += 50) {
+        const x = values[i]!;
+        const y = values[j]!;
+        if (!Object.is(hypot(x, y), Math.hypot(x, y))) {
+          throw new Error(`hypot(${x}, ${y}) = ${hypot(x, y)}, Math.hypot = ${Math.hypot(x, y)}`);
+        }
+        compared++;
+      }
+    }
+    expect(compared).toBeGreaterThan(300_000);
+    // Close magnitudes too: the scaled squares then both matter to the last bit.
+    let differ = 0;
+    for (let k = 0; k < 100_000; k++) {
+      const x = (random() - 0.5) * 20;
+      const y = (random() - 0.5) * 20;
+      if (!Object.is(hypot(x, y), Math.hypot(x, y))) differ++;
+    }
+    expect(differ).toBe(0);
   });
 });

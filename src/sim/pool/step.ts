@@ -16,6 +16,7 @@ import {
   advanceBalls,
   createWallIndex,
   gainsEnergy,
+  hypot,
   measuredRestitution,
 } from '../../physics';
 import type { SweepCapsule } from '../worksheet';
@@ -63,7 +64,8 @@ function prepare(table: TableGeometry, rules: TableRules): Prepared {
   return p;
 }
 
-const speed = (v: Vec2) => Math.hypot(v.x, v.y);
+/** |v| (hypot: Math.hypot's bits, without its call's garbage). */
+const speed = (v: Vec2) => hypot(v.x, v.y);
 
 /**
  * A contact event from advanceBalls' hit (ids: the table ids of the balls it was given; `rules`
@@ -146,7 +148,8 @@ export function stepTable(
   const live: PoolBall[] = state.balls.filter((b) => !b.pocketed);
   const ids = live.map((b) => b.id);
   const sweeps: SweepCapsule[] = [];
-  for (const b of live) {
+  for (let i = 0; i < live.length; i++) {
+    const b = live[i]!;
     if (b.velocity.x !== 0 || b.velocity.y !== 0) {
       sweeps.push({
         from: b.position,
@@ -165,10 +168,16 @@ export function stepTable(
   });
   const moved: PoolBall[] = live.map((b, i) => {
     const out = result.balls[i]!;
+    const velocity = rules.rolling ? roll(out.velocity, dt) : out.velocity;
+    // At rest and untouched, advanceBalls hands back this ball's own vectors (and roll keeps a
+    // zero velocity): the ball is the same, so the state keeps the same read-only object.
+    if (out.position === b.position && velocity === b.velocity && b.pocket === null && !b.escaped) {
+      return b;
+    }
     return {
       id: b.id,
       position: out.position,
-      velocity: rules.rolling ? roll(out.velocity, dt) : out.velocity,
+      velocity,
       radius: b.radius,
       pocketed: false,
       pocket: null,
@@ -195,7 +204,10 @@ export function stepTable(
     events = timed.map((t) => t.event);
   }
   let k = 0;
-  const balls = state.balls.map((b) => (b.pocketed ? b : moved[k++]!));
+  const balls =
+    live.length === state.balls.length
+      ? moved
+      : state.balls.map((b) => (b.pocketed ? b : moved[k++]!));
   if (result.capped) {
     events.push({
       type: 'capped',
@@ -203,15 +215,25 @@ export function stepTable(
       timeLeft: result.timeLeft,
     });
   }
+  // Every field written out, in TableState's order (rackBreak's): a spread of `state` took a
+  // third of the table's own time in a break (states come from several builders, so the copy
+  // met several shapes), and this keeps one shape for every stepped state.
   let next: TableState = {
-    ...state,
+    table: state.table,
+    rules: state.rules,
     balls,
+    method: state.method,
+    substeps: state.substeps,
+    dt: state.dt,
     time: state.time + dt,
     steps: state.steps + 1,
-    escapes,
+    shots: state.shots,
     potted,
+    racks: state.racks,
+    escapes,
     cappedSteps: state.cappedSteps + (result.capped ? 1 : 0),
     lostTime: (state.lostTime ?? 0) + result.timeLeft,
+    phase: state.phase,
     lastSweeps: sweeps,
   };
   if (state.phase === 'rolling' && isSettled(next)) {
