@@ -127,7 +127,7 @@ describe('allocation in steady state', () => {
   it('a pool break allocates under 8 KB a table step', () => {
     // The table's step is pure (a new state each step), so it cannot reach zero; it made about
     // 12 KB a step when every ball was copied every step (three quarters of them are at rest
-    // in a break), and about 6 KB now: a ball at rest is kept, not copied.
+    // in a break), and about 5.5 KB now: a ball at rest is kept, not copied.
     const bytesPerStep = probe('pool');
     expect(bytesPerStep).toBeGreaterThan(0);
     expect(bytesPerStep).toBeLessThan(8 * 1024);

@@ -68,12 +68,12 @@ function prepare(table: TableGeometry, rules: TableRules): Prepared {
 const speed = (v: Vec2) => hypot(v.x, v.y);
 
 /**
- * A contact event from advanceBalls' hit (ids: the table ids of the balls it was given; `rules`
+ * A contact event from advanceBalls' hit (live: the table's balls it was given; `rules`
  * the restitutions it was given, reported on a graze, where no ratio can be measured).
  */
 function contactOf(
   hit: BallHit,
-  ids: readonly number[],
+  live: readonly PoolBall[],
   time0: number,
   rules: TableRules,
 ): PoolContact {
@@ -86,7 +86,7 @@ function contactOf(
       type: 'contact',
       kind: 'cushion',
       time: time0 + hit.time,
-      a: ids[hit.ball]!,
+      a: live[hit.ball]!.id,
       b: hit.index,
       point: hit.point,
       normal: n,
@@ -105,8 +105,8 @@ function contactOf(
     type: 'contact',
     kind: 'ball',
     time: time0 + hit.time,
-    a: ids[hit.ball]!,
-    b: ids[hit.index]!,
+    a: live[hit.ball]!.id,
+    b: live[hit.index]!.id,
     point: hit.point,
     normal: n,
     speedIn: -u,
@@ -129,6 +129,27 @@ function roll(v: Vec2, dt: number): Vec2 {
 }
 
 /**
+ * Ball b after the step (out: advanceBalls' ball for it), rolled. At rest and untouched,
+ * advanceBalls hands back b itself (and roll keeps a zero velocity): the ball is the same, so
+ * the state keeps the same read-only object.
+ */
+function movedBall(b: PoolBall, out: Ball, rules: TableRules, dt: number): PoolBall {
+  const velocity = rules.rolling ? roll(out.velocity, dt) : out.velocity;
+  if (out.position === b.position && velocity === b.velocity && b.pocket === null && !b.escaped) {
+    return b;
+  }
+  return {
+    id: b.id,
+    position: out.position,
+    velocity,
+    radius: b.radius,
+    pocketed: false,
+    pocket: null,
+    escaped: false,
+  };
+}
+
+/**
  * One step of the table with `options.method` (default: the state's). Pure: the input state is
  * not changed. RangeError for a negative or non-finite dt or a bad method. A 'swept' step that
  * reaches POOL_PHYSICS.maxEventsPerStep contacts stops there (the balls wait), emits 'capped'
@@ -137,19 +158,23 @@ function roll(v: Vec2, dt: number): Vec2 {
 export function stepTable(
   state: TableState,
   dt: number = state.dt,
-  options: TableStepOptions = { method: state.method, substeps: state.substeps },
+  options?: TableStepOptions,
 ): PoolResult {
   positive('dt', dt, true);
-  const method = checkMethod(options.method);
-  const substeps = integerIn('substeps', options.substeps ?? state.substeps, 1, MAX_SUBSTEPS);
+  // Without options, the state's method and substeps (read here: no object is made for them).
+  const method = checkMethod(options === undefined ? state.method : options.method);
+  const substeps = integerIn('substeps', options?.substeps ?? state.substeps, 1, MAX_SUBSTEPS);
   if (dt === 0) return { state, events: [] };
   const rules = state.rules ?? DEFAULT_TABLE_RULES; // a state from before rules existed
   const { walls, sensors } = prepare(state.table, rules);
-  const live: PoolBall[] = state.balls.filter((b) => !b.pocketed);
-  const ids = live.map((b) => b.id);
+  // Loops, not filter and map: a callback closing over this step's variables makes a context
+  // and a closure every step, and in a break the table's own objects are its garbage.
+  const live: PoolBall[] = [];
   const sweeps: SweepCapsule[] = [];
-  for (let i = 0; i < live.length; i++) {
-    const b = live[i]!;
+  for (let i = 0; i < state.balls.length; i++) {
+    const b = state.balls[i]!;
+    if (b.pocketed) continue;
+    live.push(b);
     if (b.velocity.x !== 0 || b.velocity.y !== 0) {
       sweeps.push({
         from: b.position,
@@ -166,34 +191,22 @@ export function stepTable(
     maxEvents: POOL_PHYSICS.maxEventsPerStep,
     sensors,
   });
-  const moved: PoolBall[] = live.map((b, i) => {
-    const out = result.balls[i]!;
-    const velocity = rules.rolling ? roll(out.velocity, dt) : out.velocity;
-    // At rest and untouched, advanceBalls hands back this ball's own vectors (and roll keeps a
-    // zero velocity): the ball is the same, so the state keeps the same read-only object.
-    if (out.position === b.position && velocity === b.velocity && b.pocket === null && !b.escaped) {
-      return b;
-    }
-    return {
-      id: b.id,
-      position: out.position,
-      velocity,
-      radius: b.radius,
-      pocketed: false,
-      pocket: null,
-      escaped: false,
-    };
-  });
+  const moved: PoolBall[] = [];
+  for (let i = 0; i < live.length; i++)
+    moved.push(movedBall(live[i]!, result.balls[i]!, rules, dt));
   let escapes = state.escapes;
   let potted = state.potted;
-  let events: PoolEvent[] = result.hits.map((h) => contactOf(h, ids, state.time, rules));
+  let events: PoolEvent[] = [];
+  for (let i = 0; i < result.hits.length; i++) {
+    events.push(contactOf(result.hits[i]!, live, state.time, rules));
+  }
   if (result.captured.length > 0) {
     const timed: { time: number; event: PoolEvent }[] = result.hits.map((h, k) => ({
       time: h.time,
       event: events[k]!,
     }));
     for (const c of result.captured) {
-      const event = capture(state.table, rules, moved, ids, c, state.time);
+      const event = capture(state.table, rules, moved, c, state.time);
       if (event.type === 'pocket') {
         if (event.id !== 0) potted++;
       } else escapes++;
@@ -203,11 +216,14 @@ export function stepTable(
     timed.sort((x, y) => x.time - y.time);
     events = timed.map((t) => t.event);
   }
-  let k = 0;
-  const balls =
-    live.length === state.balls.length
-      ? moved
-      : state.balls.map((b) => (b.pocketed ? b : moved[k++]!));
+  let balls = moved;
+  if (live.length < state.balls.length) {
+    balls = [];
+    for (let i = 0, k = 0; i < state.balls.length; i++) {
+      const b = state.balls[i]!;
+      balls.push(b.pocketed ? b : moved[k++]!);
+    }
+  }
   if (result.capped) {
     events.push({
       type: 'capped',
@@ -254,12 +270,11 @@ function capture(
   table: TableGeometry,
   rules: TableRules,
   moved: PoolBall[],
-  ids: readonly number[],
   c: Capture,
   time0: number,
 ): PoolEvent {
-  const id = ids[c.ball]!;
   const b = moved[c.ball]!;
+  const id = b.id;
   // With the pockets closed a mouth is a cushion: crossing it is tunnelling, an escape.
   const pocketIndex = rules.pockets ? (table.area[c.sensor]?.pocket ?? null) : null;
   const time = time0 + c.time;
