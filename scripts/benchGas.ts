@@ -28,7 +28,6 @@
  * the rest, so a change to the core is measured side by side under the same load.
  */
 import { cpus, loadavg } from 'node:os';
-import { GCProfiler } from 'node:v8';
 import { kineticEnergy } from '../src/lab/reference';
 import { overlapOf, GAS_DT, gasScene } from '../src/lab/scaling';
 import { methodSpec } from '../src/lab/methods';
@@ -36,6 +35,7 @@ import type { LabScene } from '../src/lab/scenes';
 import type { Simulation } from '../src/lab/simulation';
 import type { MethodName } from '../src/lab/names';
 import { clockOf } from './benchJobs';
+import { allocatedBy } from './benchAlloc';
 
 /** The issue's cases: n at area fraction 0.3, and the dense ones at 0.6. */
 export const GAS_CASES: readonly GasCase[] = [
@@ -119,24 +119,6 @@ export type GasReport = Readonly<{
 const cpu = clockOf('cpu');
 
 type Run = { cost: number; overlap: number; drift: number; contacts: number; bytes: number };
-
-/**
- * Bytes allocated on the JavaScript heap while `f` runs: the growth of the used heap plus what
- * every garbage collection in between freed (v8.GCProfiler reports each one's used size before
- * and after). Exact for the heap (engines' WebAssembly memory is not in it).
- */
-function allocatedBy(f: () => void): number {
-  const profiler = new GCProfiler();
-  profiler.start();
-  const u0 = process.memoryUsage().heapUsed;
-  f();
-  const u1 = process.memoryUsage().heapUsed;
-  let freed = 0;
-  for (const gc of profiler.stop().statistics) {
-    freed += gc.beforeGC.heapStatistics.usedHeapSize - gc.afterGC.heapStatistics.usedHeapSize;
-  }
-  return u1 - u0 + freed;
-}
 
 /** One run of `entry` on the scene (see the module comment). */
 function runOnce(entry: Entry, c: GasCase, o: GasOptions): Run {

@@ -6,19 +6,19 @@
  * boxed 16 bytes per candidate pair) and the wall tests (capsuleTouchNear and decideTouch, fed
  * the ball's motion and the wall's ends as double arguments).
  *
- * Bytes are measured as the bench measures them (scripts/benchGas.ts allocatedBy): the used
+ * Bytes are measured as the bench measures them (scripts/benchAlloc.ts): the used
  * heap's growth plus what every collection in between freed. The engine optimises on a
  * background thread, so the code is warmed first and the best of several windows is judged
  * (the steady state is the cheapest window; the boxing costs every window the same).
  */
 import { execFileSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
-import { GCProfiler } from 'node:v8';
 import { describe, expect, it } from 'vitest';
 import { circlesContact, newCircleContact } from '../../src/physics/circleContact';
 import { earliestAmong, newWallTouch } from '../../src/physics/wallContacts';
 import { newTouch } from '../../src/physics/capsule';
 import { boxEdges } from '../../src/lab/scenes';
+import { allocatedBy } from '../../scripts/benchAlloc';
 
 /** allocationProbe.ts run in a fresh node process: its figure. */
 function probe(...args: string[]): number {
@@ -27,19 +27,6 @@ function probe(...args: string[]): number {
     encoding: 'utf8',
   });
   return (JSON.parse(out) as { bytes: number }).bytes;
-}
-
-function allocatedBy(f: () => void): number {
-  const profiler = new GCProfiler();
-  profiler.start();
-  const u0 = process.memoryUsage().heapUsed;
-  f();
-  const u1 = process.memoryUsage().heapUsed;
-  let freed = 0;
-  for (const gc of profiler.stop().statistics) {
-    freed += gc.beforeGC.heapStatistics.usedHeapSize - gc.afterGC.heapStatistics.usedHeapSize;
-  }
-  return u1 - u0 + freed;
 }
 
 /** The fewest bytes per unit of work over `windows` runs of `f` (which returns its units). */

@@ -1,29 +1,16 @@
 /**
  * Run by allocation.test.ts in a fresh node process (`node --import tsx`), printing JSON:
  * - `gas N`: a gas of N discs stepped by a BallWorld; the fewest bytes allocated per contact
- *   over a few windows of steady state, measured as the bench does (benchGas.ts allocatedBy);
+ *   over a few windows of steady state, measured as the bench does (scripts/benchAlloc.ts);
  * - `pool`: twenty seeded breaks of the pool table (src/sim/pool stepTable) from the rack to
  *   rest, after twenty to warm up; bytes allocated per step.
  * A process of its own, because the test files of the unit project share one worker: the
  * others leave their garbage and their type feedback in it, and either can swamp a window.
  */
-import { GCProfiler } from 'node:v8';
 import { createBallWorld } from '../../src/physics/index';
 import { gasScene } from '../../src/lab/scaling';
 import { isSettled, rackBreak, stepTable } from '../../src/sim/pool';
-
-function allocatedBy(f: () => void): number {
-  const profiler = new GCProfiler();
-  profiler.start();
-  const u0 = process.memoryUsage().heapUsed;
-  f();
-  const u1 = process.memoryUsage().heapUsed;
-  let freed = 0;
-  for (const gc of profiler.stop().statistics) {
-    freed += gc.beforeGC.heapStatistics.usedHeapSize - gc.afterGC.heapStatistics.usedHeapSize;
-  }
-  return u1 - u0 + freed;
-}
+import { allocatedBy } from '../../scripts/benchAlloc';
 
 function gas(n: number): number {
   const scene = gasScene(n, 1, 0.3);
