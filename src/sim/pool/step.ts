@@ -16,6 +16,7 @@ import {
   advanceBalls,
   createWallIndex,
   gainsEnergy,
+  hypot,
   measuredRestitution,
 } from '../../physics';
 import type { SweepCapsule } from '../worksheet';
@@ -63,15 +64,16 @@ function prepare(table: TableGeometry, rules: TableRules): Prepared {
   return p;
 }
 
-const speed = (v: Vec2) => Math.hypot(v.x, v.y);
+/** |v| (hypot: Math.hypot's bits, without its call's garbage). */
+const speed = (v: Vec2) => hypot(v.x, v.y);
 
 /**
- * A contact event from advanceBalls' hit (ids: the table ids of the balls it was given; `rules`
+ * A contact event from advanceBalls' hit (live: the table's balls it was given; `rules`
  * the restitutions it was given, reported on a graze, where no ratio can be measured).
  */
 function contactOf(
   hit: BallHit,
-  ids: readonly number[],
+  live: readonly PoolBall[],
   time0: number,
   rules: TableRules,
 ): PoolContact {
@@ -84,7 +86,7 @@ function contactOf(
       type: 'contact',
       kind: 'cushion',
       time: time0 + hit.time,
-      a: ids[hit.ball]!,
+      a: live[hit.ball]!.id,
       b: hit.index,
       point: hit.point,
       normal: n,
@@ -103,8 +105,8 @@ function contactOf(
     type: 'contact',
     kind: 'ball',
     time: time0 + hit.time,
-    a: ids[hit.ball]!,
-    b: ids[hit.index]!,
+    a: live[hit.ball]!.id,
+    b: live[hit.index]!.id,
     point: hit.point,
     normal: n,
     speedIn: -u,
@@ -127,6 +129,27 @@ function roll(v: Vec2, dt: number): Vec2 {
 }
 
 /**
+ * Ball b after the step (out: advanceBalls' ball for it), rolled. At rest and untouched,
+ * advanceBalls hands back b itself (and roll keeps a zero velocity): the ball is the same, so
+ * the state keeps the same read-only object.
+ */
+function movedBall(b: PoolBall, out: Ball, rules: TableRules, dt: number): PoolBall {
+  const velocity = rules.rolling ? roll(out.velocity, dt) : out.velocity;
+  if (out.position === b.position && velocity === b.velocity && b.pocket === null && !b.escaped) {
+    return b;
+  }
+  return {
+    id: b.id,
+    position: out.position,
+    velocity,
+    radius: b.radius,
+    pocketed: false,
+    pocket: null,
+    escaped: false,
+  };
+}
+
+/**
  * One step of the table with `options.method` (default: the state's). Pure: the input state is
  * not changed. RangeError for a negative or non-finite dt or a bad method. A 'swept' step that
  * reaches POOL_PHYSICS.maxEventsPerStep contacts stops there (the balls wait), emits 'capped'
@@ -135,18 +158,23 @@ function roll(v: Vec2, dt: number): Vec2 {
 export function stepTable(
   state: TableState,
   dt: number = state.dt,
-  options: TableStepOptions = { method: state.method, substeps: state.substeps },
+  options?: TableStepOptions,
 ): PoolResult {
   positive('dt', dt, true);
-  const method = checkMethod(options.method);
-  const substeps = integerIn('substeps', options.substeps ?? state.substeps, 1, MAX_SUBSTEPS);
+  // Without options, the state's method and substeps (read here: no object is made for them).
+  const method = checkMethod(options === undefined ? state.method : options.method);
+  const substeps = integerIn('substeps', options?.substeps ?? state.substeps, 1, MAX_SUBSTEPS);
   if (dt === 0) return { state, events: [] };
   const rules = state.rules ?? DEFAULT_TABLE_RULES; // a state from before rules existed
   const { walls, sensors } = prepare(state.table, rules);
-  const live: PoolBall[] = state.balls.filter((b) => !b.pocketed);
-  const ids = live.map((b) => b.id);
+  // Loops, not filter and map: a callback closing over this step's variables makes a context
+  // and a closure every step, and in a break the table's own objects are its garbage.
+  const live: PoolBall[] = [];
   const sweeps: SweepCapsule[] = [];
-  for (const b of live) {
+  for (let i = 0; i < state.balls.length; i++) {
+    const b = state.balls[i]!;
+    if (b.pocketed) continue;
+    live.push(b);
     if (b.velocity.x !== 0 || b.velocity.y !== 0) {
       sweeps.push({
         from: b.position,
@@ -163,28 +191,22 @@ export function stepTable(
     maxEvents: POOL_PHYSICS.maxEventsPerStep,
     sensors,
   });
-  const moved: PoolBall[] = live.map((b, i) => {
-    const out = result.balls[i]!;
-    return {
-      id: b.id,
-      position: out.position,
-      velocity: rules.rolling ? roll(out.velocity, dt) : out.velocity,
-      radius: b.radius,
-      pocketed: false,
-      pocket: null,
-      escaped: false,
-    };
-  });
+  const moved: PoolBall[] = [];
+  for (let i = 0; i < live.length; i++)
+    moved.push(movedBall(live[i]!, result.balls[i]!, rules, dt));
   let escapes = state.escapes;
   let potted = state.potted;
-  let events: PoolEvent[] = result.hits.map((h) => contactOf(h, ids, state.time, rules));
+  let events: PoolEvent[] = [];
+  for (let i = 0; i < result.hits.length; i++) {
+    events.push(contactOf(result.hits[i]!, live, state.time, rules));
+  }
   if (result.captured.length > 0) {
     const timed: { time: number; event: PoolEvent }[] = result.hits.map((h, k) => ({
       time: h.time,
       event: events[k]!,
     }));
     for (const c of result.captured) {
-      const event = capture(state.table, rules, moved, ids, c, state.time);
+      const event = capture(state.table, rules, moved, c, state.time);
       if (event.type === 'pocket') {
         if (event.id !== 0) potted++;
       } else escapes++;
@@ -194,8 +216,14 @@ export function stepTable(
     timed.sort((x, y) => x.time - y.time);
     events = timed.map((t) => t.event);
   }
-  let k = 0;
-  const balls = state.balls.map((b) => (b.pocketed ? b : moved[k++]!));
+  let balls = moved;
+  if (live.length < state.balls.length) {
+    balls = [];
+    for (let i = 0, k = 0; i < state.balls.length; i++) {
+      const b = state.balls[i]!;
+      balls.push(b.pocketed ? b : moved[k++]!);
+    }
+  }
   if (result.capped) {
     events.push({
       type: 'capped',
@@ -203,15 +231,25 @@ export function stepTable(
       timeLeft: result.timeLeft,
     });
   }
+  // Every field written out, in TableState's order (rackBreak's): a spread of `state` took a
+  // third of the table's own time in a break (states come from several builders, so the copy
+  // met several shapes), and this keeps one shape for every stepped state.
   let next: TableState = {
-    ...state,
+    table: state.table,
+    rules: state.rules,
     balls,
+    method: state.method,
+    substeps: state.substeps,
+    dt: state.dt,
     time: state.time + dt,
     steps: state.steps + 1,
-    escapes,
+    shots: state.shots,
     potted,
+    racks: state.racks,
+    escapes,
     cappedSteps: state.cappedSteps + (result.capped ? 1 : 0),
     lostTime: (state.lostTime ?? 0) + result.timeLeft,
+    phase: state.phase,
     lastSweeps: sweeps,
   };
   if (state.phase === 'rolling' && isSettled(next)) {
@@ -232,12 +270,11 @@ function capture(
   table: TableGeometry,
   rules: TableRules,
   moved: PoolBall[],
-  ids: readonly number[],
   c: Capture,
   time0: number,
 ): PoolEvent {
-  const id = ids[c.ball]!;
   const b = moved[c.ball]!;
+  const id = b.id;
   // With the pockets closed a mouth is a cushion: crossing it is tunnelling, an escape.
   const pocketIndex = rules.pockets ? (table.area[c.sensor]?.pocket ?? null) : null;
   const time = time0 + c.time;
