@@ -28,8 +28,10 @@ export {
 export {
   pongEventSound,
   poolEventSound,
+  worksheetEventSound,
   playCues,
   type SoundCue,
   type PongSoundField,
   type PoolSoundTable,
+  type WorksheetSoundTable,
 } from './sceneSounds';

@@ -4,6 +4,7 @@
  */
 import type { PongEvent } from '../sim/pong';
 import type { PoolEvent } from '../sim/pool';
+import type { WorksheetEvent } from '../sim/worksheet';
 import {
   impactToPlayOptions,
   panForPosition,
@@ -76,6 +77,31 @@ export function poolEventSound(event: PoolEvent, table: PoolSoundTable): SoundCu
     default:
       return null;
   }
+}
+
+/** The worksheet scene's sounds depend on its table's x range (the pan) only. */
+export type WorksheetSoundTable = Readonly<{ minX: number; maxX: number }>;
+
+/** A worksheet impact this fast (world units / s) plays at full volume: the cue's default cap. */
+const WORKSHEET_REF_SPEED = 20;
+
+/** The worksheet sound for an event: the cue for a shot, the cushion for a contact, else null. */
+export function worksheetEventSound(
+  event: WorksheetEvent,
+  table: WorksheetSoundTable,
+): SoundCue | null {
+  if (event.type === 'shot') {
+    const speed = Math.hypot(event.velocity.x, event.velocity.y);
+    return { name: 'cue', options: impactToPlayOptions(speed, WORKSHEET_REF_SPEED) };
+  }
+  if (event.type !== 'contact') return null;
+  return {
+    name: 'cushion',
+    options: {
+      ...impactToPlayOptions(event.speedIn, WORKSHEET_REF_SPEED),
+      pan: panForPosition(event.point.x, table.minX, table.maxX),
+    },
+  };
 }
 
 /**

@@ -1,9 +1,15 @@
 import { describe, expect, it } from 'vitest';
 import { vec2 } from '../../src/physics';
-import { playCues, pongEventSound, poolEventSound } from '../../src/audio/sceneSounds';
+import {
+  playCues,
+  pongEventSound,
+  poolEventSound,
+  worksheetEventSound,
+} from '../../src/audio/sceneSounds';
 import { SilentSoundBank } from '../../src/audio/silentSoundBank';
 import type { PongEvent } from '../../src/sim/pong';
 import type { PoolEvent } from '../../src/sim/pool';
+import type { WorksheetEvent } from '../../src/sim/worksheet';
 
 const field = { width: 16, maxSpeed: 22 };
 const table = { minX: 0, maxX: 2.54, refSpeed: 6 };
@@ -85,6 +91,41 @@ describe('poolEventSound', () => {
     expect(
       poolEventSound({ type: 'settled', scratch: false, pottedThisShot: 0 }, table),
     ).toBeNull();
+  });
+});
+
+describe('worksheetEventSound', () => {
+  const table = { minX: -10, maxX: 10 };
+  const contact = (speedIn: number, x: number): WorksheetEvent => ({
+    type: 'contact',
+    time: 0,
+    wallIndex: 0,
+    point: vec2(x, 0),
+    normal: vec2(1, 0),
+    vi: vec2(-speedIn, 0),
+    vf: vec2(speedIn, 0),
+    speedIn,
+    speedOut: speedIn,
+    restitution: 1,
+    addsEnergy: false,
+  });
+
+  it('plays the cushion for a contact, louder when faster, panned to where it hit', () => {
+    const soft = worksheetEventSound(contact(2, -10), table);
+    const hard = worksheetEventSound(contact(20, 10), table);
+    expect(soft?.name).toBe('cushion');
+    expect(soft?.options.pan).toBe(-1);
+    expect(hard?.options.pan).toBe(1);
+    expect(hard?.options.volume).toBeCloseTo(1, 12);
+    expect(soft!.options.volume!).toBeLessThan(hard!.options.volume!);
+  });
+
+  it('plays the cue for a shot by its speed, and nothing for a reset or a refusal', () => {
+    const shot = worksheetEventSound({ type: 'shot', velocity: vec2(12, 16) }, table);
+    expect(shot?.name).toBe('cue');
+    expect(shot?.options.volume).toBeCloseTo(1, 12);
+    expect(worksheetEventSound({ type: 'reset', reason: 'escaped' }, table)).toBeNull();
+    expect(worksheetEventSound({ type: 'refused', reason: 'no' }, table)).toBeNull();
   });
 });
 

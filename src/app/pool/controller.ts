@@ -5,12 +5,13 @@
  * panels and talks to whichever controller is active.
  */
 import type { Method, Vec2 } from '../../physics';
+import type { SoundCue } from '../../audio';
 import type { CueSettings, SceneModel } from '../../sim/worksheet';
 import type { View, WorldRect } from '../../render/canvas';
 import type { CueDrawing, WorksheetLayers } from '../../render/pool/worksheetRender';
 import type { Mark, PoolScene } from '../poolUrl';
 import type { Target } from './gestures';
-import type { History } from './history';
+import type { History, HistoryLimits } from './history';
 
 /** One row of the side panel's live numbers. */
 export type SideRow = Readonly<{ name: string; value: string; tone?: 'hit' | 'normal' | 'muted' }>;
@@ -29,15 +30,62 @@ export type DrawInputs = Readonly<{
   mark: Mark | null;
 }>;
 
+/** What a controller needs from the page: sound, messages, and how much history to keep. */
+export type ControllerDeps = Readonly<{
+  /** Plays the sounds for a batch of events (null: no sound for that event). */
+  play(cues: readonly (SoundCue | null)[]): void;
+  /** Shows a short message (a refused drag or shot). */
+  notify(text: string): void;
+  limits: HistoryLimits;
+}>;
+
+/**
+ * What one frame shows of a scene: its view-model, derived once from the scene's state and
+ * then read by the canvas, the side panel, the live description and the hook's snapshot.
+ */
+export interface SceneFrame {
+  readonly status: Status;
+  readonly rows: readonly SideRow[];
+  /** The method in use as the Model panel names it ("swept", "substep × 4"). */
+  readonly methodName: string;
+  draw(inputs: DrawInputs): void;
+  /** The scene in words, for the canvas's live description (./describe.ts). */
+  describe(): string;
+  /** The JSON snapshot for `window.ricochet.state()`. */
+  snapshot(): object;
+  /**
+   * The worksheet's inset: the lecture slide's construction of the last bounce, on its own
+   * canvas; false when there is no bounce to draw. Absent for a scene with no inset.
+   */
+  drawInset?(
+    ctx: CanvasRenderingContext2D,
+    size: Readonly<{ width: number; height: number }>,
+    layers: DrawInputs['layers'],
+  ): boolean;
+}
+
+/** A scene's fixed words: the canvas's label, the help line and the note under the numbers. */
+export type SceneText = Readonly<{
+  /** Text for the canvas's aria-label. */
+  ariaLabel: string;
+  help: readonly (string | { kbd: string } | { b: string })[];
+  /** A sentence under the numbers explaining them, or null. */
+  sideNote: string | null;
+}>;
+
 export interface SceneController {
   readonly scene: PoolScene;
+  /**
+   * The scene's state: replaced, never changed in place, on every step and edit, so the page
+   * can tell a changed scene by identity (the address is re-encoded only then).
+   */
+  readonly state: object;
   /** The fixed step this scene's loop runs at. */
   readonly dt: number;
   readonly history: History;
   readonly model: SceneModel;
   readonly cue: CueSettings;
-  /** Scene seconds a contact mark stays on screen. */
-  readonly markLife: number;
+  readonly text: SceneText;
   /** The world rectangle that shows the whole scene. */
   world(): WorldRect;
   /** A ball radius in world units (for framing and hit slop). */
@@ -61,20 +109,15 @@ export interface SceneController {
   setMethod(method: Method, substeps: number): void;
   /** Reset the ball (worksheet) or re-rack (table). */
   reset(): void;
-  /** The JSON snapshot for `window.ricochet.state()`. */
-  snapshot(paused: boolean): unknown;
-  /** The scene in words, for the canvas's live description (./describe.ts). */
-  describe(paused: boolean): string;
+  /** The view-model of the scene as it is now: the page makes one per frame. */
+  frame(paused: boolean): SceneFrame;
   /** The query string that reopens this scene as it is now (or as it was at the last shot). */
   url(paused: boolean): string;
-  draw(inputs: DrawInputs): void;
-  status(): Status;
-  sideRows(): readonly SideRow[];
-  /** A sentence under the numbers explaining them, or null. */
-  readonly sideNote: string | null;
-  /** Text for the canvas's aria-label and for the help line. */
-  readonly ariaLabel: string;
-  readonly help: readonly (string | { kbd: string } | { b: string })[];
+}
+
+/** The method as the panels name it. */
+export function methodName(m: Readonly<{ method: Method; substeps: number }>): string {
+  return m.method === 'substep' ? `substep × ${m.substeps}` : m.method;
 }
 
 /** A rectangle around `points`, padded by `pad` and at least `minHalf` from its centre each way. */

@@ -40,7 +40,8 @@ export function installPoolHook(parts: PoolHookParts): {
     hookForLoop(parts.loop, {
       scene: parts.scene,
       state: () => {
-        const s = JSON.parse(JSON.stringify(parts.active().snapshot(parts.paused()))) as object;
+        const frame = parts.active().frame(parts.paused());
+        const s = JSON.parse(JSON.stringify(frame.snapshot())) as object;
         return student ? { ...s, code: student.inUse() } : s;
       },
       worldToScreen: (p) => {

@@ -4,15 +4,27 @@
  * the address bar and "copy link" always reopen what is on screen. A change the rate limit holds
  * back is written when the interval ends (a trailing write), even if no frame comes after it:
  * a paused scene's loop sleeps, and its last step must still reach the address.
+ *
+ * The address is encoded only when the scene changed: the page names what the address is made
+ * of (`key`: the scene's state, which is replaced on every change, the pause, the guide step),
+ * and a frame whose key is the last one's costs a comparison, not an encoding.
  */
 import { showNotice } from '../notice';
 
 export type LinkWriter = {
-  /** Writes the address if it changed; `now` skips the rate limit. */
+  /** Writes the address if the scene changed; `now` skips the rate limit. */
   write(now: boolean): void;
   /** The full address as it should be now. */
   href(): string;
 };
+
+/** What the address is made of: `key` changes whenever `search` would. */
+export type LinkSource = Readonly<{
+  /** What the address depends on, compared item by item with `===`. */
+  key(): readonly unknown[];
+  /** The query string, encoded from the scene (the costly part). */
+  search(): string;
+}>;
 
 const MIN_INTERVAL_MS = 300;
 
@@ -35,20 +47,28 @@ const PAGE_CLOCK: LinkClock = {
   },
 };
 
-export function linkWriter(search: () => string, clock: LinkClock = PAGE_CLOCK): LinkWriter {
+const sameKey = (a: readonly unknown[], b: readonly unknown[] | null): boolean =>
+  b !== null && a.length === b.length && a.every((x, i) => x === b[i]);
+
+export function linkWriter(source: LinkSource, clock: LinkClock = PAGE_CLOCK): LinkWriter {
+  /** The key of the scene the address was last encoded from, and when. */
+  let lastKey: readonly unknown[] | null = null;
   let last = '';
   let lastAt = -Infinity;
   let trailing = false;
-  const put = (s: string): void => {
-    last = s;
-    lastAt = clock.now();
-    clock.replace(s);
-  };
   const write = (now: boolean): void => {
-    const s = search();
-    if (s === last) return;
+    const key = source.key();
+    if (sameKey(key, lastKey)) return;
     const wait = lastAt + MIN_INTERVAL_MS - clock.now();
-    if (now || wait <= 0) return put(s);
+    if (now || wait <= 0) {
+      // Encoding counts against the rate limit too: a moving ball whose address stays the same
+      // (the worksheet keeps the shot's start while it runs) is encoded a few times a second.
+      lastKey = key;
+      lastAt = clock.now();
+      const s = source.search();
+      if (s !== last) clock.replace((last = s));
+      return;
+    }
     if (trailing) return;
     trailing = true;
     clock.later(() => {
@@ -59,7 +79,7 @@ export function linkWriter(search: () => string, clock: LinkClock = PAGE_CLOCK):
   return {
     write,
     href() {
-      return new URL(search(), location.href).href;
+      return new URL(source.search(), location.href).href;
     },
   };
 }

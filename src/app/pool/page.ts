@@ -3,27 +3,29 @@
  * exist (settings, sound → scene controllers → loops → canvas, panels → pointer, keys, hook),
  * started last. Callbacks from the loops reach only listener lists (see runner.ts).
  */
-import { aimCue, createWorksheet } from '../../sim/worksheet';
+import { createWorksheet } from '../../sim/worksheet';
 import { rackBreak } from '../../sim/pool';
 import { createSoundBank, playCues } from '../../audio';
-import { type View, createCrispCanvas, fitView } from '../../render/canvas';
-import type { CueDrawing, WorksheetLayers } from '../../render/pool/worksheetRender';
-import { attachPointer, keyBelongsToControl } from '../input';
+import { type CrispCanvas, createCrispCanvas } from '../../render/canvas';
+import type { WorksheetLayers } from '../../render/pool/worksheetRender';
 import { stepInChunks } from '../loop';
 import { attachLiveDescription } from '../liveDescription';
 import { conditionNotice, showNotice } from '../notice';
 import { type ParsedPoolUrl, type PoolScene, markText } from '../poolUrl';
 import { prefersReducedMotion } from '../reducedMotion';
-import { type SceneController, frameAround } from './controller';
-import * as gestures from './gestures';
-import { type Framing, createPanel } from './panel';
+import type { ControllerDeps, SceneController } from './controller';
 import { openPoolSettings } from './settings';
 import { installPoolHook } from './hook';
-import { createSidePanel } from './sidePanel';
-import { createRunner } from './runner';
+import { type SidePanel, createSidePanel } from './sidePanel';
+import { type Runner, createRunner } from './runner';
 import { createTableController } from './tableController';
 import { createWorksheetController } from './worksheetController';
-import { copyLink, linkWriter } from './links';
+import { type LinkWriter, copyLink, linkWriter } from './links';
+import { type PageView, createPageView } from './pageView';
+import { type ScenePointer, attachScenePointer } from './pagePointer';
+import { drawFrame } from './pageFrame';
+import { attachKeys, attachScreenButtons, createPagePanel, followSound } from './pageControls';
+import type { Panel } from './panel';
 import type { PoolPage } from './pageApi';
 
 export type { PoolPage };
@@ -41,30 +43,34 @@ export type PoolPageElements = Readonly<{
   side: Parameters<typeof createSidePanel>[0];
 }>;
 
-export function startPoolPage(doc: Document, els: PoolPageElements, link: ParsedPoolUrl): PoolPage {
-  // 1. Settings, messages, sound.
+/** The page's services: the link's and the settings' notices, the settings, sound, messages. */
+function openServices(link: ParsedPoolUrl) {
   if (link.problems.length > 0) {
     showNotice(link.problems.join(' '), { kind: link.fellBack ? 'warning' : 'info' });
   }
   const settings = openPoolSettings();
   if (settings.notice) showNotice(settings.notice, { kind: 'warning' });
-  // `settings.value` is replaced on every update: always read it afresh.
-  const cfg = () => settings.value;
-  let guideLayers: Partial<WorksheetLayers> | null = null;
-  const layers = () => ({ ...cfg().layers, ...guideLayers, aim: cfg().aim });
-  const sound = createSoundBank({ muted: cfg().muted, volume: 0.8, music: false });
+  const sound = createSoundBank({ muted: settings.value.muted, volume: 0.8, music: false });
   const notify = (text: string): void => void showNotice(text, { kind: 'info', timeoutMs: 2500 });
-  const limits = { trailPoints: prefersReducedMotion() ? 40 : 240, logLines: 40, marks: 30 };
-  const deps = {
-    play: (cues: Parameters<typeof playCues>[1]) => playCues(sound, cues),
+  const deps: ControllerDeps = {
+    play: (cues) => playCues(sound, cues),
     notify,
-    limits,
+    limits: { trailPoints: prefersReducedMotion() ? 40 : 240, logLines: 40, marks: 30 },
   };
+  return { settings, sound, notify, deps };
+}
 
-  // 2. The scenes.
-  const worksheet = createWorksheetController(createWorksheet(link.spec), deps, {
-    maxSpeed: cfg().worksheetMaxSpeed,
-  });
+/** The two scenes, opened from the link (the table as linked, or a fresh rack). */
+function openScenes(
+  link: ParsedPoolUrl,
+  deps: ControllerDeps,
+  maxSpeed: number,
+): Readonly<
+  { worksheet: ReturnType<typeof createWorksheetController> } & {
+    controllers: Record<PoolScene, SceneController>;
+  }
+> {
+  const worksheet = createWorksheetController(createWorksheet(link.spec), deps, { maxSpeed });
   const table = createTableController(
     link.table ??
       rackBreak({
@@ -75,167 +81,103 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
       }),
     deps,
   );
-  const controllers: Record<PoolScene, SceneController> = { worksheet, pool: table };
+  return { worksheet, controllers: { worksheet, pool: table } };
+}
 
-  // 3. The loops.
+export function startPoolPage(doc: Document, els: PoolPageElements, link: ParsedPoolUrl): PoolPage {
+  // 1. Settings, messages, sound.
+  const { settings, sound, notify, deps } = openServices(link);
+  // `settings.value` is replaced on every update: always read it afresh.
+  const cfg = () => settings.value;
+  let guideLayers: Partial<WorksheetLayers> | null = null;
+
+  // 2. The scenes and their loops.
+  const { worksheet, controllers } = openScenes(link, deps, cfg().worksheetMaxSpeed);
   const runner = createRunner(
     {
       worksheet: { dt: worksheet.dt, update: (dt) => worksheet.step(dt) },
-      pool: { dt: table.dt, update: (dt) => table.step(dt) },
+      pool: { dt: controllers.pool.dt, update: (dt) => controllers.pool.step(dt) },
     },
     link.scene,
     { paused: link.spec.paused || link.steps > 0, timeScale: cfg().timeScale },
   );
   const active = (): SceneController => controllers[runner.scene];
 
-  // 4. What the page shows: canvas, view framing, panels.
+  // 3. What the page shows: canvas, view, side panel, description, address.
   const crisp = createCrispCanvas(els.canvas, { container: els.stage });
   const inset = createCrispCanvas(els.inset, { container: els.insetStage });
-  let framing: Framing = link.mark ? 'mark' : 'scene';
-  let gesture: gestures.Gesture | null = null;
-  let hover: gestures.Target | null = null;
-  const markFor = (c: SceneController) => (link.mark && c.scene === link.scene ? link.mark : null);
-  const fontSize = (): number => {
-    const base = crisp.size.width >= 1400 ? 22 : crisp.size.width >= 900 ? 18 : 15;
-    return cfg().projector ? Math.round(base * 1.3) : base;
-  };
-  const view = (): View => {
-    const c = active();
-    let world = c.world();
-    const r = c.radius();
-    const m = markFor(c);
-    const ball = m?.focus ?? c.cueBall();
-    if (framing === 'mark' && m) world = frameAround(ball ? [m.at, ball] : [m.at], 6 * r, 8 * r);
-    else if (framing === 'contact') {
-      const p = c.lastContact();
-      if (p) world = frameAround([p], 0, 4 * r);
-    }
-    return fitView(world, crisp.size, { yUp: true, margin: c.scene === 'worksheet' ? 24 : 12 });
-  };
-  const cueDrawing = (v: View): CueDrawing | null => {
-    const c = active();
-    const ball = c.cueBall();
-    if (gesture?.kind !== 'cue' || !ball) return null;
-    const aim = aimCue(ball, gesture.press, gesture.pointer, c.cue);
-    return {
-      ball,
-      pointer: gesture.pointer,
-      direction: aim.direction,
-      power: aim.power,
-      speed: Math.hypot(aim.velocity.x, aim.velocity.y),
-      aimLength: v.toWorldLength(c.scene === 'worksheet' ? 260 : 160),
-    };
-  };
+  const view = createPageView(
+    () => crisp.size,
+    active,
+    link,
+    () => cfg().projector,
+  );
   const side = createSidePanel(els.side);
   const live = attachLiveDescription(els.canvas);
   // The guide step shown (or, while the guide is fetched, the one the address asked for): kept
   // in the address so "Copy link" reopens it; the guide reports changes through setGuideStep.
   let guideStep: string | null = link.guide;
-  const links = linkWriter(() => {
-    const c = active();
-    const m = markFor(c);
-    const g = guideStep ? `&guide=${encodeURIComponent(guideStep)}` : '';
-    return c.url(runner.paused) + (m ? `&mark=${markText(m)}` : '') + g;
-  });
-  const draw = (): void => {
-    const c = active();
-    const v = view();
-    crisp.clear('#0a111c');
-    c.draw({
-      ctx: crisp.ctx,
-      view: v,
-      size: crisp.size,
-      font: fontSize(),
-      layers: layers(),
-      cue: cueDrawing(v),
-      hover,
-      dragging: gesture?.kind === 'drag' ? gesture.target : null,
-      mark: markFor(c),
-    });
-    if (c.scene === 'worksheet') {
-      inset.clear('#0a111c');
-      // `data-empty`: no bounce yet, so pool.css may fold the inset to a line beside the guide.
-      const empty = String(!worksheet.drawInset(inset.ctx, inset.size, layers()));
-      if (els.insetStage.dataset.empty !== empty) els.insetStage.dataset.empty = empty;
-    }
-    side.update(c);
-    live.offer(() => c.describe(runner.paused));
-    links.write(false);
-  };
-  const panel = createPanel(els.gui, {
-    scene: () => runner.scene,
+  const links = pageLinks(runner, active, view, () => guideStep);
+  const frameParts = {
+    active,
     paused: () => runner.paused,
-    method: () => active().method(),
-    framing: () => framing,
-    hasMark: () => markFor(active()) !== null,
-    settings: cfg(),
-    setPlaying: (on) => (on ? runner.loop.resume() : runner.loop.pause('user')),
-    step: () => runner.loop.step(1),
-    setTimeScale: (v) => {
-      runner.setTimeScale(v);
-      settings.update({ timeScale: v });
-    },
-    setMethod: (method, substeps) => {
-      active().setMethod(method, substeps);
-      links.write(true);
-      draw();
-    },
-    setMaxSpeed: (v) => {
-      worksheet.setMaxSpeed(v);
-      settings.update({ worksheetMaxSpeed: v });
-    },
-    reset: () => {
-      active().reset();
-      links.write(true);
-      draw();
-    },
-    copyLink: () => copyLink(links),
-    setSound: (on) => {
-      sound.setMuted(!on);
-      settings.update({ muted: !on });
-    },
-    setFraming: (f) => {
-      framing = f;
-      draw();
-    },
-    setLayer: (key, on) => {
-      if (key === 'aim') settings.update({ aim: on });
-      else settings.update({ layers: { ...cfg().layers, [key]: on } });
-      draw();
-    },
-  });
-  let soundOffShown = false;
-  const onSound = (): void => {
-    if (sound.status === 'off' && !soundOffShown) {
-      soundOffShown = true;
-      notify(`Sound is off (${sound.reason ?? 'unavailable'}); everything else works.`);
-    }
-    panel.setSoundLabel(sound.status === 'off' ? 'sound (sound is off)' : 'sound');
+    canvas: crisp,
+    inset,
+    insetStage: els.insetStage,
+    view,
+    layers: () => ({ ...cfg().layers, ...guideLayers, aim: cfg().aim }),
+    side,
+    live,
+    links,
   };
-  sound.onStatus(onSound);
-  onSound();
-
-  const showScene = (): void => {
-    const c = active();
-    const ws = c.scene === 'worksheet';
-    for (const [name, tab] of Object.entries(els.tabs))
-      tab.setAttribute('aria-pressed', String(name === c.scene));
-    els.insetStage.hidden = !ws;
-    els.stage.dataset.scene = c.scene;
-    if (ws) inset.resize();
-    els.canvas.setAttribute('aria-label', c.ariaLabel);
-    if (framing === 'mark' && !markFor(c)) framing = 'scene';
-    side.show(c);
-    panel.sync();
+  const draw = () => drawFrame({ ...frameParts, pointer });
+  const changed = (): void => {
     links.write(true);
     draw();
   };
-  const setScene = (next: PoolScene): void => {
-    if (gesture) endGesture(gestures.cancel(gesture));
-    runner.setScene(next);
-    active().history.clear();
-    showScene();
-  };
+
+  // 4. Pointer, panel, keys and buttons.
+  const pointer = attachScenePointer(els.canvas, {
+    active,
+    view: () => view.view(),
+    notify,
+    draw,
+    ended() {
+      links.write(true);
+      const frame = draw();
+      live.now(() => frame.describe());
+    },
+  });
+  const panel = createPagePanel(els.gui, {
+    runner,
+    active,
+    worksheet,
+    view,
+    settings,
+    sound,
+    changed,
+    draw,
+    copyLink: () => copyLink(links),
+  });
+  followSound(sound, panel, notify);
+  attachKeys(doc, pointer.control, runner);
+  const applyProjector = attachScreenButtons(doc, els, {
+    settings,
+    canvases: [crisp, inset],
+    draw,
+    notify,
+  });
+
+  const { showScene, setScene } = sceneSwitch(els, {
+    runner,
+    active,
+    view,
+    inset,
+    side,
+    panel,
+    pointer,
+    changed,
+  });
   runner.onFrame(draw);
   runner.onChange(() => {
     panel.sync();
@@ -244,132 +186,25 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
   runner.onBehind(conditionNotice("Can't keep up: running slower than real time."));
   crisp.onResize(draw);
   inset.onResize(draw);
-  for (const [name, tab] of Object.entries(els.tabs)) {
-    tab.addEventListener('click', () => setScene(name as PoolScene));
-  }
 
-  // 5. Pointer and keys.
-  const apply = (step: gestures.Step): void => {
-    gesture = step.gesture;
-    for (const e of step.effects) {
-      const c = active();
-      if (e.type === 'move') c.drag(e.target, e.to);
-      else {
-        const ball = c.cueBall();
-        if (!ball) continue;
-        const aim = aimCue(ball, e.press, e.pointer, c.cue);
-        if (aim.pull > 0 && (aim.velocity.x !== 0 || aim.velocity.y !== 0)) c.shoot(aim.velocity);
-      }
-    }
-  };
-  const endGesture = (step: gestures.Step): void => {
-    apply(step);
-    active().endDrag();
-    links.write(true);
-    draw();
-    live.now(() => active().describe(runner.paused));
-  };
-  const pointer = attachPointer(els.canvas, {
-    down(sp, info) {
-      if (info.button !== 0) return false;
-      els.canvas.focus({ preventScroll: true });
-      const v = view();
-      const p = v.screenToWorld(sp);
-      const c = active();
-      const r = gestures.press(p, c.hitTest(p, v), c.cueProblem());
-      if (r.refused) {
-        notify(r.refused);
-        return false;
-      }
-      apply(r);
-      draw();
-      return true;
-    },
-    move(sp) {
-      apply(gestures.move(gesture, view().screenToWorld(sp)));
-      draw();
-    },
-    up(sp) {
-      endGesture(gestures.release(gesture, view().screenToWorld(sp)));
-    },
-    cancel() {
-      endGesture(gestures.cancel(gesture));
-    },
-    hover(sp) {
-      const v = view();
-      const hit = active().hitTest(v.screenToWorld(sp), v);
-      const next = hit?.target.kind === 'handle' ? hit.target : null;
-      if (
-        next?.kind !== hover?.kind ||
-        (next?.kind === 'handle' && hover?.kind === 'handle' && next.end !== hover.end)
-      ) {
-        hover = next;
-        els.canvas.style.cursor = hover ? 'grab' : 'crosshair';
-        draw();
-      }
-    },
-  });
-  // A second button during a drag cancels it (Chromium reports a chord only through `buttons`).
-  els.canvas.addEventListener('pointermove', (e) => {
-    if (pointer.active && gestures.isChord(e.buttons)) pointer.cancel();
-  });
-  doc.addEventListener('keydown', (e) => {
-    if (keyBelongsToControl(e.target, e.code)) return;
-    if (e.key === 'Escape' && pointer.active) {
-      pointer.cancel();
-      e.preventDefault();
-    } else if (e.code === 'Space') {
-      runner.togglePause();
-      e.preventDefault();
-    } else if (e.key === '.') {
-      runner.loop.step(1);
-      e.preventDefault();
-    }
-  });
-  els.projector.addEventListener('click', () => {
-    settings.update({ projector: !cfg().projector });
-    applyProjector();
-  });
-  const applyProjector = (): void => {
-    doc.body.classList.toggle('projector', cfg().projector);
-    els.projector.setAttribute('aria-pressed', String(cfg().projector));
-    crisp.resize();
-    inset.resize();
-    draw();
-  };
-  els.fullscreen.addEventListener('click', () => {
-    if (doc.fullscreenElement) void doc.exitFullscreen();
-    else
-      void doc.documentElement
-        .requestFullscreen?.()
-        .catch(() => notify('This browser refused full screen.'));
-  });
-
-  // 6. The automation hook (./hook.ts), then go.
+  // 5. The automation hook (./hook.ts), then go.
   const hook = installPoolHook({
     loop: () => runner.loop,
     scene: () => runner.scene,
     active,
     paused: () => runner.paused,
-    view,
+    view: () => view.view(),
     canvas: els.canvas,
     setScene,
   });
   applyProjector();
   showScene();
   runner.start(doc);
-  if (link.steps > 0) {
-    const run = stepInChunks(runner.loop, link.steps, {
-      onProgress: (done, total) => {
-        els.behind.hidden = done >= total;
-        els.behind.textContent = `Advancing to step ${done} of ${total}…`;
-      },
-    });
-    void run.done.then(() => {
+  if (link.steps > 0)
+    advanceTo(link.steps, runner, els.behind, () => {
       panel.sync();
       links.write(true);
     });
-  }
   return {
     worksheet,
     scene: () => runner.scene,
@@ -385,11 +220,79 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
     changed() {
       panel.sync();
       side.show(active());
-      links.write(true);
-      draw();
+      changed();
     },
     canvas: els.canvas,
     inset: els.inset,
     attachStudentCode: hook.attachStudent,
   };
+}
+
+/** The address as the page writes it: the scene's query, its mark, the guide step shown. */
+function pageLinks(
+  runner: Runner,
+  active: () => SceneController,
+  view: PageView,
+  guideStep: () => string | null,
+): LinkWriter {
+  return linkWriter({
+    key: () => [runner.scene, active().state, runner.paused, guideStep()],
+    search: () => {
+      const m = view.markFor(active());
+      const step = guideStep();
+      const g = step ? `&guide=${encodeURIComponent(step)}` : '';
+      return active().url(runner.paused) + (m ? `&mark=${markText(m)}` : '') + g;
+    },
+  });
+}
+
+/** The scene tabs: showing a scene sets its label, its panels and its address, then draws. */
+function sceneSwitch(
+  els: PoolPageElements,
+  p: Readonly<{
+    runner: Runner;
+    active(): SceneController;
+    view: PageView;
+    inset: CrispCanvas;
+    side: SidePanel;
+    panel: Panel;
+    pointer: ScenePointer;
+    changed(): void;
+  }>,
+): Readonly<{ showScene(): void; setScene(next: PoolScene): void }> {
+  const showScene = (): void => {
+    const c = p.active();
+    const ws = c.scene === 'worksheet';
+    for (const [name, tab] of Object.entries(els.tabs))
+      tab.setAttribute('aria-pressed', String(name === c.scene));
+    els.insetStage.hidden = !ws;
+    els.stage.dataset.scene = c.scene;
+    if (ws) p.inset.resize();
+    els.canvas.setAttribute('aria-label', c.text.ariaLabel);
+    if (p.view.framing === 'mark' && !p.view.markFor(c)) p.view.framing = 'scene';
+    p.side.show(c);
+    p.panel.sync();
+    p.changed();
+  };
+  const setScene = (next: PoolScene): void => {
+    p.pointer.cancelGesture();
+    p.runner.setScene(next);
+    p.active().history.clear();
+    showScene();
+  };
+  for (const [name, tab] of Object.entries(els.tabs)) {
+    tab.addEventListener('click', () => setScene(name as PoolScene));
+  }
+  return { showScene, setScene };
+}
+
+/** Runs a link's `steps=K` in chunks, saying how far it got; `done` when all have run. */
+function advanceTo(steps: number, runner: Runner, behind: HTMLElement, done: () => void): void {
+  const run = stepInChunks(runner.loop, steps, {
+    onProgress: (n, total) => {
+      behind.hidden = n >= total;
+      behind.textContent = `Advancing to step ${n} of ${total}…`;
+    },
+  });
+  void run.done.then(done);
 }

@@ -5,7 +5,7 @@
  */
 import type { SceneModel } from '../../sim/worksheet';
 import { el } from '../dom';
-import type { SceneController, SideRow, Status } from './controller';
+import type { SceneController, SceneFrame, SideRow, Status } from './controller';
 import type { History } from './history';
 
 export type SidePanelElements = Readonly<{
@@ -18,9 +18,9 @@ export type SidePanelElements = Readonly<{
 }>;
 
 export type SidePanel = {
-  /** Shows `c`'s numbers, status and log (cheap when nothing changed). */
-  update(c: SceneController): void;
-  /** A new scene: its model, its help, and a full redraw. */
+  /** Shows the frame's numbers and status, and `c`'s log (cheap when nothing changed). */
+  update(c: SceneController, frame: SceneFrame): void;
+  /** A new scene: its model, its help, and a full redraw on the next update. */
   show(c: SceneController): void;
 };
 
@@ -46,7 +46,7 @@ function modelNodes(model: SceneModel, method: string): Node[] {
   ];
 }
 
-function helpNodes(parts: SceneController['help']): Node[] {
+function helpNodes(parts: SceneController['text']['help']): Node[] {
   return parts.map((p) =>
     typeof p === 'string'
       ? document.createTextNode(p)
@@ -71,9 +71,9 @@ export function createSidePanel(els: SidePanelElements): SidePanel {
   };
 
   const panel: SidePanel = {
-    update(c) {
-      setStatus(c.status());
-      const rows = c.sideRows();
+    update(c, frame) {
+      setStatus(frame.status);
+      const rows = frame.rows;
       const key = rowsKey(rows);
       if (key !== lastRows) {
         lastRows = key;
@@ -101,8 +101,7 @@ export function createSidePanel(els: SidePanelElements): SidePanel {
                 )),
         );
       }
-      const m = c.method();
-      const method = m.method === 'substep' ? `substep × ${m.substeps}` : m.method;
+      const method = frame.methodName;
       if (method !== lastMethod) {
         lastMethod = method;
         els.model.replaceChildren(...modelNodes(c.model, method));
@@ -113,10 +112,9 @@ export function createSidePanel(els: SidePanelElements): SidePanel {
       lastRows = '';
       lastMethod = '';
       lastLog = { history: null, version: -1 };
-      els.help.replaceChildren(...helpNodes(c.help));
-      els.note.textContent = c.sideNote ?? '';
-      els.note.hidden = c.sideNote === null;
-      panel.update(c);
+      els.help.replaceChildren(...helpNodes(c.text.help));
+      els.note.textContent = c.text.sideNote ?? '';
+      els.note.hidden = c.text.sideNote === null;
     },
   };
   return panel;

@@ -133,7 +133,7 @@ export function mountTypedPanel(into: HTMLElement, page: PoolPage, doc: Document
       scene: page.canvas,
       inset: page.scene() === 'worksheet' ? page.inset : null,
       title: 'Ricochet · worksheet wall: vf = vi + 2·proj(−vi, n)',
-      rows: w.sideRows(),
+      rows: w.frame(true).rows,
       note: location.href,
     }).then(
       (blob) => download(doc, blob, 'ricochet-construction.png'),

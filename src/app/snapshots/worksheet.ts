@@ -1,16 +1,28 @@
 /**
  * The JSON snapshot `window.ricochet.state()` returns for the worksheet scene (the hook is the
- * app's, docs/architecture.md "window.ricochet"): world units, plain data.
+ * app's, docs/architecture.md "window.ricochet"): world units, plain data. The page builds it
+ * from the frame's view-model (src/app/pool/worksheetSceneFrame.ts), which derived the overlay and
+ * the colliding walls once; `worksheetSnapshot` derives them itself, for callers with no frame.
  */
 import {
   type WorksheetHooks,
+  type WorksheetOverlay,
   type WorksheetState,
   collidingWalls,
   worksheetOverlay,
 } from '../../sim/worksheet';
 
-export function worksheetSnapshot(state: WorksheetState, paused: boolean, hooks?: WorksheetHooks) {
-  const touching = collidingWalls(state, hooks);
+/** What the snapshot needs derived from the state and the student's hooks. */
+export type WorksheetDerived = Readonly<{
+  overlay: WorksheetOverlay;
+  collidingWalls: readonly number[];
+}>;
+
+export function worksheetSnapshotOf(
+  state: WorksheetState,
+  paused: boolean,
+  derived: WorksheetDerived,
+) {
   return {
     scene: 'worksheet' as const,
     paused,
@@ -24,12 +36,19 @@ export function worksheetSnapshot(state: WorksheetState, paused: boolean, hooks?
     wall: state.wall,
     walls: state.walls,
     table: state.table,
-    colliding: touching.length > 0,
-    collidingWalls: touching,
-    overlay: worksheetOverlay(state, hooks),
+    colliding: derived.collidingWalls.length > 0,
+    collidingWalls: derived.collidingWalls,
+    overlay: derived.overlay,
     lastBounce: state.lastBounce,
     lastSweep: state.lastSweep,
   };
 }
 
-export type WorksheetSnapshot = ReturnType<typeof worksheetSnapshot>;
+export function worksheetSnapshot(state: WorksheetState, paused: boolean, hooks?: WorksheetHooks) {
+  return worksheetSnapshotOf(state, paused, {
+    overlay: worksheetOverlay(state, hooks),
+    collidingWalls: collidingWalls(state, hooks),
+  });
+}
+
+export type WorksheetSnapshot = ReturnType<typeof worksheetSnapshotOf>;
