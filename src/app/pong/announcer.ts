@@ -26,6 +26,12 @@ export function startSentence(
     : `Two-player game, first to ${target}. Left: W and S. Right: arrow keys.`;
 }
 
+/** What the announcements call a side: "You" and "The computer" in 1 player, else Left/Right. */
+export function playerName(mode: PlayMode, side: Side): string {
+  if (mode === '1p') return side === 'left' ? 'You' : 'The computer';
+  return side === 'left' ? 'Left' : 'Right';
+}
+
 /** Sentences for the score and win events of one step ("You score. 3 – 2."). */
 export function eventSentences(
   events: readonly PongEvent[],
