@@ -6,22 +6,18 @@
  * it cannot, the engine side says so and the hand-written side still plays.
  */
 import {
-  type BallMover,
   COMPARE_SERVES,
   type CompareRun,
   type CompareServe,
   PONG_DT,
   type PongConfig,
-  compareStart,
-  createCompareRun,
-  stepCompareRun,
 } from '../../sim/pong';
 import { createCrispCanvas } from '../../render/canvas';
 import { fmt } from '../../render/overlays/draw';
 import { drawCompareSide } from '../../render/pong/compareRender';
 import { pongView } from '../../render/pong/pongView';
 import { byId, el } from '../dom';
-import { engineMover } from './physics';
+import { type CompareRuns, createCompareRuns } from './compareRuns';
 
 export type CompareHooks = Readonly<{
   config: () => PongConfig;
@@ -50,16 +46,8 @@ export function statText(run: CompareRun | null): string {
 export const TURNED_NOTE =
   'Here each field is turned a quarter to fit: the top wall is on the left, the left player at the bottom.';
 
-export function attachCompare(h: CompareHooks) {
-  const section = byId('compare');
-  const game = byId('layout');
-  const button = byId<HTMLButtonElement>('btn-compare');
-  const serveSelect = byId<HTMLSelectElement>('compare-serve');
-  const speedSelect = byId<HTMLSelectElement>('compare-speed');
-  const look = byId('compare-look');
-  for (const s of COMPARE_SERVES) {
-    serveSelect.append(el('option', { text: s.label, attrs: { value: s.id } }));
-  }
+/** The two canvases and their counters, drawn from the runs; says when the fields are turned. */
+function createCompareDrawing(config: () => PongConfig, look: HTMLElement) {
   const side = (id: string, stat: string): Side => {
     const canvas = byId<HTMLCanvasElement>(id);
     return {
@@ -71,46 +59,56 @@ export function attachCompare(h: CompareHooks) {
     hand: side('compare-hand', 'compare-stat-hand'),
     engine: side('compare-engine', 'compare-stat-engine'),
   };
-  let open = false;
-  let held = false;
-  let hand: CompareRun | null = null;
-  let engine: CompareRun | null = null;
-  let mover: BallMover | null = null;
-  let serve: CompareServe = 'shallow';
-  let last = 0;
-  let acc = 0;
-  let ticket = 0;
-
   let lookText = '';
   let turned: boolean | null = null;
-  const render = (): void => {
-    // The look-for text names walls as the game has them; a turned field needs saying so.
-    const rotated = pongView(h.config(), sides.hand.crisp.size, 8).rotated;
-    if (rotated !== turned) {
-      turned = rotated;
-      look.textContent = rotated ? `${lookText} ${TURNED_NOTE}` : lookText;
-    }
-    for (const [key, run] of [
-      ['hand', hand],
-      ['engine', engine],
-    ] as const) {
-      const s = sides[key];
-      s.crisp.clear('#0a111c');
-      if (run) {
-        // Turned a quarter when the stage is tall (two columns on an upright phone), as the game.
-        const v = pongView(run.state.config, s.crisp.size, 8);
-        const font = Math.round(Math.max(13, Math.min(18, s.crisp.size.width / 40)));
-        drawCompareSide(s.crisp.ctx, v, run, key === 'hand' ? 'hand-written' : 'engine', font);
+  return {
+    resize: () => {
+      for (const s of Object.values(sides)) s.crisp.resize();
+    },
+    /** The look-for text of a new serve; the next render writes it. */
+    setLook(text: string): void {
+      lookText = text;
+      turned = null;
+    },
+    render(runs: CompareRuns): void {
+      // The look-for text names walls as the game has them; a turned field needs saying so.
+      const rotated = pongView(config(), sides.hand.crisp.size, 8).rotated;
+      if (rotated !== turned) {
+        turned = rotated;
+        look.textContent = rotated ? `${lookText} ${TURNED_NOTE}` : lookText;
       }
-      s.stat.textContent = statText(key === 'hand' ? hand : engine);
-    }
+      for (const key of ['hand', 'engine'] as const) {
+        const s = sides[key];
+        const run = runs[key];
+        s.crisp.clear('#0a111c');
+        if (run) {
+          // Turned a quarter when the stage is tall (two columns on an upright phone), as the game.
+          const v = pongView(run.state.config, s.crisp.size, 8);
+          const font = Math.round(Math.max(13, Math.min(18, s.crisp.size.width / 40)));
+          drawCompareSide(s.crisp.ctx, v, run, key === 'hand' ? 'hand-written' : 'engine', font);
+        }
+        s.stat.textContent = statText(run);
+      }
+    },
   };
-  const step = (n: number): void => {
-    for (let k = 0; k < n; k++) {
-      if (hand) hand = stepCompareRun(hand, PONG_DT);
-      if (engine && mover) engine = stepCompareRun(engine, PONG_DT, { mover });
-    }
-  };
+}
+
+export function attachCompare(h: CompareHooks) {
+  const section = byId('compare');
+  const game = byId('layout');
+  const button = byId<HTMLButtonElement>('btn-compare');
+  const serveSelect = byId<HTMLSelectElement>('compare-serve');
+  const speedSelect = byId<HTMLSelectElement>('compare-speed');
+  for (const s of COMPARE_SERVES) {
+    serveSelect.append(el('option', { text: s.label, attrs: { value: s.id } }));
+  }
+  const drawing = createCompareDrawing(h.config, byId('compare-look'));
+  const runs = createCompareRuns(h.notice);
+  let open = false;
+  let held = false;
+  let last = 0;
+  let acc = 0;
+  const render = () => drawing.render(runs);
   const frame = (now: number): void => {
     if (!open) return;
     const dt = Math.min(0.1, Math.max(0, (now - last) / 1000));
@@ -120,7 +118,7 @@ export function attachCompare(h: CompareHooks) {
       const n = Math.min(8, Math.floor(acc / PONG_DT));
       acc -= n * PONG_DT;
       if (acc > PONG_DT) acc = 0; // behind: drop time rather than pile it up
-      step(n);
+      runs.step(n);
     }
     render();
     requestAnimationFrame(frame);
@@ -128,30 +126,16 @@ export function attachCompare(h: CompareHooks) {
 
   /** Starts the serve under both physics (the engine may need loading first). */
   const start = async (id: CompareServe): Promise<void> => {
-    const mine = ++ticket;
-    serve = id;
     serveSelect.value = id;
-    lookText = `One serve, both physics, the same computer players. ${COMPARE_SERVES.find((s) => s.id === id)?.look ?? ''}`;
-    turned = null; // the next render writes the text, with the note if the fields are turned
-    const st = compareStart(id, h.config());
-    hand = createCompareRun(st.state);
-    engine = null;
-    mover = null;
+    drawing.setLook(
+      `One serve, both physics, the same computer players. ${COMPARE_SERVES.find((s) => s.id === id)?.look ?? ''}`,
+    );
     acc = 0;
-    try {
-      const m = await engineMover(st.engine);
-      if (mine !== ticket) return;
-      mover = m;
-      engine = createCompareRun(st.state);
-    } catch (e) {
-      h.notice(
-        `The physics engine (planck.js) could not load (${e instanceof Error ? e.message : String(e)}); only the hand-written side runs.`,
-      );
-    }
+    await runs.start(id, h.config());
     render();
   };
 
-  const show = async (id: CompareServe = serve): Promise<void> => {
+  const show = async (id: CompareServe = runs.serve): Promise<void> => {
     if (!open) {
       open = true;
       section.hidden = false;
@@ -160,7 +144,7 @@ export function attachCompare(h: CompareHooks) {
       document.body.classList.add('comparing');
       button.setAttribute('aria-pressed', 'true');
       h.opened();
-      for (const s of Object.values(sides)) s.crisp.resize();
+      drawing.resize();
       last = performance.now();
       requestAnimationFrame(frame);
     }
@@ -201,29 +185,10 @@ export function attachCompare(h: CompareHooks) {
         held = on;
       },
       step: (n = 1) => {
-        step(Math.max(0, Math.floor(n)));
+        runs.step(Math.max(0, Math.floor(n)));
         render();
       },
-      state: () => ({
-        open,
-        serve,
-        held,
-        runs: [hand, engine].map((run, i) =>
-          run
-            ? {
-                physics: i === 0 ? 'hand-written' : 'engine',
-                ball: run.state.ball,
-                score: run.state.score,
-                steps: run.steps,
-                done: run.done,
-                speedDrift: run.speedDrift,
-                missedHits: run.missedHits,
-                paddleHits: run.paddleHits,
-                pathPoints: run.path.length,
-              }
-            : null,
-        ),
-      }),
+      state: () => ({ open, serve: runs.serve, held, runs: runs.summary() }),
     },
   };
 }
