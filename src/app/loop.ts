@@ -115,9 +115,9 @@ const browserScheduler: FrameScheduler = {
 // Floating-point slack: 3 × (1/60) accumulated in pieces may land a hair under 3/60.
 const EPS = 1e-9;
 
-/** Creates a stopped, unpaused loop; call `start()`. */
-export function createLoop(options: LoopOptions): Loop {
-  const { dt, update, render } = options;
+/** The options' limits, defaulted and checked (a bad one throws a RangeError naming it). */
+function checkedOptions(options: LoopOptions) {
+  const { dt } = options;
   if (!Number.isFinite(dt) || dt <= 0) throw new RangeError(`loop dt must be > 0, got ${dt}`);
   const maxFrame = options.maxFrame ?? 0.25;
   if (!Number.isFinite(maxFrame) || maxFrame <= 0) {
@@ -131,6 +131,43 @@ export function createLoop(options: LoopOptions): Loop {
   if (!(budgetMs > 0)) throw new RangeError(`loop budgetMs must be > 0, got ${budgetMs}`);
   const clock = options.clock ?? browserClock;
   const scheduler = options.scheduler ?? browserScheduler;
+  return { maxFrame, maxSteps, budgetMs, clock, scheduler };
+}
+
+/**
+ * Whether the loop is dropping time: true from the first frame that dropped some, false again
+ * after CAUGHT_UP_FRAMES frames in a row that simulated all theirs (or on a pause).
+ */
+function behindTracker(onBehind: ((behind: boolean) => void) | undefined) {
+  let now = false;
+  let keptUp = 0; // frames in a row that simulated all their time
+  const set = (b: boolean): void => {
+    if (b === now) return;
+    now = b;
+    onBehind?.(b);
+  };
+  return {
+    get now() {
+      return now;
+    },
+    dropped(): void {
+      keptUp = 0;
+      set(true);
+    },
+    keptUp(): void {
+      if (now && ++keptUp >= CAUGHT_UP_FRAMES) set(false);
+    },
+    clear(): void {
+      keptUp = 0;
+      set(false);
+    },
+  };
+}
+
+/** Creates a stopped, unpaused loop; call `start()`. */
+export function createLoop(options: LoopOptions): Loop {
+  const { dt, update, render } = options;
+  const { maxFrame, maxSteps, budgetMs, clock, scheduler } = checkedOptions(options);
 
   let running = false;
   let handle: number | null = null;
@@ -141,13 +178,7 @@ export function createLoop(options: LoopOptions): Loop {
   let paused = false;
   let pauseReason: PauseReason | null = null;
   let timeScale = 1;
-  let behind = false;
-  let keptUp = 0; // frames in a row that simulated all their time
-  const setBehind = (b: boolean): void => {
-    if (b === behind) return;
-    behind = b;
-    options.onBehind?.(b);
-  };
+  const behind = behindTracker(options.onBehind);
 
   const schedule = (): void => {
     handle = scheduler.request(onFrame);
@@ -187,8 +218,7 @@ export function createLoop(options: LoopOptions): Loop {
       if (paused) return;
       paused = true;
       pauseReason = reason;
-      keptUp = 0;
-      setBehind(false); // paused, nothing is behind
+      behind.clear(); // paused, nothing is behind
       options.onPausedChange?.(true, reason);
       wake(); // one more frame draws the paused state
     },
@@ -233,10 +263,8 @@ export function createLoop(options: LoopOptions): Loop {
           accumulator -= dt;
         }
         if (accumulator < 0) accumulator = 0;
-        if (dropped) {
-          keptUp = 0;
-          setBehind(true);
-        } else if (behind && ++keptUp >= CAUGHT_UP_FRAMES) setBehind(false);
+        if (dropped) behind.dropped();
+        else behind.keptUp();
       }
       frames++;
       render(accumulator / dt);
@@ -263,7 +291,7 @@ export function createLoop(options: LoopOptions): Loop {
       return frames;
     },
     get behind() {
-      return behind;
+      return behind.now;
     },
     get dt() {
       return dt;
@@ -330,69 +358,5 @@ export function stepInChunks(
     cancel() {
       cancelled = true;
     },
-  };
-}
-
-/** The parts of `document`/`window` that `pauseWhenHidden` listens to. */
-export type VisibilitySource = EventTarget & { readonly hidden: boolean };
-
-export type PauseWhenHiddenOptions = Readonly<{
-  /** Also pause on window blur (default true). Needs `blurTarget` (default: `window` if any). */
-  blur?: boolean;
-  blurTarget?: EventTarget;
-  /**
-   * Resume by itself when the tab is shown/focused again, if it was this hook that paused it
-   * (default false: a class returning to the tab finds the game paused and presses resume).
-   */
-  resumeOnShow?: boolean;
-}>;
-
-/**
- * Pauses `loop` when `doc` becomes hidden (and on window blur). A pause the user made is never
- * undone by this hook. Returns a function that removes the listeners.
- */
-export function pauseWhenHidden(
-  loop: Loop,
-  doc: VisibilitySource,
-  options: PauseWhenHiddenOptions = {},
-): () => void {
-  const resumeOnShow = options.resumeOnShow ?? false;
-  const useBlur = options.blur ?? true;
-  const blurTarget =
-    options.blurTarget ?? (typeof window !== 'undefined' ? (window as EventTarget) : undefined);
-
-  const hide = (reason: 'hidden' | 'blur'): void => {
-    if (!loop.paused) loop.pause(reason);
-  };
-  const show = (): void => {
-    if (
-      resumeOnShow &&
-      loop.paused &&
-      (loop.pauseReason === 'hidden' || loop.pauseReason === 'blur')
-    ) {
-      loop.resume();
-    }
-  };
-  const onVisibility = (): void => {
-    if (doc.hidden) hide('hidden');
-    else show();
-  };
-  const onBlur = (): void => hide('blur');
-  const onFocus = (): void => {
-    if (!doc.hidden) show();
-  };
-
-  doc.addEventListener('visibilitychange', onVisibility);
-  if (useBlur && blurTarget) {
-    blurTarget.addEventListener('blur', onBlur);
-    blurTarget.addEventListener('focus', onFocus);
-  }
-  if (doc.hidden) hide('hidden');
-  return () => {
-    doc.removeEventListener('visibilitychange', onVisibility);
-    if (useBlur && blurTarget) {
-      blurTarget.removeEventListener('blur', onBlur);
-      blurTarget.removeEventListener('focus', onFocus);
-    }
   };
 }

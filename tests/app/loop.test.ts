@@ -2,10 +2,10 @@ import { describe, expect, it } from 'vitest';
 import {
   DEFAULT_MAX_STEPS_PER_FRAME,
   createLoop,
-  pauseWhenHidden,
   stepInChunks,
   type FrameScheduler,
 } from '../../src/app/loop';
+import { pauseWhenHidden } from '../../src/app/pauseWhenHidden';
 
 /** A clock and frame scheduler driven by hand: `advance(ms)` moves time and runs one frame. */
 function fakeTime() {

@@ -4,7 +4,8 @@
  * opened in a background tab) reaches whatever has subscribed by then, and nothing else: the
  * crash where the pause callback wrote to a panel that did not exist yet cannot happen.
  */
-import { type Loop, createLoop, pauseWhenHidden } from '../loop';
+import { type Loop, createLoop } from '../loop';
+import { pauseWhenHidden } from '../pauseWhenHidden';
 import { wakeOnInput } from '../wakeOnInput';
 import type { PoolScene } from '../poolUrl';
 
