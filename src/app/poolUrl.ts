@@ -154,6 +154,102 @@ function parseSegment(text: string): Segment | string {
   return s;
 }
 
+/** `wall=ax,ay,bx,by`, or `fallback` (and a problem) when it is bad. */
+function readWall(p: ParamReader, fallback: Segment): Segment {
+  const text = p.raw('wall');
+  if (text === undefined) return fallback;
+  const s = parseSegment(text);
+  if (typeof s !== 'string') return s;
+  p.reject('wall', text, s, seg(fallback));
+  return fallback;
+}
+
+/** `walls=ax,ay,bx,by;…`: the extra walls, none when absent or bad (with a problem). */
+function readWalls(p: ParamReader): readonly Segment[] {
+  const text = p.raw('walls');
+  if (text === undefined || text === '') return [];
+  const items = text.split(';');
+  const parsed: Segment[] = [];
+  let bad: string | null =
+    items.length > MAX_EXTRA_WALLS ? `at most ${MAX_EXTRA_WALLS} walls` : null;
+  for (let i = 0; bad === null && i < items.length; i++) {
+    const s = parseSegment(items[i] ?? '');
+    if (typeof s === 'string') bad = `wall ${i + 1}: ${s}`;
+    else parsed.push(s);
+  }
+  if (bad === null) return parsed;
+  p.reject('walls', text, bad, 'no extra walls');
+  return [];
+}
+
+/** `table=minx,miny,maxx,maxy`: the worksheet's view rectangle, or undefined (a fitted view). */
+function readView(p: ParamReader): FullWorksheetSpec['table'] | undefined {
+  const text = p.raw('table');
+  if (text === undefined) return undefined;
+  const f = parseFour(text);
+  if (typeof f === 'string') p.reject('table', text, f, 'a fitted view');
+  else if (!(f[2] > f[0] && f[3] > f[1]))
+    p.reject('table', text, 'expected max > min on both axes', 'a fitted view');
+  else return { min: { x: f[0], y: f[1] }, max: { x: f[2], y: f[3] } };
+  return undefined;
+}
+
+/** `mark=KIND,x,y[,fx,fy]`, or null (with a problem when it was there but bad). */
+function readMark(p: ParamReader): Mark | null {
+  const value = p.raw('mark');
+  if (value === undefined) return null;
+  const [kind, ...coords] = value.split(',');
+  const n = coords.map((c) => parseNumber(c, COORD));
+  if (
+    (coords.length === 2 || coords.length === 4) &&
+    (MARK_KINDS as readonly string[]).includes(kind ?? '') &&
+    n.every((v) => typeof v === 'number')
+  ) {
+    const [x, y, fx, fy] = n as number[];
+    return {
+      kind: kind as MarkKind,
+      at: { x: x!, y: y! },
+      ...(fx !== undefined && fy !== undefined ? { focus: { x: fx, y: fy } } : {}),
+    };
+  }
+  p.reject(
+    'mark',
+    value,
+    `expected "KIND,x,y" (or "KIND,x,y,fx,fy") with KIND one of ${MARK_KINDS.join(', ')}`,
+    'no mark',
+  );
+  return null;
+}
+
+/** The exact table of `balls=…` (with tally, clock, phase) on the table scene, or null. */
+function readTableState(
+  p: ParamReader,
+  scene: PoolScene,
+  options: Parameters<typeof decodeTable>[1],
+): TableState | null {
+  const balls = p.raw('balls');
+  const tally = p.raw('tally');
+  const clock = p.raw('clock');
+  const phase = p.raw('phase');
+  if (scene !== 'pool' || balls === undefined) return null;
+  try {
+    return decodeTable(
+      {
+        balls,
+        ...(tally !== undefined ? { tally } : {}),
+        ...(clock !== undefined ? { clock } : {}),
+        ...(phase !== undefined ? { phase } : {}),
+      },
+      options,
+    );
+  } catch (err) {
+    p.problems.push(
+      `Ignored the table in the link (${(err as Error).message}); showing a fresh rack.`,
+    );
+    return null;
+  }
+}
+
 /**
  * Reads the pool page's URL. Never throws. Any bad scene value (NaN, out of range, a negative
  * radius, a wall with a = b, garbage) gives the default worksheet scene and a problem saying
@@ -167,37 +263,9 @@ export function parseWorksheetUrl(search: string): ParsedPoolUrl {
   const ball = p.vector('ball', d.ball, COORD);
   const velocity = p.vector('v', d.velocity, { min: -SPEED_LIMIT, max: SPEED_LIMIT });
   const radius = p.number('r', d.radius, { min: 1e-9, max: WORLD_LIMIT });
-  let wall = d.wall;
-  const wallText = p.raw('wall');
-  if (wallText !== undefined) {
-    const s = parseSegment(wallText);
-    if (typeof s === 'string') p.reject('wall', wallText, s, seg(d.wall));
-    else wall = s;
-  }
-  let walls: readonly Segment[] = [];
-  const wallsText = p.raw('walls');
-  if (wallsText !== undefined && wallsText !== '') {
-    const items = wallsText.split(';');
-    const parsed: Segment[] = [];
-    let bad: string | null =
-      items.length > MAX_EXTRA_WALLS ? `at most ${MAX_EXTRA_WALLS} walls` : null;
-    for (let i = 0; bad === null && i < items.length; i++) {
-      const s = parseSegment(items[i] ?? '');
-      if (typeof s === 'string') bad = `wall ${i + 1}: ${s}`;
-      else parsed.push(s);
-    }
-    if (bad !== null) p.reject('walls', wallsText, bad, 'no extra walls');
-    else walls = parsed;
-  }
-  let table: FullWorksheetSpec['table'] | undefined;
-  const tableText = p.raw('table');
-  if (tableText !== undefined) {
-    const f = parseFour(tableText);
-    if (typeof f === 'string') p.reject('table', tableText, f, 'a fitted view');
-    else if (!(f[2] > f[0] && f[3] > f[1])) {
-      p.reject('table', tableText, 'expected max > min on both axes', 'a fitted view');
-    } else table = { min: { x: f[0], y: f[1] }, max: { x: f[2], y: f[3] } };
-  }
+  const wall = readWall(p, d.wall);
+  const walls = readWalls(p);
+  const table = readView(p);
   const method: Method = p.oneOf('method', METHODS, d.method);
   const substeps = p.number('substeps', d.substeps, { min: 1, max: MAX_SUBSTEPS, integer: true });
   const dt = p.number('dt', d.dt, { min: MIN_DT, max: MAX_DT });
@@ -215,31 +283,7 @@ export function parseWorksheetUrl(search: string): ParsedPoolUrl {
       ? dt
       : DEFAULT_TABLE_DT;
   const steps = p.number('steps', 0, { min: 0, max: MAX_LINK_STEPS, integer: true });
-  let mark: Mark | null = null;
-  const markValue = p.raw('mark');
-  if (markValue !== undefined) {
-    const [kind, ...coords] = markValue.split(',');
-    const n = coords.map((c) => parseNumber(c, COORD));
-    if (
-      (coords.length === 2 || coords.length === 4) &&
-      (MARK_KINDS as readonly string[]).includes(kind ?? '') &&
-      n.every((v) => typeof v === 'number')
-    ) {
-      const [x, y, fx, fy] = n as number[];
-      mark = {
-        kind: kind as MarkKind,
-        at: { x: x!, y: y! },
-        ...(fx !== undefined && fy !== undefined ? { focus: { x: fx, y: fy } } : {}),
-      };
-    } else {
-      p.reject(
-        'mark',
-        markValue,
-        `expected "KIND,x,y" (or "KIND,x,y,fx,fy") with KIND one of ${MARK_KINDS.join(', ')}`,
-        'no mark',
-      );
-    }
-  }
+  const mark = readMark(p);
   let rules: TableRules = DEFAULT_TABLE_RULES;
   const rulesValue = p.raw('rules');
   if (rulesValue !== undefined) {
@@ -247,28 +291,7 @@ export function parseWorksheetUrl(search: string): ParsedPoolUrl {
     if ('error' in r) p.reject('rules', rulesValue, r.error, 'the pool table');
     else rules = r;
   }
-  let tableState: TableState | null = null;
-  const ballsText = p.raw('balls');
-  const tally = p.raw('tally');
-  const clock = p.raw('clock');
-  const phase = p.raw('phase');
-  if (scene === 'pool' && ballsText !== undefined) {
-    try {
-      tableState = decodeTable(
-        {
-          balls: ballsText,
-          ...(tally !== undefined ? { tally } : {}),
-          ...(clock !== undefined ? { clock } : {}),
-          ...(phase !== undefined ? { phase } : {}),
-        },
-        { method, substeps, dt: tableDt, rules },
-      );
-    } catch (err) {
-      p.problems.push(
-        `Ignored the table in the link (${(err as Error).message}); showing a fresh rack.`,
-      );
-    }
-  }
+  const tableState = readTableState(p, scene, { method, substeps, dt: tableDt, rules });
   p.has('guide'); // its notice is the guide's own (src/app/guide/url.ts)
   const guide = readGuideParam(search)?.id ?? null;
   p.reportUnknown();
