@@ -81,6 +81,70 @@ type Built = {
 const geometryKey = (c: PongConfig): string =>
   [c.width, c.height, c.ballRadius, c.paddleWidth, c.paddleHeight, c.paddleInset].join(',');
 
+/** The field as a planck world: two wall edges, the paddles' boxes, the ball, its contacts. */
+function buildWorld(
+  config: PongConfig,
+  ball: Ball,
+  paddles: PaddlesInMotion,
+  opts: Readonly<{ bullet: boolean; paddleBody: 'kinematic' | 'dynamic' }>,
+): Built {
+  const world = createPlanckWorld();
+  const ground = world.createBody();
+  const walls = fieldWalls(config);
+  const tags = new Map<Body, Tag>();
+  // Two static edges; each on its own body so a contact says which wall it is.
+  for (const name of ['top', 'bottom'] as const) {
+    const body = name === 'top' ? ground : world.createBody();
+    addEdge(body, UNITS, walls[name], { restitution: 1 });
+    tags.set(body, { kind: 'wall', wall: name });
+  }
+  const pads = (['left', 'right'] as const).map((side, i) => {
+    const box = paddles.start[i]!;
+    const centre = { x: (box.min.x + box.max.x) / 2, y: paddleCenterY(box) };
+    const body = world.createBody({
+      type: opts.paddleBody,
+      position: centre,
+      fixedRotation: true,
+      allowSleep: false,
+    });
+    addBox(body, UNITS, box, {
+      restitution: 1,
+      origin: centre,
+      density: DYNAMIC_PADDLE_DENSITY,
+    });
+    tags.set(body, { kind: 'paddle', side });
+    return body;
+  }) as unknown as readonly [Body, Body];
+  const ballBody = addBall(world, UNITS, ball, { bullet: opts.bullet, restitution: 1 });
+  const b: Built = {
+    key: geometryKey(config),
+    world,
+    ball: ballBody,
+    paddles: pads,
+    tags,
+    begun: [],
+    recorder: recordContactPaths(world, UNITS, [ballBody]),
+    last: null,
+  };
+  // OnCollisionEnter2D: each new touch, with Box2D's manifold at that moment.
+  world.on('begin-contact', (c: PlanckContact) => {
+    const a = c.getFixtureA().getBody();
+    const o = a === ballBody ? c.getFixtureB().getBody() : a;
+    const tag = tags.get(o);
+    if (!tag || (a !== ballBody && c.getFixtureB().getBody() !== ballBody)) return;
+    const wm = c.getWorldManifold(null);
+    if (!wm) return;
+    const sign = a === ballBody ? -1 : 1;
+    b.begun.push({
+      tag,
+      center: fromWorld(UNITS, ballBody.getPosition()),
+      point: fromWorld(UNITS, wm.points[0] ?? ballBody.getPosition()),
+      normal: { x: sign * wm.normal.x, y: sign * wm.normal.y },
+    });
+  });
+  return b;
+}
+
 /** Engine Pong's ball physics; one world, built on the first step and rebuilt if the field changes. */
 export function createEnginePong(options: EnginePongOptions = {}): EnginePong {
   const opts = {
@@ -90,66 +154,9 @@ export function createEnginePong(options: EnginePongOptions = {}): EnginePong {
   } as const;
   let built: Built | null = null;
 
-  const build = (config: PongConfig, ball: Ball, paddles: PaddlesInMotion): Built => {
-    const world = createPlanckWorld();
-    const ground = world.createBody();
-    const walls = fieldWalls(config);
-    const tags = new Map<Body, Tag>();
-    // Two static edges; each on its own body so a contact says which wall it is.
-    for (const name of ['top', 'bottom'] as const) {
-      const body = name === 'top' ? ground : world.createBody();
-      addEdge(body, UNITS, walls[name], { restitution: 1 });
-      tags.set(body, { kind: 'wall', wall: name });
-    }
-    const pads = (['left', 'right'] as const).map((side, i) => {
-      const box = paddles.start[i]!;
-      const centre = { x: (box.min.x + box.max.x) / 2, y: paddleCenterY(box) };
-      const body = world.createBody({
-        type: opts.paddleBody,
-        position: centre,
-        fixedRotation: true,
-        allowSleep: false,
-      });
-      addBox(body, UNITS, box, {
-        restitution: 1,
-        origin: centre,
-        density: DYNAMIC_PADDLE_DENSITY,
-      });
-      tags.set(body, { kind: 'paddle', side });
-      return body;
-    }) as unknown as readonly [Body, Body];
-    const ballBody = addBall(world, UNITS, ball, { bullet: opts.bullet, restitution: 1 });
-    const b: Built = {
-      key: geometryKey(config),
-      world,
-      ball: ballBody,
-      paddles: pads,
-      tags,
-      begun: [],
-      recorder: recordContactPaths(world, UNITS, [ballBody]),
-      last: null,
-    };
-    // OnCollisionEnter2D: each new touch, with Box2D's manifold at that moment.
-    world.on('begin-contact', (c: PlanckContact) => {
-      const a = c.getFixtureA().getBody();
-      const o = a === ballBody ? c.getFixtureB().getBody() : a;
-      const tag = tags.get(o);
-      if (!tag || (a !== ballBody && c.getFixtureB().getBody() !== ballBody)) return;
-      const wm = c.getWorldManifold(null);
-      if (!wm) return;
-      const sign = a === ballBody ? -1 : 1;
-      b.begun.push({
-        tag,
-        center: fromWorld(UNITS, ballBody.getPosition()),
-        point: fromWorld(UNITS, wm.points[0] ?? ballBody.getPosition()),
-        normal: { x: sign * wm.normal.x, y: sign * wm.normal.y },
-      });
-    });
-    return b;
-  };
-
   const move: BallMover = (config, ball, paddles, dt): BallStep => {
-    if (built === null || built.key !== geometryKey(config)) built = build(config, ball, paddles);
+    if (built === null || built.key !== geometryKey(config))
+      built = buildWorld(config, ball, paddles, opts);
     const w = built;
     const same =
       w.last !== null &&
