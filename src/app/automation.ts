@@ -1,5 +1,5 @@
 /**
- * The `window.ricochet` automation hook (docs/architecture.md): one object per game page for end-to-end
+ * The `window.ricochet` automation hook (docs/hook.md): one object per game page for end-to-end
  * tests and for curious students in the browser console.
  *
  *   installRicochet(hookForLoop(loop, { scene: 'pong', state, worldToScreen, screenToWorld }));

@@ -244,7 +244,7 @@ export function attachPointer(el: HTMLElement, handlers: PointerHandlers): Point
   const onDown = (ev: Event): void => {
     const e = ev as unknown as PointerLike;
     if (activeId !== null) {
-      // A second button or second finger while dragging cancels the drag (docs/architecture.md: pool cue).
+      // A second button or second finger while dragging cancels the drag (docs/pool.md, "Pointer rules").
       e.preventDefault();
       cancelWith('second-button');
       return;

@@ -3,7 +3,7 @@
  * language is a compiler from the student's source to JavaScript (a `CompiledProgram`): the
  * runner never sees anything else, so a C# front end (src/student/csharp/) plugs in by
  * registering a `Compiler` and every check, picture, hint, scene and lab measure works the same
- * for it (docs/architecture.md, "Student code").
+ * for it (docs/student.md).
  */
 import type { Exercise } from './exercises';
 

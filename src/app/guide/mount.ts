@@ -1,7 +1,7 @@
 /**
  * Mounts the Worksheet guide on a page, fetched on demand by ./onDemand.ts: the
  * panel at the start of `into`, after `after` or in place of `replace`, opened on the `?guide=STEP` step when the address has one (an unknown id: a
- * notice and the first step). Adds `window.ricochet.guide` (docs/architecture.md).
+ * notice and the first step). Adds `window.ricochet.guide` (docs/hook.md).
  */
 import { showNotice } from '../notice';
 import type { GuideHost } from './host';

@@ -2,7 +2,7 @@
  * The Worksheet guide's steps as data, in the worksheet's order: Part 1, Q3
  * a–c on Pong, Q4 and Q5 on the pool page's worksheet scene, then "predict, then reveal". Each
  * step says what to do, how the scene is set up for it, why (for a student), and which "Your
- * code" exercise matches it. The ids are the `?guide=STEP` values (docs/architecture.md).
+ * code" exercise matches it. The ids are the `?guide=STEP` values (docs/guide.md).
  */
 import type { BugName } from '../../sim/pong';
 import type { WorksheetSpec } from '../../sim/worksheet';

@@ -1,5 +1,5 @@
 /**
- * Pong's `window.ricochet` (docs/architecture.md): state, stepping and page↔world points for the
+ * Pong's `window.ricochet` (docs/hook.md): state, stepping and page↔world points for the
  * tests, plus Pong's extras (start, menu, student code, sound, view, physics).
  */
 import { DIFFICULTIES, type Difficulty } from '../../sim/pong';

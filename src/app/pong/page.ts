@@ -31,7 +31,7 @@ export function startPongPage(doc: Document, search: string): void {
     closed: () => flow.syncScreens(),
     notice: b.warn,
   });
-  // window.ricochet (docs/architecture.md): ./hook.ts.
+  // window.ricochet (docs/hook.md): ./hook.ts.
   installPongHook({
     loop,
     session,

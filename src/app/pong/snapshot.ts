@@ -1,4 +1,4 @@
-/** `window.ricochet.state()` for Pong: a JSON snapshot in world units (docs/architecture.md). */
+/** `window.ricochet.state()` for Pong: a JSON snapshot in world units (docs/hook.md). */
 import type { PongSession } from './session';
 
 export function pongSnapshot(session: PongSession, paused: boolean) {

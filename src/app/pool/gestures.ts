@@ -1,6 +1,6 @@
 /**
- * The pointer's state machine in the pool scenes (docs/architecture.md, "Pointer rules (the
- * pool scenes)"): press on a ball (or a wall handle) and drag it — a drag never gives velocity; press
+ * The pointer's state machine in the pool scenes (docs/pool.md, "Pointer rules"):
+ * press on a ball (or a wall handle) and drag it — a drag never gives velocity; press
  * anywhere else and pull away from the cue ball to aim, release to shoot; Esc, a second button or
  * the browser taking the pointer cancels and puts a dragged thing back. Pure: each function takes
  * the gesture and returns the next one and what the scene must do.

@@ -1,5 +1,5 @@
 /**
- * window.ricochet for the pool page (docs/architecture.md, "window.ricochet"): the loop's controls
+ * window.ricochet for the pool page (docs/hook.md): the loop's controls
  * and the active scene's snapshot through hookForLoop, page coordinates for a test's pointer, and
  * the "Your code" part once the page attaches it (its automation as `studentCode`, and `code` in
  * every state()). The student part is attached after the page is built because it needs the

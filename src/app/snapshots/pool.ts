@@ -1,6 +1,6 @@
 /**
  * The JSON snapshot `window.ricochet.state()` returns for the pool table (the hook's shape is
- * the app's, docs/architecture.md; the rules stay in src/sim/pool).
+ * the app's, docs/hook.md; the rules stay in src/sim/pool).
  */
 import { type TableState, isSettled } from '../../sim/pool';
 

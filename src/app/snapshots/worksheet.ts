@@ -1,6 +1,6 @@
 /**
  * The JSON snapshot `window.ricochet.state()` returns for the worksheet scene (the hook is the
- * app's, docs/architecture.md "window.ricochet"): world units, plain data. The page builds it
+ * app's, docs/hook.md): world units, plain data. The page builds it
  * from the frame's view-model (src/app/pool/worksheetSceneFrame.ts), which derived the overlay and
  * the colliding walls once; `worksheetSnapshot` derives them itself, for callers with no frame.
  */

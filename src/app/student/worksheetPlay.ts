@@ -1,7 +1,7 @@
 /**
  * The worksheet scene on the student's code, for the pool page. While in use, the controller's
  * steps are taken by the code worker through the stepper seam (`setStepper` / `applyStep`,
- * docs/architecture.md "Student code"): each frame's steps are queued, sent as one batch of at
+ * docs/student.md): each frame's steps are queued, sent as one batch of at
  * most MAX_BATCH steps once the frame's steps are counted (a microtask), and the answer becomes
  * the scene's state. At most one batch is out at a time and at most four batches wait, so a slow
  * worker slows the scene, never the page.

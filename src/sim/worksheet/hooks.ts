@@ -67,7 +67,7 @@ function checkedVec(name: string, v: unknown): Vec2 {
  * n·(p − centre): the signed distance from the wall's infinite line, measured along the normal
  * (the lecture's point–line distance, the worksheet's IsCollidingWith). Beside the wall it equals
  * the distance to the wall; past an end it stays small while the ball misses the wall, so the
- * built-in IsCollidingWith measures to the segment instead (docs/architecture.md "Student code");
+ * built-in IsCollidingWith measures to the segment instead (docs/student.md);
  * the overlay shows both.
  */
 export function normalDistance(ball: Vec2, wall: Segment, normal: Vec2): number {

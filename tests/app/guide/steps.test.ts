@@ -75,8 +75,8 @@ describe('guide steps', () => {
     }
   });
 
-  it('every id is listed in docs/architecture.md', () => {
-    const doc = readFileSync(new URL('../../../docs/architecture.md', import.meta.url), 'utf8');
+  it('every id is listed in docs/guide.md', () => {
+    const doc = readFileSync(new URL('../../../docs/guide.md', import.meta.url), 'utf8');
     for (const s of GUIDE_STEPS) expect(doc, s.id).toContain(`\`${s.id}\``);
   });
 });

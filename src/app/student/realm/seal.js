@@ -16,7 +16,7 @@
  *   results; C#'s Debug.Log writes to it).
  *
  * Nothing of ours that judges is ever in this worker: the page sends arguments and reads back
- * plain copies of what the student's function returned (docs/architecture.md, "Student code").
+ * plain copies of what the student's function returned (docs/student.md).
  */
 function sealRealm(scope, Vector2) {
   'use strict';
