@@ -6,7 +6,8 @@
  */
 import type { Method, Vec2 } from '../../physics';
 import type { SoundCue } from '../../audio';
-import type { CueSettings, SceneModel } from '../../sim/worksheet';
+import type { SceneModel } from '../../sim/scene';
+import type { CueSettings } from '../../sim/worksheet';
 import type { View, WorldRect } from '../../render/canvas';
 import type { CueDrawing, WorksheetLayers } from '../../render/pool/worksheetRender';
 import type { Mark, PoolScene } from '../poolUrl';

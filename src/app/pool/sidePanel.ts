@@ -3,7 +3,7 @@
  * model and the help line, all built with text nodes (src/app/dom.ts `el`), so nothing from a
  * link or a saved setting can become markup. Each part is redrawn only when it changed.
  */
-import type { SceneModel } from '../../sim/worksheet';
+import type { SceneModel } from '../../sim/scene';
 import { el } from '../dom';
 import type { SceneController, SceneFrame, SideRow, Status } from './controller';
 import type { History } from './history';

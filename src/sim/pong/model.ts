@@ -2,17 +2,12 @@
  * What the Pong scene models, declared in one place (docs/architecture.md, "Scenes and the model each
  * declares"); the page's model panel shows exactly this.
  */
+import type { SceneModel } from '../scene';
 import { BUG_INFO, BUG_NAMES, type PongConfig, hasBugs } from './config';
 
-export type PongModel = Readonly<{
-  scene: 'pong';
-  shapes: readonly string[];
-  /** The collision method in use now (it changes with the classic-bug switches). */
-  method: string;
-  effects: readonly string[];
-  notModelled: readonly string[];
-  units: string;
-}>;
+/** Pong's model: a SceneModel with the collision method in use now (it changes with the
+ * classic-bug switches and the physics). */
+export type PongModel = SceneModel & Readonly<{ scene: 'pong'; method: string }>;
 
 /** What moves the ball under engine physics (src/sim/pong/engine.ts, Box2D's defaults). */
 export const ENGINE_METHOD =

@@ -1,5 +1,5 @@
 /** The pool table's model declaration, shown by the debugger and the page's about text. */
-import type { SceneModel } from '../worksheet/model';
+import type { SceneModel } from '../scene';
 
 /** Restitution and friction numbers used by the table (one place, so the panel shows them). */
 export const POOL_PHYSICS = {

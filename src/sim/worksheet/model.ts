@@ -2,15 +2,7 @@
  * Each scene declares its model in one place (docs/architecture.md, "Scenes and the model each declares");
  * the debugger's model panel shows it as it is.
  */
-
-/** What a scene simulates and what it deliberately leaves out. */
-export type SceneModel = Readonly<{
-  scene: string;
-  shapes: readonly string[];
-  effects: readonly string[];
-  notModelled: readonly string[];
-  units: string;
-}>;
+import type { SceneModel } from '../scene';
 
 /** The worksheet's SimpleCollision scene: one ball, one angled wall, a cue. */
 export const WORKSHEET_MODEL: SceneModel = {

@@ -10,6 +10,7 @@ import {
   minWallLengthFor,
   resolveWorksheetSpec,
 } from './spec';
+import type { SweepCapsule } from '../scene';
 
 /** The construction at one bounce, as on the lecture slide. `normal` is unit, wall → ball. */
 export type Bounce = Readonly<{
@@ -25,8 +26,8 @@ export type Bounce = Readonly<{
   vf: Vec2; // vi + 2P
 }>;
 
-/** The capsule the ball's centre sweeps in one step (its straight motion, before any bounce). */
-export type SweepCapsule = Readonly<{ from: Vec2; to: Vec2; radius: number }>;
+/** Re-exported for the table (src/sim/pool), which imports it through this scene's index. */
+export type { SweepCapsule };
 
 export type WorksheetState = Readonly<{
   ball: Ball;
