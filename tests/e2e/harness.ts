@@ -38,6 +38,8 @@
  *   Options: `viewport`, `deviceScaleFactor`, `initScript` (runs before any page script),
  *   `reducedMotion`, `waitUntil`, `bypassCSP`, `fakeClock`, `serviceWorkers` (blocked unless 'allow').
  * - `problems()` returns human-readable lines; `expect(opened.problems()).toEqual([])` prints them.
+ *   A request the page's own navigation cut off (net::ERR_ABORTED after a goto or reload) is
+ *   not one.
  * - `downloadedBytes(download)` reads a download's file (a connected browser has no local path).
  */
 import { existsSync } from 'node:fs';
@@ -49,6 +51,7 @@ import {
   type BrowserServer,
   type Download,
   type Page,
+  type Request,
 } from 'playwright-core';
 import { inject } from 'vitest';
 
@@ -261,10 +264,26 @@ export async function openPage(
     }
   });
   page.on('pageerror', (err) => pageErrors.push(`${err.name}: ${err.message}`));
+  // A navigation of the page (goto, reload, a link) cancels what the old document still had on
+  // its way, the favicon say: Chromium fails those with net::ERR_ABORTED. That is the browser
+  // leaving the page, not a request the site got wrong, so requests in flight when a top-level
+  // navigation starts are not problems if they end that way. Any other abort still is.
+  const inFlight = new Set<Request>();
+  const cutByNavigation = new WeakSet<Request>();
+  page.on('request', (req) => {
+    if (req.isNavigationRequest() && req.frame() === page.mainFrame()) {
+      for (const r of inFlight) cutByNavigation.add(r);
+    }
+    inFlight.add(req);
+  });
+  page.on('requestfinished', (req) => inFlight.delete(req));
   page.on('requestfailed', (req) => {
+    inFlight.delete(req);
     const u = req.url();
     if (new URL(u).origin !== origin) return; // already listed in otherOrigins
-    failedRequests.push(`${req.method()} ${u}: ${req.failure()?.errorText ?? 'failed'}`);
+    const error = req.failure()?.errorText ?? 'failed';
+    if (error === 'net::ERR_ABORTED' && cutByNavigation.has(req)) return;
+    failedRequests.push(`${req.method()} ${u}: ${error}`);
   });
   page.on('response', (res) => {
     if (res.status() >= 400)

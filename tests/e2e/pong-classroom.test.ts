@@ -464,7 +464,7 @@ describe('pong.html in a classroom', () => {
       await page.keyboard.press('KeyD');
       await expect.poll(async () => JSON.parse((await stored()) ?? '{}').value?.debug).toBe(true);
       // Each goto aborts what the last page still had on its way (the favicon, a sound).
-      expect(opened.problems().filter((p) => !/ERR_ABORTED/.test(p))).toEqual([]);
+      expect(opened.problems()).toEqual([]);
     } finally {
       await opened.close();
     }
@@ -579,7 +579,7 @@ describe('pong.html in a classroom', () => {
         .toBe(1);
       expect((await rect(p, '#canvas')).top).toBeLessThan(300);
       // Navigating away mid-load aborts the sound requests still on their way; nothing else.
-      expect(second.problems().filter((p) => !/ERR_ABORTED/.test(p))).toEqual([]);
+      expect(second.problems()).toEqual([]);
     } finally {
       await second.close();
     }

@@ -251,8 +251,7 @@ describe('projector mode and layouts', () => {
       await page.reload();
       await waitForHook(page);
       expect(await page.evaluate(() => document.body.classList.contains('projector'))).toBe(true);
-      // The reload aborts what the page still had on its way (the favicon), as a goto does.
-      expect(opened.problems().filter((p) => !/ERR_ABORTED/.test(p))).toEqual([]);
+      expect(opened.problems()).toEqual([]);
     } finally {
       await opened.close();
     }

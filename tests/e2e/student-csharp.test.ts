@@ -365,7 +365,7 @@ describe('the language switch, Share link and files', () => {
       await js.click();
       await expect.poll(atEnd).toContain('// js note');
       // A reload may cut the favicon's request short; nothing else may go wrong.
-      expect(o.problems().filter((p) => !/favicon\.svg: net::ERR_ABORTED$/.test(p))).toEqual([]);
+      expect(o.problems()).toEqual([]);
     } finally {
       await o.close();
     }
@@ -431,7 +431,7 @@ describe('the language switch, Share link and files', () => {
           JSON.parse(localStorage.getItem('ricochet:code:response')!).source,
         ]),
       ).toEqual(['javascript', mine]);
-      expect(p.problems().filter((x) => !/favicon\.svg: net::ERR_ABORTED$/.test(x))).toEqual([]);
+      expect(p.problems()).toEqual([]);
     } finally {
       await p.close();
     }
@@ -682,7 +682,7 @@ describe("the lab's Measure your code on C#", () => {
         rows.find((r) => scene.test(r[0]!) && r[1] === speed)!;
       expect(cell(/bounce/i, '30')[3]).toBe('none');
       expect(cell(/paper/i, '3000')[3]).toBe('tunnel');
-      expect(o.problems().filter((p) => !/net::ERR_ABORTED$/.test(p))).toEqual([]);
+      expect(o.problems()).toEqual([]);
     } finally {
       await o.close();
     }

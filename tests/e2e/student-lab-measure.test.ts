@@ -18,8 +18,6 @@ const RESPONSE = `function collisionResponse(vi, wall) {
   return Vector2.Project(Vector2.from(vi).negated(), n).times(2).plus(vi);
 }`;
 
-const problems = (all: string[]): string[] => all.filter((p) => !/net::ERR_ABORTED$/.test(p));
-
 let browser: Browser;
 beforeAll(async () => {
   browser = await launchBrowser();
@@ -77,7 +75,7 @@ describe('Measure your code, hostile', () => {
       for (const r of rows)
         expect(r.join(' ')).toMatch(/Too slow: one run of this case .* took more than 2 s/);
       expect(await page.getByRole('button', { name: 'Measure your code' }).isEnabled()).toBe(true);
-      expect(problems(opened.problems())).toEqual([]);
+      expect(opened.problems()).toEqual([]);
     } finally {
       await opened.close();
     }
@@ -101,7 +99,7 @@ describe('Measure your code, hostile', () => {
       expect(thrown.length).toBeGreaterThan(0);
       expect(thrown.length).toBeLessThan(6);
       expect(rows.filter((r) => r[1] === '30').every((r) => !/threw/.test(r.join(' ')))).toBe(true);
-      expect(problems(opened.problems())).toEqual([]);
+      expect(opened.problems()).toEqual([]);
     } finally {
       await opened.close();
     }
@@ -123,7 +121,7 @@ describe('Measure your code, hostile', () => {
         expect(cost, r.join(' | ')).toMatch(/^\d+(\.\d+)? (µs|ms)$/);
         expect(cost).not.toMatch(/^0(\.0+)? /);
       }
-      expect(problems(opened.problems())).toEqual([]);
+      expect(opened.problems()).toEqual([]);
     } finally {
       await opened.close();
     }

@@ -27,9 +27,6 @@ const RESPONSE = `function collisionResponse(vi, wall) {
   return Vector2.Project(Vector2.from(vi).negated(), n).times(2).plus(vi);
 }`;
 
-/** The page's problems, less the requests our own page.goto cut off (index → pool → lab). */
-const problems = (all: string[]): string[] => all.filter((p) => !/net::ERR_ABORTED$/.test(p));
-
 let browser: Browser;
 beforeAll(async () => {
   browser = await launchBrowser();
@@ -152,7 +149,7 @@ describe('your code on the lab page', () => {
       await expect.poll(yourPoints).toBe(2);
       await page.selectOption('#scene', 'pong');
       await expect.poll(yourPoints).toBe(0);
-      expect(problems(opened.problems())).toEqual([]);
+      expect(opened.problems()).toEqual([]);
     } finally {
       await opened.close();
     }
@@ -200,7 +197,7 @@ describe('your code on the lab page', () => {
       const after = await snap<Ws>(page);
       expect(side(after)).toBe(-side(before));
       expect(after.ball.velocity).toEqual(before.ball.velocity);
-      expect(problems(opened.problems())).toEqual([]);
+      expect(opened.problems()).toEqual([]);
     } finally {
       await opened.close();
     }
@@ -276,7 +273,7 @@ describe('your code on the lab page', () => {
           const overlap = p.x < q.x + q.w && q.x < p.x + p.w && p.y < q.y + q.h && q.y < p.y + p.h;
           expect(overlap, `"${p.text}" over "${q.text}"`).toBe(false);
         }
-      expect(problems(opened.problems())).toEqual([]);
+      expect(opened.problems()).toEqual([]);
     } finally {
       await opened.close();
     }
@@ -310,7 +307,7 @@ describe('your code on the lab page', () => {
         .poll(() => page.locator('.code-editor:visible .cm-content').textContent())
         .toContain('return { x: NaN, y: NaN };');
       expect((await snap<{ code: string[] | null }>(page)).code).toBeNull();
-      expect(problems(opened.problems())).toEqual([]);
+      expect(opened.problems()).toEqual([]);
     } finally {
       await opened.close();
     }
@@ -333,7 +330,7 @@ describe('your code on the lab page', () => {
       expect(
         await page.evaluate(() => localStorage.getItem('ricochet:code:isColliding:unreadable')),
       ).toBe('{"version": 1, "source": 4');
-      expect(problems(opened.problems())).toEqual([]);
+      expect(opened.problems()).toEqual([]);
     } finally {
       await opened.close();
     }
@@ -357,7 +354,7 @@ describe('your code on the lab page', () => {
         .poll(() => page.locator('#your-code-table').textContent())
         .toMatch(/collisionResponse returned \{"x":"NaN","y":0\} at step \d+, not a finite vector/);
       expect(await page.getByRole('button', { name: 'Measure your code' }).isEnabled()).toBe(true);
-      expect(problems(opened.problems())).toEqual([]);
+      expect(opened.problems()).toEqual([]);
     } finally {
       await opened.close();
     }

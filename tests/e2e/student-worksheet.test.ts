@@ -333,9 +333,8 @@ describe('the worksheet scene on the student code', () => {
       expect(
         await page.getByRole('button', { name: 'Use built-in' }).getAttribute('aria-pressed'),
       ).toBe('true');
-      // The reload itself may abort the old page's favicon request; nothing else may go wrong.
       const after = opened.problems().slice(seen);
-      expect(after.filter((p) => !/favicon\.svg: net::ERR_ABORTED$/.test(p))).toEqual([]);
+      expect(after).toEqual([]);
     } finally {
       await opened.close();
     }
