@@ -31,6 +31,40 @@ describe('problems() and aborted requests', () => {
     }
   });
 
+  it('nor is one the old page starts while the navigation is under way', async () => {
+    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
+    const { page } = opened;
+    try {
+      let letGo!: () => void;
+      const released = new Promise<void>((ok) => (letGo = ok));
+      let documentAsked = false;
+      await page.route('**/teacher.html', async (route) => {
+        documentAsked = true;
+        await released;
+        await route.continue();
+      });
+      // The old page asks for held.txt every few ms until it is gone; none is ever answered.
+      let duringNavigation = 0;
+      let oneDuring!: () => void;
+      const sawOne = new Promise<void>((ok) => (oneDuring = ok));
+      await page.route('**/held.txt*', () => {
+        if (documentAsked && ++duringNavigation === 1) oneDuring();
+      });
+      await page.evaluate(() => {
+        let n = 0;
+        setInterval(() => void fetch(`held.txt?${n++}`).catch(() => undefined), 5);
+      });
+      const going = page.goto(pageUrl(inject('baseUrl'), 'teacher.html'));
+      await sawOne;
+      letGo();
+      await going;
+      expect(duringNavigation).toBeGreaterThan(0);
+      expect(opened.problems()).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+
   it("the page's own abort of a request is one", async () => {
     const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
     const { page } = opened;

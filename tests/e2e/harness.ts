@@ -266,15 +266,23 @@ export async function openPage(
   page.on('pageerror', (err) => pageErrors.push(`${err.name}: ${err.message}`));
   // A navigation of the page (goto, reload, a link) cancels what the old document still had on
   // its way, the favicon say: Chromium fails those with net::ERR_ABORTED. That is the browser
-  // leaving the page, not a request the site got wrong, so requests in flight when a top-level
-  // navigation starts are not problems if they end that way. Any other abort still is.
+  // leaving the page, not a request the site got wrong. So a request that was in flight when a
+  // top-level navigation started, or that started while one was under way (before the new
+  // document committed), is not a problem if it ends that way. Any other abort still is.
   const inFlight = new Set<Request>();
   const cutByNavigation = new WeakSet<Request>();
+  let navigating = false;
   page.on('request', (req) => {
     if (req.isNavigationRequest() && req.frame() === page.mainFrame()) {
+      navigating = true;
       for (const r of inFlight) cutByNavigation.add(r);
+    } else if (navigating) {
+      cutByNavigation.add(req);
     }
     inFlight.add(req);
+  });
+  page.on('framenavigated', (frame) => {
+    if (frame === page.mainFrame()) navigating = false;
   });
   page.on('requestfinished', (req) => inFlight.delete(req));
   page.on('requestfailed', (req) => {
