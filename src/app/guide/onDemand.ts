@@ -18,8 +18,13 @@ import './guide.css';
 
 type Mount = typeof import('./mount');
 
-/** The longest a page waits for a `?guide=` step before it shows its side column without it. */
-export const GUIDE_WAIT_MS = 1000;
+/**
+ * The longest a page waits for a `?guide=` step before it shows its side column without it.
+ * Long enough that a guide from the site's own server or the offline cache lands first even
+ * on a busy 2-core machine, so nothing moves; short enough that on a slow network Copy link
+ * and the numbers are not held back for long (the guide then moves the column once).
+ */
+export const GUIDE_WAIT_MS = 3000;
 
 export function mountGuideOnDemand(
   into: HTMLElement,
