@@ -59,7 +59,12 @@ export default defineConfig({
           include: ['tests/e2e/**/*.test.ts'],
           environment: 'node',
           globalSetup: ['tests/e2e/globalSetup.ts'],
-          fileParallelism: false,
+          maxWorkers: 2,
+          // calm.test.ts watches pages for seconds each: three at a time.
+          maxConcurrency: 3,
+          // A page under test is a second process on a 2-core machine: what a test waits for
+          // (a lazy chunk, a worker's answer) can take seconds when two files run at once.
+          expect: { poll: { timeout: 10_000 } },
           testTimeout: 60_000,
           hookTimeout: 180_000,
         },

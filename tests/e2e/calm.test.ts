@@ -74,10 +74,11 @@ afterAll(async () => {
   await browser?.close();
 });
 
-describe('the game canvas does not move or resize', () => {
+// Each case mostly watches a page for 6 s: up to `maxConcurrency` (vitest.config.ts) at once.
+describe.concurrent('the game canvas does not move or resize', () => {
   for (const scene of SCENES) {
     for (const size of SIZES) {
-      it(`${scene.name} at ${size.width}×${size.height}`, async () => {
+      it(`${scene.name} at ${size.width}×${size.height}`, async ({ expect }) => {
         const opened = await openPage(browser, pageUrl(inject('baseUrl'), scene.path), {
           viewport: size,
           initScript: recordBoxes,
@@ -223,10 +224,10 @@ function recordShifts(): void {
   }).observe({ type: 'layout-shift', buffered: true });
 }
 
-describe(`layout shift from load to 6 s stays within ${SHIFT_BUDGET}`, () => {
+describe.concurrent(`layout shift from load to 6 s stays within ${SHIFT_BUDGET}`, () => {
   for (const path of SHIFT_PAGES) {
     for (const size of [SIZES[0], SIZES[2]]) {
-      it(`${path} at ${size.width}×${size.height}`, async () => {
+      it(`${path} at ${size.width}×${size.height}`, async ({ expect }) => {
         const opened = await openPage(browser, pageUrl(inject('baseUrl'), path), {
           viewport: size,
           initScript: recordShifts,
