@@ -59,8 +59,9 @@ export default defineConfig({
           include: ['tests/e2e/**/*.test.ts'],
           environment: 'node',
           globalSetup: ['tests/e2e/globalSetup.ts'],
-          maxWorkers: 2,
-          // calm.test.ts watches pages for seconds each: three at a time.
+          // Files run side by side as the unit files do (a worker per core; one Chromium server
+          // and a fresh context per page, so they share nothing). calm.test.ts watches pages for
+          // seconds each: three of its cases at a time.
           maxConcurrency: 3,
           // A page under test is a second process on a 2-core machine: what a test waits for
           // (a lazy chunk, a worker's answer) can take seconds when two files run at once.
