@@ -133,115 +133,121 @@ function fmt(x: number): string {
     : String(x);
 }
 
-export function summarise(rows: readonly Row[]): Summary {
-  const scenes = [...new Set(rows.map((r) => r.scene))];
-  const ratios: Ratio[] = [];
-  for (const scene of scenes) {
-    for (const [a, b] of PAIRS) {
-      const q = ratio(rows, scene, a, b);
-      if (q) ratios.push(q);
-    }
-  }
-  const find = (scene: SceneId, a: MethodName, b: MethodName) =>
-    ratios.find((q) => q.scene === scene && q.a === a && q.b === b);
+/** The exact methods let no ball through a wall or off the table. */
+function cleanTarget(exact: readonly Row[]): Target {
+  const bad = exact.filter((r) => r.tunnels > 0 || r.escapes > 0 || r.failure === 'error');
+  return {
+    name: 'swept and auto: zero tunnels and escapes',
+    holds: bad.length === 0,
+    detail: `${exact.length - bad.length}/${exact.length} cases clean`,
+    goal: 'The exact methods (swept and auto) never let a ball through a wall or off the table.',
+    finding:
+      bad.length === 0
+        ? `Met: no ball got through in any of the ${cases(exact.length)}.`
+        : `Not met: a ball got through in ${bad.length} of the ${cases(exact.length)}.`,
+    ...(bad.length > 0
+      ? {
+          why: `This would be a real bug in an exact method: open the cell on the maps to see it (${bad
+            .slice(0, 3)
+            .map((r) => `${r.method} in ${SCENE_WORDS[r.scene]} at ${r.speed} r/s`)
+            .join('; ')}).`,
+        }
+      : {}),
+  };
+}
+
+/** The exact methods follow the exact path to a millionth of the distance travelled. */
+function positionTarget(exact: readonly Row[]): Target {
+  const posBad = exact.filter((r) => !(r.positionError <= 1e-6 * r.pathLength));
+  const chaotic = posBad.filter((r) => r.sensitivity > CHAOTIC_SENSITIVITY);
+  const capped = posBad.filter(
+    (r) => !(r.sensitivity > CHAOTIC_SENSITIVITY) && r.maxContactsPerStep >= LAB_MAX_BOUNCES,
+  );
+  const other = posBad.filter((r) => !chaotic.includes(r) && !capped.includes(r));
+  return {
+    name: 'swept and auto: position error ≤ 1e-6 of path length',
+    holds: posBad.length === 0,
+    detail:
+      `${exact.length - posBad.length}/${exact.length} cases within; of the ${posBad.length} misses, ` +
+      `${chaotic.length} are chaotic (a 1e-12 r nudge of the exact solution grows by more than ` +
+      `${CHAOTIC_SENSITIVITY.toExponential(0)}×), ${capped.length} have ${LAB_MAX_BOUNCES} or more ` +
+      `exact bounces in one step (the bounce cap binds), ${other.length} other` +
+      (other.length > 0
+        ? ` (${other
+            .slice(0, 4)
+            .map((r) => `${r.method} ${r.scene} ${r.speed} r/s dt ${r.dt.toPrecision(3)}`)
+            .join('; ')})`
+        : ''),
+    goal: 'The exact methods follow the exact path: off by no more than a millionth of the distance the ball travels.',
+    finding:
+      posBad.length === 0
+        ? `Met in all ${cases(exact.length)}.`
+        : `Met in ${exact.length - posBad.length} of the ${cases(exact.length)}.`,
+    ...(posBad.length > 0
+      ? {
+          why: [
+            chaotic.length > 0
+              ? `${cases(chaotic.length)} ${chaotic.length === 1 ? 'is' : 'are'} chaotic: moving the start by a trillionth of a radius moves the exact answer by more than a millionth of a radius later on, so no computer arithmetic can follow the path that closely (the ball is still never lost).`
+              : '',
+            capped.length > 0
+              ? `${cases(capped.length)} bounce${capped.length === 1 ? 's' : ''} ${LAB_MAX_BOUNCES} times or more within one time step; the method stops there for the rest of that step, by design, and falls behind the exact path.`
+              : '',
+            other.length > 0
+              ? `${cases(other.length)} ${other.length === 1 ? 'has' : 'have'} no such excuse and need${other.length === 1 ? 's' : ''} a closer look.`
+              : '',
+          ]
+            .filter((x) => x !== '')
+            .join(' '),
+        }
+      : {}),
+  };
+}
+
+/** The exact methods keep the energy to a billionth per bounce. */
+function energyTarget(exact: readonly Row[]): Target {
+  const energyBad = exact.filter((r) => !(r.energyDrift <= 1e-9 * Math.max(1, r.bounces)));
+  return {
+    name: 'swept and auto: energy drift ≤ 1e-9 per bounce',
+    holds: energyBad.length === 0,
+    detail: `${exact.length - energyBad.length}/${exact.length} cases within; worst drift ${fmt(Math.max(...exact.map((r) => r.energyDrift)))}`,
+    goal: 'The exact methods keep the energy: with perfect bounces it changes by less than a billionth per bounce.',
+    finding:
+      energyBad.length === 0
+        ? `Met in all ${cases(exact.length)};${Math.max(...exact.map((r) => r.energyDrift)) === 0 ? ' the energy did not change at all.' : ` the largest change was ${fmt(Math.max(...exact.map((r) => r.energyDrift)))} of the starting energy.`}`
+        : `Met in ${exact.length - energyBad.length} of the ${cases(exact.length)}.`,
+    ...(energyBad.length > 0
+      ? {
+          why: 'An exact bounce keeps the speed, so a change in energy points to a bug: open those cells on the maps.',
+        }
+      : {}),
+  };
+}
+
+/** The exact methods never stick to a wall. */
+function stickTarget(exact: readonly Row[]): Target {
+  const stickBad = exact.filter((r) => r.sticks > 0);
+  return {
+    name: 'swept and auto: zero sticking',
+    holds: stickBad.length === 0,
+    detail: `${exact.length - stickBad.length}/${exact.length} cases without a stick`,
+    goal: 'The exact methods never stick to a wall (hit the same wall again and again).',
+    finding:
+      stickBad.length === 0
+        ? `Met: no sticking in any of the ${cases(exact.length)}.`
+        : `Not met: sticking in ${stickBad.length} of the ${cases(exact.length)}.`,
+    ...(stickBad.length > 0
+      ? {
+          why: 'An exact bounce always leaves the wall, so this points to a bug: open those cells on the maps.',
+        }
+      : {}),
+  };
+}
+
+type FindRatio = (scene: SceneId, a: MethodName, b: MethodName) => Ratio | undefined;
+
+/** Swept's cost against the worksheet's discrete method on Pong and the pool break. */
+function discreteCostTargets(rows: readonly Row[], find: FindRatio): Target[] {
   const targets: Target[] = [];
-  const exact = rows.filter((r) => r.method === 'swept' || r.method === 'auto');
-  if (exact.length > 0) {
-    const bad = exact.filter((r) => r.tunnels > 0 || r.escapes > 0 || r.failure === 'error');
-    targets.push({
-      name: 'swept and auto: zero tunnels and escapes',
-      holds: bad.length === 0,
-      detail: `${exact.length - bad.length}/${exact.length} cases clean`,
-      goal: 'The exact methods (swept and auto) never let a ball through a wall or off the table.',
-      finding:
-        bad.length === 0
-          ? `Met: no ball got through in any of the ${cases(exact.length)}.`
-          : `Not met: a ball got through in ${bad.length} of the ${cases(exact.length)}.`,
-      ...(bad.length > 0
-        ? {
-            why: `This would be a real bug in an exact method: open the cell on the maps to see it (${bad
-              .slice(0, 3)
-              .map((r) => `${r.method} in ${SCENE_WORDS[r.scene]} at ${r.speed} r/s`)
-              .join('; ')}).`,
-          }
-        : {}),
-    });
-    const posBad = exact.filter((r) => !(r.positionError <= 1e-6 * r.pathLength));
-    const chaotic = posBad.filter((r) => r.sensitivity > CHAOTIC_SENSITIVITY);
-    const capped = posBad.filter(
-      (r) => !(r.sensitivity > CHAOTIC_SENSITIVITY) && r.maxContactsPerStep >= LAB_MAX_BOUNCES,
-    );
-    const other = posBad.filter((r) => !chaotic.includes(r) && !capped.includes(r));
-    targets.push({
-      name: 'swept and auto: position error ≤ 1e-6 of path length',
-      holds: posBad.length === 0,
-      detail:
-        `${exact.length - posBad.length}/${exact.length} cases within; of the ${posBad.length} misses, ` +
-        `${chaotic.length} are chaotic (a 1e-12 r nudge of the exact solution grows by more than ` +
-        `${CHAOTIC_SENSITIVITY.toExponential(0)}×), ${capped.length} have ${LAB_MAX_BOUNCES} or more ` +
-        `exact bounces in one step (the bounce cap binds), ${other.length} other` +
-        (other.length > 0
-          ? ` (${other
-              .slice(0, 4)
-              .map((r) => `${r.method} ${r.scene} ${r.speed} r/s dt ${r.dt.toPrecision(3)}`)
-              .join('; ')})`
-          : ''),
-      goal: 'The exact methods follow the exact path: off by no more than a millionth of the distance the ball travels.',
-      finding:
-        posBad.length === 0
-          ? `Met in all ${cases(exact.length)}.`
-          : `Met in ${exact.length - posBad.length} of the ${cases(exact.length)}.`,
-      ...(posBad.length > 0
-        ? {
-            why: [
-              chaotic.length > 0
-                ? `${cases(chaotic.length)} ${chaotic.length === 1 ? 'is' : 'are'} chaotic: moving the start by a trillionth of a radius moves the exact answer by more than a millionth of a radius later on, so no computer arithmetic can follow the path that closely (the ball is still never lost).`
-                : '',
-              capped.length > 0
-                ? `${cases(capped.length)} bounce${capped.length === 1 ? 's' : ''} ${LAB_MAX_BOUNCES} times or more within one time step; the method stops there for the rest of that step, by design, and falls behind the exact path.`
-                : '',
-              other.length > 0
-                ? `${cases(other.length)} ${other.length === 1 ? 'has' : 'have'} no such excuse and need${other.length === 1 ? 's' : ''} a closer look.`
-                : '',
-            ]
-              .filter((x) => x !== '')
-              .join(' '),
-          }
-        : {}),
-    });
-    const energyBad = exact.filter((r) => !(r.energyDrift <= 1e-9 * Math.max(1, r.bounces)));
-    targets.push({
-      name: 'swept and auto: energy drift ≤ 1e-9 per bounce',
-      holds: energyBad.length === 0,
-      detail: `${exact.length - energyBad.length}/${exact.length} cases within; worst drift ${fmt(Math.max(...exact.map((r) => r.energyDrift)))}`,
-      goal: 'The exact methods keep the energy: with perfect bounces it changes by less than a billionth per bounce.',
-      finding:
-        energyBad.length === 0
-          ? `Met in all ${cases(exact.length)};${Math.max(...exact.map((r) => r.energyDrift)) === 0 ? ' the energy did not change at all.' : ` the largest change was ${fmt(Math.max(...exact.map((r) => r.energyDrift)))} of the starting energy.`}`
-          : `Met in ${exact.length - energyBad.length} of the ${cases(exact.length)}.`,
-      ...(energyBad.length > 0
-        ? {
-            why: 'An exact bounce keeps the speed, so a change in energy points to a bug: open those cells on the maps.',
-          }
-        : {}),
-    });
-    const stickBad = exact.filter((r) => r.sticks > 0);
-    targets.push({
-      name: 'swept and auto: zero sticking',
-      holds: stickBad.length === 0,
-      detail: `${exact.length - stickBad.length}/${exact.length} cases without a stick`,
-      goal: 'The exact methods never stick to a wall (hit the same wall again and again).',
-      finding:
-        stickBad.length === 0
-          ? `Met: no sticking in any of the ${cases(exact.length)}.`
-          : `Not met: sticking in ${stickBad.length} of the ${cases(exact.length)}.`,
-      ...(stickBad.length > 0
-        ? {
-            why: 'An exact bounce always leaves the wall, so this points to a bug: open those cells on the maps.',
-          }
-        : {}),
-    });
-  }
   for (const [scene, limit] of [
     ['pong', 2],
     ['pool-break', 3],
@@ -272,6 +278,12 @@ export function summarise(rows: readonly Row[]): Summary {
       });
     }
   }
+  return targets;
+}
+
+/** Swept against eight substeps a frame, scene by scene. */
+function substepTargets(ratios: readonly Ratio[]): Target[] {
+  const targets: Target[] = [];
   const vs8 = ratios.filter((q) => q.a === 'swept' && q.b === 'substep-8');
   if (vs8.length > 0) {
     const worse = vs8.filter((q) => !(q.mean < 1));
@@ -291,6 +303,12 @@ export function summarise(rows: readonly Row[]): Summary {
           }),
     });
   }
+  return targets;
+}
+
+/** Swept against the game engines' own fixes for tunnelling, in time and in error. */
+function engineTargets(rows: readonly Row[], find: FindRatio): Target[] {
+  const targets: Target[] = [];
   for (const scene of ['bounce-house', 'paper-wall'] as const) {
     for (const engine of ['matter-js-substep', 'planck-bullet'] as const) {
       const q = find(scene, 'swept', engine);
@@ -328,5 +346,28 @@ export function summarise(rows: readonly Row[]): Summary {
       });
     }
   }
+  return targets;
+}
+
+export function summarise(rows: readonly Row[]): Summary {
+  const scenes = [...new Set(rows.map((r) => r.scene))];
+  const ratios: Ratio[] = [];
+  for (const scene of scenes) {
+    for (const [a, b] of PAIRS) {
+      const q = ratio(rows, scene, a, b);
+      if (q) ratios.push(q);
+    }
+  }
+  const find: FindRatio = (scene, a, b) =>
+    ratios.find((q) => q.scene === scene && q.a === a && q.b === b);
+  const exact = rows.filter((r) => r.method === 'swept' || r.method === 'auto');
+  const targets: Target[] = [
+    ...(exact.length > 0
+      ? [cleanTarget(exact), positionTarget(exact), energyTarget(exact), stickTarget(exact)]
+      : []),
+    ...discreteCostTargets(rows, find),
+    ...substepTargets(ratios),
+    ...engineTargets(rows, find),
+  ];
   return { ratios, targets };
 }

@@ -18,11 +18,7 @@ const LIMIT = 150;
  * src/app/lab), as "path name". Temporary: each must still be over the limit (so the list only
  * shrinks), and the list goes when that work lands. Nothing else may be added to it.
  */
-const OWED = [
-  'src/app/lab/yourCode.ts mountYourCode',
-  'src/lab/summary.ts summarise',
-  'src/lab/truth/solve.ts createTruthSolver',
-];
+const OWED = ['src/lab/truth/solve.ts createTruthSolver'];
 
 /** What a function-like node is called, for the report ("<anonymous>" when nothing names it). */
 function nameOf(node: ts.SignatureDeclaration, sf: ts.SourceFile): string {

@@ -11,6 +11,7 @@
 import type { Row } from '../../lab/run';
 import { buildScene } from '../../lab/scenes';
 import type { Exercise } from '../../student/exercises';
+import type { CompiledProgram } from '../../student/language';
 import {
   type YourCodeRow,
   YOUR_CODE_DT,
@@ -60,9 +61,13 @@ export function yourCodeHref(r: YourCodeRow): string {
   );
 }
 
-/** The "your code" section, after `after`. */
-export function mountYourCode(after: Element, wiring: YourCodeWiring) {
-  const { builtIn, changed, show } = wiring;
+/** The section's elements: the button, the status line and the table's body. */
+function yourCodeSection(): {
+  section: HTMLElement;
+  run: HTMLButtonElement;
+  status: HTMLElement;
+  body: HTMLElement;
+} {
   const status = el('p', { className: 'muted', attrs: { 'aria-live': 'polite' } });
   const body = el('tbody');
   const run = el('button', {
@@ -106,8 +111,22 @@ export function mountYourCode(after: Element, wiring: YourCodeWiring) {
       ]),
     ],
   );
-  after.after(section);
+  return { section, run, status, body };
+}
 
+// The table is redrawn as the lab's rows arrive: the three titles are built once, not per cell.
+let titles: ReadonlyMap<string, string> | null = null;
+const sceneTitle = (scene: string): string => {
+  titles ??= new Map(YOUR_CODE_SCENES.map((id) => [id as string, buildScene(id, 0).title]));
+  return titles.get(scene) ?? scene;
+};
+
+/** The table's rows: each "your code" case with the lab's discrete and swept rows beside it. */
+function yourCodeRows(
+  results: readonly YourCodeRow[],
+  lab: readonly Row[],
+  show: YourCodeWiring['show'],
+): HTMLElement[] {
   const rowOf = (
     scene: string,
     speed: number,
@@ -148,9 +167,6 @@ export function mountYourCode(after: Element, wiring: YourCodeWiring) {
     return a;
   };
 
-  // The table is redrawn as the lab's rows arrive: the three titles are built once, not per cell.
-  const titles = new Map(YOUR_CODE_SCENES.map((id) => [id as string, buildScene(id, 0).title]));
-  const sceneTitle = (scene: string): string => titles.get(scene) ?? scene;
   const sceneButton = (scene: string): HTMLButtonElement => {
     const b = el('button', {
       className: 'link-button',
@@ -161,44 +177,96 @@ export function mountYourCode(after: Element, wiring: YourCodeWiring) {
     return b;
   };
 
+  return results.flatMap((r) => [
+    rowOf(
+      r.scene,
+      r.speed,
+      'your code',
+      r.failure,
+      r.positionError,
+      r.nsPerSimSecond,
+      true,
+      yourCodeHref(r),
+      r.problem,
+    ),
+    ...COMPARE.flatMap((m) => {
+      const b = lab.find(
+        (x) => x.scene === r.scene && x.speed === r.speed && x.dt === r.dt && x.method === m,
+      );
+      return b
+        ? [
+            rowOf(
+              b.scene,
+              b.speed,
+              m,
+              b.outcome ?? b.failure,
+              b.positionError,
+              b.nsPerSimSecond,
+              false,
+              caseHref(b),
+            ),
+          ]
+        : [];
+    }),
+  ]);
+}
+
+/** The saved IsCollidingWith and response (or their starters), compiled for the code worker. */
+async function loadPrograms(): Promise<{
+  programs: CompiledProgram[];
+  starters: string[];
+  problems: string[];
+  unreadable: boolean;
+}> {
+  const storage = pageStorage();
+  const { loadCode } = await import('../student/store');
+  const { loadLanguage, starterFor } = await import('../student/language');
+  const { compileIn } = await import('../student/checkTab');
+  const programs: CompiledProgram[] = [];
+  const starters: string[] = [];
+  const problems: string[] = [];
+  let unreadable = false;
+  for (const ex of USE) {
+    const language = loadLanguage(storage, ex);
+    const saved = loadCode(storage, ex, language);
+    if (saved.source === null)
+      starters.push(ex === 'isColliding' ? 'IsCollidingWith' : 'the response');
+    if (saved.notice) unreadable = true;
+    const compiled = await compileIn(ex, saved.source ?? starterFor(ex, language), language);
+    if (compiled.ok) programs.push(compiled.program);
+    else problems.push(compiled.message);
+  }
+  return { programs, starters, problems, unreadable };
+}
+
+/** The status line once the cases are measured. */
+function measuredStatus(
+  results: readonly YourCodeRow[],
+  starters: readonly string[],
+  unreadable: boolean,
+): string {
+  const bad = results.filter((r) => r.problem && r.problem.kind !== 'unstable').length;
+  return (
+    (bad === 0
+      ? `Measured ${results.length} cases.`
+      : `Measured ${results.length - bad} of ${results.length} cases; ${bad} could not be measured (their rows say why).`) +
+    (starters.length > 0
+      ? ` No saved code for ${starters.join(' or ')}: the starter was used (write yours on the Pool page).`
+      : '') +
+    (unreadable
+      ? ' Some saved code could not be read; the Pool page’s code panel keeps its text and offers it back.'
+      : '')
+  );
+}
+
+/** The "your code" section, after `after`. */
+export function mountYourCode(after: Element, wiring: YourCodeWiring) {
+  const { builtIn, changed, show } = wiring;
+  const { section, run, status, body } = yourCodeSection();
+  after.after(section);
+
   const results: YourCodeRow[] = [];
-  const redraw = (): void => {
-    const lab = builtIn();
-    body.replaceChildren(
-      ...results.flatMap((r) => [
-        rowOf(
-          r.scene,
-          r.speed,
-          'your code',
-          r.failure,
-          r.positionError,
-          r.nsPerSimSecond,
-          true,
-          yourCodeHref(r),
-          r.problem,
-        ),
-        ...COMPARE.flatMap((m) => {
-          const b = lab.find(
-            (x) => x.scene === r.scene && x.speed === r.speed && x.dt === r.dt && x.method === m,
-          );
-          return b
-            ? [
-                rowOf(
-                  b.scene,
-                  b.speed,
-                  m,
-                  b.outcome ?? b.failure,
-                  b.positionError,
-                  b.nsPerSimSecond,
-                  false,
-                  caseHref(b),
-                ),
-              ]
-            : [];
-        }),
-      ]),
-    );
-  };
+  const redraw = (): void => body.replaceChildren(...yourCodeRows(results, builtIn(), show));
 
   run.addEventListener('click', () => {
     void (async () => {
@@ -206,25 +274,8 @@ export function mountYourCode(after: Element, wiring: YourCodeWiring) {
       results.length = 0;
       changed();
       status.textContent = 'Loading your code…';
-      const storage = pageStorage();
-      const { loadCode } = await import('../student/store');
-      const { loadLanguage, starterFor } = await import('../student/language');
-      const { compileIn } = await import('../student/checkTab');
       const { measureCells } = await import('./yourCodeRun');
-      const programs = [];
-      const starters: string[] = [];
-      const problems: string[] = [];
-      let unreadable = false;
-      for (const ex of USE) {
-        const language = loadLanguage(storage, ex);
-        const saved = loadCode(storage, ex, language);
-        if (saved.source === null)
-          starters.push(ex === 'isColliding' ? 'IsCollidingWith' : 'the response');
-        if (saved.notice) unreadable = true;
-        const compiled = await compileIn(ex, saved.source ?? starterFor(ex, language), language);
-        if (compiled.ok) programs.push(compiled.program);
-        else problems.push(compiled.message);
-      }
+      const { programs, starters, problems, unreadable } = await loadPrograms();
       try {
         if (problems.length > 0) {
           status.textContent = `Your code could not be loaded: ${problems.join(' ')}`;
@@ -241,17 +292,7 @@ export function mountYourCode(after: Element, wiring: YourCodeWiring) {
           },
           onStatus: (text) => (status.textContent = text),
         });
-        const bad = results.filter((r) => r.problem && r.problem.kind !== 'unstable').length;
-        status.textContent =
-          (bad === 0
-            ? `Measured ${results.length} cases.`
-            : `Measured ${results.length - bad} of ${results.length} cases; ${bad} could not be measured (their rows say why).`) +
-          (starters.length > 0
-            ? ` No saved code for ${starters.join(' or ')}: the starter was used (write yours on the Pool page).`
-            : '') +
-          (unreadable
-            ? ' Some saved code could not be read; the Pool page’s code panel keeps its text and offers it back.'
-            : '');
+        status.textContent = measuredStatus(results, starters, unreadable);
       } catch (err) {
         status.textContent = err instanceof Error ? err.message : String(err);
       } finally {
