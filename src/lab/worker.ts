@@ -4,6 +4,9 @@
  *   the plan asks for: src/lab/engineLoad.ts), a `progress` reply after every case, then `done`;
  * - `scaling`: the gas cases of planScaling({ ns, methods }) (scaling.ts), each measured with
  *   measureScalingCase, a `scaling-progress` reply after each, then `done`;
+ * - `probe`: probe.ts's PROBE_PLAN through runGrid, answered with `probed`: the first run's
+ *   time (the compiler's warm-up in it) and the last runs' (this worker warm), for the page's
+ *   time estimates (src/app/lab/estimates.ts);
  * - `cancel`: stops a run or a scaling run at the next case (both yield between cases so the
  *   message gets in).
  * Time is performance.now() (0.1 ms steps in a browser without cross-origin isolation; run.ts
@@ -11,6 +14,7 @@
  */
 import './workerGuard'; // first: disables eval, Function and the network before any other code
 import { loadEngines } from './engineLoad';
+import { probe } from './probe';
 import { runGrid, type GridPlan, type Row } from './run';
 import type { MethodName } from './names';
 import { measureScalingCase, planScaling, type ScalingCase, type ScalingRow } from './scaling';
@@ -18,11 +22,13 @@ import { measureScalingCase, planScaling, type ScalingCase, type ScalingRow } fr
 export type WorkerRequest =
   | { type: 'run'; plan: GridPlan }
   | { type: 'scaling'; ns: readonly number[]; methods: readonly MethodName[] }
+  | { type: 'probe' }
   | { type: 'cancel' };
 export type WorkerReply =
   | { type: 'progress'; done: number; total: number; row: Row }
   | { type: 'scaling-progress'; done: number; total: number; row: ScalingRow }
   | { type: 'done'; cancelled: boolean; count: number }
+  | { type: 'probed'; coldMs: number; warmMs: readonly number[] }
   | { type: 'error'; message: string };
 
 const scope = self as unknown as {
@@ -55,6 +61,10 @@ scope.addEventListener('message', (e) => {
   const msg = e.data;
   if (msg.type === 'cancel') {
     controller?.abort();
+    return;
+  }
+  if (msg.type === 'probe') {
+    probe(now).then((p) => scope.postMessage({ type: 'probed', ...p }), fail);
     return;
   }
   if (msg.type !== 'run' && msg.type !== 'scaling') return;

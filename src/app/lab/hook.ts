@@ -6,6 +6,7 @@ import type { CalibrationResult } from '../../lab/calibrate';
 import type { Row } from '../../lab/run';
 import type { ScalingRow as MeasuredScalingRow } from '../../lab/scaling';
 import type { LazyCostChart } from './lazyCharts';
+import type { PoolProbe } from './workerPool';
 
 export type LabHook = {
   /** Every case measured so far, in arrival order. */
@@ -24,6 +25,10 @@ export type LabHook = {
   scalingChart(): Record<string, number>;
   /** This machine's calibration (src/lab/calibrate.ts), or null until it has run. */
   calibration(): CalibrationResult | null;
+  /** Starts the workers and times the probe in them (as coming to the controls does). */
+  probe(): Promise<PoolProbe>;
+  /** The probe's answer, or null until every worker has given it. */
+  probed(): PoolProbe | null;
 };
 
 declare global {

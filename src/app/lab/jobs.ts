@@ -37,15 +37,6 @@ export function workerCount(
   return Math.max(1, Math.min(cores, jobs, cap));
 }
 
-/**
- * Seconds left, from the rate measured so far in this run: the elapsed time per case done times
- * the cases left. Null until a few cases are in (the first cases include starting the workers).
- */
-export function secondsLeft(elapsedSeconds: number, done: number, total: number): number | null {
-  if (done < 3 || !(elapsedSeconds > 0) || done >= total) return done >= total ? 0 : null;
-  return (elapsedSeconds / done) * (total - done);
-}
-
 /** A measured run of one kind of grid: how long it took for how many cases on how many workers. */
 export type MeasuredRate = Readonly<{ seconds: number; cases: number; workers: number }>;
 

@@ -2,18 +2,25 @@
  * The experiment controls: which grid, Run and Cancel, the progress bar, and honest time
  * estimates. Each grid's option says how many cases it has and how long it should take here,
  * and where that figure comes from: the last finished run of that grid (and scene) in this
- * browser (saved), or else a calibration timed on this machine when the page opened
- * (estimates.ts), or, until that arrives, no figure at all. During a run the time left comes
- * from the rate measured so far.
+ * browser (saved), or else the probe timed in the page's own workers (estimates.ts), or until
+ * that has answered the page-thread calibration, or, until that arrives, no figure at all.
+ * During a run the time left comes from the work done so far.
  */
 import { BUILT_IN_METHODS, type MethodName } from '../../lab/names';
 import type { GridPlan } from '../../lab/plans';
 import { FULL_PLAN, mapsPlan, QUICK_PLAN } from '../../lab/plans';
 import type { SceneId } from '../../lab/scenes';
 import { loadSettings, saveSettings, settingsKey } from '../storage';
-import { calibratedSeconds } from './estimates';
+import {
+  calibrationSpeed,
+  caseWorks,
+  gridSeconds,
+  probeSpeed,
+  workLeftSeconds,
+  type MachineSpeed,
+} from './estimates';
 import { durationLabel } from './format';
-import { caseCount, estimateSeconds, parseRate, secondsLeft, type MeasuredRate } from './jobs';
+import { caseCount, estimateSeconds, parseRate, type MeasuredRate } from './jobs';
 import type { CalibrationResult } from '../../lab/calibrate';
 
 export const GRID_KINDS = ['scene', 'quick', 'maps', 'full'] as const;
@@ -69,13 +76,15 @@ function validateRates(raw: unknown): Rates | undefined {
 }
 
 /** Where an estimate comes from. */
-export type EstimateSource = 'last run' | 'calibration' | 'none';
+export type EstimateSource = 'last run' | 'probe' | 'calibration' | 'none';
 
 export class RunPanel {
   private rates: Rates;
   private calibration: CalibrationResult | { error: string } | null = null;
+  private probe: MachineSpeed | null = null;
   private startedAt = 0;
   private runKey = '';
+  private runWork = { done: 0, total: 0, perCase: new Map<string, number>() };
   readonly notice: string | undefined;
   /** The methods a run covers (the page's engine choice); the case counts follow it. */
   methods: readonly MethodName[] = BUILT_IN_METHODS;
@@ -103,6 +112,11 @@ export class RunPanel {
     this.calibration = c;
   }
 
+  /** The time the probe took in the page's workers, ms (workerPool.ts probe's readyMs). */
+  setProbe(readyMs: number): void {
+    this.probe = probeSpeed(readyMs);
+  }
+
   /** Seconds the grid of `kind` should take on this page's workers, and where that comes from. */
   estimate(kind: GridKind, scene: SceneId): { seconds: number | null; source: EstimateSource } {
     const plan = planFor(kind, scene, this.methods);
@@ -111,13 +125,13 @@ export class RunPanel {
       return { seconds: estimateSeconds(saved, caseCount(plan), this.workers), source: 'last run' };
     }
     const c = this.calibration;
-    if (c && 'stepsPerSecond' in c) {
-      return {
-        seconds: calibratedSeconds(kind, scene, plan, c.stepsPerSecond, this.workers),
-        source: 'calibration',
-      };
-    }
-    return { seconds: null, source: 'none' };
+    const fromCalibration = c && 'stepsPerSecond' in c ? calibrationSpeed(c.stepsPerSecond) : null;
+    const speed = this.probe ?? fromCalibration;
+    if (!speed) return { seconds: null, source: 'none' };
+    return {
+      seconds: gridSeconds(kind, plan, speed, this.workers),
+      source: this.probe ? 'probe' : 'calibration',
+    };
   }
 
   /** Rewrites each option: name, case count, time estimate and its source. */
@@ -147,16 +161,28 @@ export class RunPanel {
 
   start(total: number, scene: SceneId): void {
     this.runKey = rateKey(this.kind, scene);
+    const perCase = caseWorks(this.kind, planFor(this.kind, scene, this.methods));
+    const perJob = total / Math.max(1, perCase.size);
+    this.runWork = {
+      done: 0,
+      total: [...perCase.values()].reduce((n, w) => n + w * perJob, 0),
+      perCase,
+    };
     this.startedAt = this.now();
     this.progress.value = 0;
     this.progress.max = Math.max(1, total);
     this.text.textContent = `Starting ${this.workers} worker${this.workers === 1 ? '' : 's'}…`;
   }
 
-  step(done: number, total: number, what: string): void {
+  /** A case of the run is in: `job` is its `scene@speed`. */
+  step(done: number, total: number, what: string, job = ''): void {
     this.progress.max = total;
     this.progress.value = done;
-    const left = secondsLeft((this.now() - this.startedAt) / 1000, done, total);
+    const w = this.runWork;
+    w.done += w.perCase.get(job) ?? 0;
+    const elapsed = (this.now() - this.startedAt) / 1000;
+    const left =
+      done >= total ? 0 : workLeftSeconds(elapsed, w.done, Math.max(w.total, w.done), done);
     this.text.textContent =
       `${done} / ${total} cases (${what})` + (left === null ? '' : `, ${durationLabel(left)} left`);
   }

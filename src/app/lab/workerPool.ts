@@ -7,6 +7,10 @@
  *
  * Cancel asks every busy worker to stop after its current case; a worker that has not answered
  * within `cancelGraceMs` is terminated. A worker error stops the whole run with its message.
+ *
+ * `probe()` starts every worker and times PROBE_PLAN in each (src/lab/worker.ts), for the time
+ * estimates; the workers stay, warm, for the runs. A run asked for during the probe waits for
+ * each worker's probe to end before that worker takes a job.
  */
 import type { GridPlan } from '../../lab/plans';
 import type { Row } from '../../lab/run';
@@ -27,7 +31,21 @@ export type RunEvents<R = Row> = Readonly<{
 }>;
 
 type Job = Extract<WorkerRequest, { type: 'run' | 'scaling' }>;
-type Slot = { worker: Worker; job: Job | null };
+type Slot = { worker: Worker; job: Job | null; probing: boolean };
+
+/**
+ * One probe of the pool: each worker's times (worker.ts `probed`), and `readyMs`, from asking for
+ * the probe to the last worker's answer (start-up, fetching and compiling the worker's code
+ * included), on the page's clock.
+ */
+export type PoolProbe = Readonly<{
+  workers: number;
+  readyMs: number;
+  /** Each worker's cold run of the probe. */
+  coldMs: readonly number[];
+  /** Every warm run of the probe, all workers'. */
+  warmMs: readonly number[];
+}>;
 type AnyEvents = RunEvents<Row> | RunEvents<ScalingRow>;
 
 export class WorkerPool {
@@ -38,12 +56,52 @@ export class WorkerPool {
   private total = 0;
   private cancelling = false;
   private cancelTimer: ReturnType<typeof setTimeout> | null = null;
+  private probed: Promise<PoolProbe> | null = null;
+  private probeAnswers: {
+    answer(coldMs: number, warmMs: readonly number[]): void;
+    fail(message: string): void;
+  } | null = null;
 
   constructor(
     private readonly create: () => Worker,
     readonly size: number,
     private readonly cancelGraceMs = 3000,
+    private readonly now: () => number = () => performance.now(),
   ) {}
+
+  /**
+   * Starts every worker and times the probe in each; the same promise on every call. Rejects
+   * when a worker fails or the pool is terminated first (the message says why).
+   */
+  probe(): Promise<PoolProbe> {
+    this.probed ??= new Promise<PoolProbe>((resolve, reject) => {
+      const t0 = this.now();
+      while (this.slots.length < this.size) this.slots.push(this.spawn());
+      const idle = this.slots.filter((s) => s.job === null);
+      const cold: number[] = [];
+      const warm: number[] = [];
+      this.probeAnswers = {
+        answer: (c, w) => {
+          cold.push(c);
+          warm.push(...w);
+          if (this.slots.some((s) => s.probing)) return;
+          this.probeAnswers = null;
+          resolve({ workers: cold.length, readyMs: this.now() - t0, coldMs: cold, warmMs: warm });
+        },
+        fail: (message) => {
+          this.probeAnswers = null;
+          for (const s of this.slots) s.probing = false;
+          reject(new Error(message));
+        },
+      };
+      if (idle.length === 0) this.probeAnswers.fail('every worker is busy with a run');
+      for (const slot of idle) {
+        slot.probing = true;
+        this.post(slot, { type: 'probe' });
+      }
+    });
+    return this.probed;
+  }
 
   get running(): boolean {
     return this.events !== null;
@@ -117,12 +175,13 @@ export class WorkerPool {
 
   /** Stops every worker (the page is going away, or a worker failed). */
   terminate(): void {
+    this.probeAnswers?.fail("The lab's workers were stopped before the probe ended.");
     for (const s of this.slots) s.worker.terminate();
     this.slots = [];
   }
 
   private spawn(): Slot {
-    const slot: Slot = { worker: this.create(), job: null };
+    const slot: Slot = { worker: this.create(), job: null, probing: false };
     slot.worker.addEventListener('message', (e: MessageEvent<WorkerReply>) =>
       this.onMessage(slot, e.data),
     );
@@ -141,12 +200,20 @@ export class WorkerPool {
   }
 
   private dispatch(slot: Slot): void {
+    if (slot.probing) return; // it takes a job when its probe answers
     const job = this.cancelling ? undefined : this.queue.shift();
     slot.job = job ?? null;
     if (job) this.post(slot, job);
   }
 
   private onMessage(slot: Slot, msg: WorkerReply): void {
+    if (slot.probing && (msg.type === 'probed' || msg.type === 'error')) {
+      slot.probing = false;
+      if (msg.type === 'error') this.probeAnswers?.fail(`The lab's probe failed: ${msg.message}`);
+      else this.probeAnswers?.answer(msg.coldMs, msg.warmMs);
+      if (this.events) this.dispatch(slot);
+      return;
+    }
     if (!this.events || slot.job === null) return; // a late message after a stop
     if (msg.type === 'progress' || msg.type === 'scaling-progress') {
       this.done++;
@@ -166,8 +233,9 @@ export class WorkerPool {
   }
 
   private fail(message: string): void {
+    this.probeAnswers?.fail(message);
+    this.terminate(); // a failed worker takes no more jobs: the next run starts fresh ones
     if (!this.events) return;
-    this.terminate();
     this.end('failed', message);
   }
 

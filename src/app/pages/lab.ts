@@ -3,7 +3,9 @@
  * src/app/lab draw what comes back: the cost-against-error chart (Chart.js, loaded when there is
  * something to draw), one stability map per method, the targets in plain words, the scaling
  * experiment, and the method glossary. When the page is idle it times a short calibration
- * (src/lab/calibrate.ts) for the grids' time estimates.
+ * (src/lab/calibrate.ts) for the grids' first time estimates; when a pointer, a finger or the
+ * keyboard first comes to the experiment's controls it starts the workers and times the probe
+ * in them (src/lab/probe.ts), which replaces the calibration (src/app/lab/estimates.ts).
  *
  * URL parameters: `scene` (a scene id), `grid` (scene, quick, maps, full), `jobs` (workers, 1–16;
  * default: the browser's core count), `scaling` (gas sizes for the scaling experiment, e.g.
@@ -174,7 +176,8 @@ function setState(state: 'idle' | 'running' | 'done' | 'cancelled' | 'failed'): 
   scaling.setAvailable(state !== 'running');
 }
 
-// The calibration: on the page's thread in short chunks once the page is idle, stopped by Run.
+// The calibration: on the page's thread in short chunks once the page is idle, stopped by the
+// probe (which replaces it, and would be slowed by it) or by Run.
 const calibration = new AbortController();
 let calibrated: Awaited<ReturnType<typeof calibrate>> | null = null;
 setTimeout(() => {
@@ -192,15 +195,46 @@ setTimeout(() => {
       panel.label(scene());
     },
     (err: unknown) => {
+      if (probing) return; // stopped for the probe, whose figure comes next
       panel.setCalibration({ error: err instanceof Error ? err.message : String(err) });
       panel.label(scene());
     },
   );
 }, 300);
 
+// The probe: the workers start when a pointer, a finger or the keyboard first comes to the
+// experiment's controls, not at load, so the first download stays small
+// (tests/e2e/weight.test.ts) and a visit that only reads or follows a link fetches no worker;
+// a run asked for first waits for the probe in each worker.
+let probing: Promise<unknown> | null = null;
+function startProbe(): void {
+  if (probing) return;
+  calibration.abort();
+  probing = pool.probe().then(
+    (p) => {
+      probed = p;
+      panel.setProbe(p.readyMs);
+      panel.label(scene());
+    },
+    (err: unknown) => {
+      // The estimates keep the calibration's figure, if it came; a run reports a worker that
+      // fails again.
+      const message = err instanceof Error ? err.message : String(err);
+      console.warn(`The lab's probe failed: ${message}`);
+      if (!calibrated) panel.setCalibration({ error: message });
+      panel.label(scene());
+    },
+  );
+}
+let probed: Awaited<ReturnType<WorkerPool['probe']>> | null = null;
+const controls = gridSelect.closest('section') ?? document.body;
+for (const type of ['pointerover', 'pointerdown', 'touchstart', 'focusin']) {
+  controls.addEventListener(type, startProbe, { once: true, passive: true });
+}
+
 runButton.addEventListener('click', () => {
   if (pool.running) return;
-  calibration.abort();
+  startProbe();
   const plan = planFor(panel.kind, scene(), engines.methods());
   const runScene = scene();
   setState('running');
@@ -211,7 +245,7 @@ runButton.addEventListener('click', () => {
   pool.run(plan, {
     onRow(row, done, total) {
       rows.set(keyOf(row), row);
-      panel.step(done, total, `${row.scene}, ${row.method}`);
+      panel.step(done, total, `${row.scene}, ${row.method}`, `${row.scene}@${row.speed}`);
       scheduleRedraw();
     },
     onEnd(end) {
@@ -240,6 +274,11 @@ const hook: LabHook = {
   scaling: () => scaling.results,
   scalingChart: () => scaling.chart.pointsPerMethod(),
   calibration: () => calibrated,
+  probe: () => {
+    startProbe();
+    return pool.probe();
+  },
+  probed: () => probed,
 };
 window.ricochetLab = hook;
 setState('idle');

@@ -8,7 +8,6 @@ import {
   caseCount,
   estimateSeconds,
   parseRate,
-  secondsLeft,
   splitPlan,
   workerCount,
 } from '../../../src/app/lab/jobs';
@@ -74,13 +73,6 @@ describe('time estimates', () => {
     expect(estimateSeconds(rate, 24, 2)).toBeCloseTo((60 * 24) / 168, 9);
     expect(estimateSeconds(rate, 168, 4)).toBeCloseTo(30, 9);
     expect(estimateSeconds(rate, 168, 1)).toBeCloseTo(120, 9);
-  });
-
-  it('say the time left from the rate so far, and nothing before a few cases are in', () => {
-    expect(secondsLeft(10, 20, 100)).toBeCloseTo(40, 9);
-    expect(secondsLeft(1, 2, 100)).toBeNull();
-    expect(secondsLeft(0, 10, 100)).toBeNull();
-    expect(secondsLeft(5, 100, 100)).toBe(0);
   });
 
   it('ignore a corrupt saved rate', () => {

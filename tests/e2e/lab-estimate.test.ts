@@ -1,0 +1,123 @@
+/**
+ * The lab's time estimates against the runs they promise, in real Chromium: the pointer comes to
+ * the experiment's controls (which starts the workers and times the probe in them,
+ * src/lab/probe.ts), the estimate shown
+ * for the chosen grid is read, the grid is run, and the measured run must take 70 % to 130 % of
+ * that estimate. Try it on the paper wall three times on fresh pages (the estimate must also
+ * hold still across reloads: it once read 3 s, 21 s, 38 s and 41 s for one 8.7 s run), then
+ * Quick once. The probe and the run see the same load, so the ratio holds on a busy machine;
+ * every wait polls a condition. The figures and the load are printed for docs/lab.md.
+ */
+import { loadavg } from 'node:os';
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import type {} from '../../src/app/lab/hook'; // window.ricochetLab
+import { launchBrowser, openPage, pageUrl, type Browser, type Page } from './harness';
+
+let browser: Browser;
+beforeAll(async () => {
+  browser = await launchBrowser();
+});
+const figures: string[] = [];
+afterAll(async () => {
+  await browser?.close();
+  if (figures.length > 0) console.log(`lab estimates against runs:\n${figures.join('\n')}`);
+});
+
+const lab = (query: string): string => pageUrl(inject('baseUrl'), `lab.html${query}`);
+const load = (): string => loadavg()[0]!.toFixed(1);
+
+type Shown = { seconds: number; source: string; line: string };
+
+/** The chosen grid's estimate as the page shows it (its option's data and the visible line). */
+async function shown(page: Page): Promise<Shown> {
+  return page.evaluate(() => {
+    const grid = document.getElementById('grid') as HTMLSelectElement;
+    const opt = grid.selectedOptions[0]!;
+    return {
+      seconds: Number(opt.dataset.estimate),
+      source: opt.dataset.source ?? '',
+      line: document.getElementById('estimate')?.textContent ?? '',
+    };
+  });
+}
+
+/** Points at the controls and waits for the probe's estimate; returns it. */
+async function probedEstimate(page: Page): Promise<Shown> {
+  await page.hover('#grid'); // the pointer at the controls: the page starts its workers' probe
+  await expect
+    .poll(async () => (await shown(page)).source, { timeout: 150_000, interval: 200 })
+    .toBe('probe');
+  return shown(page);
+}
+
+/** Runs the chosen grid; the run's time in seconds on the page's clock, click to end. */
+async function timedRun(page: Page, timeout: number): Promise<number> {
+  await page.evaluate(() => {
+    const w = window as unknown as { runStart?: number; runEnd?: number };
+    new MutationObserver(() => {
+      const state = document.body.dataset.labState;
+      if (state !== 'running' && state !== 'idle') w.runEnd ??= performance.now();
+    }).observe(document.body, { attributes: true, attributeFilter: ['data-lab-state'] });
+    w.runStart = performance.now();
+    document.getElementById('run')!.click();
+  });
+  await page.waitForFunction(() => 'runEnd' in window, null, { timeout, polling: 50 });
+  expect(await page.evaluate(() => document.body.dataset.labState)).toBe('done');
+  return page.evaluate(() => {
+    const w = window as unknown as { runStart: number; runEnd: number };
+    return (w.runEnd - w.runStart) / 1000;
+  });
+}
+
+describe('lab.html time estimates', () => {
+  it('Try it takes 70–130 % of its estimate, and the estimate holds across reloads', async () => {
+    const estimates: number[] = [];
+    for (let k = 0; k < 3; k++) {
+      const opened = await openPage(browser, lab('?scene=paper-wall&grid=scene'));
+      try {
+        const { page } = opened;
+        // Before the touch: a figure from the page-thread calibration, or none yet.
+        expect((await shown(page)).source).toMatch(/^(calibration|none)$/);
+        const est = await probedEstimate(page);
+        expect(est.seconds).toBeGreaterThan(0);
+        // The visible line says the same figure a student reads in the option.
+        expect(est.line).toMatch(
+          /^This experiment: 24 cases, (\d+ s|under a second|about \d+ min), from a test run here\.$/,
+        );
+        const ran = await timedRun(page, 150_000);
+        const ratio = ran / est.seconds;
+        figures.push(
+          `Try it (paper wall) #${k + 1}: estimate ${est.seconds.toFixed(2)} s, run ${ran.toFixed(2)} s, ratio ${ratio.toFixed(2)} (load ${load()})`,
+        );
+        expect(ratio, figures.at(-1)).toBeGreaterThanOrEqual(0.7);
+        expect(ratio, figures.at(-1)).toBeLessThanOrEqual(1.3);
+        expect(opened.problems()).toEqual([]);
+        estimates.push(est.seconds);
+      } finally {
+        await opened.close();
+      }
+    }
+    // Reloads agree to within a factor of two (the load itself moves between them; once the
+    // figures were 3 s and 41 s).
+    expect(Math.max(...estimates) / Math.min(...estimates), estimates.join(', ')).toBeLessThan(2);
+  }, 480_000);
+
+  it('Quick (168 cases, every scene) takes 70–130 % of its estimate', async () => {
+    const opened = await openPage(browser, lab('?grid=quick'));
+    try {
+      const { page } = opened;
+      const est = await probedEstimate(page);
+      expect(est.line).toMatch(/^This experiment: 168 cases, /);
+      const ran = await timedRun(page, 300_000);
+      const ratio = ran / est.seconds;
+      figures.push(
+        `Quick: estimate ${est.seconds.toFixed(2)} s, run ${ran.toFixed(2)} s, ratio ${ratio.toFixed(2)} (load ${load()})`,
+      );
+      expect(ratio, figures.at(-1)).toBeGreaterThanOrEqual(0.7);
+      expect(ratio, figures.at(-1)).toBeLessThanOrEqual(1.3);
+      expect(opened.problems()).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  }, 420_000);
+});
