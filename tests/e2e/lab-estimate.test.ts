@@ -3,9 +3,9 @@
  * the experiment's controls (which starts the workers and times the probe in them,
  * src/lab/probe.ts), the estimate shown
  * for the chosen grid is read, the grid is run, and the measured run must take 70 % to 130 % of
- * that estimate. Try it on the paper wall three times on fresh pages (the estimate must also
- * hold still across reloads: it once read 3 s, 21 s, 38 s and 41 s for one 8.7 s run), then
- * Quick once. The probe and the run see the same load, so the ratio holds on a busy machine;
+ * that estimate. Try it on the paper wall three times on fresh pages (across them the estimate
+ * must move no more than the runs do: it once read 3 s, 21 s, 38 s and 41 s for one 8.7 s run),
+ * then Quick once. The probe and the run see the same load, so the ratio holds on a busy machine;
  * every wait polls a condition. The figures and the load are printed for docs/lab.md.
  */
 import { loadavg } from 'node:os';
@@ -72,6 +72,7 @@ async function timedRun(page: Page, timeout: number): Promise<number> {
 describe('lab.html time estimates', () => {
   it('Try it takes 70–130 % of its estimate, and the estimate holds across reloads', async () => {
     const estimates: number[] = [];
+    const runs: number[] = [];
     for (let k = 0; k < 3; k++) {
       const opened = await openPage(browser, lab('?scene=paper-wall&grid=scene'));
       try {
@@ -93,13 +94,18 @@ describe('lab.html time estimates', () => {
         expect(ratio, figures.at(-1)).toBeLessThanOrEqual(1.3);
         expect(opened.problems()).toEqual([]);
         estimates.push(est.seconds);
+        runs.push(ran);
       } finally {
         await opened.close();
       }
     }
-    // Reloads agree to within a factor of two (the load itself moves between them; once the
-    // figures were 3 s and 41 s).
-    expect(Math.max(...estimates) / Math.min(...estimates), estimates.join(', ')).toBeLessThan(2);
+    // Across reloads the estimate moves no more than the runs themselves do (the load moves
+    // between pages; once the estimates read 3 s and 41 s for runs of one length).
+    const spread = (xs: number[]) => Math.max(...xs) / Math.min(...xs);
+    expect(
+      spread(estimates) / spread(runs),
+      `${estimates.join(', ')} / ${runs.join(', ')}`,
+    ).toBeLessThan(1.5);
   }, 480_000);
 
   it('Quick (168 cases, every scene) takes 70–130 % of its estimate', async () => {

@@ -124,9 +124,10 @@ export function caseWorks(kind: GridKindOf, plan: GridPlan): Map<string, number>
 /**
  * A worker's later jobs over its first: JOB_WORK is a just-probed worker's first job, which
  * still compiles most of the twelve methods; the jobs after it in the same worker ran at 0.55
- * to 0.63 of that (paper-wall's two jobs inside Quick against its Try-it run, load 3).
+ * to 0.63 of that at load 3 (paper-wall's two jobs inside Quick against its Try-it run), but
+ * with 0.6 Quick took 1.15 and 1.26 of its estimate at load 18 to 26, so 0.7.
  */
-export const LATER_JOB = 0.6;
+export const LATER_JOB = 0.7;
 
 /**
  * The time `durations` take on `workers` workers dealt as the pool deals them: each job, in
