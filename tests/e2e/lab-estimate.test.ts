@@ -41,6 +41,13 @@ async function shown(page: Page): Promise<Shown> {
   });
 }
 
+/** The probe's time and each worker's cold run, as a figure. */
+async function probeFigure(page: Page): Promise<string> {
+  const p = await page.evaluate(() => window.ricochetLab?.probed() ?? null);
+  if (!p) return 'no probe';
+  return `probe ${(p.readyMs / 1000).toFixed(2)} s (cold runs ${p.coldMs.map((t) => Math.round(t)).join(', ')} ms)`;
+}
+
 /** Points at the controls and waits for the probe's estimate; returns it. */
 async function probedEstimate(page: Page): Promise<Shown> {
   await page.hover('#grid'); // the pointer at the controls: the page starts its workers' probe
@@ -88,7 +95,7 @@ describe('lab.html time estimates', () => {
         const ran = await timedRun(page, 150_000);
         const ratio = ran / est.seconds;
         figures.push(
-          `Try it (paper wall) #${k + 1}: estimate ${est.seconds.toFixed(2)} s, run ${ran.toFixed(2)} s, ratio ${ratio.toFixed(2)} (load ${load()})`,
+          `Try it (paper wall) #${k + 1}: estimate ${est.seconds.toFixed(2)} s, run ${ran.toFixed(2)} s, ratio ${ratio.toFixed(2)}, ${await probeFigure(page)} (load ${load()})`,
         );
         expect(ratio, figures.at(-1)).toBeGreaterThanOrEqual(0.7);
         expect(ratio, figures.at(-1)).toBeLessThanOrEqual(1.3);
@@ -117,7 +124,7 @@ describe('lab.html time estimates', () => {
       const ran = await timedRun(page, 300_000);
       const ratio = ran / est.seconds;
       figures.push(
-        `Quick: estimate ${est.seconds.toFixed(2)} s, run ${ran.toFixed(2)} s, ratio ${ratio.toFixed(2)} (load ${load()})`,
+        `Quick: estimate ${est.seconds.toFixed(2)} s, run ${ran.toFixed(2)} s, ratio ${ratio.toFixed(2)}, ${await probeFigure(page)} (load ${load()})`,
       );
       expect(ratio, figures.at(-1)).toBeGreaterThanOrEqual(0.7);
       expect(ratio, figures.at(-1)).toBeLessThanOrEqual(1.3);

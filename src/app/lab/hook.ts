@@ -25,9 +25,7 @@ export type LabHook = {
   scalingChart(): Record<string, number>;
   /** This machine's calibration (src/lab/calibrate.ts), or null until it has run. */
   calibration(): CalibrationResult | null;
-  /** Starts the workers and times the probe in them (as coming to the controls does). */
-  probe(): Promise<PoolProbe>;
-  /** The probe's answer, or null until every worker has given it. */
+  /** The probe's answer (src/lab/probe.ts, in every worker), or null until all have given it. */
   probed(): PoolProbe | null;
 };
 

@@ -274,10 +274,6 @@ const hook: LabHook = {
   scaling: () => scaling.results,
   scalingChart: () => scaling.chart.pointsPerMethod(),
   calibration: () => calibrated,
-  probe: () => {
-    startProbe();
-    return pool.probe();
-  },
   probed: () => probed,
 };
 window.ricochetLab = hook;
