@@ -6,6 +6,7 @@ import type { CalibrationResult } from '../../lab/calibrate';
 import type { Row } from '../../lab/run';
 import type { ScalingRow as MeasuredScalingRow } from '../../lab/scaling';
 import type { LazyCostChart } from './lazyCharts';
+import type { PoolProbe } from './workerPool';
 
 export type LabHook = {
   /** Every case measured so far, in arrival order. */
@@ -24,6 +25,8 @@ export type LabHook = {
   scalingChart(): Record<string, number>;
   /** This machine's calibration (src/lab/calibrate.ts), or null until it has run. */
   calibration(): CalibrationResult | null;
+  /** The probe's answer (src/lab/probe.ts, in every worker), or null until all have given it. */
+  probed(): PoolProbe | null;
 };
 
 declare global {
