@@ -13,13 +13,6 @@ import { filesUnder, ROOT } from './sourceFiles';
 
 const LIMIT = 150;
 
-/**
- * Functions still over the limit in files another helper is changing this session (src/lab and
- * src/app/lab), as "path name". Temporary: each must still be over the limit (so the list only
- * shrinks), and the list goes when that work lands. Nothing else may be added to it.
- */
-const OWED = ['src/lab/truth/solve.ts createTruthSolver'];
-
 /** What a function-like node is called, for the report ("<anonymous>" when nothing names it). */
 function nameOf(node: ts.SignatureDeclaration, sf: ts.SourceFile): string {
   if (node.name) return node.name.getText(sf);
@@ -78,9 +71,6 @@ describe('functions in src/ stay short', () => {
     const files = filesUnder(join(ROOT, 'src'), ['.ts']);
     expect(files.length).toBeGreaterThan(100);
     const found = files.flatMap((f) => longFunctions(relative(ROOT, f), readFileSync(f, 'utf8')));
-    const key = (f: string) => f.replace(/:\d+ /, ' ').replace(/ \(\d+ lines\)$/, '');
-    expect(found.filter((f) => !OWED.includes(key(f)))).toEqual([]);
-    // An owed function that is short now leaves the list.
-    expect(OWED.filter((o) => !found.some((f) => key(f) === o))).toEqual([]);
+    expect(found).toEqual([]);
   });
 });

@@ -9,18 +9,12 @@
  * the TRUTH_DIGITS solve is still within DIVERGED × 10^(CHECK_DIGITS − TRUTH_DIGITS) = 1e-26 r of
  * the real answer. `validUntil` is that moment (or the whole run when they never part).
  */
-import { createTruthSolver, type Track, type Truth, type TruthScene } from './solve';
+import type { Track, Truth, TruthScene } from './model';
+import { createTruthSolver } from './solve';
 
 export { createTruthSolver, solveTruth, truthAt } from './solve';
-export type {
-  Track,
-  Truth,
-  TruthBall,
-  TruthEvent,
-  TruthOptions,
-  TruthScene,
-  TruthSolver,
-} from './solve';
+export type { Track, Truth, TruthBall, TruthEvent, TruthScene } from './model';
+export type { TruthOptions, TruthSolver } from './solve';
 export { TRUTH_DIGITS } from './decimal';
 
 /** The precision of the checking solve. */
