@@ -1,4 +1,5 @@
 import { readdirSync } from 'node:fs';
+import { availableParallelism } from 'node:os';
 import { join } from 'node:path';
 import { defineConfig } from 'vitest/config';
 
@@ -33,6 +34,9 @@ const UNIT_TIMEOUT = 30_000;
 
 export default defineConfig({
   test: {
+    // A worker per core, and at least two: vitest's own default is one fewer than the cores (one
+    // on a 2-core machine), and a browser file mostly waits on Chromium, another process.
+    maxWorkers: Math.max(2, availableParallelism()),
     projects: [
       {
         test: {
@@ -59,8 +63,8 @@ export default defineConfig({
           include: ['tests/e2e/**/*.test.ts'],
           environment: 'node',
           globalSetup: ['tests/e2e/globalSetup.ts'],
-          // Files run side by side as the unit files do (a worker per core; one Chromium server
-          // and a fresh context per page, so they share nothing). calm.test.ts watches pages for
+          // Files run side by side as the unit files do (one Chromium server and a fresh context
+          // per page, so they share nothing). calm.test.ts watches pages for
           // seconds each: three of its cases at a time.
           maxConcurrency: 3,
           // A page under test is a second process on a 2-core machine: what a test waits for
