@@ -24,12 +24,17 @@ function physicsNow(): string {
 }
 
 export function pongGuideHost(actions: PongGuideActions): GuideHost {
+  // The last step asked for: a step whose physics switch settles after a later step was picked
+  // (the engine still loading) sets nothing up.
+  let latest = 0;
   return {
     page: 'pong',
     apply(step: GuideStep) {
       const s = step.setup;
       if (s.page !== 'pong') return;
+      const asked = ++latest;
       const go = (): void => {
+        if (asked !== latest) return;
         actions.debug(s.debug);
         if (s.demo) actions.showDemo(s.demo);
         else actions.watch();
@@ -42,7 +47,9 @@ export function pongGuideHost(actions: PongGuideActions): GuideHost {
         void Promise.resolve((set as (p: string) => unknown)(s.physics)).then(go, go);
       else go();
     },
-    release() {},
+    release() {
+      latest++; // a step of the other page: nothing pending here sets up
+    },
     extras(step, into) {
       const s = step.setup;
       if (s.page !== 'pong') return;
