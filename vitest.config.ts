@@ -18,9 +18,11 @@ const PURE = ['physics', 'sim', 'lab', 'student', 'render', 'architecture', 'har
 /**
  * Files in those folders that set state other files would see, so they run isolated:
  * enginesLoad swaps the loaders that src/lab/engineLoad.ts keeps for the whole program (the
- * wasm engines are loaded once per worker, by design) for failing ones.
+ * wasm engines are loaded once per worker, by design) for failing ones; allocation counts the
+ * bytes a physics call allocates, which depends on how V8 compiled it, so it runs where no
+ * other file's calls have made the physics polymorphic (in the shared worker: 33 B a call, not 2).
  */
-const ISOLATED_FILES = ['tests/lab/enginesLoad.test.ts'];
+const ISOLATED_FILES = ['tests/lab/enginesLoad.test.ts', 'tests/physics/allocation.test.ts'];
 /** The pure folders' test files as they are now, bar ISOLATED_FILES (the isolated project skips them). */
 const PURE_FILES = PURE.flatMap((dir) =>
   readdirSync(join(import.meta.dirname, 'tests', dir), { recursive: true, encoding: 'utf8' })
@@ -35,7 +37,8 @@ const UNIT_TIMEOUT = 30_000;
 export default defineConfig({
   test: {
     // A worker per core, and at least two: vitest's own default is one fewer than the cores (one
-    // on a 2-core machine), and a browser file mostly waits on Chromium, another process.
+    // on a 2-core machine), and a browser file mostly waits on Chromium, another process. On the
+    // 2-core machine a third worker gave no time back (634 s against 635 s, at load 14).
     maxWorkers: Math.max(2, availableParallelism()),
     projects: [
       {
