@@ -29,12 +29,14 @@ import { splitPlan } from './jobs';
  * fresh page (the mean of two at load 14 to 22 on the 2-core machine, which differed by up to
  * 50 %; grazing and pool-break once), then × 0.8: there the probe started after the page had
  * settled, while a student (and tests/e2e/lab-estimate.test.ts) comes to the controls at once,
- * and five such runs of Try it took 0.64 to 0.93 (mean 0.75) of the unscaled figure.
+ * and five such runs of Try it took 0.64 to 0.93 (mean 0.75) of the unscaled figure. The paper
+ * wall's pair, then × 0.89: in three whole `npm test` runs (load 9.6 to 13.8, two files at a
+ * time) its nine Try-it runs took 0.75 to 1.15 (mean 0.89) of the estimate, Quick 0.95 to 1.03.
  */
 export const JOB_WORK: Readonly<Record<SceneId, readonly [slow: number, fast: number]>> = {
   pong: [0.45, 0.54],
   'bounce-house': [0.4, 0.56],
-  'paper-wall': [0.62, 0.61],
+  'paper-wall': [0.55, 0.54],
   'wedge-5': [0.62, 0.8],
   'wedge-15': [0.49, 0.63],
   'wedge-30': [0.5, 0.55],
