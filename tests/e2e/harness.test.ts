@@ -4,7 +4,7 @@
  * Each request is held by a route until the test lets it go, so the timing is the test's.
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { type Browser, launchBrowser, openPage, pageUrl } from './harness';
+import { type Browser, type Page, launchBrowser, openPage, pageUrl } from './harness';
 
 let browser: Browser;
 beforeAll(async () => {
@@ -14,14 +14,35 @@ afterAll(async () => {
   await browser?.close();
 });
 
+/** A promise and the function that settles it. */
+function deferred(): { promise: Promise<void>; resolve: () => void } {
+  let resolve!: () => void;
+  const promise = new Promise<void>((ok) => (resolve = ok));
+  return { promise, resolve };
+}
+
+/**
+ * Holds every request to `pattern` unanswered; the promise settles when the first one for which
+ * `counts()` holds has arrived.
+ */
+async function holdRequests(
+  page: Page,
+  pattern: string,
+  counts: () => boolean = () => true,
+): Promise<{ arrived: Promise<void> }> {
+  const first = deferred();
+  await page.route(pattern, () => {
+    if (counts()) first.resolve();
+  });
+  return { arrived: first.promise };
+}
+
 describe('problems() and aborted requests', () => {
   it('a request still on its way when the page navigates is not a problem', async () => {
     const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
     const { page } = opened;
     try {
-      let held!: () => void;
-      const arrived = new Promise<void>((ok) => (held = ok));
-      await page.route('**/held.txt', () => held()); // never answered
+      const { arrived } = await holdRequests(page, '**/held.txt');
       await page.evaluate(() => void fetch('held.txt').catch(() => undefined));
       await arrived;
       await page.goto(pageUrl(inject('baseUrl'), 'teacher.html'));
@@ -35,28 +56,27 @@ describe('problems() and aborted requests', () => {
     const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
     const { page } = opened;
     try {
-      let letGo!: () => void;
-      const released = new Promise<void>((ok) => (letGo = ok));
+      const release = deferred();
       let documentAsked = false;
       await page.route('**/teacher.html', async (route) => {
         documentAsked = true;
-        await released;
+        await release.promise;
         await route.continue();
       });
       // The old page asks for held.txt every few ms until it is gone; none is ever answered.
       let duringNavigation = 0;
-      let oneDuring!: () => void;
-      const sawOne = new Promise<void>((ok) => (oneDuring = ok));
-      await page.route('**/held.txt*', () => {
-        if (documentAsked && ++duringNavigation === 1) oneDuring();
-      });
+      const { arrived: sawOne } = await holdRequests(
+        page,
+        '**/held.txt*',
+        () => documentAsked && ++duringNavigation > 0,
+      );
       await page.evaluate(() => {
         let n = 0;
         setInterval(() => void fetch(`held.txt?${n++}`).catch(() => undefined), 5);
       });
       const going = page.goto(pageUrl(inject('baseUrl'), 'teacher.html'));
       await sawOne;
-      letGo();
+      release.resolve();
       await going;
       expect(duringNavigation).toBeGreaterThan(0);
       expect(opened.problems()).toEqual([]);
@@ -69,9 +89,7 @@ describe('problems() and aborted requests', () => {
     const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
     const { page } = opened;
     try {
-      let held!: () => void;
-      const arrived = new Promise<void>((ok) => (held = ok));
-      await page.route('**/held.txt', () => held()); // never answered
+      const { arrived } = await holdRequests(page, '**/held.txt');
       await page.evaluate(() => {
         const stop = new AbortController();
         (window as unknown as { stop: AbortController }).stop = stop;

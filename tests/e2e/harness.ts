@@ -269,28 +269,29 @@ export async function openPage(
   // leaving the page, not a request the site got wrong. So a request that was in flight when a
   // top-level navigation started, or that started while one was under way (before the new
   // document committed), is not a problem if it ends that way. Any other abort still is.
-  const inFlight = new Set<Request>();
-  const cutByNavigation = new WeakSet<Request>();
+  // Each request's count of top-level navigations started before it (−1 for one that started
+  // while a navigation was under way): a later navigation cut it off if the count moved.
+  let navigations = 0;
   let navigating = false;
+  const startedAt = new WeakMap<Request, number>();
   page.on('request', (req) => {
     if (req.isNavigationRequest() && req.frame() === page.mainFrame()) {
+      navigations++;
       navigating = true;
-      for (const r of inFlight) cutByNavigation.add(r);
-    } else if (navigating) {
-      cutByNavigation.add(req);
+      startedAt.set(req, navigations); // cut off only by a navigation after it
+    } else {
+      startedAt.set(req, navigating ? -1 : navigations);
     }
-    inFlight.add(req);
   });
   page.on('framenavigated', (frame) => {
     if (frame === page.mainFrame()) navigating = false;
   });
-  page.on('requestfinished', (req) => inFlight.delete(req));
   page.on('requestfailed', (req) => {
-    inFlight.delete(req);
     const u = req.url();
     if (new URL(u).origin !== origin) return; // already listed in otherOrigins
     const error = req.failure()?.errorText ?? 'failed';
-    if (error === 'net::ERR_ABORTED' && cutByNavigation.has(req)) return;
+    const cut = (startedAt.get(req) ?? navigations) < navigations;
+    if (error === 'net::ERR_ABORTED' && cut) return;
     failedRequests.push(`${req.method()} ${u}: ${error}`);
   });
   page.on('response', (res) => {

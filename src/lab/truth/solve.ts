@@ -55,8 +55,8 @@ const speedSq = (u: DVec): Dec => u.x.times(u.x).plus(u.y.times(u.y));
 /**
  * Candidate c's contact carried out: the ball (or both balls) moved to the contact and bounced,
  * v' = v − (1 + e)(v·n)n off a wall, ±(1 + e)(vᵢ − vⱼ)·n / 2 along n between two balls (eWall
- * and eBall hold those factors). Returns the event and each moved ball's |v|² before and after,
- * which the caller takes off and adds to Σ|v|² in that order.
+ * and eBall hold those factors). Returns the event and Σ|v|² (`energy`) with each moved ball's
+ * |v|² before taken off and after added, in that order.
  */
 function bounce(
   b: Balls,
@@ -64,7 +64,8 @@ function bounce(
   c: number,
   eWall: Dec,
   eBall: Dec,
-): { i: number; j: number; wall: number; before: Dec[]; after: Dec[] } {
+  energy: Dec,
+): { i: number; j: number; wall: number; energy: Dec } {
   const { n, v } = b;
   const hit = q.solved[c]!;
   const nrm = hit.normal;
@@ -72,9 +73,9 @@ function bounce(
     const i = (c / q.W) | 0;
     moveTo(b, i, hit.t);
     const k = eWall.times(v[i]!.x.times(nrm.x).plus(v[i]!.y.times(nrm.y)));
-    const before = [speedSq(v[i]!)];
+    const less = energy.minus(speedSq(v[i]!));
     v[i] = { x: v[i]!.x.minus(k.times(nrm.x)), y: v[i]!.y.minus(k.times(nrm.y)) };
-    return { i, j: -1, wall: c - i * q.W, before, after: [speedSq(v[i]!)] };
+    return { i, j: -1, wall: c - i * q.W, energy: less.plus(speedSq(v[i]!)) };
   }
   const i = q.pairI[c - n * q.W]!;
   const j = q.pairJ[c - n * q.W]!;
@@ -82,10 +83,10 @@ function bounce(
   moveTo(b, j, hit.t);
   const vn = v[i]!.x.minus(v[j]!.x).times(nrm.x).plus(v[i]!.y.minus(v[j]!.y).times(nrm.y));
   const k = eBall.times(vn);
-  const before = [speedSq(v[i]!), speedSq(v[j]!)];
+  const less = energy.minus(speedSq(v[i]!)).minus(speedSq(v[j]!));
   v[i] = { x: v[i]!.x.minus(k.times(nrm.x)), y: v[i]!.y.minus(k.times(nrm.y)) };
   v[j] = { x: v[j]!.x.plus(k.times(nrm.x)), y: v[j]!.y.plus(k.times(nrm.y)) };
-  return { i, j, wall: -1, before, after: [speedSq(v[i]!), speedSq(v[j]!)] };
+  return { i, j, wall: -1, energy: less.plus(speedSq(v[i]!)).plus(speedSq(v[j]!)) };
 }
 
 export function createTruthSolver(scene: TruthScene, options: TruthOptions = {}): TruthSolver {
@@ -133,9 +134,9 @@ export function createTruthSolver(scene: TruthScene, options: TruthOptions = {})
       return null;
     }
     const time = q.solved[c]!.t.toNumber();
-    const { i, j, wall, before, after } = bounce(balls, q, c, eWall, eBall);
-    for (const x of before) energy = energy.minus(x);
-    for (const x of after) energy = energy.plus(x);
+    const bounced = bounce(balls, q, c, eWall, eBall, energy);
+    const { i, j, wall } = bounced;
+    energy = bounced.energy;
     record(balls, i);
     if (j >= 0) record(balls, j);
     events.push({ time, i, j, wall });
