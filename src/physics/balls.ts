@@ -19,9 +19,11 @@
 import { validate as validateOne } from './advance';
 import { BallGrid } from './ballGrid';
 import {
+  type BallHit,
   type BallsOptions,
   type BallsResult,
   Bodies,
+  type Capture,
   DEFAULT_CONTACT_DURATION,
   coincidentNormal,
 } from './ballsTypes';
@@ -52,6 +54,71 @@ export function advanceBalls(
   dt: number,
   options: BallsOptions,
 ): BallsResult {
+  return advance(balls, walls, dt, options, false) as BallsResult;
+}
+
+/**
+ * advanceBalls' result with the balls as numbers instead of objects: positions x0, y0, x1, y1,
+ * … and velocities laid out alike, in the order given (a captured ball where it crossed). Both
+ * arrays are the same ones every call, overwritten by the next: read them before stepping again.
+ */
+export type FlatBallsResult = Omit<BallsResult, 'balls'> &
+  Readonly<{ positions: Float64Array; velocities: Float64Array }>;
+
+/**
+ * advanceBalls, the balls returned as numbers (FlatBallsResult): the same step to the bit, for a
+ * caller that builds its own objects (the pool table: its balls roll after the step, so a
+ * ball object per moving ball would be garbage at once).
+ */
+export function advanceBallsFlat(
+  balls: readonly Ball[],
+  walls: readonly Segment[] | WallIndex,
+  dt: number,
+  options: BallsOptions,
+): FlatBallsResult {
+  return advance(balls, walls, dt, options, true) as FlatBallsResult;
+}
+
+/** advanceBallsFlat's arrays (reused call after call). */
+let flatPositions = new Float64Array(0);
+let flatVelocities = new Float64Array(0);
+
+/**
+ * The result: the balls of `b` as advanceBalls returns them, or (flat) in the reused arrays,
+ * kept at exactly 2n numbers (reallocated only when n changes, so a step allocates none).
+ */
+function finish(
+  b: Bodies,
+  balls: readonly Ball[],
+  flat: boolean,
+  hits: readonly BallHit[],
+  captured: readonly Capture[],
+  capped: boolean,
+  timeLeft: number,
+): BallsResult | FlatBallsResult {
+  if (!flat) return { balls: b.toBalls(balls), hits, captured, capped, timeLeft };
+  if (flatPositions.length !== 2 * b.n) {
+    flatPositions = new Float64Array(2 * b.n);
+    flatVelocities = new Float64Array(2 * b.n);
+  }
+  const positions = flatPositions;
+  const velocities = flatVelocities;
+  for (let i = 0; i < b.n; i++) {
+    positions[2 * i] = b.px[i]!;
+    positions[2 * i + 1] = b.py[i]!;
+    velocities[2 * i] = b.vx[i]!;
+    velocities[2 * i + 1] = b.vy[i]!;
+  }
+  return { positions, velocities, hits, captured, capped, timeLeft };
+}
+
+function advance(
+  balls: readonly Ball[],
+  walls: readonly Segment[] | WallIndex,
+  dt: number,
+  options: BallsOptions,
+  flat: boolean,
+): BallsResult | FlatBallsResult {
   const method: Method = options?.method;
   const checked = checkBallsInput(balls, walls, dt, options);
   if (method === 'swept') {
@@ -59,13 +126,9 @@ export function advanceBalls(
     try {
       separateCoincident(s.b);
       runOneStep(s, dt, checked.maxEvents);
-      return {
-        balls: s.b.toBalls(balls),
-        hits: s.log.ballHits(0),
-        captured: s.captures.slice(),
-        capped: s.capped,
-        timeLeft: s.capped ? dt - s.stoppedAt : 0,
-      };
+      const captured = s.captures.slice();
+      const timeLeft = s.capped ? dt - s.stoppedAt : 0;
+      return finish(s.b, balls, flat, s.log.ballHits(0), captured, s.capped, timeLeft);
     } finally {
       release(s);
     }
@@ -84,7 +147,8 @@ export function advanceBalls(
     method === 'pushout',
     scene.sensors,
   );
-  return { balls: bodies.toBalls(balls), ...result };
+  const { hits, captured, capped, timeLeft } = result;
+  return finish(bodies, balls, flat, hits, captured, capped, timeLeft);
 }
 
 /**
@@ -225,14 +289,33 @@ export function checkBallsInput(
     requireVec(`options.sensors[${i}].b`, s?.b);
   }
 
+  const wallE = options.restitution ?? 1;
+  const last = lastScene;
+  // A caller stepping the same table (the pool page: one index and one sensors array, call
+  // after call) gets the same read-only scene back instead of a new one each step.
+  if (
+    last !== null &&
+    last.index === index &&
+    last.sensors === sensors &&
+    last.wallE === wallE &&
+    last.ballE === ballE &&
+    last.contactDuration === contactDuration
+  ) {
+    return { scene: last, maxEvents };
+  }
   const scene: SweptScene = {
     walls: index.walls,
     index,
     sensors,
-    movers: [],
-    wallE: options.restitution ?? 1,
+    movers: NO_MOVERS,
+    wallE,
     ballE,
     contactDuration,
   };
+  lastScene = scene;
   return { scene, maxEvents };
 }
+
+/** checkBallsInput's last scene (scenes are read-only, so one may serve many calls). */
+let lastScene: SweptScene | null = null;
+const NO_MOVERS: SweptScene['movers'] = Object.freeze([]);

@@ -31,7 +31,7 @@ import { type CircleContact, cannotTouch, circlesContact, newCircleContact } fro
 import { newTouch } from './capsule';
 import { CROSS, EF, EI, MOVER, SENSOR, WALL } from './eventStore';
 import { type MoverTouch, moverTouch } from './movers';
-import { sensorCrossing } from './sensors';
+import { crossesSensor, newSensorProbe } from './sensors';
 import { sweepCircles } from './sweep';
 import { earliestAmong, earliestWall, newWallTouch } from './wallContacts';
 import { WallList } from './wallIndex';
@@ -55,6 +55,7 @@ export class SweptSolver extends CellEvents {
   private readonly wallHit = newWallTouch();
   /** The wall tests' record: the ball's motion in, each touch out (capsule.ts Touch). */
   private readonly probe = newTouch();
+  private readonly sensorProbe = newSensorProbe();
   /** What the last run did: stopped by the cap, and when it stopped. */
   capped = false;
   stoppedAt = 0;
@@ -134,8 +135,12 @@ export class SweptSolver extends CellEvents {
         sqy = w.qy;
       }
       if (scene.sensors.length > 0) {
-        const c = sensorCrossing(scene.sensors, px, py, mx, my);
-        if (c !== null && now + c.s * left <= selfT) {
+        const c = this.sensorProbe;
+        c.px = px;
+        c.py = py;
+        c.mx = mx;
+        c.my = my;
+        if (crossesSensor(scene.sensors, c) && now + c.s * left <= selfT) {
           selfT = now + c.s * left;
           selfKind = SENSOR;
           selfWhich = c.sensor;

@@ -76,7 +76,12 @@ export {
   DEFAULT_CONTACT_DURATION,
 } from './ballsTypes';
 export { type Mover, type MoverContact } from './movers';
-export { advanceBalls, DEFAULT_MAX_EVENTS_PER_BALL } from './balls';
+export {
+  advanceBalls,
+  advanceBallsFlat,
+  type FlatBallsResult,
+  DEFAULT_MAX_EVENTS_PER_BALL,
+} from './balls';
 export {
   type BallWorld,
   type BallWorldOptions,

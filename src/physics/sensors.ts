@@ -12,6 +12,26 @@ import type { Segment } from './shapes';
 
 export type SensorCrossing = { sensor: number; s: number; x: number; y: number };
 
+/**
+ * crossesSensor's motion in (p, m) and answer out (sensor, s, x, y): fields of one record kept
+ * by the caller, so the event loop passes no double to a call it may not inline (each would be
+ * boxed into a new heap number, every prediction of every moving ball on a pool table).
+ */
+export type SensorProbe = {
+  px: number;
+  py: number;
+  mx: number;
+  my: number;
+  sensor: number;
+  s: number;
+  x: number;
+  y: number;
+};
+
+export function newSensorProbe(): SensorProbe {
+  return { px: 0, py: 0, mx: 0, my: 0, sensor: -1, s: 0, x: 0, y: 0 };
+}
+
 /** The earliest left-to-right crossing of any sensor by p + s·m, s ∈ [0, 1]; null if none. */
 export function sensorCrossing(
   sensors: readonly Segment[],
@@ -20,7 +40,24 @@ export function sensorCrossing(
   mx: number,
   my: number,
 ): SensorCrossing | null {
-  let best: SensorCrossing | null = null;
+  const io = scratch;
+  io.px = px;
+  io.py = py;
+  io.mx = mx;
+  io.my = my;
+  return crossesSensor(sensors, io) ? { sensor: io.sensor, s: io.s, x: io.x, y: io.y } : null;
+}
+
+const scratch = newSensorProbe();
+
+/** sensorCrossing on io's p and m: true, with the crossing in io, if a sensor is crossed. */
+export function crossesSensor(sensors: readonly Segment[], io: SensorProbe): boolean {
+  const px = io.px;
+  const py = io.py;
+  const mx = io.mx;
+  const my = io.my;
+  let found = false;
+  let bs = 0;
   for (let k = 0; k < sensors.length; k++) {
     const { a, b } = sensors[k]!;
     const ex = b.x - a.x;
@@ -30,14 +67,19 @@ export function sensorCrossing(
     if (!(c0 >= 0) || !(cm < 0)) continue;
     let s = c0 / -cm;
     if (!(s <= 1)) continue;
-    if (best !== null && s >= best.s) continue;
+    if (found && s >= bs) continue;
     if (s < 0) s = 0;
     const x = px + s * mx;
     const y = py + s * my;
     const ee = ex * ex + ey * ey;
     const u = ee > 0 ? ((x - a.x) * ex + (y - a.y) * ey) / ee : 0;
     if (u < 0 || u > 1) continue;
-    best = { sensor: k, s, x, y };
+    found = true;
+    bs = s;
+    io.sensor = k;
+    io.s = s;
+    io.x = x;
+    io.y = y;
   }
-  return best;
+  return found;
 }
