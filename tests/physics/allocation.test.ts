@@ -111,12 +111,15 @@ describe('allocation in steady state', () => {
     expect(bytesPerContact).toBeLessThan(64);
   });
 
-  it('a pool break allocates under 8 KB a table step', () => {
-    // The table's step is pure (a new state each step), so it cannot reach zero; it made about
-    // 12 KB a step when every ball was copied every step (three quarters of them are at rest
-    // in a break), and about 5.5 KB now: a ball at rest is kept, not copied.
+  it('a pool break allocates under 4.5 KB a table step', () => {
+    // The table's step is pure (a new state each step), so it cannot reach zero: each moving
+    // ball is a new ball, position, velocity and sweep. It made about 12 KB a step when every
+    // ball was copied every step (three quarters of them are at rest in a break), 4.1–5.5 KB
+    // with the balls handed back as objects by advanceBalls (each one garbage at once, as the
+    // table rolls them), and 3.1–3.7 KB with them as numbers (advanceBallsFlat), the scene and
+    // options kept while the table's settings stay, and the sensor test boxing nothing.
     const bytesPerStep = probe('pool');
     expect(bytesPerStep).toBeGreaterThan(0);
-    expect(bytesPerStep).toBeLessThan(8 * 1024);
+    expect(bytesPerStep).toBeLessThan(4.5 * 1024);
   });
 });

@@ -3,7 +3,7 @@
  * - `gas N`: a gas of N discs stepped by a BallWorld; the fewest bytes allocated per contact
  *   over a few windows of steady state, measured as the bench does (scripts/benchAlloc.ts);
  * - `pool`: twenty seeded breaks of the pool table (src/sim/pool stepTable) from the rack to
- *   rest, after twenty to warm up; bytes allocated per step.
+ *   rest, after forty to warm up; the fewest bytes allocated per step over three plays of them.
  * A process of its own, because the test files of the unit project share one worker: the
  * others leave their garbage and their type feedback in it, and either can swamp a window.
  */
@@ -39,8 +39,13 @@ function pool(): number {
     }
   };
   play();
-  steps = 0;
-  return allocatedBy(play) / steps;
+  play();
+  let best = Infinity;
+  for (let w = 0; w < 3; w++) {
+    steps = 0;
+    best = Math.min(best, allocatedBy(play) / steps);
+  }
+  return best;
 }
 
 const [mode, arg] = process.argv.slice(2);

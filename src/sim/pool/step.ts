@@ -9,11 +9,14 @@
 import {
   type Ball,
   type BallHit,
+  type BallsOptions,
+  type Method,
   type Capture,
+  type FlatBallsResult,
   type Segment,
   type Vec2,
   type WallIndex,
-  advanceBalls,
+  advanceBallsFlat,
   createWallIndex,
   gainsEnergy,
   hypot,
@@ -62,6 +65,41 @@ function prepare(table: TableGeometry, rules: TableRules): Prepared {
     slot[key] = p;
   }
   return p;
+}
+
+/** stepTable's balls still on the table, refilled every step. */
+const liveScratch: PoolBall[] = [];
+
+/** The last step's options for advanceBalls, kept while the table's settings stay the same. */
+let lastOptions: BallsOptions | null = null;
+
+/** advanceBalls' options for a step: the same read-only object as long as nothing changes. */
+function ballsOptions(
+  method: Method,
+  substeps: number,
+  rules: TableRules,
+  sensors: readonly Segment[],
+): BallsOptions {
+  const o = lastOptions;
+  if (
+    o !== null &&
+    o.method === method &&
+    o.substeps === substeps &&
+    o.restitution === rules.cushionRestitution &&
+    o.ballRestitution === rules.ballRestitution &&
+    o.sensors === sensors
+  ) {
+    return o;
+  }
+  lastOptions = {
+    method,
+    substeps,
+    restitution: rules.cushionRestitution,
+    ballRestitution: rules.ballRestitution,
+    maxEvents: POOL_PHYSICS.maxEventsPerStep,
+    sensors,
+  };
+  return lastOptions;
 }
 
 /** |v| (hypot: Math.hypot's bits, without its call's garbage). */
@@ -118,7 +156,8 @@ function contactOf(
 
 /**
  * Rolling deceleration a (constant, opposing the motion): |v| drops by a·dt each step, and a
- * ball slower than `stopSpeed` stops (so tables settle in finite time).
+ * ball slower than `stopSpeed` stops (so tables settle in finite time). `v` is the velocity
+ * (vx, vy) after the collisions, given as the object that holds it when there is one.
  */
 function roll(v: Vec2, dt: number): Vec2 {
   const s = speed(v);
@@ -128,19 +167,35 @@ function roll(v: Vec2, dt: number): Vec2 {
   return { x: (v.x * next) / s, y: (v.y * next) / s };
 }
 
+/** (x, y) as `was` itself when its bits are the same (Object.is: −0 stays −0), else a new vector. */
+function sameOr(was: Vec2, x: number, y: number): Vec2 {
+  return Object.is(was.x, x) && Object.is(was.y, y) ? was : { x, y };
+}
+
 /**
- * Ball b after the step (out: advanceBalls' ball for it), rolled. At rest and untouched,
- * advanceBalls hands back b itself (and roll keeps a zero velocity): the ball is the same, so
- * the state keeps the same read-only object.
+ * Ball b after the step, ball i of the flat result `r` (its position and velocity after the
+ * collisions), rolled. A position or velocity whose bits are unchanged is b's own object, and a
+ * ball at rest and untouched is b itself (roll keeps a zero velocity): the state keeps the same
+ * read-only objects, and a moving ball costs only its new ball, position and velocity.
  */
-function movedBall(b: PoolBall, out: Ball, rules: TableRules, dt: number): PoolBall {
-  const velocity = rules.rolling ? roll(out.velocity, dt) : out.velocity;
-  if (out.position === b.position && velocity === b.velocity && b.pocket === null && !b.escaped) {
+function movedBall(
+  b: PoolBall,
+  r: FlatBallsResult,
+  i: number,
+  rules: TableRules,
+  dt: number,
+): PoolBall {
+  const p = r.positions;
+  const v = r.velocities;
+  const position = sameOr(b.position, p[2 * i]!, p[2 * i + 1]!);
+  const after = sameOr(b.velocity, v[2 * i]!, v[2 * i + 1]!);
+  const velocity = rules.rolling ? roll(after, dt) : after;
+  if (position === b.position && velocity === b.velocity && b.pocket === null && !b.escaped) {
     return b;
   }
   return {
     id: b.id,
-    position: out.position,
+    position,
     velocity,
     radius: b.radius,
     pocketed: false,
@@ -168,32 +223,28 @@ export function stepTable(
   const rules = state.rules ?? DEFAULT_TABLE_RULES; // a state from before rules existed
   const { walls, sensors } = prepare(state.table, rules);
   // Loops, not filter and map: a callback closing over this step's variables makes a context
-  // and a closure every step, and in a break the table's own objects are its garbage.
-  const live: PoolBall[] = [];
-  const sweeps: SweepCapsule[] = [];
+  // and a closure every step, and in a break the table's own objects are its garbage. `live`
+  // is scratch, read only within this step (steps never overlap), so it is one array reused.
+  const live = liveScratch;
+  live.length = 0;
   for (let i = 0; i < state.balls.length; i++) {
     const b = state.balls[i]!;
-    if (b.pocketed) continue;
-    live.push(b);
-    if (b.velocity.x !== 0 || b.velocity.y !== 0) {
-      sweeps.push({
-        from: b.position,
-        to: { x: b.position.x + b.velocity.x * dt, y: b.position.y + b.velocity.y * dt },
-        radius: b.radius,
-      });
-    }
+    if (!b.pocketed) live.push(b);
   }
-  const result = advanceBalls(live as readonly Ball[], walls, dt, {
-    method,
-    substeps,
-    restitution: rules.cushionRestitution,
-    ballRestitution: rules.ballRestitution,
-    maxEvents: POOL_PHYSICS.maxEventsPerStep,
-    sensors,
-  });
+  const result = advanceBallsFlat(
+    live as readonly Ball[],
+    walls,
+    dt,
+    ballsOptions(method, substeps, rules, sensors),
+  );
   const moved: PoolBall[] = [];
-  for (let i = 0; i < live.length; i++)
-    moved.push(movedBall(live[i]!, result.balls[i]!, rules, dt));
+  const sweeps: SweepCapsule[] = [];
+  for (let i = 0; i < live.length; i++) {
+    const b = live[i]!;
+    const m = movedBall(b, result, i, rules, dt);
+    moved.push(m);
+    if (b.velocity.x !== 0 || b.velocity.y !== 0) sweeps.push(sweepOf(b, m, dt));
+  }
   let escapes = state.escapes;
   let potted = state.potted;
   let events: PoolEvent[] = [];
@@ -263,6 +314,22 @@ export function stepTable(
     next = scratch ? returnCueBall(next) : { ...next, phase: 'aiming' };
   }
   return { state: next, events };
+}
+
+/**
+ * Ball b's straight motion over the step, p → p + v·dt. A ball that met nothing ends the step
+ * there to the bit (the solver moves it by the same product), so its new position object `m`
+ * serves as the end and no vector is made for it.
+ */
+function sweepOf(b: PoolBall, m: PoolBall, dt: number): SweepCapsule {
+  const x = b.position.x + b.velocity.x * dt;
+  const y = b.position.y + b.velocity.y * dt;
+  const end = m.position;
+  return {
+    from: b.position,
+    to: Object.is(end.x, x) && Object.is(end.y, y) ? end : { x, y },
+    radius: b.radius,
+  };
 }
 
 /** A captured ball: dropped into the pocket whose mouth it crossed, or escaped through a cushion. */

@@ -161,6 +161,52 @@ describe('cushions', () => {
   });
 });
 
+describe('the step keeps what did not change', () => {
+  it('a ball that meets nothing ends at its sweep\u2019s end, one object for both', () => {
+    // The solver moves a free ball by the same product p + v·dt as its sweep's end, so the
+    // step hands the new position to both instead of making the vector twice.
+    const s0 = tableWith([{ id: 0, position: { x: 0.5, y: 0 }, velocity: { x: 0.4, y: 0.3 } }]);
+    const s1 = stepTable(s0, s0.dt, { method: 'swept' }).state;
+    const b = ball(s1, 0);
+    expect(s1.lastSweeps).toHaveLength(1);
+    expect(s1.lastSweeps[0]!.to).toBe(b.position);
+    expect(b.position).toEqual({ x: 0.5 + 0.4 * s0.dt, y: 0.3 * s0.dt });
+  });
+
+  it('a ball that hits a cushion keeps its straight sweep, apart from where it ended', () => {
+    const s0 = tableWith([{ id: 0, position: { x: 0.5, y: 0.6 }, velocity: { x: 0, y: 3 } }]);
+    const s1 = stepTable(s0, 0.05, { method: 'swept' }).state;
+    const sweep = s1.lastSweeps[0]!;
+    expect(sweep.to).toEqual({ x: 0.5, y: 0.6 + 3 * 0.05 });
+    expect(sweep.to).not.toBe(ball(s1, 0).position);
+    expect(ball(s1, 0).position.y).toBeLessThan(0.635);
+  });
+
+  it('a ball at rest is the same object after the step; a moving one is new', () => {
+    const s0 = tableWith([
+      { id: 0, position: { x: 0.5, y: 0 }, velocity: { x: 0.4, y: 0 } },
+      { id: 1, position: { x: -0.5, y: 0 }, velocity: { x: 0, y: 0 } },
+    ]);
+    const s1 = stepTable(s0).state;
+    expect(ball(s1, 1)).toBe(ball(s0, 1));
+    expect(ball(s1, 0)).not.toBe(ball(s0, 0));
+    expect(ball(s1, 0).velocity.x).toBeCloseTo(0.4 - POOL_PHYSICS.rollingDeceleration * s0.dt, 12);
+  });
+
+  it('new rules on the same table take effect on the next step', () => {
+    // The step keeps its options while the table's settings stay the same: a change of
+    // restitution alone must reach the solver.
+    const s0 = tableWith([{ id: 0, position: { x: 0.5, y: 0.6 }, velocity: { x: 0, y: 3 } }]);
+    const bounce = (cushionRestitution: number) => {
+      const rules = { ...s0.rules!, rolling: false, cushionRestitution };
+      return ball(stepTable({ ...s0, rules }, 0.05).state, 0).velocity.y;
+    };
+    expect(bounce(0.8)).toBeCloseTo(-2.4, 12);
+    expect(bounce(0.5)).toBeCloseTo(-1.5, 12);
+    expect(bounce(0.8)).toBeCloseTo(-2.4, 12);
+  });
+});
+
 describe('pocketing', () => {
   it('a ball rolled into the top-right corner drops into that pocket and is counted', () => {
     const s0 = tableWith([
