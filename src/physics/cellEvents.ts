@@ -20,7 +20,8 @@
  * in a step without cells, and only its cell changes. Internal to src/physics.
  */
 import { CellGrid } from './cellGrid';
-import { EventStore } from './eventStore';
+import { CROSS, EF, EI, EventStore } from './eventStore';
+import { grownInt } from './grown';
 import type { SweptScene } from './resolve';
 
 /** A crossing's direction, stored in `which`: the side of the cell the ball leaves by. */
@@ -30,6 +31,11 @@ const NORTH = 2;
 const SOUTH = 3;
 /** Not a crossing: the window's time limit (maxWindow) ends first, and the ball stays put. */
 export const STAY = 4;
+/**
+ * A pair event's `which` when it holds its ball's crossing (see pushCrossing); other pair
+ * events have −1.
+ */
+export const HOLDS_CROSSING = 1;
 
 export class CellEvents extends EventStore {
   readonly cells = new CellGrid();
@@ -49,9 +55,48 @@ export class CellEvents extends EventStore {
   protected bj0 = -1;
   protected bj1 = -1;
 
+  /**
+   * Deferred crossings. A ball's crossing (its window's end, until[i]) is pushed with it only
+   * when its prediction found no pair event before it. Otherwise the earliest such pair event
+   * holds it (which = HOLDS_CROSSING; the side waits in side[i]): resolved, the contact predicts
+   * the ball again; stale by the ball's own counter, a later contact did; stale by the other
+   * ball's only, the ball's path stands and its crossing is pushed then, for the same time. So
+   * every ball still has its crossing queued whenever its path could reach it, and the many
+   * crossings a contact makes stale are never queued (on the gas, n = 3000 at area fraction
+   * 0.3, most of the queue's stale events: docs/lab.md).
+   */
+  protected side = new Int32Array(0);
+  protected holder = -1;
+  protected holderT = -Infinity;
+
   override reset(scene: SweptScene): void {
     super.reset(scene);
     this.useCells = false;
+    if (this.side.length < this.b.n) this.side = grownInt(this.side, this.b.n);
+  }
+
+  /**
+   * After predict found ball i's pairs: its crossing by `side` held by the earliest pair event
+   * found before it (holder), or queued if there is none.
+   */
+  protected holdOrPushCrossing(i: number, side: number): void {
+    if (this.holder >= 0) {
+      this.side[i] = side;
+      this.evI[this.holder * EI + 2] = HOLDS_CROSSING;
+    } else this.pushCrossing(i, side);
+  }
+
+  /** Queues ball a's crossing by `side` at until[a] (its counter as it is now). */
+  protected pushCrossing(a: number, side: number): void {
+    const id = this.newEvent(a, CROSS, side);
+    this.times.of[id] = this.until[a]!;
+    const f = this.evF;
+    const k = id * EF;
+    f[k] = 0;
+    f[k + 1] = 0;
+    f[k + 2] = 0;
+    f[k + 3] = 0;
+    this.heap.push(id);
   }
 
   /**

@@ -26,7 +26,7 @@
  * typed arrays grown by doubling, so a step allocates nothing while it runs; advanceBall and
  * advanceBalls reuse one module-level solver (sweptStep.ts), a world owns its own.
  */
-import { STAY, CellEvents } from './cellEvents';
+import { HOLDS_CROSSING, STAY, CellEvents } from './cellEvents';
 import { type CircleContact, cannotTouch, circlesContact, newCircleContact } from './circleContact';
 import { newTouch } from './capsule';
 import { CROSS, EF, EI, MOVER, SENSOR, WALL } from './eventStore';
@@ -90,8 +90,8 @@ export class SweptSolver extends CellEvents {
     const vy = b.vy[i]!;
     const moving = vx !== 0 || vy !== 0;
     // The ball's own next event: the earliest of its wall, sensor and mover contacts in the
-    // window and the window's end (its crossing). Only that one is pushed: whichever it is, the
-    // ball is predicted again then, and the others' windows would end with it.
+    // window and the window's end (its crossing). Only that one is queued (a crossing may wait
+    // on a pair event, cellEvents.ts): the ball is predicted again then, ending the others.
     let selfT = end;
     let selfKind = side >= 0 ? CROSS : 0;
     let selfWhich = side;
@@ -165,7 +165,8 @@ export class SweptSolver extends CellEvents {
         }
       }
     }
-    if (selfKind !== 0) {
+    const crossingWaits = selfKind === CROSS && this.useCells && i0 >= 0;
+    if (selfKind !== 0 && !crossingWaits) {
       const id = this.newEvent(i, selfKind, selfWhich);
       this.times.of[id] = selfT;
       const f = this.evF;
@@ -176,7 +177,10 @@ export class SweptSolver extends CellEvents {
       f[k + 3] = sqy;
       this.heap.push(id);
     }
+    this.holder = -1;
+    this.holderT = crossingWaits ? selfT : -Infinity;
     if (this.useCells && i0 >= 0) this.predictPairs(i, skip, onlyAbove, i0, i1, j0, j1);
+    if (crossingWaits) this.holdOrPushCrossing(i, selfWhich);
   }
 
   /** predict's ball–ball part over the cells [i0, i1] × [j0, j1]. */
@@ -245,7 +249,12 @@ export class SweptSolver extends CellEvents {
           if (circlesContact(io)) {
             const t = io.t;
             const id = this.newEvent(i, j, -1);
-            this.times.of[id] = now + t * left;
+            const at = now + t * left;
+            this.times.of[id] = at;
+            if (at < this.holderT) {
+              this.holderT = at;
+              this.holder = id;
+            }
             const f = this.evF;
             const k = id * EF;
             f[k] = io.nx;
@@ -311,8 +320,12 @@ export class SweptSolver extends CellEvents {
       const a = e[m]!;
       const other = e[m + 1]!;
       if (!b.live[a] || this.count[a] !== e[m + 3]) continue;
-      if (other >= 0 && (!b.live[other] || this.count[other] !== e[m + 4])) continue;
       const which = e[m + 2]!;
+      if (other >= 0 && (!b.live[other] || this.count[other] !== e[m + 4])) {
+        // Stale by the other ball only: a's path stands, and so does the crossing it held.
+        if (which === HOLDS_CROSSING) this.pushCrossing(a, this.side[a]!);
+        continue;
+      }
       const f = this.evF;
       const k = id * EF;
       const t = this.times.of[id]!;

@@ -198,7 +198,7 @@ describe('createBallWorld', () => {
     };
     const sensors: Segment[] = [{ a: { x: 0, y: -20 }, b: { x: 0, y: 20 } }];
     expect(trace(400, 5, 300, {})).toBe('8e12398c');
-    expect(trace(60, 2, 200, { sensors })).toBe('32c2bbc7');
+    expect(trace(60, 2, 200, { sensors })).toBe('14d9046e');
     expect(trace(200, 3, 40, { maxEvents: 4, lookahead: 2 })).toBe('5adf5c09');
   });
 
