@@ -3,9 +3,14 @@ import { distanceToSegment } from '../../physics';
 import { tableWalls } from './rules';
 import type { PoolBall, TableState } from './types';
 
-/** True when every ball on the table is at rest. */
+/** True when every ball on the table is at rest (a loop: stepTable asks every step). */
 export function isSettled(state: TableState): boolean {
-  return state.balls.every((b) => b.pocketed || (b.velocity.x === 0 && b.velocity.y === 0));
+  const balls = state.balls;
+  for (let i = 0; i < balls.length; i++) {
+    const b = balls[i]!;
+    if (!b.pocketed && (b.velocity.x !== 0 || b.velocity.y !== 0)) return false;
+  }
+  return true;
 }
 
 /**
