@@ -61,9 +61,9 @@ export class CellEvents extends EventStore {
    * holds it (which = HOLDS_CROSSING; the side waits in side[i]): resolved, the contact predicts
    * the ball again; stale by the ball's own counter, a later contact did; stale by the other
    * ball's only, the ball's path stands and its crossing is pushed then, for the same time. So
-   * every ball still has its crossing queued whenever its path could reach it, and the many
-   * crossings a contact makes stale are never queued (on the gas, n = 3000 at area fraction
-   * 0.3, most of the queue's stale events: docs/lab.md).
+   * every ball still has its crossing queued whenever its path could reach it, and most of the
+   * crossings a contact would make stale are never queued (on the gas, n = 3000 at area
+   * fraction 0.3, a fifth of all events: docs/lab.md, "Layouts tried, and fewer events").
    */
   protected side = new Int32Array(0);
   protected holder = -1;
