@@ -157,7 +157,7 @@ function contactOf(
 /**
  * Rolling deceleration a (constant, opposing the motion): |v| drops by a·dt each step, and a
  * ball slower than `stopSpeed` stops (so tables settle in finite time). `v` is the velocity
- * (vx, vy) after the collisions, given as the object that holds it when there is one.
+ * after the collisions; a zero one is returned as it is.
  */
 function roll(v: Vec2, dt: number): Vec2 {
   const s = speed(v);
@@ -317,9 +317,10 @@ export function stepTable(
 }
 
 /**
- * Ball b's straight motion over the step, p → p + v·dt. A ball that met nothing ends the step
- * there to the bit (the solver moves it by the same product), so its new position object `m`
- * serves as the end and no vector is made for it.
+ * Ball b's straight motion over the step, p → p + v·dt. Under 'swept', 'discrete' and
+ * 'pushout' a ball that met nothing ends the step there to the bit (the solver moves it by the
+ * same product), so its new position object (m's) serves as the end and no vector is made for
+ * it; otherwise (a contact, a pocket, 'substep''s several moves) the end is a vector of its own.
  */
 function sweepOf(b: PoolBall, m: PoolBall, dt: number): SweepCapsule {
   const x = b.position.x + b.velocity.x * dt;
