@@ -6,7 +6,14 @@
  * a missing `;` and an unsupported feature come back with Unity's wording, line and column.
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { type Browser, launchBrowser, openPage, pageUrl, waitForHook } from './harness';
+import {
+  type Browser,
+  type OpenedPage,
+  launchBrowser,
+  openPage,
+  pageUrl,
+  waitForHook,
+} from './harness';
 
 let browser: Browser;
 beforeAll(async () => {
@@ -33,57 +40,80 @@ public class Wall2D : MonoBehaviour
 }
 `;
 
-describe.each(['pong.html', 'pool.html'])('%s', (name) => {
+/** A page with the requests for the compiler's worker and wasm recorded from its start. */
+async function openRecording(name: string): Promise<{ o: OpenedPage; wasm: string[] }> {
+  const wasm: string[] = [];
+  const o = await openPage(browser, pageUrl(inject('baseUrl'), name));
+  o.page.on('request', (r) => {
+    if (/\.wasm$|csharpCompiler/.test(new URL(r.url()).pathname)) wasm.push(r.url());
+  });
+  await waitForHook(o.page);
+  return { o, wasm };
+}
+
+/** The first compile fetches the compiler; a missing `;` and generics read as Unity's. */
+async function compilesInItsWorker(o: OpenedPage, wasm: string[]): Promise<void> {
+  const compile = (exercise: string, source: string) =>
+    o.page.evaluate(
+      ([e, s]) =>
+        (
+          window.ricochet as unknown as {
+            studentCode: { compileCSharp(e: string, s: string): Promise<Compiled> };
+          }
+        ).studentCode.compileCSharp(e!, s!),
+      [exercise, source],
+    );
+  expect(wasm).toEqual([]);
+  const broken = await compile('wallVector', WALL);
+  expect(broken.ok).toBe(false);
+  expect(broken.message).toBe('Wall2D.cs(10,49): error CS1002: ; expected');
+  expect(wasm.some((u) => u.endsWith('.wasm'))).toBe(true);
+  const fixed = await compile('wallVector', WALL.replace('position\n', 'position;\n'));
+  expect(fixed.ok, fixed.message).toBe(true);
+  expect(fixed.code).toContain('function wallVector(wall)');
+  const linq = await compile(
+    'wallVector',
+    WALL.replace('position\n', 'position;\n').replace(
+      'normalVec =',
+      'var l = new System.Collections.Generic.List<Vector2>();\n        normalVec =',
+    ),
+  );
+  expect(linq.ok).toBe(false);
+  expect(linq.message).toMatch(
+    /^Wall2D\.cs\(11,\d+\): error: not supported in these exercises: generics/,
+  );
+  expect(o.problems()).toEqual([]);
+}
+
+describe('pong.html', () => {
   it('compiles C# in its worker, loaded only when asked; errors read as Unity’s', async () => {
-    const o = await openPage(browser, pageUrl(inject('baseUrl'), name));
-    const wasm: string[] = [];
-    o.page.on('request', (r) => {
-      if (/\.wasm$|csharpCompiler/.test(new URL(r.url()).pathname)) wasm.push(r.url());
-    });
+    const { o, wasm } = await openRecording('pong.html');
     try {
-      await waitForHook(o.page);
-      const compile = (exercise: string, source: string) =>
-        o.page.evaluate(
-          ([e, s]) =>
-            (
-              window.ricochet as unknown as {
-                studentCode: { compileCSharp(e: string, s: string): Promise<Compiled> };
-              }
-            ).studentCode.compileCSharp(e!, s!),
-          [exercise, source],
-        );
-      expect(wasm).toEqual([]);
-      const broken = await compile('wallVector', WALL);
-      expect(broken.ok).toBe(false);
-      expect(broken.message).toBe('Wall2D.cs(10,49): error CS1002: ; expected');
-      expect(wasm.some((u) => u.endsWith('.wasm'))).toBe(true);
-      const fixed = await compile('wallVector', WALL.replace('position\n', 'position;\n'));
-      expect(fixed.ok, fixed.message).toBe(true);
-      expect(fixed.code).toContain('function wallVector(wall)');
-      const linq = await compile(
-        'wallVector',
-        WALL.replace('position\n', 'position;\n').replace(
-          'normalVec =',
-          'var l = new System.Collections.Generic.List<Vector2>();\n        normalVec =',
-        ),
-      );
-      expect(linq.ok).toBe(false);
-      expect(linq.message).toMatch(
-        /^Wall2D\.cs\(11,\d+\): error: not supported in these exercises: generics/,
-      );
-      expect(o.problems()).toEqual([]);
+      await compilesInItsWorker(o, wasm);
     } finally {
       await o.close();
     }
   });
 });
 
-describe('window.ricochet.studentCode.unityExport()', () => {
-  it('gives the four scripts, each tab’s saved C# in place, a JavaScript tab as a comment', async () => {
-    const o = await openPage(browser, pageUrl(inject('baseUrl'), 'pool.html'));
-    try {
-      await waitForHook(o.page);
-      const ball = `using UnityEngine;
+// One pool.html page for both checks: the compile first (nothing of the compiler is loaded
+// before it), then the export on the compiler it loaded.
+describe('pool.html', () => {
+  let pool: { o: OpenedPage; wasm: string[] };
+  beforeAll(async () => {
+    pool = await openRecording('pool.html');
+  });
+  afterAll(async () => {
+    await pool?.o.close();
+  });
+
+  it('compiles C# in its worker, loaded only when asked; errors read as Unity’s', async () => {
+    await compilesInItsWorker(pool.o, pool.wasm);
+  });
+
+  it('window.ricochet.studentCode.unityExport() gives the four scripts, each tab’s saved C# in place, a JavaScript tab as a comment', async () => {
+    const { o } = pool;
+    const ball = `using UnityEngine;
 public class Ball2D : MonoBehaviour
 {
     public float Radius = 0.5f;
@@ -95,38 +125,35 @@ public class Ball2D : MonoBehaviour
     }
 }
 `;
-      const scripts = await o.page.evaluate(async (source) => {
-        localStorage.setItem(
-          'ricochet:code:isColliding:csharp',
-          JSON.stringify({ version: 1, source }),
-        );
-        localStorage.setItem('ricochet:lang:isColliding', 'csharp');
-        localStorage.setItem(
-          'ricochet:code:response',
-          JSON.stringify({
-            version: 1,
-            source: 'function collisionResponse(vi, wall) { return vi; }',
-          }),
-        );
-        const sc = (
-          window.ricochet as unknown as {
-            studentCode: { unityExport(): Promise<{ name: string; text: string }[]> };
-          }
-        ).studentCode;
-        return sc.unityExport();
-      }, ball);
-      expect(scripts.map((s) => s.name)).toEqual([
-        'PongBall.cs',
-        'Wall2D.cs',
-        'Ball2D.cs',
-        'Table2D.cs',
-      ]);
-      expect(scripts[2]!.text).toBe(ball);
-      expect(scripts[3]!.text).toContain('public class Table2D : MonoBehaviour');
-      expect(scripts[3]!.text).toContain('// function collisionResponse(vi, wall) { return vi; }');
-      expect(o.problems()).toEqual([]);
-    } finally {
-      await o.close();
-    }
+    const scripts = await o.page.evaluate(async (source) => {
+      localStorage.setItem(
+        'ricochet:code:isColliding:csharp',
+        JSON.stringify({ version: 1, source }),
+      );
+      localStorage.setItem('ricochet:lang:isColliding', 'csharp');
+      localStorage.setItem(
+        'ricochet:code:response',
+        JSON.stringify({
+          version: 1,
+          source: 'function collisionResponse(vi, wall) { return vi; }',
+        }),
+      );
+      const sc = (
+        window.ricochet as unknown as {
+          studentCode: { unityExport(): Promise<{ name: string; text: string }[]> };
+        }
+      ).studentCode;
+      return sc.unityExport();
+    }, ball);
+    expect(scripts.map((s) => s.name)).toEqual([
+      'PongBall.cs',
+      'Wall2D.cs',
+      'Ball2D.cs',
+      'Table2D.cs',
+    ]);
+    expect(scripts[2]!.text).toBe(ball);
+    expect(scripts[3]!.text).toContain('public class Table2D : MonoBehaviour');
+    expect(scripts[3]!.text).toContain('// function collisionResponse(vi, wall) { return vi; }');
+    expect(o.problems()).toEqual([]);
   });
 });

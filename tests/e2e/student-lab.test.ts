@@ -1,11 +1,16 @@
 /**
  * "Your code" on lab.html in real Chromium: the student's IsCollidingWith and response, saved on
  * the pool page, are measured on the lab's single-ball scenes in the code worker and shown as
- * rows labelled "your code" and as "your code" points on the cost-against-error chart; a NaN response is reported with the function's name, not a crash.
+ * rows labelled "your code" and as "your code" points on the cost-against-error chart; a NaN
+ * response is reported with the function's name, not a crash. One page measures the right
+ * answers once and the read-only checks of its rows and chart share it; "see it fail" and the
+ * NaN response follow on that page. A link, a corrupt save and the starter's frame each get a
+ * fresh browser context (what is saved there matters).
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import {
   type Browser,
+  type OpenedPage,
   type Page,
   colourPixels,
   launchBrowser,
@@ -77,82 +82,91 @@ const yourRows = (page: Page) =>
     .evaluateAll((trs) => trs.map((tr) => [...tr.children].map((c) => c.textContent ?? '')));
 
 describe('your code on the lab page', () => {
-  it('measures the saved functions on the single-ball scenes, as rows labelled "your code" and as points on the chart', async () => {
-    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
-    const { page } = opened;
-    try {
-      await measureRightAnswers(page);
-      const rows = await yourRows(page);
-      expect(rows).toHaveLength(6);
-      for (const r of rows) expect(r[2]).toBe('your code');
-      // The worksheet's check is discrete: fine in the bounce house at 30 r/s, tunnels through
-      // the paper wall at 3000 r/s (50 radii per step).
-      const cell = (scene: RegExp, speed: string) =>
-        rows.find((r) => scene.test(r[0]!) && r[1] === speed)!;
-      expect(cell(/bounce/i, '30')[3]).toBe('none');
-      expect(cell(/paper/i, '3000')[3]).toBe('tunnel');
+  /** The lab page with the right answers measured (all six cases), for the first checks. */
+  let measured: OpenedPage;
+  let rightAnswers: Promise<void> | undefined;
+  /** Measures the right answers on `measured`, once for the checks that read those rows. */
+  const rightAnswersMeasured = (): Promise<void> =>
+    (rightAnswers ??= measureRightAnswers(measured.page));
+  beforeAll(async () => {
+    measured = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
+  });
+  afterAll(async () => {
+    await measured?.close();
+  });
 
-      // Item 4: on the cost-against-error chart. The page opened on Pong, which your code does
-      // not run: no "your code" point there, and the chart stays empty (the lab has not run).
-      const yourPoints = () =>
-        page.evaluate(
-          () =>
-            window.ricochetLab!.chart.layout()?.points.filter((p) => p.method === 'your code')
-              .length ?? 0,
-        );
-      expect(await page.inputValue('#scene')).toBe('pong');
-      expect(await yourPoints()).toBe(0);
-      // A scene's name in the table shows that scene on the chart: its two cases, as ▼ points
-      // (Chart.js loads on demand for them, with no lab rows at all).
+  it('measures the saved functions on the single-ball scenes, as rows labelled "your code" and as points on the chart', async () => {
+    const opened = measured;
+    const { page } = opened;
+    await rightAnswersMeasured();
+    const rows = await yourRows(page);
+    expect(rows).toHaveLength(6);
+    for (const r of rows) expect(r[2]).toBe('your code');
+    // The worksheet's check is discrete: fine in the bounce house at 30 r/s, tunnels through
+    // the paper wall at 3000 r/s (50 radii per step).
+    const cell = (scene: RegExp, speed: string) =>
+      rows.find((r) => scene.test(r[0]!) && r[1] === speed)!;
+    expect(cell(/bounce/i, '30')[3]).toBe('none');
+    expect(cell(/paper/i, '3000')[3]).toBe('tunnel');
+
+    // Item 4: on the cost-against-error chart. The page opened on Pong, which your code does
+    // not run: no "your code" point there, and the chart stays empty (the lab has not run).
+    const yourPoints = () =>
+      page.evaluate(
+        () =>
+          window.ricochetLab!.chart.layout()?.points.filter((p) => p.method === 'your code')
+            .length ?? 0,
+      );
+    expect(await page.inputValue('#scene')).toBe('pong');
+    expect(await yourPoints()).toBe(0);
+    // A scene's name in the table shows that scene on the chart: its two cases, as ▼ points
+    // (Chart.js loads on demand for them, with no lab rows at all).
+    await page
+      .locator('#your-code-table tr.your-code td button', { hasText: /paper/i })
+      .first()
+      .click();
+    expect(await page.inputValue('#scene')).toBe('paper-wall');
+    await expect.poll(yourPoints, { timeout: 20_000 }).toBe(2);
+    expect(
       await page
-        .locator('#your-code-table tr.your-code td button', { hasText: /paper/i })
-        .first()
-        .click();
-      expect(await page.inputValue('#scene')).toBe('paper-wall');
-      await expect.poll(yourPoints, { timeout: 20_000 }).toBe(2);
-      expect(
-        await page
-          .locator('#chart-legend button', { hasText: 'your code' })
-          .getAttribute('aria-pressed'),
-      ).toBe('true');
-      // The points table (for keyboard and screen-reader users) holds them too.
-      expect(
-        await page
-          .locator('#chart-table tbody tr')
-          .evaluateAll(
-            (trs) => trs.filter((tr) => tr.children[0]?.textContent === 'your code').length,
-          ),
-      ).toBe(2);
-      // The chart's ▼ colour (#ff5cd6) is on the canvas, inside the plot.
-      await expect
-        .poll(() => colourPixels(page, 'chart', [255, 92, 214]), { timeout: 10_000 })
-        .toBeGreaterThan(20);
-      const layout = (await page.evaluate(() => window.ricochetLab!.chart.layout()))!;
-      for (const p of layout.points) {
-        expect(p.x).toBeGreaterThan(layout.area.left);
-        expect(p.x).toBeLessThan(layout.area.right);
-        expect(p.y).toBeGreaterThan(layout.area.top);
-        expect(p.y).toBeLessThan(layout.area.bottom);
-      }
-      // The tooltip of the tunnelling case names the method and its failure.
-      const tips: string[] = [];
-      for (let i = 0; i < layout.points.length; i++) {
-        await page.evaluate((k) => window.ricochetLab!.chart.hoverPoint(k), i);
-        await page.waitForSelector('#chart-tip:not([hidden])');
-        tips.push((await page.textContent('#chart-tip')) ?? '');
-      }
-      expect(tips.some((t) => /^your code/.test(t) && /went through a wall/.test(t))).toBe(true);
-      // Hiding the series takes its points off the chart; choosing Pong again, too.
-      await page.locator('#chart-legend button', { hasText: 'your code' }).click();
-      await expect.poll(yourPoints).toBe(0);
-      await page.locator('#chart-legend button', { hasText: 'your code' }).click();
-      await expect.poll(yourPoints).toBe(2);
-      await page.selectOption('#scene', 'pong');
-      await expect.poll(yourPoints).toBe(0);
-      expect(opened.problems()).toEqual([]);
-    } finally {
-      await opened.close();
+        .locator('#chart-legend button', { hasText: 'your code' })
+        .getAttribute('aria-pressed'),
+    ).toBe('true');
+    // The points table (for keyboard and screen-reader users) holds them too.
+    expect(
+      await page
+        .locator('#chart-table tbody tr')
+        .evaluateAll(
+          (trs) => trs.filter((tr) => tr.children[0]?.textContent === 'your code').length,
+        ),
+    ).toBe(2);
+    // The chart's ▼ colour (#ff5cd6) is on the canvas, inside the plot.
+    await expect
+      .poll(() => colourPixels(page, 'chart', [255, 92, 214]), { timeout: 10_000 })
+      .toBeGreaterThan(20);
+    const layout = (await page.evaluate(() => window.ricochetLab!.chart.layout()))!;
+    for (const p of layout.points) {
+      expect(p.x).toBeGreaterThan(layout.area.left);
+      expect(p.x).toBeLessThan(layout.area.right);
+      expect(p.y).toBeGreaterThan(layout.area.top);
+      expect(p.y).toBeLessThan(layout.area.bottom);
     }
+    // The tooltip of the tunnelling case names the method and its failure.
+    const tips: string[] = [];
+    for (let i = 0; i < layout.points.length; i++) {
+      await page.evaluate((k) => window.ricochetLab!.chart.hoverPoint(k), i);
+      await page.waitForSelector('#chart-tip:not([hidden])');
+      tips.push((await page.textContent('#chart-tip')) ?? '');
+    }
+    expect(tips.some((t) => /^your code/.test(t) && /went through a wall/.test(t))).toBe(true);
+    // Hiding the series takes its points off the chart; choosing Pong again, too.
+    await page.locator('#chart-legend button', { hasText: 'your code' }).click();
+    await expect.poll(yourPoints).toBe(0);
+    await page.locator('#chart-legend button', { hasText: 'your code' }).click();
+    await expect.poll(yourPoints).toBe(2);
+    await page.selectOption('#scene', 'pong');
+    await expect.poll(yourPoints).toBe(0);
+    expect(opened.problems()).toEqual([]);
   }, 180_000);
 
   it('"see it fail" opens the tunnelling case on Pool, paused before the step, and your code plays it through the wall', async () => {
@@ -164,45 +178,58 @@ describe('your code on the lab page', () => {
       ball: { position: V; velocity: V };
       wall: { a: V; b: V };
     };
-    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
+    const opened = measured;
     const { page } = opened;
-    try {
-      await measureRightAnswers(page);
-      const link = page
-        .locator('#your-code-table tr.your-code', { hasText: /paper/i })
-        .filter({ hasText: '3000' })
-        .getByRole('link', { name: 'see it fail' });
-      const href = await link.getAttribute('href');
-      expect(href).toMatch(/^\.\/pool\.html\?scene=worksheet&.*paused=1.*#use=mine$/);
-      await page.goto(new URL(href!, page.url()).href);
-      await waitForHook(page);
-      // The page plays the student's code as "Use my code" does: the two functions the lab
-      // measured, which make the step, and the starters' wallVector and normalVector (they
-      // return zero vectors, which only the overlay draws).
-      await expect
-        .poll(() => snap<Ws>(page).then((s) => s.code), { timeout: 30_000 })
-        .toEqual(['wallVector', 'normalVector', 'isColliding', 'response']);
-      const before = await snap<Ws>(page);
-      expect(before.scene).toBe('worksheet');
-      expect(before.paused).toBe(true);
-      // The ball's side of the marked wall: one step of your code later it is on the other side.
-      const side = (s: Ws) => {
-        const { a, b } = s.wall;
-        const p = s.ball.position;
-        return Math.sign((b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x));
-      };
-      expect(side(before)).not.toBe(0);
-      await page.evaluate(() => window.ricochet!.step(1));
-      await expect.poll(() => snap<Ws>(page).then((s) => s.steps)).toBe(before.steps + 1);
-      const after = await snap<Ws>(page);
-      expect(side(after)).toBe(-side(before));
-      expect(after.ball.velocity).toEqual(before.ball.velocity);
-      expect(opened.problems()).toEqual([]);
-    } finally {
-      await opened.close();
-    }
+    // The rows the check before read (measured once for both).
+    await rightAnswersMeasured();
+    const link = page
+      .locator('#your-code-table tr.your-code', { hasText: /paper/i })
+      .filter({ hasText: '3000' })
+      .getByRole('link', { name: 'see it fail' });
+    const href = await link.getAttribute('href');
+    expect(href).toMatch(/^\.\/pool\.html\?scene=worksheet&.*paused=1.*#use=mine$/);
+    await page.goto(new URL(href!, page.url()).href);
+    await waitForHook(page);
+    // The page plays the student's code as "Use my code" does: the two functions the lab
+    // measured, which make the step, and the starters' wallVector and normalVector (they
+    // return zero vectors, which only the overlay draws).
+    await expect
+      .poll(() => snap<Ws>(page).then((s) => s.code), { timeout: 30_000 })
+      .toEqual(['wallVector', 'normalVector', 'isColliding', 'response']);
+    const before = await snap<Ws>(page);
+    expect(before.scene).toBe('worksheet');
+    expect(before.paused).toBe(true);
+    // The ball's side of the marked wall: one step of your code later it is on the other side.
+    const side = (s: Ws) => {
+      const { a, b } = s.wall;
+      const p = s.ball.position;
+      return Math.sign((b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x));
+    };
+    expect(side(before)).not.toBe(0);
+    await page.evaluate(() => window.ricochet!.step(1));
+    await expect.poll(() => snap<Ws>(page).then((s) => s.steps)).toBe(before.steps + 1);
+    const after = await snap<Ws>(page);
+    expect(side(after)).toBe(-side(before));
+    expect(after.ball.velocity).toEqual(before.ball.velocity);
+    expect(opened.problems()).toEqual([]);
   }, 180_000);
 
+  it('a NaN response is reported with the function and the case, and the page carries on', async () => {
+    const opened = measured;
+    const { page } = opened;
+    await saveOnPool(page, 'function collisionResponse(vi, wall) {\n  return { x: NaN, y: 0 };\n}');
+    await page.goto(pageUrl(inject('baseUrl'), 'lab.html'));
+    // Every cell fails on its own row (a NaN on one cell never stops the others).
+    await measure(
+      page,
+      /Measured \d of 6 cases; [1-6] could not be measured \(their rows say why\)/,
+    );
+    await expect
+      .poll(() => page.locator('#your-code-table').textContent())
+      .toMatch(/collisionResponse returned \{"x":"NaN","y":0\} at step \d+, not a finite vector/);
+    expect(await page.getByRole('button', { name: 'Measure your code' }).isEnabled()).toBe(true);
+    expect(opened.problems()).toEqual([]);
+  }, 180_000);
   it("the opened case draws no text over another, even with the starter's zero wallVec", async () => {
     // The frame "see it fail" opened for the starter code (paper wall, 3000 r/s): its wallVec
     // (0, 0) and missing normal put the wallVec label in the bottom-right corner, and it was
@@ -335,28 +362,4 @@ describe('your code on the lab page', () => {
       await opened.close();
     }
   }, 120_000);
-
-  it('a NaN response is reported with the function and the case, and the page carries on', async () => {
-    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
-    const { page } = opened;
-    try {
-      await saveOnPool(
-        page,
-        'function collisionResponse(vi, wall) {\n  return { x: NaN, y: 0 };\n}',
-      );
-      await page.goto(pageUrl(inject('baseUrl'), 'lab.html'));
-      // Every cell fails on its own row (a NaN on one cell never stops the others).
-      await measure(
-        page,
-        /Measured \d of 6 cases; [1-6] could not be measured \(their rows say why\)/,
-      );
-      await expect
-        .poll(() => page.locator('#your-code-table').textContent())
-        .toMatch(/collisionResponse returned \{"x":"NaN","y":0\} at step \d+, not a finite vector/);
-      expect(await page.getByRole('button', { name: 'Measure your code' }).isEnabled()).toBe(true);
-      expect(opened.problems()).toEqual([]);
-    } finally {
-      await opened.close();
-    }
-  }, 180_000);
 });

@@ -2,16 +2,29 @@
  * Saved work on pool.html in real Chromium: a link's code never replaces the student's own
  * without their say (Use my code refuses to play it before Run, their code is kept aside and
  * "Restore my code" brings it back, also after Run); two tabs of the same browser follow each
- * other's saves; a save the browser refuses is said at once; a link too big says the limit.
+ * other's saves; a save the browser refuses is said at once; a source too big says the limit.
+ * One pool.html page (and the pages it opens beside it, sharing its storage) takes the checks
+ * in order.
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { type Browser, type Page, launchBrowser, openPage, pageUrl, waitForHook } from './harness';
+import {
+  type Browser,
+  type OpenedPage,
+  type Page,
+  launchBrowser,
+  openPage,
+  pageUrl,
+  waitForHook,
+} from './harness';
 
 let browser: Browser;
+let opened: OpenedPage;
 beforeAll(async () => {
   browser = await launchBrowser();
+  opened = await openPage(browser, pageUrl(inject('baseUrl'), 'pool.html'));
 });
 afterAll(async () => {
+  await opened?.close();
   await browser?.close();
 });
 
@@ -48,17 +61,16 @@ async function openPool(page: Page): Promise<void> {
 
 describe('saved work', () => {
   it("a link's code never replaces the student's own silently: Restore my code, before and after Run", async () => {
-    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'pool.html'));
     const { page, context } = opened;
+    await openPool(page);
+    const linked = await context.newPage();
     try {
-      await openPool(page);
       await set(page, 'response', LINKED);
       await page.getByRole('button', { name: 'Share link' }).click();
       const url = await page.getByRole('textbox', { name: 'Share link' }).inputValue();
       await set(page, 'response', MINE);
       expect(await saved(page)).toBe(MINE);
 
-      const linked = await context.newPage();
       await linked.goto(url);
       await openPool(linked);
       await expect
@@ -80,17 +92,16 @@ describe('saved work', () => {
       await expect.poll(() => saved(linked)).toBe(MINE);
       expect(opened.problems()).toEqual([]);
     } finally {
-      await opened.close();
+      await linked.close();
     }
   }, 180_000);
 
   it('two tabs on the same exercise follow each other’s saves', async () => {
-    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'pool.html'));
     const { page, context } = opened;
+    await openPool(page);
+    const other = await context.newPage();
     try {
-      await openPool(page);
       await set(page, 'response', MINE);
-      const other = await context.newPage();
       await other.goto(pageUrl(inject('baseUrl'), 'pool.html'));
       await openPool(other);
       await other.getByRole('button', { name: 'Open the code editor' }).click();
@@ -104,49 +115,39 @@ describe('saved work', () => {
       );
       expect(opened.problems()).toEqual([]);
     } finally {
-      await opened.close();
-    }
-  }, 120_000);
-
-  it('a save the browser refuses is said at once', async () => {
-    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'pool.html'), {
-      initScript: () => {
-        const real = Storage.prototype.setItem;
-        Storage.prototype.setItem = function (key: string, value: string) {
-          if (key.startsWith('ricochet:code:')) {
-            throw new DOMException('The quota has been exceeded.', 'QuotaExceededError');
-          }
-          return real.call(this, key, value);
-        };
-      },
-    });
-    const { page } = opened;
-    try {
-      await openPool(page);
-      await set(page, 'response', MINE);
-      await expect
-        .poll(() => page.locator('.code-notice').textContent())
-        .toMatch(/Your code is not being saved: .*QuotaExceededError.*Download \.ts/);
-      expect(opened.problems()).toEqual([]);
-    } finally {
-      await opened.close();
+      await other.close();
     }
   }, 120_000);
 
   it('a 1 MB source is refused with the limit, not run (the link case: tests/student/store.test.ts)', async () => {
-    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'pool.html'));
     const { page } = opened;
-    try {
-      await openPool(page);
-      const r = (await set(page, 'response', `${'// pad\n'.repeat(150_000)}${MINE}`)) as {
-        error: string;
+    await openPool(page);
+    const r = (await set(page, 'response', `${'// pad\n'.repeat(150_000)}${MINE}`)) as {
+      error: string;
+    };
+    expect(r.error).toMatch(
+      /is 1\d{3} KB long; the limit is 100 KB per exercise, so it was not run/,
+    );
+    expect(opened.problems()).toEqual([]);
+  }, 120_000);
+
+  it('a save the browser refuses is said at once', async () => {
+    // Last: the page's storage refuses code from here on (the tabs beside it are closed).
+    const { page } = opened;
+    await openPool(page);
+    await page.evaluate(() => {
+      const real = Storage.prototype.setItem;
+      Storage.prototype.setItem = function (key: string, value: string) {
+        if (key.startsWith('ricochet:code:')) {
+          throw new DOMException('The quota has been exceeded.', 'QuotaExceededError');
+        }
+        return real.call(this, key, value);
       };
-      expect(r.error).toMatch(
-        /is 1\d{3} KB long; the limit is 100 KB per exercise, so it was not run/,
-      );
-      expect(opened.problems()).toEqual([]);
-    } finally {
-      await opened.close();
-    }
+    });
+    await set(page, 'response', MINE);
+    await expect
+      .poll(() => page.locator('.code-notice').textContent())
+      .toMatch(/Your code is not being saved: .*QuotaExceededError.*Download \.ts/);
+    expect(opened.problems()).toEqual([]);
   }, 120_000);
 });

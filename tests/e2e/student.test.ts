@@ -3,9 +3,18 @@
  * the page keeps running (the loop's ticks keep rising, the page's DOM is untouched, no page
  * error). Student code runs only in the code worker; these tests drive it through
  * window.ricochet.studentCode. Timings are printed, never asserted (the machine is shared).
+ * One pong.html page takes the checks in order; a Share link opens in a fresh browser context.
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { type Browser, type Page, launchBrowser, openPage, pageUrl, waitForHook } from './harness';
+import {
+  type Browser,
+  type OpenedPage,
+  type Page,
+  launchBrowser,
+  openPage,
+  pageUrl,
+  waitForHook,
+} from './harness';
 
 type Report = {
   passed: number;
@@ -50,19 +59,22 @@ async function stillRunning(page: Page): Promise<void> {
 }
 
 let browser: Browser;
+let pong: OpenedPage;
 beforeAll(async () => {
   browser = await launchBrowser();
+  pong = await openPage(browser, pageUrl(inject('baseUrl'), 'pong.html'));
+  await waitForHook(pong.page);
+  await pong.page.waitForFunction(() => 'studentCode' in (window.ricochet as object));
 });
 afterAll(async () => {
+  await pong?.close();
   await browser?.close();
 });
 
 describe('student code on pong.html', () => {
   it('checks a right answer, then each hostile input gives a clear message and the page keeps running', async () => {
-    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'pong.html'));
+    const opened = pong;
     const { page } = opened;
-    await waitForHook(page);
-    await page.waitForFunction(() => 'studentCode' in (window.ricochet as object));
 
     const good = await set(page, 'boundary', GOOD);
     expect(good.error).toBeNull();
@@ -131,20 +143,17 @@ describe('student code on pong.html', () => {
     // After all that, a right answer works again in the restarted worker.
     expect((await set(page, 'boundary', GOOD)).failed).toBe(0);
     expect(opened.problems()).toEqual([]);
-    await opened.close();
   }, 240_000);
 
   it('code from a link is shown and runs only when Run is pressed', async () => {
-    const first = await openPage(browser, pageUrl(inject('baseUrl'), 'pong.html'));
-    await waitForHook(first.page);
-    // Make the link through the panel's own Share button.
-    await first.page.getByRole('button', { name: 'Open the code editor' }).click();
-    await first.page.getByRole('tab', { name: 'Boundary' }).click();
-    await set(first.page, 'boundary', body('  while (true) {}'));
-    await first.page.getByRole('button', { name: 'Share link' }).click();
-    const url = await first.page.getByRole('textbox', { name: 'Share link' }).inputValue();
+    const first = pong.page;
+    // Make the link through the panel's own Share button (the checks before opened the panel).
+    await first.getByRole('tab', { name: 'Boundary' }).click();
+    await set(first, 'boundary', body('  while (true) {}'));
+    await first.getByRole('button', { name: 'Share link' }).click();
+    const url = await first.getByRole('textbox', { name: 'Share link' }).inputValue();
     expect(url).toMatch(/#code=/);
-    await first.close();
+    expect(pong.problems()).toEqual([]);
 
     const opened = await openPage(browser, url);
     const { page } = opened;
@@ -167,9 +176,8 @@ describe('student code on pong.html', () => {
   }, 120_000);
 
   it("plays Pong on the student's boundary, and a NaN mid-game pauses it with a notice naming the function", async () => {
-    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'pong.html'));
+    const opened = pong;
     const { page } = opened;
-    await waitForHook(page);
     await set(page, 'boundary', GOOD);
     await page.evaluate(() =>
       (
@@ -222,6 +230,5 @@ describe('student code on pong.html', () => {
     await page.evaluate(() => window.ricochet!.resume());
     await stillRunning(page);
     expect(opened.problems()).toEqual([]);
-    await opened.close();
   }, 180_000);
 });
