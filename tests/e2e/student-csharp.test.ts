@@ -9,6 +9,13 @@
  * error's line is marked; switching back and forth (and undoing after it) keeps both languages'
  * code; Restore my code after a C# link puts back the student's JavaScript and language.
  *
+ * The compiler itself, first: its worker and the parser's wasm load only when C# is first
+ * compiled (the page's first download has none of it), Vite serves the wasm under the pages' CSP
+ * (a same-origin module worker may compile WebAssembly; the page may not), and
+ * `window.ricochet.studentCode.compileCSharp` answers on Pong and Pool: a Unity answer compiles,
+ * a missing `;` and an unsupported feature come back with Unity's wording, line and column;
+ * `unityExport()` gives the four scripts with each tab's saved C# in place.
+ *
  * One pool.html page takes the pool checks in order (and one pong.html page the Pong ones): each
  * check sets the code it needs, and those that need a first visit's storage clear it and reload
  * (`fresh`). A Share link is opened in a fresh browser context, where nothing is saved. The C#
@@ -91,20 +98,134 @@ async function stepTo(page: Page, target: number): Promise<Ws> {
 // The worksheet scene shot at the wall's face, paused: it bounces at step 74 (dt 0.01).
 const SHOT = 'pool.html?scene=worksheet&method=discrete&v=10,1&paused=1';
 
-/** The page as on a first visit: nothing saved, the shot loaded again. */
-async function fresh(page: Page): Promise<void> {
-  await page.evaluate(() => localStorage.clear());
+type Compiled = { ok: boolean; message?: string; line?: number; column?: number; code?: string };
+
+const WALL = `using UnityEngine;
+public class Wall2D : MonoBehaviour
+{
+    public Transform top;
+    public Transform bottom;
+    public Vector2 wallVec;
+    public Vector2 normalVec;
+    void Start()
+    {
+        wallVec = top.position - bottom.position
+        normalVec = Vector2.Perpendicular(wallVec).normalized;
+    }
+}
+`;
+
+/** Records the requests for the compiler's worker and wasm into `into`, from now on. */
+function recordCompiler(o: OpenedPage, into: string[]): void {
+  o.page.on('request', (r) => {
+    if (/\.wasm$|csharpCompiler/.test(new URL(r.url()).pathname)) into.push(r.url());
+  });
+}
+
+/** The first compile fetches the compiler; a missing `;` and generics read as Unity's. */
+async function compilesInItsWorker(o: OpenedPage, wasm: string[]): Promise<void> {
+  const compile = (exercise: string, source: string) =>
+    o.page.evaluate(
+      ([e, s]) =>
+        (
+          window.ricochet as unknown as {
+            studentCode: { compileCSharp(e: string, s: string): Promise<Compiled> };
+          }
+        ).studentCode.compileCSharp(e!, s!),
+      [exercise, source],
+    );
+  expect(wasm).toEqual([]);
+  const broken = await compile('wallVector', WALL);
+  expect(broken.ok).toBe(false);
+  expect(broken.message).toBe('Wall2D.cs(10,49): error CS1002: ; expected');
+  expect(wasm.some((u) => u.endsWith('.wasm'))).toBe(true);
+  const fixed = await compile('wallVector', WALL.replace('position\n', 'position;\n'));
+  expect(fixed.ok, fixed.message).toBe(true);
+  expect(fixed.code).toContain('function wallVector(wall)');
+  const linq = await compile(
+    'wallVector',
+    WALL.replace('position\n', 'position;\n').replace(
+      'normalVec =',
+      'var l = new System.Collections.Generic.List<Vector2>();\n        normalVec =',
+    ),
+  );
+  expect(linq.ok).toBe(false);
+  expect(linq.message).toMatch(
+    /^Wall2D\.cs\(11,\d+\): error: not supported in these exercises: generics/,
+  );
+  expect(o.problems()).toEqual([]);
+}
+
+/** The page as on a first visit (nothing saved but `saved`), the shot loaded again. */
+async function fresh(page: Page, saved: Record<string, string> = {}): Promise<void> {
+  await page.evaluate((entries) => {
+    localStorage.clear();
+    for (const [k, v] of Object.entries(entries)) localStorage.setItem(k, v);
+  }, saved);
   await page.goto(pageUrl(inject('baseUrl'), SHOT));
   await waitForHook(page);
 }
 
 describe('C# on pool.html', () => {
+  const wasm: string[] = [];
   beforeAll(async () => {
     pool = await openPage(browser, pageUrl(inject('baseUrl'), SHOT));
+    recordCompiler(pool, wasm);
     await waitForHook(pool.page);
   });
   afterAll(async () => {
     await pool?.close();
+  });
+
+  // First, while nothing of the compiler is loaded.
+  it('compiles C# in its worker, loaded only when asked; errors read as Unity’s', async () => {
+    await compilesInItsWorker(pool, wasm);
+  });
+
+  it('window.ricochet.studentCode.unityExport() gives the four scripts, each tab’s saved C# in place, a JavaScript tab as a comment', async () => {
+    const o = pool;
+    const ball = `using UnityEngine;
+public class Ball2D : MonoBehaviour
+{
+    public float Radius = 0.5f;
+    public Vector2 Velocity;
+    public bool IsCollidingWith(Wall2D other)
+    {
+        // my own test
+        return Vector2.Distance(transform.position, other.center) <= Radius;
+    }
+}
+`;
+    const scripts = await o.page.evaluate(async (source) => {
+      localStorage.setItem(
+        'ricochet:code:isColliding:csharp',
+        JSON.stringify({ version: 1, source }),
+      );
+      localStorage.setItem('ricochet:lang:isColliding', 'csharp');
+      localStorage.setItem(
+        'ricochet:code:response',
+        JSON.stringify({
+          version: 1,
+          source: 'function collisionResponse(vi, wall) { return vi; }',
+        }),
+      );
+      const sc = (
+        window.ricochet as unknown as {
+          studentCode: { unityExport(): Promise<{ name: string; text: string }[]> };
+        }
+      ).studentCode;
+      return sc.unityExport();
+    }, ball);
+    expect(scripts.map((s) => s.name)).toEqual([
+      'PongBall.cs',
+      'Wall2D.cs',
+      'Ball2D.cs',
+      'Table2D.cs',
+    ]);
+    expect(scripts[2]!.text).toBe(ball);
+    expect(scripts[3]!.text).toContain('public class Table2D : MonoBehaviour');
+    expect(scripts[3]!.text).toContain('// function collisionResponse(vi, wall) { return vi; }');
+    expect(o.problems()).toEqual([]);
   });
 
   it('Use my code: the four Unity scripts take the steps, through the bounce, as the built-in code (float aside)', async () => {
@@ -403,10 +524,7 @@ describe('C# on pool.html', () => {
   it('hostile: a corrupt saved language, an endless C# loop, a syntax error marked, both languages kept', async () => {
     const o = pool;
     const { page } = o;
-    await fresh(page);
-    await page.evaluate(() => localStorage.setItem('ricochet:lang:response', 'C♯ (typo)'));
-    await page.reload();
-    await waitForHook(page);
+    await fresh(page, { 'ricochet:lang:response': 'C♯ (typo)' });
     await page.getByRole('button', { name: 'Open the code editor' }).click();
     // The unknown language reads as JavaScript, and the panel says so, naming the value.
     await expect
@@ -537,12 +655,19 @@ describe('C# on pool.html', () => {
 });
 
 describe('C# on pong.html', () => {
+  const wasm: string[] = [];
   beforeAll(async () => {
     pong = await openPage(browser, pageUrl(inject('baseUrl'), 'pong.html'));
+    recordCompiler(pong, wasm);
     await waitForHook(pong.page);
   });
   afterAll(async () => {
     await pong?.close();
+  });
+
+  // First, while nothing of the compiler is loaded.
+  it('compiles C# in its worker, loaded only when asked; errors read as Unity’s', async () => {
+    await compilesInItsWorker(pong, wasm);
   });
 
   it('boundary and update order: pass, fail with the hint, syntax error, unsupported; plays; a fault names the C# line', async () => {

@@ -4,8 +4,8 @@
  * rows labelled "your code" and as "your code" points on the cost-against-error chart; a NaN
  * response is reported with the function's name, not a crash. One page measures the right
  * answers once and the read-only checks of its rows and chart share it; "see it fail" and the
- * NaN response follow on that page. A link, a corrupt save and the starter's frame each get a
- * fresh browser context (what is saved there matters).
+ * NaN response follow on that page. The starter's frame, a link and a corrupt save follow each
+ * other on a second page, in a browser context where none of that code is saved.
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import {
@@ -91,8 +91,18 @@ describe('your code on the lab page', () => {
   beforeAll(async () => {
     measured = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
   });
+  /** The page where nothing is saved (the starter's frame, a link, a corrupt save). */
+  let unsaved: OpenedPage | undefined;
+  /** `path` on that page (opened on the first call): no code is saved there until a check says. */
+  async function openUnsaved(path: string): Promise<OpenedPage> {
+    const url = pageUrl(inject('baseUrl'), path);
+    if (!unsaved) unsaved = await openPage(browser, url);
+    else await unsaved.page.goto(url);
+    return unsaved;
+  }
   afterAll(async () => {
     await measured?.close();
+    await unsaved?.close();
   });
 
   it('measures the saved functions on the single-ball scenes, as rows labelled "your code" and as points on the chart', async () => {
@@ -230,6 +240,7 @@ describe('your code on the lab page', () => {
     expect(await page.getByRole('button', { name: 'Measure your code' }).isEnabled()).toBe(true);
     expect(opened.problems()).toEqual([]);
   }, 180_000);
+
   it("the opened case draws no text over another, even with the starter's zero wallVec", async () => {
     // The frame "see it fail" opened for the starter code (paper wall, 3000 r/s): its wallVec
     // (0, 0) and missing normal put the wallVec label in the bottom-right corner, and it was
@@ -240,126 +251,106 @@ describe('your code on the lab page', () => {
       '&walls=-100,-100,100,-100;100,-100,100,100;100,100,-100,100;-100,100,-100,-100' +
       '&method=discrete&dt=0.016666666666666666&paused=1&table=-102,-102,102,102' +
       '&mark=tunnel,0,16.5#use=mine';
-    const opened = await openPage(browser, pageUrl(inject('baseUrl'), url));
+    const opened = await openUnsaved(url);
     const { page } = opened;
-    try {
-      await waitForHook(page);
-      await expect
-        .poll(() => snap<{ code: string[] | null }>(page).then((s) => s.code), {
-          timeout: 30_000,
-        })
-        .not.toBeNull();
-      // The starter's wallVec (0, 0) is what the scene draws once the worker's probe is in.
-      const frameTexts = () =>
-        page.evaluate(
-          () =>
-            new Promise<{ text: string; x: number; y: number; w: number; h: number }[]>((done) => {
-              const out: { text: string; x: number; y: number; w: number; h: number }[] = [];
-              const proto = CanvasRenderingContext2D.prototype;
-              const original = proto.fillText;
-              proto.fillText = function (text: string, x: number, y: number) {
-                if (this.canvas.id === 'canvas') {
-                  const w = this.measureText(text).width;
-                  const h = Number(/(\d+)px/.exec(this.font)?.[1] ?? 16) * 1.3;
-                  const left =
-                    this.textAlign === 'right'
-                      ? x - w
-                      : this.textAlign === 'center'
-                        ? x - w / 2
-                        : x;
-                  out.push({ text, x: left, y: y - h / 2, w, h });
-                }
-                original.call(this, text, x, y);
-              };
-              // One whole frame: from the start of one animation frame to the next. A paused
-              // scene's loop sleeps; an input (here a pointer move on the document, off the
-              // canvas) wakes it for that next frame, as a student's mouse would.
+    await waitForHook(page);
+    await expect
+      .poll(() => snap<{ code: string[] | null }>(page).then((s) => s.code), {
+        timeout: 30_000,
+      })
+      .not.toBeNull();
+    // The starter's wallVec (0, 0) is what the scene draws once the worker's probe is in.
+    const frameTexts = () =>
+      page.evaluate(
+        () =>
+          new Promise<{ text: string; x: number; y: number; w: number; h: number }[]>((done) => {
+            const out: { text: string; x: number; y: number; w: number; h: number }[] = [];
+            const proto = CanvasRenderingContext2D.prototype;
+            const original = proto.fillText;
+            proto.fillText = function (text: string, x: number, y: number) {
+              if (this.canvas.id === 'canvas') {
+                const w = this.measureText(text).width;
+                const h = Number(/(\d+)px/.exec(this.font)?.[1] ?? 16) * 1.3;
+                const left =
+                  this.textAlign === 'right' ? x - w : this.textAlign === 'center' ? x - w / 2 : x;
+                out.push({ text, x: left, y: y - h / 2, w, h });
+              }
+              original.call(this, text, x, y);
+            };
+            // One whole frame: from the start of one animation frame to the next. A paused
+            // scene's loop sleeps; an input (here a pointer move on the document, off the
+            // canvas) wakes it for that next frame, as a student's mouse would.
+            requestAnimationFrame(() => {
+              out.length = 0;
+              document.dispatchEvent(new Event('pointermove'));
               requestAnimationFrame(() => {
-                out.length = 0;
-                document.dispatchEvent(new Event('pointermove'));
-                requestAnimationFrame(() => {
-                  proto.fillText = original;
-                  done(out);
-                });
+                proto.fillText = original;
+                done(out);
               });
-            }),
-        );
-      await expect
-        .poll(async () => (await frameTexts()).some((t) => t.text.includes('(0.00, 0.00)')), {
-          timeout: 20_000,
-        })
-        .toBe(true);
-      const texts = await frameTexts();
-      const unique = texts.filter(
-        (t, i) => texts.findIndex((u) => u.text === t.text && u.x === t.x && u.y === t.y) === i,
+            });
+          }),
       );
-      expect(unique.length).toBeGreaterThan(3);
-      for (let i = 0; i < unique.length; i++)
-        for (let j = i + 1; j < unique.length; j++) {
-          const [p, q] = [unique[i]!, unique[j]!];
-          const overlap = p.x < q.x + q.w && q.x < p.x + p.w && p.y < q.y + q.h && q.y < p.y + p.h;
-          expect(overlap, `"${p.text}" over "${q.text}"`).toBe(false);
-        }
-      expect(opened.problems()).toEqual([]);
-    } finally {
-      await opened.close();
-    }
+    await expect
+      .poll(async () => (await frameTexts()).some((t) => t.text.includes('(0.00, 0.00)')), {
+        timeout: 20_000,
+      })
+      .toBe(true);
+    const texts = await frameTexts();
+    const unique = texts.filter(
+      (t, i) => texts.findIndex((u) => u.text === t.text && u.x === t.x && u.y === t.y) === i,
+    );
+    expect(unique.length).toBeGreaterThan(3);
+    for (let i = 0; i < unique.length; i++)
+      for (let j = i + 1; j < unique.length; j++) {
+        const [p, q] = [unique[i]!, unique[j]!];
+        const overlap = p.x < q.x + q.w && q.x < p.x + p.w && p.y < q.y + q.h && q.y < p.y + p.h;
+        expect(overlap, `"${p.text}" over "${q.text}"`).toBe(false);
+      }
+    expect(opened.problems()).toEqual([]);
   }, 120_000);
 
   it('a link that carries code and asks for "your code" shows the code and never plays it before Run', async () => {
     const hostile = 'function collisionResponse(vi, wall) {\n  return { x: NaN, y: NaN };\n}';
-    const opened = await openPage(
-      browser,
-      pageUrl(
-        inject('baseUrl'),
-        `pool.html?scene=worksheet&paused=1${shareHash({ response: hostile })}&use=mine`,
-      ),
+    const opened = await openUnsaved(
+      `pool.html?scene=worksheet&paused=1${shareHash({ response: hostile })}&use=mine`,
     );
     const { page } = opened;
-    try {
-      await waitForHook(page);
-      await expect
-        .poll(() => page.locator('.notice').allTextContents(), { timeout: 20_000 })
-        .toContainEqual(
-          expect.stringMatching(/This link carries code: .* runs only when you press Run/),
-        );
-      // The panel is open with the link's code in it (the pool page's own address rewrite used
-      // to drop the hash before the panel read it: a shared link's code never reached Pool), and
-      // the scene still plays the built-in code.
-      await expect
-        .poll(() => page.locator('.code-panel').textContent(), { timeout: 20_000 })
-        .toMatch(/came from a link.*runs only when you press Run/);
-      await page.getByRole('tab', { name: /response/i }).click();
-      await expect
-        .poll(() => page.locator('.code-editor:visible .cm-content').textContent())
-        .toContain('return { x: NaN, y: NaN };');
-      expect((await snap<{ code: string[] | null }>(page)).code).toBeNull();
-      expect(opened.problems()).toEqual([]);
-    } finally {
-      await opened.close();
-    }
+    await waitForHook(page);
+    await expect
+      .poll(() => page.locator('.notice').allTextContents(), { timeout: 20_000 })
+      .toContainEqual(
+        expect.stringMatching(/This link carries code: .* runs only when you press Run/),
+      );
+    // The panel is open with the link's code in it (the pool page's own address rewrite used
+    // to drop the hash before the panel read it: a shared link's code never reached Pool), and
+    // the scene still plays the built-in code.
+    await expect
+      .poll(() => page.locator('.code-panel').textContent(), { timeout: 20_000 })
+      .toMatch(/came from a link.*runs only when you press Run/);
+    await page.getByRole('tab', { name: /response/i }).click();
+    await expect
+      .poll(() => page.locator('.code-editor:visible .cm-content').textContent())
+      .toContain('return { x: NaN, y: NaN };');
+    expect((await snap<{ code: string[] | null }>(page)).code).toBeNull();
+    expect(opened.problems()).toEqual([]);
   }, 120_000);
 
   it('corrupt saved code: the starter is measured and the status says the saved text was unreadable and is kept', async () => {
-    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'lab.html'), {
-      initScript: () => {
-        if (!localStorage.getItem('ricochet:code:isColliding:unreadable'))
-          localStorage.setItem('ricochet:code:isColliding', '{"version": 1, "source": 4');
-      },
-    });
+    // The corrupt text is saved (from the small index page) before the lab page opens.
+    const opened = await openUnsaved('index.html');
+    await opened.page.evaluate(() =>
+      localStorage.setItem('ricochet:code:isColliding', '{"version": 1, "source": 4'),
+    );
+    await opened.page.goto(pageUrl(inject('baseUrl'), 'lab.html'));
     const { page } = opened;
-    try {
-      await measure(
-        page,
-        /Measured \d+ cases\. No saved code for IsCollidingWith or the response: the starter was used .* Some saved code could not be read/,
-      );
-      // The unreadable text is kept aside, not lost.
-      expect(
-        await page.evaluate(() => localStorage.getItem('ricochet:code:isColliding:unreadable')),
-      ).toBe('{"version": 1, "source": 4');
-      expect(opened.problems()).toEqual([]);
-    } finally {
-      await opened.close();
-    }
+    await measure(
+      page,
+      /Measured \d+ cases\. No saved code for IsCollidingWith or the response: the starter was used .* Some saved code could not be read/,
+    );
+    // The unreadable text is kept aside, not lost.
+    expect(
+      await page.evaluate(() => localStorage.getItem('ricochet:code:isColliding:unreadable')),
+    ).toBe('{"version": 1, "source": 4');
+    expect(opened.problems()).toEqual([]);
   }, 120_000);
 });
