@@ -189,8 +189,10 @@ export function createLoop(options: LoopOptions): Loop {
     if (!running) return;
     loop.frame();
     if (!running || handle !== null) return;
-    if (options.settled?.()) sleeping = true;
-    else schedule();
+    if (options.settled?.()) {
+      sleeping = true;
+      behind.clear(); // asleep, nothing is behind
+    } else schedule();
   };
   const wake = (): void => {
     if (!sleeping || !running) return;

@@ -499,3 +499,33 @@ describe('a settled loop sleeps', () => {
     expect(plain.time.hasPending).toBe(true);
   });
 });
+
+describe('a loop that falls asleep at rest', () => {
+  it('clears "behind": a scene at rest is not running slow, so its notice must go', () => {
+    // Without the clear, a table that came to rest while the loop was dropping time kept
+    // "Can't keep up" on screen until the next input, with no frames left to clear it.
+    const time = fakeTime();
+    const behind: boolean[] = [];
+    let rest = false;
+    const loop = createLoop({
+      dt: 1 / 100,
+      maxStepsPerFrame: 1,
+      clock: time.clock,
+      scheduler: time.scheduler,
+      update: () => {},
+      render: () => {},
+      onBehind: (b) => behind.push(b),
+      settled: () => rest,
+    });
+    loop.start();
+    time.advance(0);
+    time.advance(50); // five steps due, one allowed: time is dropped
+    expect(loop.behind).toBe(true);
+    rest = true;
+    time.advance(50);
+    expect(loop.sleeping).toBe(true);
+    expect(loop.paused).toBe(false);
+    expect(loop.behind).toBe(false);
+    expect(behind).toEqual([true, false]);
+  });
+});

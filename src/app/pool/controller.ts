@@ -95,6 +95,11 @@ export interface SceneController {
   lastContact(): Vec2 | null;
   /** Advances one fixed step. */
   step(dt: number): void;
+  /**
+   * True when another step would change nothing drawn: nothing moves, no contact mark is still
+   * fading, and no one else's code (the student's) takes the steps. The page's loop sleeps then.
+   */
+  atRest(): boolean;
   /** What lies under world point `p` (a ball, or a wall handle), with where it is now. */
   hitTest(p: Vec2, view: View): { target: Target; origin: Vec2 } | null;
   /** Moves a ball or a handle (refused moves are shown, not thrown). */

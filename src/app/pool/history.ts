@@ -63,6 +63,11 @@ export class History {
     this.logVersion++;
   }
 
+  /** True when every contact mark is at least `life` seconds of scene time old (none is drawn). */
+  faded(now: number, life: number): boolean {
+    return this.marks.every((m) => now - m.time >= life);
+  }
+
   /** The contact marks with their age as a fraction of `life` seconds of scene time. */
   fading(now: number, life: number): Array<{ point: Vec2; normal: Vec2; age: number }> {
     return this.marks.map((m) => ({

@@ -95,8 +95,12 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
   const { worksheet, controllers } = openScenes(link, deps, cfg().worksheetMaxSpeed);
   const runner = createRunner(
     {
-      worksheet: { dt: worksheet.dt, update: (dt) => worksheet.step(dt) },
-      pool: { dt: controllers.pool.dt, update: (dt) => controllers.pool.step(dt) },
+      worksheet: { dt: worksheet.dt, update: (dt) => worksheet.step(dt), atRest: () => worksheet.atRest() },
+      pool: {
+        dt: controllers.pool.dt,
+        update: (dt) => controllers.pool.step(dt),
+        atRest: () => controllers.pool.atRest(),
+      },
     },
     link.scene,
     { paused: link.spec.paused || link.steps > 0, timeScale: cfg().timeScale },
@@ -131,7 +135,10 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
     links,
   };
   const draw = () => drawFrame({ ...frameParts, pointer });
+  // A change from outside the loop (a guide step, the panel, typed values) may set a ball
+  // moving in a scene whose loop sleeps at rest: wake it, then draw the change now.
   const changed = (): void => {
+    runner.loop.wake();
     links.write(true);
     draw();
   };

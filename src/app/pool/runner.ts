@@ -28,7 +28,9 @@ export type Runner = {
 };
 
 export function createRunner(
-  scenes: Readonly<Record<PoolScene, Readonly<{ dt: number; update(dt: number): void }>>>,
+  scenes: Readonly<
+    Record<PoolScene, Readonly<{ dt: number; update(dt: number): void; atRest(): boolean }>>
+  >,
   initial: PoolScene,
   options: Readonly<{ paused: boolean; timeScale: number }>,
 ): Runner {
@@ -36,10 +38,11 @@ export function createRunner(
   const changeFns: Array<() => void> = [];
   const behindFns: Array<(b: boolean) => void> = [];
   let scene = initial;
-  // A paused scene sleeps (no frames) until an input wakes it: see `wakeOnInput`.
+  // A paused scene, or one at rest, sleeps (no frames) until an input wakes it (`wakeOnInput`)
+  // or the page changes it from outside (page.ts `changed`): a table left between shots costs no CPU.
   const make = (s: PoolScene): Loop => {
     const loop: Loop = createLoop({
-      settled: () => loop.paused,
+      settled: () => loop.paused || scenes[s].atRest(),
       dt: scenes[s].dt,
       update: (dt) => scenes[s].update(dt),
       render: () => {

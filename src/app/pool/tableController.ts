@@ -5,6 +5,7 @@ import {
   POOL_MODEL,
   POOL_PHYSICS,
   applyPoolAction,
+  isSettled,
   stepTable,
 } from '../../sim/pool';
 import { poolEventSound } from '../../audio';
@@ -14,7 +15,7 @@ import { type ControllerDeps, type SceneController, methodName } from './control
 import type { Target } from './gestures';
 import { History, recordPoolEvents } from './history';
 import { TABLE_TEXT } from './sceneText';
-import { type TableSceneFrame, tableSceneFrame } from './tableSceneFrame';
+import { MARK_LIFE, type TableSceneFrame, tableSceneFrame } from './tableSceneFrame';
 
 const BALL_SLOP_PX = 6;
 
@@ -78,6 +79,8 @@ export function createTableController(initial: TableState, deps: ControllerDeps)
       }
       if (wasRolling && state.phase !== 'rolling') atShot = state;
     },
+    atRest: () =>
+      state.phase !== 'rolling' && isSettled(state) && history.faded(state.time, MARK_LIFE),
     hitTest(p: Vec2, view: View) {
       const slop = view.toWorldLength(BALL_SLOP_PX);
       let best: { target: Target; origin: Vec2 } | null = null;

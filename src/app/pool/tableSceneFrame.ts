@@ -26,7 +26,7 @@ import { describeTable } from './describe';
 import type { History } from './history';
 
 /** Scene seconds a contact mark stays on the table. */
-const MARK_LIFE = 0.6;
+export const MARK_LIFE = 0.6;
 
 export type TableSceneFrame = SceneFrame & { snapshot(): PoolSnapshot };
 

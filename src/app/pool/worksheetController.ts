@@ -17,7 +17,7 @@ import { type ControllerDeps, type SceneController, methodName } from './control
 import type { Target } from './gestures';
 import { History, recordWorksheetEvents } from './history';
 import { WORKSHEET_TEXT } from './sceneText';
-import { type WorksheetSceneFrame, worksheetSceneFrame } from './worksheetSceneFrame';
+import { MARK_LIFE, type WorksheetSceneFrame, worksheetSceneFrame } from './worksheetSceneFrame';
 
 export type { ControllerDeps };
 
@@ -99,6 +99,9 @@ export function createWorksheetController(
       events(r.events);
       if (moving()) history.trail(0, state.ball.position);
     },
+    // The student's functions may set a resting ball moving, so their steps always run.
+    atRest: () =>
+      !moving() && !c.hooks && !stepper && history.faded(state.time, MARK_LIFE),
     hitTest(p: Vec2, view: View) {
       const b = state.ball;
       const slop = view.toWorldLength(BALL_SLOP_PX);

@@ -30,7 +30,7 @@ import { describeWorksheet } from './describe';
 import type { History } from './history';
 
 /** Scene seconds a contact mark stays on the worksheet. */
-const MARK_LIFE = 2;
+export const MARK_LIFE = 2;
 
 export type WorksheetSceneFrame = SceneFrame & {
   snapshot(): WorksheetSnapshot;
