@@ -95,7 +95,11 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
   const { worksheet, controllers } = openScenes(link, deps, cfg().worksheetMaxSpeed);
   const runner = createRunner(
     {
-      worksheet: { dt: worksheet.dt, update: (dt) => worksheet.step(dt), atRest: () => worksheet.atRest() },
+      worksheet: {
+        dt: worksheet.dt,
+        update: (dt) => worksheet.step(dt),
+        atRest: () => worksheet.atRest(),
+      },
       pool: {
         dt: controllers.pool.dt,
         update: (dt) => controllers.pool.step(dt),

@@ -100,8 +100,7 @@ export function createWorksheetController(
       if (moving()) history.trail(0, state.ball.position);
     },
     // The student's functions may set a resting ball moving, so their steps always run.
-    atRest: () =>
-      !moving() && !c.hooks && !stepper && history.faded(state.time, MARK_LIFE),
+    atRest: () => !moving() && !c.hooks && !stepper && history.faded(state.time, MARK_LIFE),
     hitTest(p: Vec2, view: View) {
       const b = state.ball;
       const slop = view.toWorldLength(BALL_SLOP_PX);
