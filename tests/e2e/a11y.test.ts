@@ -19,7 +19,8 @@ type Violation = { id: string; impact: string | null; nodes: { target: string[] 
 
 /** axe's violations on the page as it is now, one readable line each. */
 async function axeViolations(page: Page): Promise<string[]> {
-  await page.addScriptTag({ content: AXE_SOURCE });
+  if (!(await page.evaluate(() => 'axe' in window)))
+    await page.addScriptTag({ content: AXE_SOURCE });
   const found = await page.evaluate(async () => {
     const axe = (
       window as unknown as { axe: { run(ctx: Document): Promise<{ violations: Violation[] }> } }
@@ -113,23 +114,39 @@ afterAll(async () => {
   await browser?.close();
 });
 
+/** Two animation frames: resize observers and media-query listeners have run, layout is done. */
+const settle = (page: Page): Promise<void> =>
+  page.evaluate(
+    () => new Promise<void>((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))),
+  );
+
+// Each state is set up once, at 1280×720, and checked there; the window is then narrowed to the
+// phone's 390×844 (the pages lay out by CSS media queries and resize observers, which follow a
+// live resize) and checked again. Setting a state up is most of a case's cost (the editor's
+// chunk and a Run, a lab run), so this halves the page loads.
 describe('axe-core finds nothing', () => {
   for (const [path, setup] of CASES) {
-    for (const size of SIZES) {
-      it(`${path}${setup === loaded || setup === hook ? '' : ` (${setup.name})`} at ${size.width}×${size.height}`, async () => {
-        const opened = await openPage(browser, pageUrl(inject('baseUrl'), path), {
-          viewport: size,
-          bypassCSP: true,
-        });
-        try {
-          await setup(opened.page);
-          expect(await axeViolations(opened.page)).toEqual([]);
-          expect(opened.problems()).toEqual([]);
-        } finally {
-          await opened.close();
+    const sizes = SIZES.map((s) => `${s.width}×${s.height}`).join(' and ');
+    it(`${path}${setup === loaded || setup === hook ? '' : ` (${setup.name})`} at ${sizes}`, async () => {
+      const opened = await openPage(browser, pageUrl(inject('baseUrl'), path), {
+        viewport: SIZES[0],
+        bypassCSP: true,
+      });
+      try {
+        await setup(opened.page);
+        for (const size of SIZES) {
+          if (size !== SIZES[0]) {
+            await opened.page.setViewportSize(size);
+            await settle(opened.page);
+          }
+          const label = `at ${size.width}×${size.height}`;
+          expect(await axeViolations(opened.page), label).toEqual([]);
         }
-      }, 180_000);
-    }
+        expect(opened.problems()).toEqual([]);
+      } finally {
+        await opened.close();
+      }
+    }, 180_000);
   }
 });
 

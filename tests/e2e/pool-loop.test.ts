@@ -133,3 +133,57 @@ describe('pool.html with a link that asks for too many steps', () => {
     });
   }
 });
+
+describe('pool.html at rest', () => {
+  // Between shots the running table drew the same picture 60 times a second (a third of a core
+  // per open page). Now its loop sleeps while nothing moves, and a shot wakes it.
+  it('the running table sleeps while nothing moves, a shot wakes it, rest puts it to sleep', async () => {
+    const opened = await openPage(browser, url('?scene=pool'));
+    const page = opened.page;
+    try {
+      await waitForHook(page);
+      const hook = () =>
+        page.evaluate(() => {
+          const r = window.ricochet!;
+          return { paused: r.paused, sleeping: r.sleeping, frames: r.frames, ticks: r.ticks };
+        });
+      await expect.poll(async () => (await hook()).sleeping).toBe(true);
+      const asleep = await hook();
+      expect(asleep.paused).toBe(false);
+      await frames(page, 20); // twenty animation frames of the page: the loop ran none of them
+      expect((await hook()).frames).toBe(asleep.frames);
+      // A cue drag (press behind the cue ball, pull back, release) shoots and wakes the loop.
+      type Ball = { id: number; position: { x: number; y: number } };
+      const s = (await page.evaluate(() => window.ricochet!.state())) as { balls: Ball[] };
+      const cue = s.balls.find((b) => b.id === 0)!.position;
+      const [press, pulled] = await page.evaluate(
+        ([p, q]) => [window.ricochet!.worldToScreen(p), window.ricochet!.worldToScreen(q)],
+        [
+          { x: cue.x - 0.1, y: cue.y },
+          { x: cue.x - 0.9, y: cue.y },
+        ],
+      );
+      await page.mouse.move(press!.x, press!.y);
+      await page.mouse.down();
+      await page.mouse.move(pulled!.x, pulled!.y, { steps: 8 });
+      await page.mouse.up();
+      await expect.poll(async () => (await hook()).ticks).toBeGreaterThan(asleep.ticks + 60);
+      // The break comes to rest (friction) and the loop sleeps again, described at rest.
+      await expect.poll(async () => (await hook()).sleeping, { timeout: 60_000 }).toBe(true);
+      await expect
+        .poll(() =>
+          page.evaluate(() => {
+            const ids = document.getElementById('canvas')!.getAttribute('aria-describedby') ?? '';
+            return ids
+              .split(/\s+/)
+              .map((id) => document.getElementById(id))
+              .find((e) => e?.ariaLive)?.textContent;
+          }),
+        )
+        .toMatch(/, 0 moving;/);
+      expect(opened.problems()).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  }, 120_000);
+});

@@ -85,9 +85,38 @@ async function ticksDuring(page: Page, ms: number): Promise<number> {
   return (await ticks(page)) - before;
 }
 
+/**
+ * On Pool, shoots the cue ball with a real cue drag if nothing moves: a pool scene at rest sleeps
+ * (its loop takes no steps until something moves), so a loop is seen stepping only in motion.
+ * Pong's menu always plays behind itself.
+ */
+async function setInMotion(page: Page): Promise<void> {
+  type Snap = {
+    ball?: { position: Pt; velocity: Pt };
+    balls?: { id: number; position: Pt; velocity: Pt }[];
+  };
+  const s = (await page.evaluate(() => window.ricochet!.state())) as Snap;
+  const ball = s.ball ?? s.balls?.find((b) => b.id === 0);
+  if (!ball || ball.velocity.x !== 0 || ball.velocity.y !== 0) return;
+  // Press just behind the ball (outside it), pull back along −x, release: a shot along +x.
+  const gap = s.ball ? 1.2 : 0.1;
+  const [press, pulled] = await page.evaluate(
+    ([p, q]) => [window.ricochet!.worldToScreen(p), window.ricochet!.worldToScreen(q)],
+    [
+      { x: ball.position.x - gap, y: ball.position.y },
+      { x: ball.position.x - gap - 2 * (gap + 0.3), y: ball.position.y },
+    ],
+  );
+  await page.mouse.move(press!.x, press!.y);
+  await page.mouse.down();
+  await page.mouse.move(pulled!.x, pulled!.y, { steps: 6 });
+  await page.mouse.up();
+}
+
 /** Makes sure the game loop is running and advancing; returns ticks per second. */
 async function expectRunning(page: Page): Promise<number> {
   await page.evaluate(() => window.ricochet!.resume());
+  await setInMotion(page);
   const n = await ticksDuring(page, 1000);
   expect(n, 'fixed steps in one second of running').toBeGreaterThan(20);
   return n;
