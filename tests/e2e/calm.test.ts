@@ -7,7 +7,7 @@
  *   (service workers allowed here), and the test then closes every notice with its ×. The box is
  *   read in the page on every animation frame, so a shift that lasts one frame is caught.
  * - The guide's Back and Next are inside the window and on top (nothing covers their centre) on
- *   both pages at the three sizes a class uses.
+ *   both pages at the three sizes a class uses (each step opened once, the window then resized).
  * - Nothing else on the page moves while it is built: the browser's own layout-shift entries
  *   (the Layout Instability API, what Lighthouse's "cumulative layout shift" adds up), summed from
  *   navigation to 6 s after the load event, stay within 0.02 on every page a class opens, at
@@ -136,48 +136,58 @@ const GUIDE_LINKS = [
   'pool.html?guide=predict',
 ] as const;
 
+// Each step is opened once, at 1280×720, and checked there, then at the projector's 1024×768 and
+// the phone's 390×844 by resizing the window: the guide's place on the page follows CSS media
+// queries and the pages' resize observers, which a live resize runs as an opened page does.
 describe("the guide's Back and Next are on screen and not covered", () => {
   for (const path of GUIDE_LINKS) {
-    for (const size of SIZES) {
-      it(`${path} at ${size.width}×${size.height}`, async () => {
-        const opened = await openPage(browser, pageUrl(inject('baseUrl'), path), {
-          viewport: size,
-        });
-        const { page } = opened;
-        try {
-          await waitForHook(page);
-          await page.waitForFunction(
-            () =>
-              (window.ricochet as unknown as { guide?: { step(): string | null } }).guide?.step() !=
-              null,
-          );
-          const nav = page.locator('.guide[data-open="true"] .guide-nav');
+    const sizes = SIZES.map((s) => `${s.width}×${s.height}`).join(', ');
+    it(`${path} at ${sizes}`, async () => {
+      const opened = await openPage(browser, pageUrl(inject('baseUrl'), path), {
+        viewport: SIZES[0],
+      });
+      const { page } = opened;
+      try {
+        await waitForHook(page);
+        await page.waitForFunction(
+          () =>
+            (window.ricochet as unknown as { guide?: { step(): string | null } }).guide?.step() !=
+            null,
+        );
+        const nav = page.locator('.guide[data-open="true"] .guide-nav');
+        for (const size of SIZES) {
+          if (size !== SIZES[0]) await page.setViewportSize(size);
           for (const name of ['◀ Back', 'Next ▶']) {
             const button = nav.getByRole('button', { name });
             await expect
-              .poll(() =>
-                button.evaluate((b, vp) => {
-                  const r = b.getBoundingClientRect();
-                  const inside =
-                    r.width > 0 &&
-                    r.top >= 0 &&
-                    r.left >= 0 &&
-                    r.bottom <= vp.height &&
-                    r.right <= vp.width;
-                  const top = document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2);
-                  return inside && top !== null && b.contains(top)
-                    ? 'on screen'
-                    : `${JSON.stringify(r)} under ${top?.outerHTML.slice(0, 80)}`;
-                }, size),
+              .poll(
+                () =>
+                  button.evaluate((b, vp) => {
+                    const r = b.getBoundingClientRect();
+                    const inside =
+                      r.width > 0 &&
+                      r.top >= 0 &&
+                      r.left >= 0 &&
+                      r.bottom <= vp.height &&
+                      r.right <= vp.width;
+                    const top = document.elementFromPoint(
+                      r.left + r.width / 2,
+                      r.top + r.height / 2,
+                    );
+                    return inside && top !== null && b.contains(top)
+                      ? 'on screen'
+                      : `${JSON.stringify(r)} under ${top?.outerHTML.slice(0, 80)}`;
+                  }, size),
+                { message: `${name} at ${size.width}×${size.height}` },
               )
               .toBe('on screen');
           }
-          expect(opened.problems()).toEqual([]);
-        } finally {
-          await opened.close();
         }
-      });
-    }
+        expect(opened.problems()).toEqual([]);
+      } finally {
+        await opened.close();
+      }
+    });
   }
 });
 
