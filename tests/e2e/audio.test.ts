@@ -254,7 +254,21 @@ describe('when something goes wrong', () => {
       await opened.page.route('**/audio/cushion.mp3', () => {
         // never answered
       });
+      // The page's timers are Playwright's from here: the bank's 1.5 s starts only when the test
+      // moves the clock, once every other file has loaded, so on a busy machine a slow file
+      // that did arrive cannot be the one named.
+      await opened.page.clock.install();
+      await opened.page.clock.pauseAt((await opened.page.evaluate(() => Date.now())) + 1000);
       await createBank(opened.page, undefined, 1500);
+      await opened.page.waitForFunction(() => {
+        const howls = (
+          window as unknown as { Howler: { _howls: { _src: string; state(): string }[] } }
+        ).Howler._howls;
+        const others = howls.filter((h) => !h._src.endsWith('cushion.mp3'));
+        return others.length > 0 && others.every((h) => h.state() === 'loaded');
+      });
+      expect(await opened.page.evaluate(() => window.testBank.status)).toBe('loading');
+      await opened.page.clock.runFor(1_600);
       const view = await waitForStatus(opened.page, 'off');
       expect(view.reason).toBe('sound off: cushion.mp3 did not arrive within 1.5 s');
       await opened.page.evaluate(() => window.testBank.play('ball'));
@@ -389,6 +403,9 @@ describe('pong.html with a sound request that never answers', () => {
         if (m.type() === 'error' && !/Failed to load resource/.test(m.text()))
           errors.push(m.text());
       });
+      // The page's clock is Playwright's: it flows until the request hangs, then the test moves
+      // it, so the 8 s bound is checked in the page's own time, not waited for.
+      await context.clock.install();
       await page.goto(pageUrl(inject('baseUrl'), 'pong.html'));
       await page.waitForFunction(() => window.ricochet !== undefined);
       const soundOf = (): Promise<{ status: string; reason: string | null }> =>
@@ -398,10 +415,10 @@ describe('pong.html with a sound request that never answers', () => {
           ).sound(),
         );
       await expect.poll(() => hung.length, { timeout: 10_000 }).toBeGreaterThan(0);
-      const asked = Date.now();
-      await expect.poll(async () => (await soundOf()).status, { timeout: 15_000 }).toBe('off');
-      const waited = Date.now() - asked;
-      expect(waited).toBeLessThan(12_000); // bounded: 8 s, plus the poll's own interval
+      await page.clock.pauseAt((await page.evaluate(() => Date.now())) + 1000);
+      expect((await soundOf()).status).not.toBe('off'); // not before its time
+      await page.clock.runFor(8_100); // the bound, from a request made before the pause
+      await expect.poll(async () => (await soundOf()).status).toBe('off');
       expect((await soundOf()).reason).toBe('sound off: music.mp3 did not arrive within 8 s');
       await expect.poll(() => page.locator('#sound-status').textContent()).toMatch(/sound is off/i);
       await expect
