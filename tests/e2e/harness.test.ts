@@ -1,10 +1,21 @@
 /**
  * The harness's `problems()` (harness.ts) tells a page's own failures from the browser leaving
  * the page: a request a navigation cut off is not a problem, the same abort by the page itself is.
- * Each request is held by a route until the test lets it go, so the timing is the test's.
+ * Each request is held by a route until the test lets it go, so the timing is the test's. And the
+ * tests' Chromium keeps Playwright's own feature switches while turning off the browser UI that
+ * headless Chromium builds for every window (harness.ts `TEST_FEATURE_ARGS`).
  */
+import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { type Browser, type Page, launchBrowser, openPage, pageUrl } from './harness';
+import {
+  type Browser,
+  type Page,
+  UNUSED_BROWSER_FEATURES,
+  launchBrowser,
+  launchBrowserServer,
+  openPage,
+  pageUrl,
+} from './harness';
 
 let browser: Browser;
 beforeAll(async () => {
@@ -100,6 +111,39 @@ describe('problems() and aborted requests', () => {
       await expect
         .poll(() => opened.problems())
         .toEqual([expect.stringMatching(/held\.txt: net::ERR_ABORTED$/)]);
+    } finally {
+      await opened.close();
+    }
+  });
+});
+
+describe("the tests' Chromium", () => {
+  it('keeps every feature Playwright turns off, adds ours, and opens no omnibox popup', async () => {
+    // Chromium reads only the last --disable-features: ours must hold Playwright's whole list.
+    const server = await launchBrowserServer();
+    try {
+      const pid = server.process().pid!;
+      const args = readFileSync(`/proc/${pid}/cmdline`, 'utf8').split('\0');
+      const lists = args
+        .filter((a) => a.startsWith('--disable-features='))
+        .map((a) => a.slice('--disable-features='.length).split(','));
+      expect(lists.length).toBeGreaterThan(1); // Playwright's, then ours
+      const last = lists[lists.length - 1]!;
+      for (const list of lists) for (const f of list) expect(last, f).toContain(f);
+      for (const f of UNUSED_BROWSER_FEATURES) expect(last).toContain(f);
+    } finally {
+      await server.close();
+    }
+    // The effect, in the run's shared browser: a page's window has no browser-UI target.
+    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
+    try {
+      const cdp = await browser.newBrowserCDPSession();
+      const { targetInfos } = (await cdp.send('Target.getTargets')) as {
+        targetInfos: { type: string; url: string }[];
+      };
+      await cdp.detach();
+      expect(targetInfos.filter((t) => t.type === 'browser_ui').map((t) => t.url)).toEqual([]);
+      expect(targetInfos.some((t) => t.type === 'page' && t.url.endsWith('index.html'))).toBe(true);
     } finally {
       await opened.close();
     }

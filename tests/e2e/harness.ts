@@ -136,10 +136,55 @@ export const CHROMIUM_ARGS = [
 
 export const AUDIO_ARGS = ['--autoplay-policy=no-user-gesture-required', '--mute-audio'];
 
+/**
+ * Playwright's own `--disable-features` list (playwright-core 1.66, its chromiumSwitches.ts), as
+ * it passes it to Chromium. Chromium reads only the last `--disable-features` on its command
+ * line and Playwright puts its own before ours, so ours repeats it (harness.test.ts fails when a
+ * Playwright upgrade changes the list).
+ */
+export const PLAYWRIGHT_DISABLED_FEATURES = [
+  'AvoidUnnecessaryBeforeUnloadCheckSync',
+  'DestroyProfileOnBrowserClose',
+  'HttpsUpgrades',
+  'HttpsFirstBalancedModeAutoEnable',
+  'LensOverlay',
+  'MediaRouter',
+  'PaintHolding',
+  'SuppressFullscreenFromUnfocusedView',
+  'ThirdPartyStoragePartitioning',
+  'AvoidCorsURLLoaderRestartOnRedirect',
+  'TcpPortRandomizationWin',
+  'OptimizationHints',
+  'NetworkTimeServiceQuerying',
+  'AimEnabled',
+  'PreconnectToSearch',
+  'msForceBrowserSignIn',
+  'msEdgeUpdateLaunchServicesPreferredVersion',
+] as const;
+
+/**
+ * Work new headless Chromium does for every test page that no test page uses: the omnibox's
+ * popups, preloaded in a WebUI renderer of their own for each window (each test's context opens
+ * one), and a spare renderer kept ready for the next navigation in a context that the test then
+ * closes. Off, opening pool.html in a fresh context costs about 1.0–1.2 s of CPU instead of
+ * 1.6–2.0 s (five opens, four rounds each, side by side, load 20–30). The pages are the same.
+ */
+export const UNUSED_BROWSER_FEATURES = [
+  'WebUIOmniboxPopup',
+  'WebUIOmniboxAimPopup',
+  'SpareRendererForSitePerProcess',
+] as const;
+
+/** The tests' browsers' feature switch: Playwright's list and ours, in the one switch read. */
+export const TEST_FEATURE_ARGS = [
+  `--disable-features=${[...PLAYWRIGHT_DISABLED_FEATURES, ...UNUSED_BROWSER_FEATURES].join(',')}`,
+];
+
 export type BrowserOptions = Readonly<{ audio?: boolean }>;
 
 const argsFor = (options: BrowserOptions): string[] => [
   ...CHROMIUM_ARGS,
+  ...TEST_FEATURE_ARGS,
   ...(options.audio ? AUDIO_ARGS : []),
 ];
 
