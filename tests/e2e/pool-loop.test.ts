@@ -135,8 +135,8 @@ describe('pool.html with a link that asks for too many steps', () => {
 });
 
 describe('pool.html at rest', () => {
-  // Between shots the running table drew the same picture 60 times a second (a third of a core
-  // per open page). Now its loop sleeps while nothing moves, and a shot wakes it.
+  // Drawn every frame, a running table between shots costs a third of a core per open page for
+  // the same picture: its loop sleeps while nothing moves, and a shot wakes it.
   it('the running table sleeps while nothing moves, a shot wakes it, rest puts it to sleep', async () => {
     const opened = await openPage(browser, url('?scene=pool'));
     const page = opened.page;
@@ -145,7 +145,7 @@ describe('pool.html at rest', () => {
       const hook = () =>
         page.evaluate(() => {
           const r = window.ricochet!;
-          return { paused: r.paused, sleeping: r.sleeping, frames: r.frames, ticks: r.ticks };
+          return { paused: r.paused, sleeping: r.sleeping, frames: r.frames, ticks: r.ticks ?? 0 };
         });
       await expect.poll(async () => (await hook()).sleeping).toBe(true);
       const asleep = await hook();
@@ -157,11 +157,8 @@ describe('pool.html at rest', () => {
       const s = (await page.evaluate(() => window.ricochet!.state())) as { balls: Ball[] };
       const cue = s.balls.find((b) => b.id === 0)!.position;
       const [press, pulled] = await page.evaluate(
-        ([p, q]) => [window.ricochet!.worldToScreen(p), window.ricochet!.worldToScreen(q)],
-        [
-          { x: cue.x - 0.1, y: cue.y },
-          { x: cue.x - 0.9, y: cue.y },
-        ],
+        ({ p, q }) => [window.ricochet!.worldToScreen(p), window.ricochet!.worldToScreen(q)],
+        { p: { x: cue.x - 0.1, y: cue.y }, q: { x: cue.x - 0.9, y: cue.y } },
       );
       await page.mouse.move(press!.x, press!.y);
       await page.mouse.down();

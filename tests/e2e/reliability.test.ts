@@ -101,11 +101,11 @@ async function setInMotion(page: Page): Promise<void> {
   // Press just behind the ball (outside it), pull back along −x, release: a shot along +x.
   const gap = s.ball ? 1.2 : 0.1;
   const [press, pulled] = await page.evaluate(
-    ([p, q]) => [window.ricochet!.worldToScreen(p), window.ricochet!.worldToScreen(q)],
-    [
-      { x: ball.position.x - gap, y: ball.position.y },
-      { x: ball.position.x - gap - 2 * (gap + 0.3), y: ball.position.y },
-    ],
+    ({ p, q }) => [window.ricochet!.worldToScreen(p), window.ricochet!.worldToScreen(q)],
+    {
+      p: { x: ball.position.x - gap, y: ball.position.y },
+      q: { x: ball.position.x - gap - 2 * (gap + 0.3), y: ball.position.y },
+    },
   );
   await page.mouse.move(press!.x, press!.y);
   await page.mouse.down();
