@@ -238,6 +238,9 @@ export function flushLabels(d: Draw): readonly LabelBox[] {
   return placed;
 }
 
+/** The smallest a screen label is set to fit the canvas (px): still readable on a phone. */
+export const MIN_LABEL_PX = 11;
+
 /** Text at a screen point (CSS px), with a dark halo. */
 export function labelScreen(
   ctx: CanvasRenderingContext2D,
@@ -246,23 +249,31 @@ export function labelScreen(
   options: LabelOptions = {},
 ): void {
   ctx.save();
-  ctx.font = `${options.bold === false ? 500 : 700} ${options.size ?? 18}px system-ui, sans-serif`;
+  const weight = options.bold === false ? 500 : 700;
+  let size = options.size ?? 18;
+  ctx.font = `${weight} ${size}px system-ui, sans-serif`;
   ctx.textAlign = options.align ?? 'left';
   ctx.textBaseline = options.baseline ?? 'middle';
   ctx.lineJoin = 'round';
-  // Keep the whole label on the canvas: shift it in from the edges.
-  const w = ctx.measureText(text).width;
+  // Keep the whole label on the canvas: a label wider than the canvas (a long message on a
+  // phone) is set smaller to fit, down to MIN_LABEL_PX; then it is shifted in from the edges.
+  let w = ctx.measureText(text).width;
   const cw = ctx.canvas.clientWidth || Infinity;
   const ch = ctx.canvas.clientHeight || Infinity;
+  if (w > cw - 8 && size > MIN_LABEL_PX) {
+    size = Math.max(MIN_LABEL_PX, Math.floor((size * (cw - 8)) / w));
+    ctx.font = `${weight} ${size}px system-ui, sans-serif`;
+    w = ctx.measureText(text).width;
+  }
   const align = ctx.textAlign;
   const left =
     align === 'center' ? at.x - w / 2 : align === 'right' || align === 'end' ? at.x - w : at.x;
   const shift = Math.max(4 - left, Math.min(0, cw - 4 - (left + w)));
-  const half = (options.size ?? 18) * 0.6;
+  const half = size * 0.6;
   const x = at.x + shift;
   const y = Math.min(Math.max(at.y, half + 2), ch - half - 2);
   ctx.strokeStyle = COLORS.halo;
-  ctx.lineWidth = Math.max(4, (options.size ?? 18) / 3.5);
+  ctx.lineWidth = Math.max(4, size / 3.5);
   ctx.strokeText(text, x, y);
   ctx.fillStyle = options.color ?? COLORS.text;
   ctx.fillText(text, x, y);
