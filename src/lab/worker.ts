@@ -4,9 +4,9 @@
  *   the plan asks for: src/lab/engineLoad.ts), a `progress` reply after every case, then `done`;
  * - `scaling`: the gas cases of planScaling({ ns, methods }) (scaling.ts), each measured with
  *   measureScalingCase, a `scaling-progress` reply after each, then `done`;
- * - `probe`: probe.ts's PROBE_PLAN through runGrid, answered with `probed`: the first run's
- *   time (the compiler's warm-up in it) and the last runs' (this worker warm), for the page's
- *   time estimates (src/app/lab/estimates.ts);
+ * - `probe`: probe.ts's PROBE_PLAN through runGrid, answered with `probed`: the compiling
+ *   runs' times and the timed runs' (this worker warm), for the page's time estimates
+ *   (src/app/lab/estimates.ts);
  * - `cancel`: stops a run or a scaling run at the next case (both yield between cases so the
  *   message gets in).
  * Time is performance.now() (0.1 ms steps in a browser without cross-origin isolation; run.ts
@@ -14,7 +14,7 @@
  */
 import './workerGuard'; // first: disables eval, Function and the network before any other code
 import { loadEngines } from './engineLoad';
-import { probe } from './probe';
+import { probe, type ProbeTimes } from './probe';
 import { runGrid, type GridPlan, type Row } from './run';
 import type { MethodName } from './names';
 import { measureScalingCase, planScaling, type ScalingCase, type ScalingRow } from './scaling';
@@ -28,7 +28,7 @@ export type WorkerReply =
   | { type: 'progress'; done: number; total: number; row: Row }
   | { type: 'scaling-progress'; done: number; total: number; row: ScalingRow }
   | { type: 'done'; cancelled: boolean; count: number }
-  | { type: 'probed'; coldMs: number; warmMs: readonly number[] }
+  | ({ type: 'probed' } & ProbeTimes)
   | { type: 'error'; message: string };
 
 const scope = self as unknown as {

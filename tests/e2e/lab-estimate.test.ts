@@ -1,18 +1,18 @@
 /**
  * The lab's time estimates against the runs they promise, in real Chromium: the pointer comes to
  * the experiment's controls (which starts the workers and times the probe in them,
- * src/lab/probe.ts), the estimate shown
- * for the chosen grid is read, the grid is run, and the measured run must take between half and
- * twice that estimate (RUN_OVER_ESTIMATE). Try it on the paper wall three times on fresh pages
- * (across them the estimate must move no more than the runs do: it once read 3 s, 21 s, 38 s and
- * 41 s for one 8.7 s run, 0.2 to 4.7 times off), then Quick once. The probe and the run see the
- * same load, so the ratio holds on a busy machine; every wait polls a condition. The figures and
- * the load are printed for docs/lab.md.
+ * src/lab/probe.ts), the estimate shown for the chosen grid is read, the grid is run, and the
+ * measured run is compared with it. Try it on the paper wall three times on fresh pages (across
+ * them the estimate must move no more than the runs do: it once read 3 s, 21 s, 38 s and 41 s
+ * for one 8.7 s run, 0.2 to 4.7 times off), then Quick once. Every wait polls a condition. The
+ * figures and the load are printed for docs/lab.md.
  *
- * The lab aims at 70 % to 130 %, and most runs land there (0.69 to 1.32 in some thirty runs at load
- * 6 to 26, mean 0.9), but not every one: a single probe's time itself varies by a third between
- * fresh pages under one load (2.6 to 3.5 s at load 10), so the test holds what every measured
- * run has met, which the estimates before the probe did not.
+ * The lab aims at 70 % to 130 %. Over the four runs the ratios' geometric mean must be there
+ * (RUNS_OVER_ESTIMATES): an estimate off by more than that in its model, its job work or its
+ * probe fails. A single run is held only to RUN_OVER_ESTIMATE, what every measured run met: the
+ * probe and the run see the load of their own seconds, and on a shared machine the load moves
+ * between them (one Try-it page took 2.1 times its estimate at load 21, where the probe had
+ * come in a quiet moment).
  */
 import { loadavg } from 'node:os';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
@@ -35,7 +35,11 @@ const load = (): string => loadavg()[0]!.toFixed(1);
 type Shown = { seconds: number; source: string; line: string };
 
 /** A run's time over the estimate shown before it, at least and at most. */
-const RUN_OVER_ESTIMATE = [0.5, 2] as const;
+const RUN_OVER_ESTIMATE = [0.5, 2.5] as const;
+/** The geometric mean of the file's runs over their estimates, at least and at most. */
+const RUNS_OVER_ESTIMATES = [0.7, 1.3] as const;
+/** Every run's time over its estimate, for RUNS_OVER_ESTIMATES. */
+const ratios: number[] = [];
 
 /** The chosen grid's estimate as the page shows it (its option's data and the visible line). */
 async function shown(page: Page): Promise<Shown> {
@@ -50,11 +54,12 @@ async function shown(page: Page): Promise<Shown> {
   });
 }
 
-/** The probe's time and each worker's cold run, as a figure. */
+/** The probe's whole time, each worker's start-up and the timed runs, as a figure. */
 async function probeFigure(page: Page): Promise<string> {
   const p = await page.evaluate(() => window.ricochetLab?.probed() ?? null);
   if (!p) return 'no probe';
-  return `probe ${(p.readyMs / 1000).toFixed(2)} s (cold runs ${p.coldMs.map((t) => Math.round(t)).join(', ')} ms)`;
+  const ms = (xs: readonly number[]) => xs.map((t) => Math.round(t)).join(', ');
+  return `probe ${(p.readyMs / 1000).toFixed(2)} s (start-up ${ms(p.startupMs)} ms; timed runs ${p.timedMs.map(ms).join(' | ')} ms)`;
 }
 
 /** Points at the controls and waits for the probe's estimate; returns it. */
@@ -86,7 +91,7 @@ async function timedRun(page: Page, timeout: number): Promise<number> {
 }
 
 describe('lab.html time estimates', () => {
-  it('Try it takes half to twice its estimate, and the estimate holds across reloads', async () => {
+  it('Try it takes about its estimate, and the estimate holds across reloads', async () => {
     const estimates: number[] = [];
     const runs: number[] = [];
     for (let k = 0; k < 3; k++) {
@@ -103,6 +108,7 @@ describe('lab.html time estimates', () => {
         );
         const ran = await timedRun(page, 150_000);
         const ratio = ran / est.seconds;
+        ratios.push(ratio);
         figures.push(
           `Try it (paper wall) #${k + 1}: estimate ${est.seconds.toFixed(2)} s, run ${ran.toFixed(2)} s, ratio ${ratio.toFixed(2)}, ${await probeFigure(page)} (load ${load()})`,
         );
@@ -124,7 +130,7 @@ describe('lab.html time estimates', () => {
     ).toBeLessThan(1.5);
   }, 480_000);
 
-  it('Quick (168 cases, every scene) takes half to twice its estimate', async () => {
+  it('Quick (168 cases, every scene) takes about its estimate', async () => {
     const opened = await openPage(browser, lab('?grid=quick'));
     try {
       const { page } = opened;
@@ -132,6 +138,7 @@ describe('lab.html time estimates', () => {
       expect(est.line).toMatch(/^This experiment: 168 cases, /);
       const ran = await timedRun(page, 300_000);
       const ratio = ran / est.seconds;
+      ratios.push(ratio);
       figures.push(
         `Quick: estimate ${est.seconds.toFixed(2)} s, run ${ran.toFixed(2)} s, ratio ${ratio.toFixed(2)}, ${await probeFigure(page)} (load ${load()})`,
       );
@@ -142,4 +149,13 @@ describe('lab.html time estimates', () => {
       await opened.close();
     }
   }, 420_000);
+
+  it('the runs take 70 % to 130 % of their estimates, as a geometric mean', () => {
+    expect(ratios.length, 'no run finished').toBeGreaterThan(0);
+    const mean = Math.exp(ratios.reduce((sum, r) => sum + Math.log(r), 0) / ratios.length);
+    const said = `mean ${mean.toFixed(2)} of ${ratios.map((r) => r.toFixed(2)).join(', ')}`;
+    figures.push(`runs over estimates: ${said}`);
+    expect(mean, said).toBeGreaterThanOrEqual(RUNS_OVER_ESTIMATES[0]);
+    expect(mean, said).toBeLessThanOrEqual(RUNS_OVER_ESTIMATES[1]);
+  });
 });

@@ -2,20 +2,22 @@
  * How long a grid should take on this page's workers before it has run, from measurement.
  *
  * The unit is the probe (src/lab/probe.ts): a few short cases run six times in each of the
- * page's own workers, timed from asking for it to the last worker's answer, so the workers'
- * start-up, the compiler's warm-up and the machine's load are in it as they are in a run. A
- * grid's jobs (one per scene and speed, jobs.ts) have a measured work in probe units
- * (JOB_WORK); a grid's time is its jobs laid out on the workers as the pool deals them (the
- * next job to the first worker free) at this page's probe time, plus the probe itself when the
- * run would have to wait for it. The probe and the run are timed on the same machine under the
- * same load, so a busy machine lengthens both: the ratio holds where an absolute figure would not
- * (the short warm runs alone do not: at load 14 to 20 their median ranged 290 to 990 ms while
- * the Try-it runs took 3.9 to 5.7 s).
+ * page's own workers; its first runs compile, and the median of the timed runs after them is
+ * the unit (probeUnitMs), the time this page's warm workers take for a fixed piece of work under
+ * the load there is now. The workers' start-up (creating them, fetching and compiling their
+ * script) is timed apart from it (workerPool.ts PoolProbe) and is not work: a run after the
+ * probe finds the workers started. A grid's jobs (one per scene and speed, jobs.ts) have a
+ * measured work in probe units (JOB_WORK); a grid's time is its jobs laid out on the workers
+ * as the pool deals them (the next job to the first worker free) at this page's unit, plus
+ * the probe itself when the run would have to wait for it. The probe and the run are timed on
+ * the same machine under the same load, so a busy machine lengthens both; a load that changes
+ * between the probe and the run is in neither, so on a shared machine one page's run can be a
+ * third or more off its estimate (docs/lab.md gives the measured spread).
  *
  * Until the workers have run the probe (they start when the student comes to the experiment's
- * controls, so the page's first download stays small), the page-thread calibration (src/lab/calibrate.ts, advanceBall
- * steps per second) stands in for it through PROBE_STEPS. During a run, the time left comes
- * from the work done so far (workLeftSeconds). DOM-free.
+ * controls, so the page's first download stays small), the page-thread calibration
+ * (src/lab/calibrate.ts, advanceBall steps per second) stands in for it through PROBE_STEPS.
+ * During a run, the time left comes from the run's own jobs so far (timeLeftSeconds). DOM-free.
  */
 import { BUILT_IN_METHODS } from '../../lab/names';
 import type { GridPlan } from '../../lab/plans';
@@ -24,24 +26,23 @@ import { splitPlan } from './jobs';
 
 /**
  * Each scene's two Try-it jobs (30 and 3000 r/s, the 12 built-in methods, half-length scenes as
- * in Quick) in probe units: the job's time (its last case's arrival) over the probe's, in
- * Chromium on two workers, the probe and the job each on both workers at once, each scene on a
- * fresh page (the mean of two at load 14 to 22 on the 2-core machine, which differed by up to
- * 50 %; grazing and pool-break once), then × 0.8: there the probe started after the page had
- * settled, while a student (and tests/e2e/lab-estimate.test.ts) comes to the controls at once,
- * and five such runs of Try it took 0.64 to 0.93 (mean 0.75) of the unscaled figure. The paper
- * wall's pair, then × 0.89: in three whole `npm test` runs (load 9.6 to 13.8, two files at a
- * time) its nine Try-it runs took 0.75 to 1.15 (mean 0.89) of the estimate, Quick 0.95 to 1.03.
+ * in Quick) in probe units, as a just-probed worker's first job: scripts/measureJobWork.ts, 22
+ * fresh pages in Chromium on the 2-core machine at load 12 to 17 (Quick 9 times, Try it on the
+ * paper wall 9 and on wedge-15 4), each job's time from its worker taking it to its last case
+ * over that page's probe unit, the median over pages (one page's figure is up to a third off
+ * it). Quick's jobs after pong's are later jobs: those are its figure over LATER_JOB. Then all
+ * × 1.06: a run ends with the later of its workers' jobs, which over those pages took 1.04 to
+ * 1.09 of the slower job's median.
  */
 export const JOB_WORK: Readonly<Record<SceneId, readonly [slow: number, fast: number]>> = {
-  pong: [0.45, 0.54],
-  'bounce-house': [0.4, 0.56],
-  'paper-wall': [0.55, 0.54],
-  'wedge-5': [0.62, 0.8],
-  'wedge-15': [0.49, 0.63],
-  'wedge-30': [0.5, 0.55],
-  grazing: [0.46, 0.51],
-  'pool-break': [0.69, 1.18],
+  pong: [6.9, 8.8],
+  'bounce-house': [5.9, 9.8],
+  'paper-wall': [6.2, 6.8],
+  'wedge-5': [5.3, 9.0],
+  'wedge-15': [5.7, 9.7],
+  'wedge-30': [5.8, 7.6],
+  grazing: [5.2, 5.6],
+  'pool-break': [11.8, 17.2],
 };
 
 /**
@@ -68,30 +69,55 @@ export const MAPS_OVER_SCENE: Readonly<Record<SceneId, number>> = {
 export const FULL_OVER_MAPS = (7 / 5) * 2 * ((7 + 2) / (3 + 2));
 
 /**
- * advanceBall steps of the page-thread calibration per probe: the probe's time × the
- * calibration's rate on the same page loads as JOB_WORK, 0.1 to 2.5 million (median 0.6): the
- * calibration, 0.2 s of one chunk size on a page still compiling, is a rough stand-in.
+ * advanceBall steps of the page-thread calibration per probe unit: the unit × the calibration's
+ * rate on the pages of JOB_WORK, median 1.6e5 (12 pages; 0.36e5 to 10e5 steps per second on
+ * successive loads at load 13 to 17). The calibration, 0.2 s of one chunk size on a page still
+ * compiling, is a rough stand-in until the probe answers.
  */
-export const PROBE_STEPS = 6e5;
+export const PROBE_STEPS = 1.6e5;
+
+/**
+ * The probe's whole wait in probe units, from asking for it to the last worker's answer (the
+ * workers' start-up, the compiling runs and the timed ones), median 11.7 on the pages of
+ * JOB_WORK: what a run asked for before the probe has answered waits first.
+ */
+export const PROBE_WAIT_UNITS = 12;
 
 export type GridKindOf = 'scene' | 'quick' | 'maps' | 'full';
 
 /**
- * This page's speed: the probe's time in ms, and the time a run would still wait before its
+ * This page's speed: the probe unit in ms, and the time a run would still wait before its
  * first job (the probe itself, until the workers have answered it; then 0).
  */
 export type MachineSpeed = Readonly<{ unitMs: number; startMs: number }>;
 
-/** The speed the probe measured (its time, ms); the workers are warm, so no wait. */
-export function probeSpeed(readyMs: number): MachineSpeed | null {
-  return readyMs > 0 && Number.isFinite(readyMs) ? { unitMs: readyMs, startMs: 0 } : null;
+/**
+ * The probe unit (ms): the median of every worker's timed runs (src/lab/probe.ts, after its
+ * compiling ones). The median, so one run the machine descheduled does not move it; null when
+ * no timed run is a positive finite time.
+ */
+export function probeUnitMs(timedMs: readonly (readonly number[])[]): number | null {
+  // A worker's reply is a message: anything but arrays of times is no time.
+  const timed = (Array.isArray(timedMs) ? timedMs : [])
+    .flatMap((runs: unknown) => (Array.isArray(runs) ? (runs as unknown[]) : []))
+    .filter((t): t is number => typeof t === 'number' && t > 0 && Number.isFinite(t))
+    .sort((a, b) => a - b);
+  if (timed.length === 0) return null;
+  const mid = timed.length >> 1;
+  return timed.length % 2 === 1 ? timed[mid]! : (timed[mid - 1]! + timed[mid]!) / 2;
+}
+
+/** The speed the probe measured (its workers' timed runs, ms); the workers are warm: no wait. */
+export function probeSpeed(timedMs: readonly (readonly number[])[]): MachineSpeed | null {
+  const unitMs = probeUnitMs(timedMs);
+  return unitMs === null ? null : { unitMs, startMs: 0 };
 }
 
 /** The speed the page-thread calibration stands for; a run would first wait for the probe. */
 export function calibrationSpeed(stepsPerSecond: number): MachineSpeed | null {
   if (!(stepsPerSecond > 0) || !Number.isFinite(stepsPerSecond)) return null;
   const unitMs = (PROBE_STEPS / stepsPerSecond) * 1000;
-  return { unitMs, startMs: unitMs };
+  return { unitMs, startMs: unitMs * PROBE_WAIT_UNITS };
 }
 
 /**
@@ -111,25 +137,17 @@ export function jobWorks(kind: GridKindOf, plan: GridPlan): number[] {
   });
 }
 
-/**
- * Each case's share of the grid's work, keyed by its job (`scene@speed`): a job's work split
- * evenly between its cases, for the time left during a run.
- */
-export function caseWorks(kind: GridKindOf, plan: GridPlan): Map<string, number> {
-  const works = jobWorks(kind, plan);
-  const cases = plan.dts.length * plan.methods.length;
-  return new Map(
-    splitPlan(plan).map((job, k) => [`${job.scenes[0]}@${job.speeds[0]}`, works[k]! / cases]),
-  );
+/** Each job of a grid as `scene@speed`, in the order the pool deals them (jobs.ts splitPlan). */
+export function jobKeys(plan: GridPlan): string[] {
+  return splitPlan(plan).map((job) => `${job.scenes[0]}@${job.speeds[0]}`);
 }
 
 /**
- * A worker's later jobs over its first: JOB_WORK is a just-probed worker's first job, which
- * still compiles most of the twelve methods; the jobs after it in the same worker ran at 0.55
- * to 0.63 of that at load 3 (paper-wall's two jobs inside Quick against its Try-it run), but
- * with 0.6 Quick took 1.15 and 1.26 of its estimate at load 18 to 26, so 0.7.
+ * A worker's later jobs over its first: a just-probed worker's first job still compiles the
+ * eight methods the probe does not run. The paper wall's jobs as later jobs in Quick over the
+ * same jobs first in Try it (scripts/measureJobWork.ts, the pages of JOB_WORK): 1.0 and 0.84.
  */
-export const LATER_JOB = 0.7;
+export const LATER_JOB = 0.92;
 
 /**
  * The time `durations` take on `workers` workers dealt as the pool deals them: each job, in
@@ -159,18 +177,37 @@ export function gridSeconds(
   return (speed.startMs + ms) / 1000;
 }
 
+/** One job of a run as it stands: its work (probe units), its cases, and how many are in. */
+export type JobProgress = { readonly work: number; readonly cases: number; done: number };
+
 /**
- * Seconds left in a run, from the work done so far: the elapsed time per unit of work done,
- * times the work left. Null until `minCases` cases are in, or while no time has passed.
+ * Seconds left in a run, from its own jobs so far: the work still to do in each job (its work
+ * times the share of its cases not in), laid out on the workers as the pool deals it (the jobs
+ * under way first, one to a worker, then the rest in order; makespan), at the cost this run has
+ * shown: the workers' busy seconds over the work done. So a slow job done first does not
+ * promise a quick end, and a lone last job on one worker is not shared between two. Null until
+ * `minCases` cases are in, or while no time has passed.
  */
-export function workLeftSeconds(
-  elapsedSeconds: number,
-  doneWork: number,
-  totalWork: number,
-  doneCases: number,
+export function timeLeftSeconds(
+  busyWorkerSeconds: number,
+  jobs: readonly JobProgress[],
+  workers: number,
   minCases = 3,
 ): number | null {
-  if (doneWork >= totalWork) return 0;
-  if (doneCases < minCases || !(elapsedSeconds > 0) || !(doneWork > 0)) return null;
-  return (elapsedSeconds / doneWork) * (totalWork - doneWork);
+  let doneWork = 0;
+  let doneCases = 0;
+  const underWay: number[] = [];
+  const waiting: number[] = [];
+  for (const j of jobs) {
+    const share = j.cases > 0 ? Math.min(1, Math.max(0, j.done / j.cases)) : 1;
+    const work = Number.isFinite(j.work) && j.work > 0 ? j.work : 0;
+    doneWork += work * share;
+    doneCases += j.done;
+    if (share >= 1) continue;
+    (j.done > 0 ? underWay : waiting).push(work * (1 - share));
+  }
+  if (underWay.length + waiting.length === 0) return 0;
+  if (doneCases < minCases || !(busyWorkerSeconds > 0) || !(doneWork > 0)) return null;
+  const left = makespan([...underWay, ...waiting], workers) * (busyWorkerSeconds / doneWork);
+  return Number.isFinite(left) ? left : null;
 }

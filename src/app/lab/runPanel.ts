@@ -13,10 +13,12 @@ import type { SceneId } from '../../lab/scenes';
 import { loadSettings, saveSettings, settingsKey } from '../storage';
 import {
   calibrationSpeed,
-  caseWorks,
   gridSeconds,
+  jobKeys,
+  jobWorks,
   probeSpeed,
-  workLeftSeconds,
+  timeLeftSeconds,
+  type JobProgress,
   type MachineSpeed,
 } from './estimates';
 import { durationLabel } from './format';
@@ -84,7 +86,9 @@ export class RunPanel {
   private probe: MachineSpeed | null = null;
   private startedAt = 0;
   private runKey = '';
-  private runWork = { done: 0, total: 0, perCase: new Map<string, number>() };
+  /** The run's jobs as they stand, and the workers' busy time so far (for the time left). */
+  private runJobs = new Map<string, JobProgress>();
+  private busy = { seconds: 0, at: 0, jobsLeft: 0 };
   readonly notice: string | undefined;
   /** The methods a run covers (the page's engine choice); the case counts follow it. */
   methods: readonly MethodName[] = BUILT_IN_METHODS;
@@ -112,9 +116,9 @@ export class RunPanel {
     this.calibration = c;
   }
 
-  /** The time the probe took in the page's workers, ms (workerPool.ts probe's readyMs). */
-  setProbe(readyMs: number): void {
-    this.probe = probeSpeed(readyMs);
+  /** The probe's timed runs in each of the page's workers, ms (workerPool.ts PoolProbe). */
+  setProbe(timedMs: readonly (readonly number[])[]): void {
+    this.probe = probeSpeed(timedMs) ?? this.probe;
   }
 
   /** Seconds the grid of `kind` should take on this page's workers, and where that comes from. */
@@ -161,28 +165,33 @@ export class RunPanel {
 
   start(total: number, scene: SceneId): void {
     this.runKey = rateKey(this.kind, scene);
-    const perCase = caseWorks(this.kind, planFor(this.kind, scene, this.methods));
-    const perJob = total / Math.max(1, perCase.size);
-    this.runWork = {
-      done: 0,
-      total: [...perCase.values()].reduce((n, w) => n + w * perJob, 0),
-      perCase,
-    };
+    const plan = planFor(this.kind, scene, this.methods);
+    const keys = jobKeys(plan);
+    const works = jobWorks(this.kind, plan);
+    const cases = total / Math.max(1, keys.length);
+    this.runJobs = new Map(keys.map((k, i) => [k, { work: works[i]!, cases, done: 0 }]));
     this.startedAt = this.now();
+    this.busy = { seconds: 0, at: this.startedAt, jobsLeft: keys.length };
     this.progress.value = 0;
     this.progress.max = Math.max(1, total);
     this.text.textContent = `Starting ${this.workers} worker${this.workers === 1 ? '' : 's'}…`;
   }
 
-  /** A case of the run is in: `job` is its `scene@speed`. */
+  /**
+   * A case of the run is in: `job` is its `scene@speed`. Until then every worker with a job
+   * left to take was busy: min(workers, jobs not finished) of them.
+   */
   step(done: number, total: number, what: string, job = ''): void {
     this.progress.max = total;
     this.progress.value = done;
-    const w = this.runWork;
-    w.done += w.perCase.get(job) ?? 0;
-    const elapsed = (this.now() - this.startedAt) / 1000;
+    const t = this.now();
+    const b = this.busy;
+    b.seconds += (Math.max(0, t - b.at) / 1000) * Math.min(this.workers, b.jobsLeft);
+    b.at = t;
+    const j = this.runJobs.get(job);
+    if (j && j.done < j.cases && ++j.done >= j.cases) b.jobsLeft--;
     const left =
-      done >= total ? 0 : workLeftSeconds(elapsed, w.done, Math.max(w.total, w.done), done);
+      done >= total ? 0 : timeLeftSeconds(b.seconds, [...this.runJobs.values()], this.workers);
     this.text.textContent =
       `${done} / ${total} cases (${what})` + (left === null ? '' : `, ${durationLabel(left)} left`);
   }

@@ -16,6 +16,7 @@ import type { GridPlan } from '../../lab/plans';
 import type { Row } from '../../lab/run';
 import type { MethodName } from '../../lab/names';
 import type { ScalingRow } from '../../lab/scaling';
+import type { ProbeTimes } from '../../lab/probe';
 import type { WorkerReply, WorkerRequest } from '../../lab/worker';
 import { caseCount, splitPlan } from './jobs';
 
@@ -34,17 +35,17 @@ type Job = Extract<WorkerRequest, { type: 'run' | 'scaling' }>;
 type Slot = { worker: Worker; job: Job | null; probing: boolean };
 
 /**
- * One probe of the pool: each worker's times (worker.ts `probed`), and `readyMs`, from asking for
- * the probe to the last worker's answer (start-up, fetching and compiling the worker's code
- * included), on the page's clock.
+ * One probe of the pool, on the page's clock: `readyMs` from asking for the probe to the last
+ * worker's answer; for each worker (in the order they answered) its compiling and timed runs
+ * (src/lab/probe.ts) and its start-up, the time from asking to its answer less its runs
+ * (creating the worker, fetching and compiling its script, the messages).
  */
 export type PoolProbe = Readonly<{
   workers: number;
   readyMs: number;
-  /** Each worker's cold run of the probe. */
-  coldMs: readonly number[];
-  /** Every warm run of the probe, all workers'. */
-  warmMs: readonly number[];
+  startupMs: readonly number[];
+  compileMs: readonly (readonly number[])[];
+  timedMs: readonly (readonly number[])[];
 }>;
 type AnyEvents = RunEvents<Row> | RunEvents<ScalingRow>;
 
@@ -58,7 +59,7 @@ export class WorkerPool {
   private cancelTimer: ReturnType<typeof setTimeout> | null = null;
   private probed: Promise<PoolProbe> | null = null;
   private probeAnswers: {
-    answer(coldMs: number, warmMs: readonly number[]): void;
+    answer(times: ProbeTimes): void;
     fail(message: string): void;
   } | null = null;
 
@@ -78,15 +79,19 @@ export class WorkerPool {
       const t0 = this.now();
       while (this.slots.length < this.size) this.slots.push(this.spawn());
       const idle = this.slots.filter((s) => s.job === null);
-      const cold: number[] = [];
-      const warm: number[] = [];
+      const startupMs: number[] = [];
+      const compileMs: (readonly number[])[] = [];
+      const timedMs: (readonly number[])[] = [];
       this.probeAnswers = {
-        answer: (c, w) => {
-          cold.push(c);
-          warm.push(...w);
+        answer: (times) => {
+          const at = this.now() - t0;
+          compileMs.push([...times.compileMs]);
+          timedMs.push([...times.timedMs]);
+          const runs = [...times.compileMs, ...times.timedMs].reduce((sum, t) => sum + t, 0);
+          startupMs.push(Math.max(0, at - runs));
           if (this.slots.some((s) => s.probing)) return;
           this.probeAnswers = null;
-          resolve({ workers: cold.length, readyMs: this.now() - t0, coldMs: cold, warmMs: warm });
+          resolve({ workers: timedMs.length, readyMs: at, startupMs, compileMs, timedMs });
         },
         fail: (message) => {
           this.probeAnswers = null;
@@ -210,7 +215,7 @@ export class WorkerPool {
     if (slot.probing && (msg.type === 'probed' || msg.type === 'error')) {
       slot.probing = false;
       if (msg.type === 'error') this.probeAnswers?.fail(`The lab's probe failed: ${msg.message}`);
-      else this.probeAnswers?.answer(msg.coldMs, msg.warmMs);
+      else this.probeAnswers?.answer(msg);
       if (this.events) this.dispatch(slot);
       return;
     }

@@ -213,7 +213,7 @@ function startProbe(): void {
   probing = pool.probe().then(
     (p) => {
       probed = p;
-      panel.setProbe(p.readyMs);
+      panel.setProbe(p.timedMs);
       panel.label(scene());
     },
     (err: unknown) => {

@@ -7,20 +7,21 @@
 import { describe, expect, it } from 'vitest';
 import {
   calibrationSpeed,
-  caseWorks,
   FULL_OVER_MAPS,
   gridSeconds,
   JOB_WORK,
+  jobKeys,
   LATER_JOB,
   jobWorks,
   makespan,
   MAPS_OVER_SCENE,
   PROBE_STEPS,
+  PROBE_WAIT_UNITS,
   probeSpeed,
-  workLeftSeconds,
+  probeUnitMs,
+  timeLeftSeconds,
 } from '../../../src/app/lab/estimates';
 import { planFor } from '../../../src/app/lab/runPanel';
-import { caseCount } from '../../../src/app/lab/jobs';
 import { QUICK_PLAN } from '../../../src/lab/plans';
 import { METHOD_NAMES } from '../../../src/lab/names';
 
@@ -118,36 +119,97 @@ describe('gridSeconds', () => {
 });
 
 describe('the speed', () => {
-  it('from the probe: its time; the workers are warm, so a run waits for nothing', () => {
-    expect(probeSpeed(1200)).toEqual({ unitMs: 1200, startMs: 0 });
-    // A broken answer is no speed, not NaN seconds.
-    for (const bad of [0, -5, NaN, Infinity]) expect(probeSpeed(bad)).toBeNull();
+  it("from the probe: the median of every worker's timed runs; the workers are warm", () => {
+    expect(
+      probeSpeed([
+        [300, 310, 320],
+        [330, 5000],
+      ]),
+    ).toEqual({ unitMs: 320, startMs: 0 });
+    // One descheduled run does not move the unit: with the mean it would be 1252 ms.
+    expect(
+      probeUnitMs([
+        [300, 310],
+        [330, 5000],
+      ]),
+    ).toBe(320);
+    expect(probeUnitMs([[400]])).toBe(400);
   });
 
-  it('from the calibration: PROBE_STEPS per probe, and a run first waits for the probe', () => {
+  it('a broken probe is no speed, never NaN, Infinity or a negative time', () => {
+    expect(probeSpeed([])).toBeNull();
+    expect(probeSpeed([[], []])).toBeNull();
+    expect(probeSpeed([[0, -5, NaN, Infinity]])).toBeNull();
+    // The bad runs are left out, the good ones kept.
+    expect(
+      probeUnitMs([
+        [NaN, 200, -1],
+        [Infinity, 300],
+      ]),
+    ).toBe(250);
+  });
+
+  it('from the calibration: PROBE_STEPS per unit, and a run first waits for the probe', () => {
     const s = calibrationSpeed(5e5)!;
     expect(s.unitMs).toBeCloseTo((PROBE_STEPS / 5e5) * 1000, 9);
-    expect(s.startMs).toBeCloseTo(s.unitMs, 9);
+    expect(s.startMs).toBeCloseTo(s.unitMs * PROBE_WAIT_UNITS, 9);
     expect(calibrationSpeed(0)).toBeNull();
+    expect(calibrationSpeed(-1)).toBeNull();
     expect(calibrationSpeed(NaN)).toBeNull();
     expect(calibrationSpeed(Infinity)).toBeNull();
   });
 });
 
 describe('the time left during a run', () => {
-  it('is the elapsed time per unit of work done times the work left', () => {
-    expect(workLeftSeconds(10, 20, 100, 5)).toBeCloseTo(40, 9);
-    expect(workLeftSeconds(10, 20, 100, 2)).toBeNull(); // too few cases to say
-    expect(workLeftSeconds(0, 20, 100, 5)).toBeNull();
-    expect(workLeftSeconds(5, 0, 100, 5)).toBeNull();
-    expect(workLeftSeconds(5, 100, 100, 24)).toBe(0);
+  const job = (work: number, done: number, cases = 12) => ({ work, cases, done });
+
+  it("is the work left laid out on the workers, at this run's cost per unit so far", () => {
+    // 6 busy worker-seconds for 3 units done (half of A's 2, half of B's 4): 2 s a unit. A's
+    // 1 unit left and B's 2 run side by side: 4 s.
+    expect(timeLeftSeconds(6, [job(2, 6), job(4, 6)], 2)).toBeCloseTo(4, 9);
+    // On one worker they follow each other: 6 s.
+    expect(timeLeftSeconds(6, [job(2, 6), job(4, 6)], 1)).toBeCloseTo(6, 9);
+  });
+
+  it('does not share a lone last job between two workers', () => {
+    // A done (2 units), B half done (2 of 4): 4 units for 8 busy worker-seconds, 2 s a unit.
+    // B's 2 units left are on one worker: 4 s, where the work left over both would say 2 s.
+    expect(timeLeftSeconds(8, [job(2, 12), job(4, 6)], 2)).toBeCloseTo(4, 9);
   });
 
   it('weighs each case by its job: a slow job done early does not promise a quick end', () => {
-    const plan = planFor('scene', 'pool-break');
-    const w = caseWorks('scene', plan);
-    const perJob = caseCount(plan) / 2;
-    expect(w.get('pool-break@30')! * perJob).toBeCloseTo(JOB_WORK['pool-break'][0], 9);
-    expect(w.get('pool-break@3000')! * perJob).toBeCloseTo(JOB_WORK['pool-break'][1], 9);
+    // The heavy job (9 units) is done first on its worker in 18 s; the light one (1 unit) has
+    // not begun: 9 units in 18 worker-seconds, 2 s a unit, so 2 s left, not the 18 s that
+    // counting cases (12 done, 12 to go) would say.
+    expect(timeLeftSeconds(18, [job(9, 12), job(1, 0)], 2)).toBeCloseTo(2, 9);
+  });
+
+  it('the jobs under way go first, one to a worker, then the rest in order', () => {
+    // C (under way, 3 left) and D (dealt, no case in yet) run side by side, E after the first
+    // to finish: 3 | 1 + 4 → 5 units at 1 s a unit.
+    const jobs = [job(2, 12), job(6, 6), job(1, 0), job(4, 0)];
+    expect(timeLeftSeconds(5, jobs, 2)).toBeCloseTo(5, 9);
+  });
+
+  it('says nothing before three cases are in or before time has passed; 0 when all are in', () => {
+    expect(timeLeftSeconds(6, [job(2, 1), job(4, 1)], 2)).toBeNull();
+    expect(timeLeftSeconds(0, [job(2, 6), job(4, 6)], 2)).toBeNull();
+    expect(timeLeftSeconds(NaN, [job(2, 6), job(4, 6)], 2)).toBeNull();
+    expect(timeLeftSeconds(6, [job(2, 12), job(4, 12)], 2)).toBe(0);
+    expect(timeLeftSeconds(6, [], 2)).toBe(0);
+  });
+
+  it('a job with broken work counts as none: never NaN, Infinity or a negative time', () => {
+    for (const bad of [NaN, -3, Infinity]) {
+      const left = timeLeftSeconds(6, [job(2, 6), job(bad, 6)], 2);
+      expect(left === null || (Number.isFinite(left) && left >= 0), String(left)).toBe(true);
+    }
+    // Only the broken job's cases are in: no work to say a cost from.
+    expect(timeLeftSeconds(6, [job(NaN, 6), job(4, 0)], 2)).toBeNull();
+  });
+
+  it("knows a grid's jobs by scene and speed, in the order the pool deals them", () => {
+    expect(jobKeys(planFor('scene', 'grazing'))).toEqual(['grazing@30', 'grazing@3000']);
+    expect(jobKeys(planFor('quick', 'pong'))).toHaveLength(QUICK_PLAN.scenes.length * 2);
   });
 });

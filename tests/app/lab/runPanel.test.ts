@@ -5,7 +5,12 @@
  * done, so a slow job finished first does not promise a quick end. Stand-in elements, no DOM.
  */
 import { describe, expect, it } from 'vitest';
-import { gridSeconds, JOB_WORK, probeSpeed } from '../../../src/app/lab/estimates';
+import {
+  gridSeconds,
+  JOB_WORK,
+  PROBE_STEPS,
+  PROBE_WAIT_UNITS,
+} from '../../../src/app/lab/estimates';
 import { planFor, RunPanel } from '../../../src/app/lab/runPanel';
 
 type Opt = { value: string; selected: boolean; textContent: string; dataset: DOMStringMap };
@@ -32,17 +37,21 @@ describe('RunPanel estimates', () => {
     p.label('paper-wall');
     expect(options[0]!.dataset.source).toBe('none');
     expect(line.textContent).toBe('This experiment: 24 cases, timing this machine….');
-    p.setCalibration({ stepsPerSecond: 6e5, measuredMs: 200, chunks: 40 });
+    p.setCalibration({ stepsPerSecond: PROBE_STEPS, measuredMs: 200, chunks: 40 });
     p.label('paper-wall');
     expect(options[0]!.dataset.source).toBe('calibration');
-    // 6e5 steps per second is one probe per second (PROBE_STEPS), and the run would wait for it.
+    // PROBE_STEPS steps per second is a probe unit a second, and a run would wait for the whole
+    // probe (PROBE_WAIT_UNITS).
     const plan = planFor('scene', 'paper-wall');
-    const cold = gridSeconds('scene', plan, { unitMs: 1000, startMs: 1000 }, 2);
+    const cold = gridSeconds('scene', plan, { unitMs: 1000, startMs: 1000 * PROBE_WAIT_UNITS }, 2);
     expect(Number(options[0]!.dataset.estimate)).toBeCloseTo(cold, 9);
-    p.setProbe(4000);
+    p.setProbe([
+      [4000, 4100],
+      [4200, 90_000],
+    ]);
     p.label('paper-wall');
     expect(options[0]!.dataset.source).toBe('probe');
-    const warm = gridSeconds('scene', plan, probeSpeed(4000)!, 2);
+    const warm = gridSeconds('scene', plan, { unitMs: 4150, startMs: 0 }, 2);
     expect(Number(options[0]!.dataset.estimate)).toBeCloseTo(warm, 9);
     // The option and the visible line say the same figure.
     expect(options[0]!.textContent).toMatch(/\(24 cases, \d+ s, from a test run here\)$/);
@@ -54,30 +63,52 @@ describe('RunPanel estimates', () => {
   it('a probe that gave no time keeps the figure there was', () => {
     const { p, options } = panel();
     p.setCalibration({ stepsPerSecond: 6e5, measuredMs: 200, chunks: 40 });
-    p.setProbe(NaN);
+    for (const bad of [[], [[NaN, -1]], NaN, null, [[Infinity]], [['x']]]) {
+      p.setProbe(bad as unknown as number[][]);
+      p.label('pong');
+      expect(options[0]!.dataset.source).toBe('calibration');
+      expect(Number.isFinite(Number(options[0]!.dataset.estimate))).toBe(true);
+    }
+    // A good probe, then a broken one: the good one stays.
+    p.setProbe([[500, 500]]);
+    p.setProbe([[NaN]]);
     p.label('pong');
-    expect(options[0]!.dataset.source).toBe('calibration');
-    expect(Number.isFinite(Number(options[0]!.dataset.estimate))).toBe(true);
+    expect(options[0]!.dataset.source).toBe('probe');
   });
 
-  it('says the time left from the work done, weighing each case by its job', () => {
+  it("says the time left from the run's own jobs: their work left on the workers", () => {
     const { p, text, advance } = panel();
-    p.setProbe(1000);
+    p.setProbe([[1000]]);
     p.start(24, 'pool-break');
     const [slow, fast] = JOB_WORK['pool-break'];
-    // The slow job's twelve cases arrive first, one a second.
+    // Both workers busy for 12 s: the slow job's twelve cases come one a second, the fast
+    // job's first six one every two seconds.
+    let done = 0;
     for (let k = 1; k <= 12; k++) {
       advance(1000);
-      p.step(k, 24, 'pool-break, swept', 'pool-break@30');
+      p.step(++done, 24, 'pool-break, swept', 'pool-break@30');
+      if (k % 2 === 0) p.step(++done, 24, 'pool-break, swept', 'pool-break@3000');
     }
-    // 12 s for `slow` work: the fast job's `fast` work is 12·fast/slow s more.
-    const left = (12 / slow) * fast;
-    expect(text.textContent).toBe(`12 / 24 cases (pool-break, swept), ${Math.round(left)} s left`);
-    // Counting cases alone would have said 12 s.
-    expect(Math.round(left)).not.toBe(12);
+    // 24 busy worker-seconds for slow + fast/2 units; the fast job's last half runs alone.
+    const left = (fast / 2) * (24 / (slow + fast / 2));
+    expect(text.textContent).toBe(`18 / 24 cases (pool-break, swept), ${Math.round(left)} s left`);
+    // The work left over both workers (the lone last job shared) would have said half of it.
+    expect(Math.round(left / 2)).not.toBe(Math.round(left));
     advance(500);
     p.step(24, 24, 'pool-break, swept', 'pool-break@3000');
     expect(text.textContent).toMatch(/, under a second left$/);
+  });
+
+  it('a case of a job the grid does not have, or past its count, moves no figure to NaN', () => {
+    const { p, text, advance } = panel();
+    p.start(24, 'pong');
+    for (let k = 1; k <= 20; k++) {
+      advance(100);
+      p.step(k, 24, 'pong, discrete', k % 2 ? 'nowhere@1' : 'pong@30');
+    }
+    expect(text.textContent).toMatch(
+      /^20 \/ 24 cases \(pong, discrete\)(, (\d+ s|under a second) left)?$/,
+    );
   });
 
   it('says nothing of the time left before three cases are in', () => {

@@ -47,32 +47,40 @@ function pool(size: number) {
   return { p, workers, advance: (ms: number) => (t += ms) };
 }
 
-const probed = (coldMs: number, warmMs: number[]): WorkerReply => ({
+const probed = (compileMs: number[], timedMs: number[]): WorkerReply => ({
   type: 'probed',
-  coldMs,
-  warmMs,
+  compileMs,
+  timedMs,
 });
 
 describe('WorkerPool.probe', () => {
-  it('starts every worker, asks each once, and answers when the last one has', async () => {
+  it("starts every worker, asks each once, answers when the last one has, with each's start-up", async () => {
     const { p, workers, advance } = pool(2);
     const answer = p.probe();
     expect(p.probe()).toBe(answer); // one probe per page
     expect(workers).toHaveLength(2);
     for (const w of workers) expect(w.sent).toEqual([{ type: 'probe' }]);
-    advance(400);
-    workers[0]!.reply(probed(200, [50, 52, 51]));
+    advance(700);
+    workers[0]!.reply(probed([200, 90], [50, 52, 51]));
     let settled = false;
     void answer.then(() => (settled = true));
     await Promise.resolve();
     expect(settled).toBe(false); // the second worker has not answered
-    advance(600);
-    workers[1]!.reply(probed(250, [60, 61, 59]));
+    advance(300);
+    workers[1]!.reply(probed([250, 100], [60, 61, 59]));
     const r = await answer;
     expect(r.readyMs).toBe(1000); // from asking to the last answer, on the injected clock
     expect(r.workers).toBe(2);
-    expect(r.coldMs).toEqual([200, 250]);
-    expect(r.warmMs).toEqual([50, 52, 51, 60, 61, 59]);
+    expect(r.compileMs).toEqual([
+      [200, 90],
+      [250, 100],
+    ]);
+    expect(r.timedMs).toEqual([
+      [50, 52, 51],
+      [60, 61, 59],
+    ]);
+    // Start-up: the time to each answer less that worker's runs (700 − 443, 1000 − 530).
+    expect(r.startupMs).toEqual([257, 470]);
   });
 
   it('a run asked for during the probe gives each worker its job only after its probe', () => {
@@ -86,10 +94,10 @@ describe('WorkerPool.probe', () => {
     });
     // Both still probing: no job was sent (a second request would abort the probe's runGrid).
     for (const w of workers) expect(w.sent.map((m) => m.type)).toEqual(['probe']);
-    workers[1]!.reply(probed(1, [1]));
+    workers[1]!.reply(probed([1], [1]));
     expect(workers[1]!.sent.map((m) => m.type)).toEqual(['probe', 'run']);
     expect(workers[0]!.sent.map((m) => m.type)).toEqual(['probe']);
-    workers[0]!.reply(probed(1, [1]));
+    workers[0]!.reply(probed([1], [1]));
     expect(workers[0]!.sent.map((m) => m.type)).toEqual(['probe', 'run']);
     for (const w of workers) w.reply({ type: 'done', cancelled: false, count: 1 });
     expect(end).toBe('done');
