@@ -81,7 +81,7 @@ export function fit(records: readonly JobWorkRecord[]): string[] {
   const waits: number[] = [];
   const steps: number[] = [];
   for (const r of records) {
-    const unit = probeUnitMs(r.timedMs);
+    const unit = probeUnitMs(r);
     if (unit === null) continue;
     waits.push(r.readyMs / unit);
     if (r.stepsPerSecond) steps.push((r.stepsPerSecond * unit) / 1000);

@@ -3,8 +3,8 @@
  * workers through runGrid, the path every grid takes (the warm-up of every method, the clock's
  * resolution, the exact reference, the metrics run and the timed repeats), so the machine's
  * load is in it as it is in a run. Its first runs compile; the runs after them time warm code.
- * src/app/lab/estimates.ts turns the timed runs into the page's unit of work. Clock-injected:
- * node measures the same probe.
+ * src/app/lab/estimates.ts turns the runs into the page's unit of work (probeUnitMs). Clock-
+ * injected: node measures the same probe.
  */
 import { runGrid } from './run';
 import { QUICK_PLAN, type GridPlan } from './plans';
@@ -26,7 +26,7 @@ export const PROBE_PLAN: GridPlan = {
 
 /**
  * The probe's runs in each worker; the first PROBE_WARMUP_RUNS compile (in node, CPU time:
- * about 140, 70 and 80 ms, then 27 to 39 ms each), the rest are timed.
+ * about 140, 70 and 80 ms, then 27 to 39 ms each), the rest time warm code.
  */
 export const PROBE_RUNS = 6;
 export const PROBE_WARMUP_RUNS = 3;

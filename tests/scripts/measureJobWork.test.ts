@@ -54,10 +54,10 @@ describe('fit', () => {
     runSeconds: 4 * scale,
     readyMs: 12 * unit,
     startupMs: [100, 100],
-    compileMs: [[3 * unit], [3 * unit]],
+    compileMs: [[2 * unit], [2 * unit]],
     timedMs: [
       [unit, unit],
-      [unit, 100 * unit],
+      [unit, unit],
     ],
     stepsPerSecond: 1e6,
     arrivals: [
@@ -67,13 +67,13 @@ describe('fit', () => {
   });
 
   it("gives each job's work in probe units, the median over pages", () => {
-    // Units of 0.5 s: the jobs took 2 s and 4 s, 4 and 8 units; on a page twice as slow in
-    // both the probe and the run, the same. One descheduled timed run does not move the unit.
-    const lines = fit([page(500, 1), page(1000, 2), page(500, 1)]);
+    // Each worker's runs: 2u, u, u, a mean of 4u/3. With u = 375 ms, a unit of 0.5 s: the
+    // jobs took 2 s and 4 s, 4 and 8 units; on a page twice as slow in both, the same.
+    const lines = fit([page(375, 1), page(750, 2), page(375, 1)]);
     expect(lines).toContain('  pong@30: 4.00 (3), -');
     expect(lines).toContain('  pong@3000: 8.00 (3), -');
     expect(lines.at(-1)).toBe(
-      'probe wait in units: 12.00 (3); calibration steps per unit: 500000.00 (3)',
+      'probe wait in units: 9.00 (3); calibration steps per unit: 500000.00 (3)',
     );
   });
 });

@@ -2,9 +2,8 @@
  * How long a grid should take on this page's workers before it has run, from measurement.
  *
  * The unit is the probe (src/lab/probe.ts): a few short cases run six times in each of the
- * page's own workers; its first runs compile, and the median of the timed runs after them is
- * the unit (probeUnitMs), the time this page's warm workers take for a fixed piece of work under
- * the load there is now. The workers' start-up (creating them, fetching and compiling their
+ * page's own workers; the mean time of a run is the unit (probeUnitMs), the time this page's
+ * workers take for a fixed piece of work under the load there is now. The workers' start-up (creating them, fetching and compiling their
  * script) is timed apart from it (workerPool.ts PoolProbe) and is not work: a run after the
  * probe finds the workers started. A grid's jobs (one per scene and speed, jobs.ts) have a
  * measured work in probe units (JOB_WORK); a grid's time is its jobs laid out on the workers
@@ -30,19 +29,20 @@ import { splitPlan } from './jobs';
  * fresh pages in Chromium on the 2-core machine at load 12 to 17 (Quick 9 times, Try it on the
  * paper wall 9 and on wedge-15 4), each job's time from its worker taking it to its last case
  * over that page's probe unit, the median over pages (one page's figure is up to a third off
- * it). Quick's jobs after pong's are later jobs: those are its figure over LATER_JOB. Then all
- * × 1.06: a run ends with the later of its workers' jobs, which over those pages took 1.04 to
- * 1.09 of the slower job's median.
+ * it). In Quick only pong's jobs are first jobs: the others are their later-job figure over
+ * 0.81 (LATER_JOB's measure). Then × 1.08: a Try-it run ends with the slower of its two jobs,
+ * which is slower than the slower job's median (those pages' runs took a median 1.06 of the
+ * medians' estimate, 15 runs of tests/e2e/lab-estimate.test.ts at load 12 to 34 a mean 1.13).
  */
 export const JOB_WORK: Readonly<Record<SceneId, readonly [slow: number, fast: number]>> = {
-  pong: [6.9, 8.8],
-  'bounce-house': [5.9, 9.8],
-  'paper-wall': [6.2, 6.8],
-  'wedge-5': [5.3, 9.0],
-  'wedge-15': [5.7, 9.7],
-  'wedge-30': [5.8, 7.6],
-  grazing: [5.2, 5.6],
-  'pool-break': [11.8, 17.2],
+  pong: [3.84, 4.86],
+  'bounce-house': [3.24, 5.77],
+  'paper-wall': [3.8, 4.32],
+  'wedge-5': [3.33, 5.24],
+  'wedge-15': [4.57, 7.8],
+  'wedge-30': [3.8, 4.2],
+  grazing: [3.53, 2.95],
+  'pool-break': [8.01, 10.61],
 };
 
 /**
@@ -70,18 +70,18 @@ export const FULL_OVER_MAPS = (7 / 5) * 2 * ((7 + 2) / (3 + 2));
 
 /**
  * advanceBall steps of the page-thread calibration per probe unit: the unit × the calibration's
- * rate on the pages of JOB_WORK, median 1.6e5 (12 pages; 0.36e5 to 10e5 steps per second on
+ * rate on the pages of JOB_WORK, median 2.7e5 (12 pages; 0.36e5 to 10e5 steps per second on
  * successive loads at load 13 to 17). The calibration, 0.2 s of one chunk size on a page still
  * compiling, is a rough stand-in until the probe answers.
  */
-export const PROBE_STEPS = 1.6e5;
+export const PROBE_STEPS = 2.7e5;
 
 /**
  * The probe's whole wait in probe units, from asking for it to the last worker's answer (the
- * workers' start-up, the compiling runs and the timed ones), median 11.7 on the pages of
- * JOB_WORK: what a run asked for before the probe has answered waits first.
+ * workers' start-up and the six runs), median 7.0 on the pages of JOB_WORK: what a run asked
+ * for before the probe has answered waits first.
  */
-export const PROBE_WAIT_UNITS = 12;
+export const PROBE_WAIT_UNITS = 7;
 
 export type GridKindOf = 'scene' | 'quick' | 'maps' | 'full';
 
@@ -91,25 +91,38 @@ export type GridKindOf = 'scene' | 'quick' | 'maps' | 'full';
  */
 export type MachineSpeed = Readonly<{ unitMs: number; startMs: number }>;
 
+/** One probe's runs in each worker (ms): its compiling runs, then its timed ones. */
+export type ProbeRuns = Readonly<{
+  compileMs: readonly (readonly number[])[];
+  timedMs: readonly (readonly number[])[];
+}>;
+
 /**
- * The probe unit (ms): the median of every worker's timed runs (src/lab/probe.ts, after its
- * compiling ones). The median, so one run the machine descheduled does not move it; null when
- * no timed run is a positive finite time.
+ * The probe unit (ms): the mean time of a run of the probe, every run of every worker, the
+ * compiling ones too; the workers' start-up is not in it (workerPool.ts times it apart). The
+ * whole probe, not the median of its timed runs: the probe's seconds average the load better
+ * than its last runs' fraction of a second. On 25 pages of tests/e2e/lab-estimate.test.ts at
+ * load 9 to 26 the run over the estimate spread less so (log standard deviation, Try it 0.24
+ * against 0.27, Quick 0.21 against 0.26), and likewise on the 22 pages of JOB_WORK. A worker
+ * whose reply holds anything but positive finite times is left out; null when none is left.
  */
-export function probeUnitMs(timedMs: readonly (readonly number[])[]): number | null {
-  // A worker's reply is a message: anything but arrays of times is no time.
-  const timed = (Array.isArray(timedMs) ? timedMs : [])
-    .flatMap((runs: unknown) => (Array.isArray(runs) ? (runs as unknown[]) : []))
-    .filter((t): t is number => typeof t === 'number' && t > 0 && Number.isFinite(t))
-    .sort((a, b) => a - b);
-  if (timed.length === 0) return null;
-  const mid = timed.length >> 1;
-  return timed.length % 2 === 1 ? timed[mid]! : (timed[mid - 1]! + timed[mid]!) / 2;
+export function probeUnitMs(probe: ProbeRuns): number | null {
+  const means: number[] = [];
+  const compile = Array.isArray(probe?.compileMs) ? probe.compileMs : [];
+  const timed = Array.isArray(probe?.timedMs) ? probe.timedMs : [];
+  for (let w = 0; w < Math.max(compile.length, timed.length); w++) {
+    // A worker's reply is a message: anything but arrays of times is no time.
+    const runs: unknown[] = [compile[w], timed[w]].flatMap((r) => (Array.isArray(r) ? r : [NaN]));
+    const ok = runs.every((t) => typeof t === 'number' && t > 0 && Number.isFinite(t));
+    if (ok && runs.length > 0)
+      means.push((runs as number[]).reduce((a, b) => a + b, 0) / runs.length);
+  }
+  return means.length > 0 ? means.reduce((a, b) => a + b, 0) / means.length : null;
 }
 
-/** The speed the probe measured (its workers' timed runs, ms); the workers are warm: no wait. */
-export function probeSpeed(timedMs: readonly (readonly number[])[]): MachineSpeed | null {
-  const unitMs = probeUnitMs(timedMs);
+/** The speed the probe measured (its workers' runs, ms); the workers are warm: no wait. */
+export function probeSpeed(probe: ProbeRuns): MachineSpeed | null {
+  const unitMs = probeUnitMs(probe);
   return unitMs === null ? null : { unitMs, startMs: 0 };
 }
 
@@ -145,9 +158,10 @@ export function jobKeys(plan: GridPlan): string[] {
 /**
  * A worker's later jobs over its first: a just-probed worker's first job still compiles the
  * eight methods the probe does not run. The paper wall's jobs as later jobs in Quick over the
- * same jobs first in Try it (scripts/measureJobWork.ts, the pages of JOB_WORK): 1.0 and 0.84.
+ * same jobs first in Try it (scripts/measureJobWork.ts, the pages of JOB_WORK): 0.94 and 0.68,
+ * 0.81; over JOB_WORK's 1.08 (which is the end of a Try-it run, not of a later job), 0.75.
  */
-export const LATER_JOB = 0.92;
+export const LATER_JOB = 0.75;
 
 /**
  * The time `durations` take on `workers` workers dealt as the pool deals them: each job, in

@@ -20,6 +20,7 @@ import {
   timeLeftSeconds,
   type JobProgress,
   type MachineSpeed,
+  type ProbeRuns,
 } from './estimates';
 import { durationLabel } from './format';
 import { caseCount, estimateSeconds, parseRate, type MeasuredRate } from './jobs';
@@ -116,9 +117,9 @@ export class RunPanel {
     this.calibration = c;
   }
 
-  /** The probe's timed runs in each of the page's workers, ms (workerPool.ts PoolProbe). */
-  setProbe(timedMs: readonly (readonly number[])[]): void {
-    this.probe = probeSpeed(timedMs) ?? this.probe;
+  /** The probe's runs in each of the page's workers, ms (workerPool.ts PoolProbe). */
+  setProbe(probe: ProbeRuns): void {
+    this.probe = probeSpeed(probe) ?? this.probe;
   }
 
   /** Seconds the grid of `kind` should take on this page's workers, and where that comes from. */

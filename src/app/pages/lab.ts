@@ -213,7 +213,7 @@ function startProbe(): void {
   probing = pool.probe().then(
     (p) => {
       probed = p;
-      panel.setProbe(p.timedMs);
+      panel.setProbe(p);
       panel.label(scene());
     },
     (err: unknown) => {

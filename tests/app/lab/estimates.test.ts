@@ -119,34 +119,28 @@ describe('gridSeconds', () => {
 });
 
 describe('the speed', () => {
-  it("from the probe: the median of every worker's timed runs; the workers are warm", () => {
-    expect(
-      probeSpeed([
-        [300, 310, 320],
-        [330, 5000],
-      ]),
-    ).toEqual({ unitMs: 320, startMs: 0 });
-    // One descheduled run does not move the unit: with the mean it would be 1252 ms.
-    expect(
-      probeUnitMs([
-        [300, 310],
-        [330, 5000],
-      ]),
-    ).toBe(320);
-    expect(probeUnitMs([[400]])).toBe(400);
+  it("from the probe: the mean of every worker's runs; the workers are warm, so no wait", () => {
+    // Worker 1: (600 + 400 + 200 + 200) / 4 = 350; worker 2: (500 + 300) / 2 = 400.
+    const probe = {
+      compileMs: [[600, 400], [500]],
+      timedMs: [[200, 200], [300]],
+    };
+    expect(probeUnitMs(probe)).toBe(375);
+    expect(probeSpeed(probe)).toEqual({ unitMs: 375, startMs: 0 });
   });
 
   it('a broken probe is no speed, never NaN, Infinity or a negative time', () => {
-    expect(probeSpeed([])).toBeNull();
-    expect(probeSpeed([[], []])).toBeNull();
-    expect(probeSpeed([[0, -5, NaN, Infinity]])).toBeNull();
-    // The bad runs are left out, the good ones kept.
-    expect(
-      probeUnitMs([
-        [NaN, 200, -1],
-        [Infinity, 300],
-      ]),
-    ).toBe(250);
+    expect(probeSpeed({ compileMs: [], timedMs: [] })).toBeNull();
+    expect(probeSpeed({ compileMs: [[], []], timedMs: [[], []] })).toBeNull();
+    for (const bad of [0, -5, NaN, Infinity]) {
+      expect(probeSpeed({ compileMs: [[300]], timedMs: [[bad]] })).toBeNull();
+    }
+    // Not a probe at all (a reply is a message from another thread).
+    for (const bad of [null, undefined, {}, { compileMs: 'x', timedMs: [[1]] }, [[200]]]) {
+      expect(probeUnitMs(bad as never)).toBeNull();
+    }
+    // A worker with a bad run is left out; the other counts.
+    expect(probeUnitMs({ compileMs: [[300], [NaN]], timedMs: [[100], [200]] })).toBe(200);
   });
 
   it('from the calibration: PROBE_STEPS per unit, and a run first waits for the probe', () => {

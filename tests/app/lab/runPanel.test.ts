@@ -45,13 +45,10 @@ describe('RunPanel estimates', () => {
     const plan = planFor('scene', 'paper-wall');
     const cold = gridSeconds('scene', plan, { unitMs: 1000, startMs: 1000 * PROBE_WAIT_UNITS }, 2);
     expect(Number(options[0]!.dataset.estimate)).toBeCloseTo(cold, 9);
-    p.setProbe([
-      [4000, 4100],
-      [4200, 90_000],
-    ]);
+    p.setProbe({ compileMs: [[6000], [6200]], timedMs: [[4000], [4200]] });
     p.label('paper-wall');
     expect(options[0]!.dataset.source).toBe('probe');
-    const warm = gridSeconds('scene', plan, { unitMs: 4150, startMs: 0 }, 2);
+    const warm = gridSeconds('scene', plan, { unitMs: 5100, startMs: 0 }, 2);
     expect(Number(options[0]!.dataset.estimate)).toBeCloseTo(warm, 9);
     // The option and the visible line say the same figure.
     expect(options[0]!.textContent).toMatch(/\(24 cases, \d+ s, from a test run here\)$/);
@@ -63,22 +60,29 @@ describe('RunPanel estimates', () => {
   it('a probe that gave no time keeps the figure there was', () => {
     const { p, options } = panel();
     p.setCalibration({ stepsPerSecond: 6e5, measuredMs: 200, chunks: 40 });
-    for (const bad of [[], [[NaN, -1]], NaN, null, [[Infinity]], [['x']]]) {
-      p.setProbe(bad as unknown as number[][]);
+    const broken = [
+      { compileMs: [], timedMs: [] },
+      { compileMs: [[NaN]], timedMs: [[-1]] },
+      { compileMs: [[Infinity]], timedMs: [['x']] },
+      NaN,
+      null,
+    ];
+    for (const bad of broken) {
+      p.setProbe(bad as never);
       p.label('pong');
       expect(options[0]!.dataset.source).toBe('calibration');
       expect(Number.isFinite(Number(options[0]!.dataset.estimate))).toBe(true);
     }
     // A good probe, then a broken one: the good one stays.
-    p.setProbe([[500, 500]]);
-    p.setProbe([[NaN]]);
+    p.setProbe({ compileMs: [[500]], timedMs: [[500]] });
+    p.setProbe({ compileMs: [[NaN]], timedMs: [[NaN]] });
     p.label('pong');
     expect(options[0]!.dataset.source).toBe('probe');
   });
 
   it("says the time left from the run's own jobs: their work left on the workers", () => {
     const { p, text, advance } = panel();
-    p.setProbe([[1000]]);
+    p.setProbe({ compileMs: [[1000]], timedMs: [[1000]] });
     p.start(24, 'pool-break');
     const [slow, fast] = JOB_WORK['pool-break'];
     // Both workers busy for 12 s: the slow job's twelve cases come one a second, the fast
