@@ -7,13 +7,14 @@
  * for one 8.7 s run, 0.2 to 4.7 times off), then Quick once. Every wait polls a condition. The
  * figures and the load are printed for docs/lab.md.
  *
- * The lab aims at 70 % to 130 %, and most runs land there, but on the shared 2-core machine not
- * every one: the probe and the run each see the load of their own seconds, and the load moves
- * between them (one Try-it page took 2.1 times its estimate at load 21, its probe in a quiet
- * moment; one Quick page 0.52 times, its probe in a busy one). So each run is held to
- * RUN_OVER_ESTIMATE and the geometric mean of the file's four runs to RUNS_OVER_ESTIMATES, what
- * every measured run and file met (docs/lab.md has the figures): an estimate off in its model,
- * its job work or its unit by more than that fails.
+ * The lab aims at 70 % to 130 %, and most runs land there (40 of 48 in twelve files at load 12
+ * to 39), but on the shared 2-core machine not every one: the probe and the run each see the load
+ * of their own seconds, and the load moves between them (a Quick page took 1.51 and one 1.59
+ * times its estimate as the load rose under it; with the probe's median run as the unit, one
+ * Try-it page took 2.10 times, its probe in a quiet moment). So each run is held to
+ * RUN_OVER_ESTIMATE and the geometric mean of the file's four runs to RUNS_OVER_ESTIMATES
+ * (those twelve files: runs 0.76 to 1.59, means 0.95 to 1.33; docs/lab.md has every figure): an
+ * estimate off in its model, its job work or its unit fails.
  */
 import { loadavg } from 'node:os';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
@@ -36,9 +37,9 @@ const load = (): string => loadavg()[0]!.toFixed(1);
 type Shown = { seconds: number; source: string; line: string };
 
 /** A run's time over the estimate shown before it, at least and at most. */
-const RUN_OVER_ESTIMATE = [0.4, 2.5] as const;
+const RUN_OVER_ESTIMATE = [0.5, 2] as const;
 /** The geometric mean of the file's runs over their estimates, at least and at most. */
-const RUNS_OVER_ESTIMATES = [0.65, 1.5] as const;
+const RUNS_OVER_ESTIMATES = [0.7, 1.4] as const;
 /** Every run's time over its estimate, for RUNS_OVER_ESTIMATES. */
 const ratios: number[] = [];
 
