@@ -1,18 +1,20 @@
 /**
  * The lab's time estimates against the runs they promise, in real Chromium: the pointer comes to
  * the experiment's controls (which starts the workers and times the probe in them,
- * src/lab/probe.ts), the estimate shown
- * for the chosen grid is read, the grid is run, and the measured run must take between half and
- * twice that estimate (RUN_OVER_ESTIMATE). Try it on the paper wall three times on fresh pages
- * (across them the estimate must move no more than the runs do: it once read 3 s, 21 s, 38 s and
- * 41 s for one 8.7 s run, 0.2 to 4.7 times off), then Quick once. The probe and the run see the
- * same load, so the ratio holds on a busy machine; every wait polls a condition. The figures and
- * the load are printed for docs/lab.md.
+ * src/lab/probe.ts), the estimate shown for the chosen grid is read, the grid is run, and the
+ * measured run is compared with it. Try it on the paper wall three times on fresh pages (across
+ * them the estimate must move no more than the runs do: it once read 3 s, 21 s, 38 s and 41 s
+ * for one 8.7 s run, 0.2 to 4.7 times off), then Quick once. Every wait polls a condition. The
+ * figures and the load are printed for docs/lab.md.
  *
- * The lab aims at 70 % to 130 %, and most runs land there (0.69 to 1.32 in some thirty runs at load
- * 6 to 26, mean 0.9), but not every one: a single probe's time itself varies by a third between
- * fresh pages under one load (2.6 to 3.5 s at load 10), so the test holds what every measured
- * run has met, which the estimates before the probe did not.
+ * The lab aims at 70 % to 130 %, and most runs land there (40 of 48 in twelve files at load 12
+ * to 39), but on the shared 2-core machine not every one: the probe and the run each see the load
+ * of their own seconds, and the load moves between them (a Quick page took 1.51 and one 1.59
+ * times its estimate as the load rose under it; with the probe's median run as the unit, one
+ * Try-it page took 2.10 times, its probe in a quiet moment). So each run is held to
+ * RUN_OVER_ESTIMATE and the geometric mean of the file's four runs to RUNS_OVER_ESTIMATES
+ * (those twelve files: runs 0.76 to 1.59, means 0.95 to 1.33; docs/lab.md has every figure): an
+ * estimate off in its model, its job work or its unit fails.
  */
 import { loadavg } from 'node:os';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
@@ -36,6 +38,10 @@ type Shown = { seconds: number; source: string; line: string };
 
 /** A run's time over the estimate shown before it, at least and at most. */
 const RUN_OVER_ESTIMATE = [0.5, 2] as const;
+/** The geometric mean of the file's runs over their estimates, at least and at most. */
+const RUNS_OVER_ESTIMATES = [0.7, 1.4] as const;
+/** Every run's time over its estimate, for RUNS_OVER_ESTIMATES. */
+const ratios: number[] = [];
 
 /** The chosen grid's estimate as the page shows it (its option's data and the visible line). */
 async function shown(page: Page): Promise<Shown> {
@@ -50,11 +56,12 @@ async function shown(page: Page): Promise<Shown> {
   });
 }
 
-/** The probe's time and each worker's cold run, as a figure. */
+/** The probe's whole time, each worker's start-up and the timed runs, as a figure. */
 async function probeFigure(page: Page): Promise<string> {
   const p = await page.evaluate(() => window.ricochetLab?.probed() ?? null);
   if (!p) return 'no probe';
-  return `probe ${(p.readyMs / 1000).toFixed(2)} s (cold runs ${p.coldMs.map((t) => Math.round(t)).join(', ')} ms)`;
+  const ms = (xs: readonly number[]) => xs.map((t) => Math.round(t)).join(', ');
+  return `probe ${(p.readyMs / 1000).toFixed(2)} s (start-up ${ms(p.startupMs)} ms; timed runs ${p.timedMs.map(ms).join(' | ')} ms)`;
 }
 
 /** Points at the controls and waits for the probe's estimate; returns it. */
@@ -86,7 +93,7 @@ async function timedRun(page: Page, timeout: number): Promise<number> {
 }
 
 describe('lab.html time estimates', () => {
-  it('Try it takes half to twice its estimate, and the estimate holds across reloads', async () => {
+  it('Try it takes about its estimate, and the estimate holds across reloads', async () => {
     const estimates: number[] = [];
     const runs: number[] = [];
     for (let k = 0; k < 3; k++) {
@@ -103,6 +110,7 @@ describe('lab.html time estimates', () => {
         );
         const ran = await timedRun(page, 150_000);
         const ratio = ran / est.seconds;
+        ratios.push(ratio);
         figures.push(
           `Try it (paper wall) #${k + 1}: estimate ${est.seconds.toFixed(2)} s, run ${ran.toFixed(2)} s, ratio ${ratio.toFixed(2)}, ${await probeFigure(page)} (load ${load()})`,
         );
@@ -124,7 +132,7 @@ describe('lab.html time estimates', () => {
     ).toBeLessThan(1.5);
   }, 480_000);
 
-  it('Quick (168 cases, every scene) takes half to twice its estimate', async () => {
+  it('Quick (168 cases, every scene) takes about its estimate', async () => {
     const opened = await openPage(browser, lab('?grid=quick'));
     try {
       const { page } = opened;
@@ -132,6 +140,7 @@ describe('lab.html time estimates', () => {
       expect(est.line).toMatch(/^This experiment: 168 cases, /);
       const ran = await timedRun(page, 300_000);
       const ratio = ran / est.seconds;
+      ratios.push(ratio);
       figures.push(
         `Quick: estimate ${est.seconds.toFixed(2)} s, run ${ran.toFixed(2)} s, ratio ${ratio.toFixed(2)}, ${await probeFigure(page)} (load ${load()})`,
       );
@@ -142,4 +151,13 @@ describe('lab.html time estimates', () => {
       await opened.close();
     }
   }, 420_000);
+
+  it('the runs take about their estimates, as a geometric mean', () => {
+    expect(ratios.length, 'no run finished').toBeGreaterThan(0);
+    const mean = Math.exp(ratios.reduce((sum, r) => sum + Math.log(r), 0) / ratios.length);
+    const said = `mean ${mean.toFixed(2)} of ${ratios.map((r) => r.toFixed(2)).join(', ')}`;
+    figures.push(`runs over estimates: ${said}`);
+    expect(mean, said).toBeGreaterThanOrEqual(RUNS_OVER_ESTIMATES[0]);
+    expect(mean, said).toBeLessThanOrEqual(RUNS_OVER_ESTIMATES[1]);
+  });
 });
