@@ -93,22 +93,10 @@ export function startPoolPage(doc: Document, els: PoolPageElements, link: Parsed
 
   // 2. The scenes and their loops.
   const { worksheet, controllers } = openScenes(link, deps, cfg().worksheetMaxSpeed);
-  const runner = createRunner(
-    {
-      worksheet: {
-        dt: worksheet.dt,
-        update: (dt) => worksheet.step(dt),
-        atRest: () => worksheet.atRest(),
-      },
-      pool: {
-        dt: controllers.pool.dt,
-        update: (dt) => controllers.pool.step(dt),
-        atRest: () => controllers.pool.atRest(),
-      },
-    },
-    link.scene,
-    { paused: link.spec.paused || link.steps > 0, timeScale: cfg().timeScale },
-  );
+  const runner = createRunner(controllers, link.scene, {
+    paused: link.spec.paused || link.steps > 0,
+    timeScale: cfg().timeScale,
+  });
   const active = (): SceneController => controllers[runner.scene];
 
   // 3. What the page shows: canvas, view, side panel, description, address.

@@ -8,6 +8,7 @@ import { type Loop, createLoop } from '../loop';
 import { pauseWhenHidden } from '../pauseWhenHidden';
 import { wakeOnInput } from '../wakeOnInput';
 import type { PoolScene } from '../poolUrl';
+import type { SceneController } from './controller';
 
 export type Runner = {
   readonly scene: PoolScene;
@@ -28,9 +29,7 @@ export type Runner = {
 };
 
 export function createRunner(
-  scenes: Readonly<
-    Record<PoolScene, Readonly<{ dt: number; update(dt: number): void; atRest(): boolean }>>
-  >,
+  scenes: Readonly<Record<PoolScene, Pick<SceneController, 'dt' | 'step' | 'atRest'>>>,
   initial: PoolScene,
   options: Readonly<{ paused: boolean; timeScale: number }>,
 ): Runner {
@@ -44,7 +43,7 @@ export function createRunner(
     const loop: Loop = createLoop({
       settled: () => loop.paused || scenes[s].atRest(),
       dt: scenes[s].dt,
-      update: (dt) => scenes[s].update(dt),
+      update: (dt) => scenes[s].step(dt),
       render: () => {
         if (s === scene) for (const f of frameFns) f();
       },
