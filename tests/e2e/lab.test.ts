@@ -51,8 +51,12 @@ describe('lab.html', () => {
     try {
       // Before a run the chart says so instead of showing an empty grid.
       expect(await page.isVisible('#chart-empty')).toBe(true);
-      // Each grid says how many cases it has and how long it should take, from a calibration
-      // timed on this machine when the page opened (item 8: the first estimates were guesses).
+      // Each grid says how many cases it has, and how long it should take once the probe has
+      // timed this machine's workers: they start when a pointer comes to the controls.
+      expect(await page.textContent('#grid option[value="scene"]')).toMatch(
+        /\(24 cases, timed when you use the controls\)/,
+      );
+      await page.hover('#grid');
       await expect
         .poll(() => page.textContent('#grid option[value="scene"]'), { timeout: 20_000 })
         .toMatch(/\(24 cases, (\d+ s|under a second|about \d+ min), from a test run here\)/);

@@ -13,9 +13,10 @@
  * between the probe and the run is in neither, so on a shared machine one page's run can be a
  * third or more off its estimate (docs/lab.md gives the measured spread).
  *
- * Until the workers have run the probe (they start when the student comes to the experiment's
- * controls, so the page's first download stays small), the page-thread calibration
- * (src/lab/calibrate.ts, advanceBall steps per second) stands in for it through PROBE_STEPS.
+ * The workers run the probe when the student comes to the experiment's controls (so the page's
+ * first download stays small); no figure is shown before it answers. Should the probe fail, the
+ * page-thread calibration (src/lab/calibrate.ts, advanceBall steps per second) stands in for it
+ * through PROBE_STEPS.
  * During a run, the time left comes from the run's own jobs so far (timeLeftSeconds). DOM-free.
  */
 import { BUILT_IN_METHODS } from '../../lab/names';

@@ -2,8 +2,10 @@
  * The experiment controls: which grid, Run and Cancel, the progress bar, and honest time
  * estimates. Each grid's option says how many cases it has and how long it should take here,
  * and where that figure comes from: the last finished run of that grid (and scene) in this
- * browser (saved), or else the probe timed in the page's own workers (estimates.ts), or until
- * that has answered the page-thread calibration, or, until that arrives, no figure at all.
+ * browser (saved), or else the probe timed in the page's own workers (estimates.ts); until the
+ * probe has answered, no figure (the page-thread calibration spreads tenfold and more on a busy
+ * machine, and ran 1.7-3.7x high even on a quiet one), save the calibration's where the probe
+ * failed.
  * During a run the time left comes from the work done so far.
  */
 import { BUILT_IN_METHODS, type MethodName } from '../../lab/names';
@@ -85,6 +87,9 @@ export class RunPanel {
   private rates: Rates;
   private calibration: CalibrationResult | { error: string } | null = null;
   private probe: MachineSpeed | null = null;
+  /** The probe has been asked for (the workers are being timed), and whether it gave no time. */
+  private probing = false;
+  private probeFailed = false;
   private startedAt = 0;
   private runKey = '';
   /** The run's jobs as they stand, and the workers' busy time so far (for the time left). */
@@ -117,9 +122,23 @@ export class RunPanel {
     this.calibration = c;
   }
 
-  /** The probe's runs in each of the page's workers, ms (workerPool.ts PoolProbe). */
+  /** The probe has been asked for: the options say the machine is being timed. */
+  setProbing(): void {
+    this.probing = true;
+  }
+
+  /**
+   * The probe's runs in each of the page's workers, ms (workerPool.ts PoolProbe). A reply with
+   * no usable time, before any good one, counts as a failed probe (see setProbeFailed).
+   */
   setProbe(probe: ProbeRuns): void {
     this.probe = probeSpeed(probe) ?? this.probe;
+    if (!this.probe) this.probeFailed = true;
+  }
+
+  /** The probe could not time the workers: the calibration's figure, if any, stands in. */
+  setProbeFailed(): void {
+    this.probeFailed = true;
   }
 
   /** Seconds the grid of `kind` should take on this page's workers, and where that comes from. */
@@ -131,7 +150,7 @@ export class RunPanel {
     }
     const c = this.calibration;
     const fromCalibration = c && 'stepsPerSecond' in c ? calibrationSpeed(c.stepsPerSecond) : null;
-    const speed = this.probe ?? fromCalibration;
+    const speed = this.probe ?? (this.probeFailed ? fromCalibration : null);
     if (!speed) return { seconds: null, source: 'none' };
     return {
       seconds: gridSeconds(kind, plan, speed, this.workers),
@@ -149,9 +168,11 @@ export class RunPanel {
       const c = this.calibration;
       const time =
         e.seconds === null
-          ? c && 'error' in c
+          ? this.probeFailed && c && 'error' in c
             ? 'time unknown'
-            : 'timing this machine…'
+            : this.probing || this.probeFailed
+              ? 'timing this machine…'
+              : 'timed when you use the controls'
           : e.source === 'last run'
             ? `${durationLabel(e.seconds)}, as last time here`
             : `${kind === 'full' ? durationLabel(e.seconds).replace(/^(about )?/, 'roughly ') : durationLabel(e.seconds)}, from a test run here`;

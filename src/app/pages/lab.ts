@@ -2,10 +2,11 @@
  * lab.html: wiring only. The experiments (src/lab) run on a pool of Web Workers; the parts under
  * src/app/lab draw what comes back: the cost-against-error chart (Chart.js, loaded when there is
  * something to draw), one stability map per method, the targets in plain words, the scaling
- * experiment, and the method glossary. When the page is idle it times a short calibration
- * (src/lab/calibrate.ts) for the grids' first time estimates; when a pointer, a finger or the
- * keyboard first comes to the experiment's controls it starts the workers and times the probe
- * in them (src/lab/probe.ts), which replaces the calibration (src/app/lab/estimates.ts).
+ * experiment, and the method glossary. When a pointer, a finger or the keyboard first comes to
+ * the experiment's controls it starts the workers and times the probe in them (src/lab/probe.ts),
+ * whose figures the grids' options show (src/app/lab/estimates.ts); until then they say the time
+ * is measured then. When the page is idle it times a short calibration on its own thread
+ * (src/lab/calibrate.ts), whose figure stands in only where the probe fails.
  *
  * URL parameters: `scene` (a scene id), `grid` (scene, quick, maps, full), `jobs` (workers, 1–16;
  * default: the browser's core count), `scaling` (gas sizes for the scaling experiment, e.g.
@@ -177,7 +178,7 @@ function setState(state: 'idle' | 'running' | 'done' | 'cancelled' | 'failed'): 
 }
 
 // The calibration: on the page's thread in short chunks once the page is idle, stopped by the
-// probe (which replaces it, and would be slowed by it) or by Run.
+// probe (which it would slow) or by Run; its figure is shown only should the probe fail.
 const calibration = new AbortController();
 let calibrated: Awaited<ReturnType<typeof calibrate>> | null = null;
 setTimeout(() => {
@@ -210,6 +211,8 @@ let probing: Promise<unknown> | null = null;
 function startProbe(): void {
   if (probing) return;
   calibration.abort();
+  panel.setProbing();
+  panel.label(scene());
   probing = pool.probe().then(
     (p) => {
       probed = p;
@@ -221,6 +224,7 @@ function startProbe(): void {
       // fails again.
       const message = err instanceof Error ? err.message : String(err);
       console.warn(`The lab's probe failed: ${message}`);
+      panel.setProbeFailed();
       if (!calibrated) panel.setCalibration({ error: message });
       panel.label(scene());
     },

@@ -32,22 +32,24 @@ function panel(kind = 'scene') {
 }
 
 describe('RunPanel estimates', () => {
-  it('shows no figure, then the calibration, then the probe, which replaces it', () => {
+  it('shows no figure before the probe, whatever the calibration says, then the probe', () => {
+    // The page-thread calibration ran 1.7-3.7x high on a quiet machine and spread tenfold on a
+    // busy one, so the options wait for the probe rather than show its figure.
     const { p, options, line } = panel();
     p.label('paper-wall');
     expect(options[0]!.dataset.source).toBe('none');
-    expect(line.textContent).toBe('This experiment: 24 cases, timing this machine….');
+    expect(line.textContent).toBe('This experiment: 24 cases, timed when you use the controls.');
     p.setCalibration({ stepsPerSecond: PROBE_STEPS, measuredMs: 200, chunks: 40 });
     p.label('paper-wall');
-    expect(options[0]!.dataset.source).toBe('calibration');
-    // PROBE_STEPS steps per second is a probe unit a second, and a run would wait for the whole
-    // probe (PROBE_WAIT_UNITS).
-    const plan = planFor('scene', 'paper-wall');
-    const cold = gridSeconds('scene', plan, { unitMs: 1000, startMs: 1000 * PROBE_WAIT_UNITS }, 2);
-    expect(Number(options[0]!.dataset.estimate)).toBeCloseTo(cold, 9);
+    expect(options[0]!.dataset.source).toBe('none');
+    expect(options[0]!.dataset.estimate).toBe('');
+    p.setProbing();
+    p.label('paper-wall');
+    expect(line.textContent).toBe('This experiment: 24 cases, timing this machine….');
     p.setProbe({ compileMs: [[6000], [6200]], timedMs: [[4000], [4200]] });
     p.label('paper-wall');
     expect(options[0]!.dataset.source).toBe('probe');
+    const plan = planFor('scene', 'paper-wall');
     const warm = gridSeconds('scene', plan, { unitMs: 5100, startMs: 0 }, 2);
     expect(Number(options[0]!.dataset.estimate)).toBeCloseTo(warm, 9);
     // The option and the visible line say the same figure.
@@ -55,6 +57,26 @@ describe('RunPanel estimates', () => {
     expect(line.textContent).toBe(
       `This experiment: 24 cases, ${Math.round(warm)} s, from a test run here.`,
     );
+  });
+
+  it('a probe that failed lets the calibration stand in, a run waiting for the probe first', () => {
+    const { p, options } = panel();
+    p.setCalibration({ stepsPerSecond: PROBE_STEPS, measuredMs: 200, chunks: 40 });
+    p.setProbing();
+    p.setProbeFailed();
+    p.label('paper-wall');
+    expect(options[0]!.dataset.source).toBe('calibration');
+    // PROBE_STEPS steps per second is a probe unit a second, and a run would wait for the whole
+    // probe (PROBE_WAIT_UNITS).
+    const plan = planFor('scene', 'paper-wall');
+    const cold = gridSeconds('scene', plan, { unitMs: 1000, startMs: 1000 * PROBE_WAIT_UNITS }, 2);
+    expect(Number(options[0]!.dataset.estimate)).toBeCloseTo(cold, 9);
+    // With no calibration either, the options say so.
+    const bare = panel();
+    bare.p.setCalibration({ error: 'aborted' });
+    bare.p.setProbeFailed();
+    bare.p.label('paper-wall');
+    expect(bare.line.textContent).toBe('This experiment: 24 cases, time unknown.');
   });
 
   it('a probe that gave no time keeps the figure there was', () => {
