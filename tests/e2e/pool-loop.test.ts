@@ -4,7 +4,7 @@
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { type Browser, type Page, frames, launchBrowser, openPage, waitForHook } from './harness';
-import { poolUrl } from './pool-helpers';
+import { dragWorld, poolUrl } from './pool-helpers';
 
 let browser: Browser;
 beforeAll(async () => {
@@ -156,14 +156,7 @@ describe('pool.html at rest', () => {
       type Ball = { id: number; position: { x: number; y: number } };
       const s = (await page.evaluate(() => window.ricochet!.state())) as { balls: Ball[] };
       const cue = s.balls.find((b) => b.id === 0)!.position;
-      const [press, pulled] = await page.evaluate(
-        ({ p, q }) => [window.ricochet!.worldToScreen(p), window.ricochet!.worldToScreen(q)],
-        { p: { x: cue.x - 0.1, y: cue.y }, q: { x: cue.x - 0.9, y: cue.y } },
-      );
-      await page.mouse.move(press!.x, press!.y);
-      await page.mouse.down();
-      await page.mouse.move(pulled!.x, pulled!.y, { steps: 8 });
-      await page.mouse.up();
+      await dragWorld(page, { x: cue.x - 0.1, y: cue.y }, { x: cue.x - 0.9, y: cue.y });
       await expect.poll(async () => (await hook()).ticks).toBeGreaterThan(asleep.ticks + 60);
       // The break comes to rest (friction) and the loop sleeps again, described at rest.
       await expect.poll(async () => (await hook()).sleeping, { timeout: 60_000 }).toBe(true);

@@ -28,6 +28,7 @@ import {
   type OpenedPage,
   type Page,
 } from './harness';
+import { dragWorld } from './pool-helpers';
 
 /** Pages that run a game loop and expose window.ricochet (docs/architecture.md: every game page). */
 export const GAME_PAGES = ['pong.html', 'pool.html'] as const;
@@ -100,17 +101,12 @@ async function setInMotion(page: Page): Promise<void> {
   if (!ball || ball.velocity.x !== 0 || ball.velocity.y !== 0) return;
   // Press just behind the ball (outside it), pull back along −x, release: a shot along +x.
   const gap = s.ball ? 1.2 : 0.1;
-  const [press, pulled] = await page.evaluate(
-    ({ p, q }) => [window.ricochet!.worldToScreen(p), window.ricochet!.worldToScreen(q)],
-    {
-      p: { x: ball.position.x - gap, y: ball.position.y },
-      q: { x: ball.position.x - gap - 2 * (gap + 0.3), y: ball.position.y },
-    },
+  await dragWorld(
+    page,
+    { x: ball.position.x - gap, y: ball.position.y },
+    { x: ball.position.x - gap - 2 * (gap + 0.3), y: ball.position.y },
+    6,
   );
-  await page.mouse.move(press!.x, press!.y);
-  await page.mouse.down();
-  await page.mouse.move(pulled!.x, pulled!.y, { steps: 6 });
-  await page.mouse.up();
 }
 
 /** Makes sure the game loop is running and advancing; returns ticks per second. */

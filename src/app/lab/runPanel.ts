@@ -85,7 +85,7 @@ export type EstimateSource = 'last run' | 'probe' | 'calibration' | 'none';
 
 export class RunPanel {
   private rates: Rates;
-  private calibration: CalibrationResult | { error: string } | null = null;
+  private calibration: CalibrationResult | null = null;
   private probe: MachineSpeed | null = null;
   /** The probe has been asked for (the workers are being timed), and whether it gave no time. */
   private probing = false;
@@ -117,8 +117,8 @@ export class RunPanel {
     return this.select.value as GridKind;
   }
 
-  /** The calibration result, or why there is none (shown in the options until it arrives). */
-  setCalibration(c: CalibrationResult | { error: string } | null): void {
+  /** The page-thread calibration's result: the figure should the probe fail. */
+  setCalibration(c: CalibrationResult | null): void {
     this.calibration = c;
   }
 
@@ -149,7 +149,7 @@ export class RunPanel {
       return { seconds: estimateSeconds(saved, caseCount(plan), this.workers), source: 'last run' };
     }
     const c = this.calibration;
-    const fromCalibration = c && 'stepsPerSecond' in c ? calibrationSpeed(c.stepsPerSecond) : null;
+    const fromCalibration = c ? calibrationSpeed(c.stepsPerSecond) : null;
     const speed = this.probe ?? (this.probeFailed ? fromCalibration : null);
     if (!speed) return { seconds: null, source: 'none' };
     return {
@@ -165,12 +165,11 @@ export class RunPanel {
       if (!GRID_KINDS.includes(kind)) continue;
       const n = caseCount(planFor(kind, scene, this.methods));
       const e = this.estimate(kind, scene);
-      const c = this.calibration;
       const time =
         e.seconds === null
-          ? this.probeFailed && c && 'error' in c
+          ? this.probeFailed
             ? 'time unknown'
-            : this.probing || this.probeFailed
+            : this.probing
               ? 'timing this machine…'
               : 'timed when you use the controls'
           : e.source === 'last run'

@@ -193,13 +193,10 @@ setTimeout(() => {
     (c) => {
       calibrated = c;
       panel.setCalibration(c);
-      panel.label(scene());
     },
-    (err: unknown) => {
-      if (probing) return; // stopped for the probe, whose figure comes next
-      panel.setCalibration({ error: err instanceof Error ? err.message : String(err) });
-      panel.label(scene());
-    },
+    // Stopped for the probe, or failed: no stand-in then, and the options say so if the probe
+    // fails too ("time unknown").
+    () => undefined,
   );
 }, 300);
 
@@ -225,7 +222,6 @@ function startProbe(): void {
       const message = err instanceof Error ? err.message : String(err);
       console.warn(`The lab's probe failed: ${message}`);
       panel.setProbeFailed();
-      if (!calibrated) panel.setCalibration({ error: message });
       panel.label(scene());
     },
   );

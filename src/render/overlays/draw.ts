@@ -240,6 +240,8 @@ export function flushLabels(d: Draw): readonly LabelBox[] {
 
 /** The smallest a screen label is set to fit the canvas (px): still readable on a phone. */
 export const MIN_LABEL_PX = 11;
+/** The gap a screen label keeps from the canvas's edges (px). */
+const LABEL_EDGE_PX = 4;
 
 /** Text at a screen point (CSS px), with a dark halo. */
 export function labelScreen(
@@ -260,15 +262,16 @@ export function labelScreen(
   let w = ctx.measureText(text).width;
   const cw = ctx.canvas.clientWidth || Infinity;
   const ch = ctx.canvas.clientHeight || Infinity;
-  if (w > cw - 8 && size > MIN_LABEL_PX) {
-    size = Math.max(MIN_LABEL_PX, Math.floor((size * (cw - 8)) / w));
+  const room = cw - 2 * LABEL_EDGE_PX;
+  if (w > room && size > MIN_LABEL_PX) {
+    size = Math.max(MIN_LABEL_PX, Math.floor((size * room) / w));
     ctx.font = `${weight} ${size}px system-ui, sans-serif`;
     w = ctx.measureText(text).width;
   }
   const align = ctx.textAlign;
   const left =
     align === 'center' ? at.x - w / 2 : align === 'right' || align === 'end' ? at.x - w : at.x;
-  const shift = Math.max(4 - left, Math.min(0, cw - 4 - (left + w)));
+  const shift = Math.max(LABEL_EDGE_PX - left, Math.min(0, cw - LABEL_EDGE_PX - (left + w)));
   const half = size * 0.6;
   const x = at.x + shift;
   const y = Math.min(Math.max(at.y, half + 2), ch - half - 2);

@@ -73,7 +73,6 @@ describe('RunPanel estimates', () => {
     expect(Number(options[0]!.dataset.estimate)).toBeCloseTo(cold, 9);
     // With no calibration either, the options say so.
     const bare = panel();
-    bare.p.setCalibration({ error: 'aborted' });
     bare.p.setProbeFailed();
     bare.p.label('paper-wall');
     expect(bare.line.textContent).toBe('This experiment: 24 cases, time unknown.');
