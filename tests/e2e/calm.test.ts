@@ -13,6 +13,8 @@
  *   navigation to 6 s after the load event, stay within 0.02 on every page a class opens, at
  *   1280×720 and 390×844. A side column or a control row filled in by script after the first
  *   paint (the guide's header, the live numbers, the lab's scene line) scores 0.1 to 0.6 here.
+ *   Pong and Pool (worksheet and table) are summed in the canvas watch above, at its three
+ *   sizes and with its notices up: the same build, and a notice must not shift anything either.
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import {
@@ -81,7 +83,7 @@ describe.concurrent('the game canvas does not move or resize', () => {
       it(`${scene.name} at ${size.width}×${size.height}`, async ({ expect }) => {
         const opened = await openPage(browser, pageUrl(inject('baseUrl'), scene.path), {
           viewport: size,
-          initScript: recordBoxes,
+          initScript: `(${recordBoxes.toString()})(); (${recordShifts.toString()})();`,
           serviceWorkers: 'allow',
         });
         const { page } = opened;
@@ -118,6 +120,8 @@ describe.concurrent('the game canvas does not move or resize', () => {
             moves.map((s) => `${Math.round(s.t - loaded)} ms: ${s.box}`),
             `canvas box at 0.5 s: ${settled.box}`,
           ).toEqual([]);
+          const shift = await layoutShift(page, loaded + 6000);
+          expect(shift.total, shift.detail).toBeLessThanOrEqual(SHIFT_BUDGET);
           expect(opened.problems()).toEqual([]);
         } finally {
           await opened.close();
@@ -194,12 +198,10 @@ describe("the guide's Back and Next are on screen and not covered", () => {
 /** Lighthouse's target for cumulative layout shift (docs/testing.md). */
 const SHIFT_BUDGET = 0.02;
 
+/** The pages watched for layout shift alone (Pong and Pool's two scenes are in the canvas watch). */
 const SHIFT_PAGES = [
   'index.html',
-  'pong.html',
   'pong.html?physics=engine&guide=part1',
-  'pool.html',
-  'pool.html?scene=pool',
   'pool.html?guide=q4d',
   'lab.html',
   'findings.html',
@@ -234,6 +236,21 @@ function recordShifts(): void {
   }).observe({ type: 'layout-shift', buffered: true });
 }
 
+/**
+ * The layout shift recordShifts logged from navigation to `until` (page time, ms), bar shifts
+ * right after an input (the browser marks those): the sum, and each shift with what moved.
+ */
+async function layoutShift(page: Page, until: number): Promise<{ total: number; detail: string }> {
+  const shifts = await page.evaluate(() => (window as unknown as { __shifts: Shift[] }).__shifts);
+  const counted = shifts.filter((s) => !s.input && s.t <= until);
+  return {
+    total: counted.reduce((sum, s) => sum + s.value, 0),
+    detail: counted
+      .map((s) => `${Math.round(s.t)} ms, ${s.value.toFixed(3)}: ${s.sources.join('; ')}`)
+      .join('\n'),
+  };
+}
+
 describe.concurrent(`layout shift from load to 6 s stays within ${SHIFT_BUDGET}`, () => {
   for (const path of SHIFT_PAGES) {
     for (const size of [SIZES[0], SIZES[2]]) {
@@ -250,17 +267,8 @@ describe.concurrent(`layout shift from load to 6 s stays within ${SHIFT_BUDGET}`
             timeout: 30_000,
             polling: 100,
           });
-          const shifts = await page.evaluate(
-            () => (window as unknown as { __shifts: Shift[] }).__shifts,
-          );
-          const counted = shifts.filter((s) => !s.input);
-          const total = counted.reduce((sum, s) => sum + s.value, 0);
-          expect(
-            total,
-            counted
-              .map((s) => `${Math.round(s.t)} ms, ${s.value.toFixed(3)}: ${s.sources.join('; ')}`)
-              .join('\n'),
-          ).toBeLessThanOrEqual(SHIFT_BUDGET);
+          const shift = await layoutShift(page, loaded + 6000);
+          expect(shift.total, shift.detail).toBeLessThanOrEqual(SHIFT_BUDGET);
           expect(opened.problems()).toEqual([]);
         } finally {
           await opened.close();
