@@ -4,6 +4,7 @@ import { checkMethod, integerIn } from './checks';
 import { isSettled } from './diagnostics';
 import { MAX_SUBSTEPS, MAX_TABLE_SPEED, rackBreak } from './rack';
 import { tableWalls } from './rules';
+import { withBall, withState } from './records';
 import { insideArea } from './table';
 import type { PoolAction, PoolResult, TableState } from './types';
 
@@ -33,16 +34,16 @@ export function placementProblem(state: TableState, id: number, to: Vec2): strin
  */
 export function returnCueBall(state: TableState): TableState {
   const cue = state.balls.find((b) => b.id === 0);
-  if (!cue) return { ...state, phase: 'aiming' };
+  if (!cue) return withState(state, { phase: 'aiming' });
   const r = cue.radius;
   const head = state.table.headSpot;
-  const probe = { ...state, balls: state.balls.filter((b) => b.id !== 0) };
+  const probe = withState(state, { balls: state.balls.filter((b) => b.id !== 0) });
   let spot = head;
   search: for (let ring = 0; ring < 40; ring++) {
     for (let k = 0; k < Math.max(1, ring * 6); k++) {
       const a = (k / Math.max(1, ring * 6)) * 2 * Math.PI;
       const p = { x: head.x + ring * 2 * r * cosDet(a), y: head.y + ring * 2 * r * sinDet(a) };
-      if (placementProblem({ ...probe, balls: [...probe.balls, cue] }, 0, p) === null) {
+      if (placementProblem(withState(probe, { balls: [...probe.balls, cue] }), 0, p) === null) {
         spot = p;
         break search;
       }
@@ -50,17 +51,16 @@ export function returnCueBall(state: TableState): TableState {
   }
   const balls = state.balls.map((b) =>
     b.id === 0
-      ? {
-          ...b,
+      ? withBall(b, {
           position: spot,
           velocity: { x: 0, y: 0 },
           pocketed: false,
           pocket: null,
           escaped: false,
-        }
+        })
       : b,
   );
-  return { ...state, balls, phase: 'ballInHand' };
+  return withState(state, { balls, phase: 'ballInHand' });
 }
 
 /**
@@ -87,9 +87,9 @@ export function applyPoolAction(state: TableState, action: PoolAction): PoolResu
       if (!cue || cue.pocketed) {
         return { state, events: [{ type: 'refused', reason: 'the cue ball is not on the table' }] };
       }
-      const balls = state.balls.map((b) => (b.id === 0 ? { ...b, velocity: v } : b));
+      const balls = state.balls.map((b) => (b.id === 0 ? withBall(b, { velocity: v }) : b));
       return {
-        state: { ...state, balls, phase: 'rolling', shots: state.shots + 1 },
+        state: withState(state, { balls, phase: 'rolling', shots: state.shots + 1 }),
         events: [{ type: 'shot', velocity: v }],
       };
     }
@@ -103,11 +103,11 @@ export function applyPoolAction(state: TableState, action: PoolAction): PoolResu
         return { state, events: [{ type: 'refused', reason: 'that ball is in a pocket' }] };
       }
       const balls = state.balls.map((b) =>
-        b.id === action.id ? { ...b, position: action.to, velocity: { x: 0, y: 0 } } : b,
+        b.id === action.id ? withBall(b, { position: action.to, velocity: { x: 0, y: 0 } }) : b,
       );
-      const next = { ...state, balls };
+      const next = withState(state, { balls });
       const phase = next.phase === 'rolling' && isSettled(next) ? 'aiming' : next.phase;
-      return { state: { ...next, phase }, events: [] };
+      return { state: withState(next, { phase }), events: [] };
     }
     case 'rerack': {
       const fresh = rackBreak({
@@ -117,7 +117,7 @@ export function applyPoolAction(state: TableState, action: PoolAction): PoolResu
         seed: state.racks + 1,
         rules: state.rules,
       });
-      return { state: { ...fresh, racks: state.racks + 1 }, events: [] };
+      return { state: withState(fresh, { racks: state.racks + 1 }), events: [] };
     }
     case 'setMethod': {
       const method = checkMethod(action.method);
@@ -125,7 +125,7 @@ export function applyPoolAction(state: TableState, action: PoolAction): PoolResu
         action.substeps === undefined
           ? state.substeps
           : integerIn('substeps', action.substeps, 1, MAX_SUBSTEPS);
-      return { state: { ...state, method, substeps }, events: [] };
+      return { state: withState(state, { method, substeps }), events: [] };
     }
   }
 }

@@ -3,7 +3,7 @@ import { atan2Det, cosDet, sinDet } from '../../physics';
 import { mulberry32 } from '../random';
 import { checkMethod, finite, integerIn, positive } from './checks';
 import { DEFAULT_TABLE_RULES, checkRules } from './rules';
-import { buildTable } from './table';
+import { type TableGeometry, buildTable } from './table';
 import type { PoolBall, RackOptions, TableState } from './types';
 
 export const DEFAULT_TABLE_DT = 1 / 120;
@@ -14,13 +14,25 @@ export const MAX_SUBSTEPS = 64;
 const RACK_ORDER = [1, 9, 2, 10, 8, 3, 11, 4, 12, 5, 13, 6, 14, 7, 15];
 
 /**
+ * The standard table every rack is laid on, built once: a geometry is read-only, and stepTable
+ * prepares a table's walls and sensors once per table object (its WallIndex, its cells' wall
+ * lists, the solver's scene), so a new one every rack made each break start by building them
+ * again.
+ */
+let standard: TableGeometry | null = null;
+function standardTable(): TableGeometry {
+  if (standard === null) standard = buildTable();
+  return standard;
+}
+
+/**
  * A racked table: the 15 balls in a triangle with its apex on the foot spot, the cue ball on the
  * head spot (moved sideways by `offset`), shot at `speed` toward the apex turned by `angle`.
  * The rack's small random gaps come from the seeded generator (src/sim/random.ts), so the same
  * seed gives the same rack. RangeError naming the option for a bad value.
  */
 export function rackBreak(options: RackOptions = {}): TableState {
-  const table = buildTable();
+  const table = standardTable();
   const r = table.dimensions.ballRadius;
   const seed = finite('seed', options.seed ?? 1);
   const gap = positive('gap', options.gap ?? 0.0004, true);

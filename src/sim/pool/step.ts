@@ -28,6 +28,7 @@ import { isSettled } from './diagnostics';
 import { POOL_PHYSICS } from './model';
 import { MAX_SUBSTEPS } from './rack';
 import { returnCueBall } from './actions';
+import { withBall, withState } from './records';
 import { DEFAULT_TABLE_RULES, type TableRules, tableWalls } from './rules';
 import type { TableGeometry } from './table';
 import type {
@@ -252,15 +253,19 @@ export function stepTable(
     events.push(contactOf(result.hits[i]!, live, state.time, rules));
   }
   if (result.captured.length > 0) {
-    const timed: { time: number; event: PoolEvent }[] = result.hits.map((h, k) => ({
-      time: h.time,
-      event: events[k]!,
-    }));
-    for (const c of result.captured) {
+    // Loops into a literal array: a map() of no hits makes an array of another element kind
+    // than one of some, and the push below then met two shapes of array.
+    const timed: { time: number; event: PoolEvent }[] = [];
+    for (let k = 0; k < result.hits.length; k++) {
+      timed.push({ time: result.hits[k]!.time, event: events[k]! });
+    }
+    for (let k = 0; k < result.captured.length; k++) {
+      const c = result.captured[k]!;
       const event = capture(state.table, rules, moved, c, state.time);
-      if (event.type === 'pocket') {
-        if (event.id !== 0) potted++;
-      } else escapes++;
+      // Counted from the ball, not the event: balls have one shape, the events several.
+      const dropped = moved[c.ball]!;
+      if (dropped.escaped) escapes++;
+      else if (dropped.id !== 0) potted++;
       timed.push({ time: c.time, event });
     }
     // In time order; at equal times, as listed (contacts, then drops). Array sort is stable.
@@ -304,16 +309,21 @@ export function stepTable(
     lastSweeps: sweeps,
   };
   if (state.phase === 'rolling' && isSettled(next)) {
-    const cue = next.balls.find((b) => b.id === 0);
-    const scratch = cue === undefined || cue.pocketed;
-    events.push({
-      type: 'settled',
-      scratch,
-      pottedThisShot: events.filter((e) => e.type === 'pocket' && e.id !== 0).length,
-    });
-    next = scratch ? returnCueBall(next) : { ...next, phase: 'aiming' };
+    const scratch = !cueOnTable(next.balls);
+    // This step's object balls potted (counted above, without reading its events' shapes).
+    events.push({ type: 'settled', scratch, pottedThisShot: potted - state.potted });
+    next = scratch ? returnCueBall(next) : withState(next, { phase: 'aiming' });
   }
   return { state: next, events };
+}
+
+/** Whether the cue ball (id 0) is among `balls` and not pocketed. */
+function cueOnTable(balls: readonly PoolBall[]): boolean {
+  for (let i = 0; i < balls.length; i++) {
+    const b = balls[i]!;
+    if (b.id === 0) return !b.pocketed;
+  }
+  return false;
 }
 
 /**
@@ -348,21 +358,19 @@ function capture(
   const time = time0 + c.time;
   if (pocketIndex !== null) {
     const pocket = table.pockets[pocketIndex];
-    moved[c.ball] = {
-      ...b,
+    moved[c.ball] = withBall(b, {
       position: pocket ? pocket.center : c.position,
       velocity: { x: 0, y: 0 },
       pocketed: true,
       pocket: pocketIndex,
-    };
+    });
     return { type: 'pocket', id, pocket: pocketIndex, time };
   }
-  moved[c.ball] = {
-    ...b,
+  moved[c.ball] = withBall(b, {
     position: c.position,
     velocity: { x: 0, y: 0 },
     pocketed: true,
     escaped: true,
-  };
+  });
   return { type: 'escape', id, time };
 }
