@@ -27,6 +27,12 @@ const I = 3;
 
 export class HitLog {
   length = 0;
+  /**
+   * False for a caller that reads only how many contacts there were (a world asked for no
+   * hits): add then counts the contact and returns −1, and nothing of it is written (160 bytes
+   * a contact the caller would never read).
+   */
+  keep = true;
   private f = new Float64Array(F * 16);
   private i = new Int32Array(I * 16);
 
@@ -45,9 +51,13 @@ export class HitLog {
 
   /**
    * Appends a contact and returns its slot; the caller writes the vectors with `set`. Only the
-   * time, the ball, the kind and the index are written here.
+   * time, the ball, the kind and the index are written here. Not keeping: counts it, returns −1.
    */
   add(time: number, ball: number, kind: number, index: number): number {
+    if (!this.keep) {
+      this.length++;
+      return -1;
+    }
     if ((this.length + 1) * F > this.f.length) this.grow();
     const h = this.length++;
     this.f[h * F + TIME] = time;

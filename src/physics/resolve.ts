@@ -118,6 +118,7 @@ export class Resolver {
       Math.abs(s.a.x) + Math.abs(s.a.y) + Math.abs(s.b.x) + Math.abs(s.b.y),
     );
     const h = this.log.add(t, a, HIT_WALL, w);
+    if (h < 0) return;
     this.log.set(h, LOG_POINT, qx, qy);
     this.log.set(h, LOG_NORMAL, nx, ny);
     this.log.set(h, LOG_POSITION, px, py);
@@ -162,6 +163,7 @@ export class Resolver {
       Math.abs(box.min.x) + Math.abs(box.min.y) + Math.abs(box.max.x) + Math.abs(box.max.y);
     this.offSurface(a, qx, qy, nx, ny, size);
     const h = this.log.add(t, a, HIT_MOVER, k);
+    if (h < 0) return;
     this.log.set(h, LOG_POINT, qx, qy);
     this.log.set(h, LOG_NORMAL, nx, ny);
     this.log.set(h, LOG_POSITION, px, py);
@@ -189,6 +191,7 @@ export class Resolver {
     this.last[a] = t;
     this.last[o] = t;
     const h = this.log.add(t, a, HIT_BALL, o);
+    if (h < 0) return;
     const log = this.log;
     log.set(h, LOG_POINT, qx, qy);
     log.set(h, LOG_NORMAL, nx, ny);

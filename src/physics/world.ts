@@ -99,6 +99,7 @@ export function createBallWorld(
   const objectsWanted = options.hits !== false;
   const n = balls.length;
   const solver = new SweptSolver(true);
+  solver.log.keep = objectsWanted;
   const b = solver.b;
   b.load(balls);
   separateCoincident(b);

@@ -281,6 +281,27 @@ describe('createBallWorld', () => {
     }
   });
 
+  it('with hits off, counts the same contacts (pairs and walls), to the same bits', () => {
+    // A world asked for no hits only counts them (its log keeps nothing): the physics must be
+    // the very same, step by step, as a world that records every hit.
+    const scene = gasScene(200, 3, 0.4);
+    const walls = createWallIndex(scene.walls);
+    const kept = createBallWorld(scene.balls, walls);
+    const counted = createBallWorld(scene.balls, walls, { hits: false });
+    let walled = 0;
+    for (let k = 0; k < 60; k++) {
+      const a = kept.step(1 / 60);
+      const b = counted.step(1 / 60);
+      walled += a.hits.filter((h) => h.kind === 'wall').length;
+      expect(b.hits).toEqual([]);
+      expect(b.contacts).toBe(a.hits.length);
+      expect(a.contacts).toBe(a.hits.length);
+    }
+    expect(walled).toBeGreaterThan(0);
+    expect([...counted.positions()]).toEqual([...kept.positions()]);
+    expect([...counted.velocities()]).toEqual([...kept.velocities()]);
+  });
+
   it('refuses bad input by name', () => {
     expect(() => createBallWorld([ball(0, Number.NaN, 0, 0)], [])).toThrow(/balls\[0\]\.position/);
     expect(() => createBallWorld([ball(0, 0, 0, 0, -1)], [])).toThrow(/balls\[0\]\.radius/);
