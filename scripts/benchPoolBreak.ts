@@ -17,6 +17,7 @@
 import { loadavg } from 'node:os';
 import { performance, PerformanceObserver } from 'node:perf_hooks';
 import { loadAgainst } from './benchAgainst';
+import { StepLog } from './benchStepLog';
 import * as ours from '../src/sim/pool';
 
 /** The part of src/sim/pool the bench needs (so an older checkout's module fits). */
@@ -203,34 +204,33 @@ export async function playPoolBreaks(
     }
   });
   observer.observe({ entryTypes: ['gc'] });
-  // The record of every step goes into typed arrays sized up front, so the harness itself
+  // The record of every step is written in place (benchStepLog.ts), so the harness itself
   // makes (almost) no garbage while the steps are timed: what the collector does is the game's.
-  const cap = breaks * MAX_BREAK_STEPS;
-  const t0s = new Float64Array(cap);
-  const t1s = new Float64Array(cap);
-  const cpuUs = new Float64Array(cap);
-  const seeds = new Int32Array(cap);
-  const stepsIn = new Int32Array(cap);
-  let count = 0;
+  const log = new StepLog();
   for (let seed = 1; seed <= breaks; seed++) {
     let s = pool.rackBreak({ seed, speed: 6 + (seed % 7), angle: (seed % 5) - 2 });
     for (let i = 0; i < MAX_BREAK_STEPS && !pool.isSettled(s as never); i++) {
+      log.room();
+      const k = log.count++;
       const c0 = process.cpuUsage();
       const t0 = performance.now();
       s = pool.stepTable(s as never).state;
-      t1s[count] = performance.now();
+      log.t1[k] = performance.now();
       const c = process.cpuUsage(c0);
-      cpuUs[count] = c.user + c.system;
-      t0s[count] = t0;
-      seeds[count] = seed;
-      stepsIn[count] = i;
-      count++;
+      log.cpuUs[k] = c.user + c.system;
+      log.t0[k] = t0;
+      log.seed[k] = seed;
+      log.step[k] = i;
     }
   }
-  const starts = Array.from(t0s.subarray(0, count));
-  const ends = Array.from(t1s.subarray(0, count));
-  const cpus = Array.from(cpuUs.subarray(0, count));
-  const where = Array.from({ length: count }, (_, k): [number, number] => [seeds[k]!, stepsIn[k]!]);
+  const count = log.count;
+  const starts = Array.from(log.t0.subarray(0, count));
+  const ends = Array.from(log.t1.subarray(0, count));
+  const cpus = Array.from(log.cpuUs.subarray(0, count));
+  const where = Array.from({ length: count }, (_, k): [number, number] => [
+    log.seed[k]!,
+    log.step[k]!,
+  ]);
   // GC entries are delivered asynchronously: let the observer's queue drain.
   await new Promise((resolve) => setTimeout(resolve, 50));
   observer.disconnect();

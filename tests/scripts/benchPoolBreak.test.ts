@@ -11,6 +11,7 @@ import {
   poolBreakTable,
   timePoolBreak,
 } from '../../scripts/benchPoolBreak';
+import { INITIAL_STEPS, StepLog } from '../../scripts/benchStepLog';
 
 /** A table of one number: the break with seed k settles after k steps. */
 function fakePool(calls: { steps: number }): PoolModule {
@@ -64,6 +65,33 @@ describe('pool break bench', () => {
     expect(text).toContain('load average 1.3, 2.0, 3.0 before, 4.0, 5.0, 6.0 after');
     expect(text).toContain('| this branch | 61.0 | 9.3 | 8.0 | 25.6 | 30.0 |');
     expect(text.split('\n').filter((l) => l.startsWith('|'))).toHaveLength(3);
+  });
+
+  it("sizes the played steps' record for the run, not its cap, and grows it keeping every row", () => {
+    // Allocated for 100 breaks of 4000 steps (12.8 MB) up front, the record made V8 start an
+    // incremental mark in the first break's first steps, every run: a pause the game was
+    // charged for (benchStepLog.ts).
+    const log = new StepLog();
+    expect(log.bytes()).toBeLessThanOrEqual(32 * 65536);
+    for (let k = 0; k < INITIAL_STEPS + 3; k++) {
+      log.room();
+      const i = log.count++;
+      log.t0[i] = k + 0.5;
+      log.t1[i] = k + 0.75;
+      log.cpuUs[i] = 2 * k;
+      log.seed[i] = k % 100;
+      log.step[i] = k;
+    }
+    expect(log.t0.length).toBe(2 * INITIAL_STEPS);
+    for (const k of [0, INITIAL_STEPS - 1, INITIAL_STEPS, INITIAL_STEPS + 2]) {
+      expect([log.t0[k], log.t1[k], log.cpuUs[k], log.seed[k], log.step[k]]).toEqual([
+        k + 0.5,
+        k + 0.75,
+        2 * k,
+        k % 100,
+        k,
+      ]);
+    }
   });
 
   it('refuses an --against module without the table functions', async () => {
