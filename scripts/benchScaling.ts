@@ -14,12 +14,8 @@ import {
   wallsScene,
 } from '../src/lab/scaling';
 import * as ours from '../src/sim/pool';
-import {
-  type PoolBreakReport,
-  type PoolModule,
-  poolBreakTable,
-  timePoolBreak,
-} from './benchPoolBreak';
+import type { PoolModule } from './benchPlayed';
+import { type PoolBreakReport, poolBreakTable, timePoolBreak } from './benchPoolBreak';
 import { type Clock, clockOf, runJobs } from './benchJobs';
 
 export type ScalingReport = {

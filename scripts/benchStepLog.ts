@@ -1,5 +1,5 @@
 /**
- * The played breaks' record of every step (benchPoolBreak.ts playPoolBreaks): when it started
+ * The played breaks' record of every step (benchPlayed.ts playPoolBreaks): when it started
  * and ended, its process CPU time, its break and its step in the break, in typed arrays written
  * in place (so the harness makes no garbage while the steps run), grown by doubling between
  * steps. Sized for what a run holds, not for its cap: allocated up front for 100 breaks of

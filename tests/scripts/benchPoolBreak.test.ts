@@ -3,11 +3,13 @@
  * settle after a known number of steps checks the bookkeeping (which steps are timed, how many
  * rounds), and a fixed report checks the ready-to-paste table.
  */
+import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
+import type { PoolModule } from '../../scripts/benchPlayed';
 import {
-  type PoolModule,
   breakStates,
   loadPool,
+  playInChild,
   poolBreakTable,
   timePoolBreak,
 } from '../../scripts/benchPoolBreak';
@@ -92,6 +94,16 @@ describe('pool break bench', () => {
         k,
       ]);
     }
+  });
+
+  it('plays the breaks in a fresh process that loads only the module given', () => {
+    // Breaks 1…3 of the fake module settle after 1…3 steps: 6 steps, each timed once.
+    const path = fileURLToPath(new URL('./fakePoolModule.ts', import.meta.url));
+    const r = playInChild('fake', path, 3);
+    expect([r.label, r.breaks, r.steps]).toEqual(['fake', 3, 6]);
+    expect(r.worstBreak).toBeGreaterThanOrEqual(1);
+    expect(r.meanStepUs).toBeGreaterThan(0);
+    expect(() => playInChild('no module', '/nonexistent/pool.ts', 3)).toThrow(/nonexistent/);
   });
 
   it('refuses an --against module without the table functions', async () => {

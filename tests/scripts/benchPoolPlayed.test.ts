@@ -1,12 +1,12 @@
 /**
- * The pool break as a game plays it (scripts/benchPoolBreak.ts playPoolBreaks), on a fake table
+ * The pool break as a game plays it (scripts/benchPlayed.ts playPoolBreaks), on a fake table
  * whose breaks settle after a known number of steps: every step is timed once (no warm-up, no
  * repeats), the slow step is found where it is, and the GC pauses V8 reports are counted, with
  * the table saying where the worst step was and what was in it.
  */
 import { performance } from 'node:perf_hooks';
 import { describe, expect, it } from 'vitest';
-import { type PoolModule, playedTable, playPoolBreaks } from '../../scripts/benchPoolBreak';
+import { type PoolModule, playedTable, playPoolBreaks } from '../../scripts/benchPlayed';
 
 /** Break k settles after k steps; the step that leaves 2 to go in break 3 busy-waits 30 ms. */
 function fakePool(calls: { steps: number }): PoolModule {
