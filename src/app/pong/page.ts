@@ -6,6 +6,7 @@
  */
 import { byId, revealBuilt } from '../dom';
 import { pauseWhenHidden } from '../pauseWhenHidden';
+import { watchReducedMotion } from '../reducedMotion';
 import { wakeOnInput } from '../wakeOnInput';
 import { attachCompare } from './compare';
 import { attachPongGuide } from './guide';
@@ -54,6 +55,7 @@ export function startPongPage(doc: Document, search: string): void {
   pauseWhenHidden(loop, doc);
   wakeOnInput(doc, () => loop);
   b.crisp.onResize(() => loop.wake());
+  watchReducedMotion(() => loop.wake());
   loop.start();
   // The Worksheet guide (./guide.ts): a step's set-up is never saved. The menu and the debugger
   // column (pong.html marks them `data-building`) are shown once the guide is in its place, so

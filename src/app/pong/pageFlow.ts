@@ -45,8 +45,9 @@ export function createPongFlow(b: PongBase) {
 
   const loop = createLoop({
     dt: PONG_DT,
-    // Paused, the field sleeps (no frames) until an input wakes it (wakeOnInput, page.ts).
-    settled: () => loop.paused,
+    // Paused, or the menu's attract game held still by reduced motion, the field sleeps (no
+    // frames) until an input or a change of the preference wakes it (page.ts).
+    settled: () => loop.paused || (session.mode === 'demo' && b.motion.reduced),
     update(dt) {
       const down = b.keyboard.sample().down;
       played(session.tick({ down, drags: b.drags.current(), stillDemo: b.motion.reduced }, dt));
