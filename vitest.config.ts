@@ -66,6 +66,10 @@ export default defineConfig({
           include: ['tests/e2e/**/*.test.ts'],
           environment: 'node',
           globalSetup: ['tests/e2e/globalSetup.ts'],
+          // The browser files keep their state in their own scope (a browser per file, a context
+          // per page) and stub nothing, so they share a worker's module graph: playwright-core
+          // and the harness load once per worker, not once per file (0.4 s a file).
+          isolate: false,
           // Files run side by side as the unit files do (one Chromium server and a fresh context
           // per page, so they share nothing). calm.test.ts watches pages for
           // seconds each: three of its cases at a time.
