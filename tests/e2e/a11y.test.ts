@@ -8,7 +8,15 @@
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { type Browser, type Page, launchBrowser, openPage, pageUrl, waitForHook } from './harness';
+import {
+  type Browser,
+  type OpenedPage,
+  type Page,
+  launchBrowser,
+  openPage,
+  pageUrl,
+  waitForHook,
+} from './harness';
 
 const AXE_SOURCE = readFileSync(
   createRequire(import.meta.url).resolve('axe-core/axe.min.js'),
@@ -42,8 +50,6 @@ const SIZES = [
 ] as const;
 
 type Setup = (page: Page) => Promise<void>;
-
-const hook: Setup = (page) => waitForHook(page);
 
 const guideOpen: Setup = async (page) => {
   await waitForHook(page);
@@ -84,28 +90,6 @@ const labAfterRun: Setup = async (page) => {
   );
 };
 
-const loaded: Setup = async (page) => {
-  await page.waitForLoadState('load');
-};
-
-const CASES: ReadonlyArray<readonly [string, Setup]> = [
-  ['index.html', loaded],
-  ['teacher.html', loaded],
-  ['findings.html', loaded],
-  ['lab.html', loaded],
-  ['lab.html?scene=paper-wall&grid=scene&jobs=2', labAfterRun],
-  ['pong.html', hook],
-  ['pong.html?guide=q3a', guideOpen],
-  ['pong.html?debug=1', hook],
-  ['pong.html', sideBySide],
-  ['pong.html', editorAfterRun],
-  ['pool.html', hook],
-  ['pool.html?scene=pool', hook],
-  ['pool.html?guide=q5-4', guideOpen],
-  ['pool.html?guide=predict', guideOpen],
-  ['pool.html', editorAfterRun],
-];
-
 let browser: Browser;
 beforeAll(async () => {
   browser = await launchBrowser();
@@ -120,35 +104,23 @@ const settle = (page: Page): Promise<void> =>
     () => new Promise<void>((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))),
   );
 
-// Each state is set up once, at 1280×720, and checked there; the window is then narrowed to the
-// phone's 390×844 (the pages lay out by CSS media queries and resize observers, which follow a
-// live resize) and checked again. Setting a state up is most of a case's cost (the editor's
-// chunk and a Run, a lab run), so this halves the page loads.
-describe('axe-core finds nothing', () => {
-  for (const [path, setup] of CASES) {
-    const sizes = SIZES.map((s) => `${s.width}×${s.height}`).join(' and ');
-    it(`${path}${setup === loaded || setup === hook ? '' : ` (${setup.name})`} at ${sizes}`, async () => {
-      const opened = await openPage(browser, pageUrl(inject('baseUrl'), path), {
-        viewport: SIZES[0],
-        bypassCSP: true,
-      });
-      try {
-        await setup(opened.page);
-        for (const size of SIZES) {
-          if (size !== SIZES[0]) {
-            await opened.page.setViewportSize(size);
-            await settle(opened.page);
-          }
-          const label = `at ${size.width}×${size.height}`;
-          expect(await axeViolations(opened.page), label).toEqual([]);
-        }
-        expect(opened.problems()).toEqual([]);
-      } finally {
-        await opened.close();
+/** axe at every size in SIZES: the window narrowed live from the first, then put back. */
+async function expectAxeClean(page: Page): Promise<void> {
+  try {
+    for (const size of SIZES) {
+      if (size !== SIZES[0]) {
+        await page.setViewportSize(size);
+        await settle(page);
       }
-    }, 180_000);
+      expect(await axeViolations(page), `at ${size.width}×${size.height}`).toEqual([]);
+    }
+  } finally {
+    await page.setViewportSize(SIZES[0]);
+    await settle(page);
   }
-});
+}
+
+const SIZE_NAMES = SIZES.map((s) => `${s.width}×${s.height}`).join(' and ');
 
 /** Every control a mouse can reach on the page as it is now, that Tab does not reach. */
 async function unreachedByTab(page: Page): Promise<string[]> {
@@ -172,7 +144,7 @@ async function unreachedByTab(page: Page): Promise<string[]> {
     first ??= id;
     seen.add(id);
   }
-  return page.evaluate(
+  const unreached = await page.evaluate(
     (reached) => {
       const controls = document.querySelectorAll<HTMLElement>(
         'a[href], button, select, input, textarea, summary, [tabindex]:not([tabindex="-1"])',
@@ -192,36 +164,117 @@ async function unreachedByTab(page: Page): Promise<string[]> {
     },
     [...seen],
   );
+  // Leave the page as a fresh one is: nothing focused, scrolled to the top.
+  await page.evaluate(() => {
+    (document.activeElement as HTMLElement | null)?.blur();
+    window.scrollTo(0, 0);
+  });
+  return unreached;
 }
 
-describe('the keyboard alone reaches every control', () => {
-  for (const path of [
-    'index.html',
-    'pong.html?debug=1',
-    'pool.html',
-    'pool.html?scene=pool',
-    'lab.html',
-    'teacher.html',
-    'findings.html',
-  ]) {
-    it(
-      path,
-      async () => {
-        const opened = await openPage(browser, pageUrl(inject('baseUrl'), path));
-        try {
-          if (!/^(index|lab|teacher|findings)/.test(path)) await waitForHook(opened.page);
-          expect(await unreachedByTab(opened.page)).toEqual([]);
-          expect(opened.problems()).toEqual([]);
-        } finally {
-          await opened.close();
-        }
-      },
-      120_000,
-    );
-  }
+/** The canvas's live text alternative, as `politeness: text`, or 'none'. */
+const liveText = (page: Page): Promise<string> =>
+  page.evaluate(() => {
+    const c = document.getElementById('canvas')!;
+    const ids = (c.getAttribute('aria-describedby') ?? '').split(/\s+/);
+    const live = ids.map((id) => document.getElementById(id)).find((e) => e?.ariaLive);
+    return live ? `${live.ariaLive}: ${live.textContent ?? ''}` : 'none';
+  });
 
+// The pages at rest: each is loaded once, at 1280×720, and every read-only check runs on it.
+// Tabbing moves only the focus (put back after); axe narrows the window to the phone and puts it
+// back. A page load is most of a check's cost, so this loads each page once, not up to three times.
+const AT_REST: ReadonlyArray<{ path: string; game: boolean; tab: boolean; words?: RegExp }> = [
+  { path: 'index.html', game: false, tab: true },
+  { path: 'teacher.html', game: false, tab: true },
+  { path: 'findings.html', game: false, tab: true },
+  { path: 'lab.html', game: false, tab: true },
+  {
+    path: 'pong.html',
+    game: true,
+    tab: false,
+    words: /^Menu\. Behind it the computer plays itself\./,
+  },
+  { path: 'pong.html?debug=1', game: true, tab: true },
+  {
+    path: 'pool.html',
+    game: true,
+    tab: true,
+    words: /^Ball at \(.+\), radius .+ Wall from a \(bottom\)/,
+  },
+  { path: 'pool.html?scene=pool', game: true, tab: true, words: /^16 balls on the table/ },
+];
+
+for (const { path, game, tab, words } of AT_REST) {
+  describe(`${path} at rest`, () => {
+    let opened: OpenedPage;
+    beforeAll(async () => {
+      opened = await openPage(browser, pageUrl(inject('baseUrl'), path), {
+        viewport: SIZES[0],
+        bypassCSP: true,
+      });
+      if (game) await waitForHook(opened.page);
+    });
+    afterAll(async () => {
+      await opened?.close();
+    });
+
+    it(`axe-core finds nothing at ${SIZE_NAMES}`, async () => {
+      await expectAxeClean(opened.page);
+      expect(opened.problems()).toEqual([]);
+    });
+
+    if (tab)
+      it('the keyboard alone reaches every control', async () => {
+        expect(await unreachedByTab(opened.page)).toEqual([]);
+        expect(opened.problems()).toEqual([]);
+      }, 120_000);
+
+    if (words)
+      it('the canvas scene has a live text alternative', async () => {
+        const { page } = opened;
+        await expect.poll(() => liveText(page)).toMatch(/^polite: /);
+        await expect
+          .poll(async () => (await liveText(page)).replace(/^polite: /, ''))
+          .toMatch(words);
+        expect(opened.problems()).toEqual([]);
+      });
+  });
+}
+
+// The states a class reaches: set up once at 1280×720 and checked there, then at the phone's
+// size (the pages lay out by CSS media queries and resize observers, which follow a live resize).
+const STATES: ReadonlyArray<readonly [string, Setup]> = [
+  ['lab.html?scene=paper-wall&grid=scene&jobs=2', labAfterRun],
+  ['pong.html?guide=q3a', guideOpen],
+  ['pong.html', sideBySide],
+  ['pong.html', editorAfterRun],
+  ['pool.html?guide=q5-4', guideOpen],
+  ['pool.html?guide=predict', guideOpen],
+  ['pool.html', editorAfterRun],
+];
+
+describe('axe-core finds nothing in the states a class reaches', () => {
+  for (const [path, setup] of STATES) {
+    it(`${path} (${setup.name}) at ${SIZE_NAMES}`, async () => {
+      const opened = await openPage(browser, pageUrl(inject('baseUrl'), path), {
+        viewport: SIZES[0],
+        bypassCSP: true,
+      });
+      try {
+        await setup(opened.page);
+        await expectAxeClean(opened.page);
+        expect(opened.problems()).toEqual([]);
+      } finally {
+        await opened.close();
+      }
+    }, 180_000);
+  }
+});
+
+describe('"Open the code editor" from the keyboard', () => {
   for (const path of ['pong.html', 'pool.html']) {
-    it(`${path}: "Open the code editor" from the keyboard leaves the focus in the panel`, async () => {
+    it(`${path}: leaves the focus in the panel`, async () => {
       const opened = await openPage(browser, pageUrl(inject('baseUrl'), path));
       const { page } = opened;
       try {
@@ -239,34 +292,6 @@ describe('the keyboard alone reaches every control', () => {
             }),
           )
           .toBe('tab');
-        expect(opened.problems()).toEqual([]);
-      } finally {
-        await opened.close();
-      }
-    });
-  }
-});
-
-describe('the canvas scenes have a live text alternative', () => {
-  for (const [path, words] of [
-    ['pong.html', /^Menu\. Behind it the computer plays itself\./],
-    ['pool.html', /^Ball at \(.+\), radius .+ Wall from a \(bottom\)/],
-    ['pool.html?scene=pool', /^16 balls on the table/],
-  ] as const) {
-    it(path, async () => {
-      const opened = await openPage(browser, pageUrl(inject('baseUrl'), path));
-      const { page } = opened;
-      try {
-        await waitForHook(page);
-        const text = () =>
-          page.evaluate(() => {
-            const c = document.getElementById('canvas')!;
-            const ids = (c.getAttribute('aria-describedby') ?? '').split(/\s+/);
-            const live = ids.map((id) => document.getElementById(id)).find((e) => e?.ariaLive);
-            return live ? `${live.ariaLive}: ${live.textContent ?? ''}` : 'none';
-          });
-        await expect.poll(text).toMatch(/^polite: /);
-        await expect.poll(async () => (await text()).replace(/^polite: /, '')).toMatch(words);
         expect(opened.problems()).toEqual([]);
       } finally {
         await opened.close();
