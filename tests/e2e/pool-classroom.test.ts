@@ -3,7 +3,15 @@
  * both distances (16), short walls and a second button (24), projector mode and layouts that fit.
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { type Browser, frames, launchBrowser, openPage, waitForHook } from './harness';
+import {
+  type Browser,
+  type OpenedPage,
+  type Page,
+  frames,
+  launchBrowser,
+  openPage,
+  waitForHook,
+} from './harness';
 import { type V, snap, toScreen, poolUrl, type PoolBall } from './pool-helpers';
 
 type Ball = PoolBall;
@@ -76,79 +84,94 @@ describe('the contact log', () => {
 });
 
 describe('the worksheet scene', () => {
+  // One page for the scene's checks. A check that moves the ball or the wall starts from the
+  // scene as loaded: `atStart` reloads (same context) only when the scene is not as it loaded.
+  const search = '?paused=1';
+  let opened: OpenedPage;
+  let loaded: string;
+  const scene = async (page: Page) => {
+    const s = await snap<WsSnap>(page);
+    return JSON.stringify({ ball: s.ball, wall: s.wall });
+  };
+  async function atStart(): Promise<Page> {
+    const { page } = opened;
+    if ((await scene(page)) !== loaded) {
+      await page.goto(url(search));
+      await waitForHook(page);
+      expect(await scene(page), 'the reloaded scene is the one first loaded').toBe(loaded);
+    }
+    return page;
+  }
+  beforeAll(async () => {
+    opened = await openPage(browser, url(search));
+    await waitForHook(opened.page);
+    loaded = await scene(opened.page);
+  });
+  afterAll(async () => {
+    await opened?.close();
+  });
+
   // The bug: a wooden rail was drawn round the worksheet's table, and the ball rolled over it
   // and went home, which looked like tunnelling. The edge is now a dashed line, no rail.
   it('draws no rail outside the cloth', async () => {
-    const opened = await openPage(browser, url('?paused=1'));
-    try {
-      const page = opened.page;
-      await waitForHook(page);
-      await frames(page, 2);
-      const s = await snap<WsSnap>(page);
-      const edge = await toScreen(page, { x: s.table.max.x, y: 0 });
-      const rgb = await page.evaluate(
-        ([x, y]) => {
-          const c = document.querySelector('#canvas') as HTMLCanvasElement;
-          const r = c.getBoundingClientRect();
-          const k = c.width / r.width;
-          return Array.from(
-            c.getContext('2d')!.getImageData((x! - r.left + 7) * k, (y! - r.top) * k, 1, 1).data,
-          );
-        },
-        [edge.x, edge.y],
-      );
-      // The stage background (#0a111c), not the old rail brown (#5b3a1e).
-      expect(rgb[0]).toBeLessThan(40);
-      expect(opened.problems()).toEqual([]);
-    } finally {
-      await opened.close();
-    }
+    const page = await atStart();
+    await frames(page, 2);
+    const s = await snap<WsSnap>(page);
+    const edge = await toScreen(page, { x: s.table.max.x, y: 0 });
+    const rgb = await page.evaluate(
+      ([x, y]) => {
+        const c = document.querySelector('#canvas') as HTMLCanvasElement;
+        const r = c.getBoundingClientRect();
+        const k = c.width / r.width;
+        return Array.from(
+          c.getContext('2d')!.getImageData((x! - r.left + 7) * k, (y! - r.top) * k, 1, 1).data,
+        );
+      },
+      [edge.x, edge.y],
+    );
+    // The stage background (#0a111c), not the old rail brown (#5b3a1e).
+    expect(rgb[0]).toBeLessThan(40);
+    expect(opened.problems()).toEqual([]);
   });
 
   it('shows both distances, named, and which one IsCollidingWith uses', async () => {
-    const opened = await openPage(browser, url('?paused=1'));
-    try {
-      const page = opened.page;
-      await waitForHook(page);
-      const s = await snap<WsSnap>(page);
-      // Past the top end b, on the wall's line: n·(p − centre) ≈ 0 but the segment is 1.5 away.
-      const a = s.wall.a;
-      const b = s.wall.b;
-      const len = Math.hypot(b.x - a.x, b.y - a.y);
-      const beyond = { x: b.x + ((b.x - a.x) / len) * 1.5, y: b.y + ((b.y - a.y) / len) * 1.5 };
-      const from = await toScreen(page, s.ball.position);
-      const to = await toScreen(page, beyond);
-      await page.mouse.move(from.x, from.y);
-      await page.mouse.down();
-      await page.mouse.move(to.x, to.y, { steps: 10 });
-      await page.mouse.up();
-      await frames(page, 2);
-      const rows = await page.locator('#numbers dt').allTextContents();
-      const values = await page.locator('#numbers dd').allTextContents();
-      const seg = values[rows.indexOf('distance to segment')]!;
-      const line = values[rows.indexOf('|n·(p − centre)|')]!;
-      expect(seg).toMatch(/^1\.\d\d > r/);
-      expect(line).toMatch(/≤ r$/);
-      // On the far side of the wall n·(p − centre) is negative: the distance shown is its size
-      // (a lab case read "n·(p − centre) −48.33 > r").
-      const far = await toScreen(page, { x: b.x + 6, y: (a.y + b.y) / 2 });
-      await page.mouse.move(to.x, to.y);
-      await page.mouse.down();
-      await page.mouse.move(far.x, far.y, { steps: 10 });
-      await page.mouse.up();
-      await frames(page, 2);
-      const farLine = (await page.locator('#numbers dd').allTextContents())[
-        rows.indexOf('|n·(p − centre)|')
-      ]!;
-      expect(farLine).toMatch(/^\d+(\.\d+)? > r$/);
-      await expect(page.locator('#numbers-note').textContent()).resolves.toMatch(
-        /IsCollidingWith tests the distance to the wall segment/,
-      );
-      await expect(page.locator('#status').textContent()).resolves.toBe('no collision');
-      expect(opened.problems()).toEqual([]);
-    } finally {
-      await opened.close();
-    }
+    const page = await atStart();
+    const s = await snap<WsSnap>(page);
+    // Past the top end b, on the wall's line: n·(p − centre) ≈ 0 but the segment is 1.5 away.
+    const a = s.wall.a;
+    const b = s.wall.b;
+    const len = Math.hypot(b.x - a.x, b.y - a.y);
+    const beyond = { x: b.x + ((b.x - a.x) / len) * 1.5, y: b.y + ((b.y - a.y) / len) * 1.5 };
+    const from = await toScreen(page, s.ball.position);
+    const to = await toScreen(page, beyond);
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down();
+    await page.mouse.move(to.x, to.y, { steps: 10 });
+    await page.mouse.up();
+    await frames(page, 2);
+    const rows = await page.locator('#numbers dt').allTextContents();
+    const values = await page.locator('#numbers dd').allTextContents();
+    const seg = values[rows.indexOf('distance to segment')]!;
+    const line = values[rows.indexOf('|n·(p − centre)|')]!;
+    expect(seg).toMatch(/^1\.\d\d > r/);
+    expect(line).toMatch(/≤ r$/);
+    // On the far side of the wall n·(p − centre) is negative: the distance shown is its size
+    // (a lab case read "n·(p − centre) −48.33 > r").
+    const far = await toScreen(page, { x: b.x + 6, y: (a.y + b.y) / 2 });
+    await page.mouse.move(to.x, to.y);
+    await page.mouse.down();
+    await page.mouse.move(far.x, far.y, { steps: 10 });
+    await page.mouse.up();
+    await frames(page, 2);
+    const farLine = (await page.locator('#numbers dd').allTextContents())[
+      rows.indexOf('|n·(p − centre)|')
+    ]!;
+    expect(farLine).toMatch(/^\d+(\.\d+)? > r$/);
+    await expect(page.locator('#numbers-note').textContent()).resolves.toMatch(
+      /IsCollidingWith tests the distance to the wall segment/,
+    );
+    await expect(page.locator('#status').textContent()).resolves.toBe('no collision');
+    expect(opened.problems()).toEqual([]);
   });
 
   it('refuses a wall in the link shorter than half the radius, as a drag does', async () => {
@@ -169,28 +192,22 @@ describe('the worksheet scene', () => {
   // The bug: Chromium sends no second pointerdown for a chord, so "a second button cancels"
   // never happened; the drag went on.
   it('a second mouse button during a drag puts the ball back', async () => {
-    const opened = await openPage(browser, url('?paused=1'));
-    try {
-      const page = opened.page;
-      await waitForHook(page);
-      const s0 = await snap<WsSnap>(page);
-      const from = await toScreen(page, s0.ball.position);
-      await page.mouse.move(from.x, from.y);
-      await page.mouse.down();
-      await page.mouse.move(from.x + 120, from.y + 40, { steps: 6 });
-      const moved = await snap<WsSnap>(page);
-      expect(moved.ball.position.x).toBeGreaterThan(s0.ball.position.x + 0.5);
-      await page.mouse.down({ button: 'right' });
-      await page.mouse.move(from.x + 130, from.y + 40, { steps: 2 });
-      const back = await snap<WsSnap>(page);
-      expect(back.ball.position).toEqual(s0.ball.position);
-      await page.mouse.up({ button: 'right' });
-      await page.mouse.up();
-      expect((await snap<WsSnap>(page)).ball.position).toEqual(s0.ball.position);
-      expect(opened.problems()).toEqual([]);
-    } finally {
-      await opened.close();
-    }
+    const page = await atStart();
+    const s0 = await snap<WsSnap>(page);
+    const from = await toScreen(page, s0.ball.position);
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down();
+    await page.mouse.move(from.x + 120, from.y + 40, { steps: 6 });
+    const moved = await snap<WsSnap>(page);
+    expect(moved.ball.position.x).toBeGreaterThan(s0.ball.position.x + 0.5);
+    await page.mouse.down({ button: 'right' });
+    await page.mouse.move(from.x + 130, from.y + 40, { steps: 2 });
+    const back = await snap<WsSnap>(page);
+    expect(back.ball.position).toEqual(s0.ball.position);
+    await page.mouse.up({ button: 'right' });
+    await page.mouse.up();
+    expect((await snap<WsSnap>(page)).ball.position).toEqual(s0.ball.position);
+    expect(opened.problems()).toEqual([]);
   });
 });
 
@@ -257,19 +274,31 @@ describe('projector mode and layouts', () => {
     }
   });
 
-  for (const [w, h] of [
-    [1024, 768],
-    [390, 844],
-    [844, 390],
-  ] as const) {
-    for (const scene of ['worksheet', 'pool'] as const) {
-      it(`${scene} at ${w}×${h}: the field fills at least half the stage, nothing spills sideways, the debugger is reachable`, async () => {
-        const opened = await openPage(browser, url(`?scene=${scene}&paused=1`), {
-          viewport: { width: w, height: h },
+  // Each scene is loaded once, on a phone held upright (390×844); each check resizes the window
+  // to its own size live (the page fits its view to a resize observer): upright, turned on its
+  // side, a projector. A load at each size cost a page open apiece.
+  for (const scene of ['worksheet', 'pool'] as const) {
+    describe(`${scene}, loaded at 390×844`, () => {
+      let opened: OpenedPage;
+      beforeAll(async () => {
+        opened = await openPage(browser, url(`?scene=${scene}&paused=1`), {
+          viewport: { width: 390, height: 844 },
         });
-        try {
+        await waitForHook(opened.page);
+      });
+      afterAll(async () => {
+        await opened?.close();
+      });
+
+      for (const [w, h] of [
+        [390, 844],
+        [844, 390],
+        [1024, 768],
+      ] as const) {
+        it(`${scene} at ${w}×${h}: the field fills at least half the stage, nothing spills sideways, the debugger is reachable`, async () => {
           const page = opened.page;
-          await waitForHook(page);
+          await page.setViewportSize({ width: w, height: h });
+          await page.evaluate(() => window.scrollTo(0, 0));
           await frames(page, 2);
           const stage = (await page.locator('#stage').boundingBox())!;
           const world = (await page.evaluate(() => {
@@ -301,10 +330,8 @@ describe('projector mode and layouts', () => {
           await gui.scrollIntoViewIfNeeded();
           await expect(gui.isVisible()).resolves.toBe(true);
           expect(opened.problems()).toEqual([]);
-        } finally {
-          await opened.close();
-        }
-      });
-    }
+        });
+      }
+    });
   }
 });
