@@ -19,6 +19,7 @@ import {
   pageUrl,
   waitForHook,
   type Browser,
+  type OpenedPage,
   type Page,
 } from './harness';
 
@@ -31,6 +32,7 @@ afterAll(async () => {
 });
 
 const lab = (query = ''): string => pageUrl(inject('baseUrl'), `lab.html${query}`);
+const CHART_CHUNK = /\/assets\/(costChart|scalingChart)-[^/]*\.js$/;
 
 /** Clicks Run and waits for the run to end; returns the final state. */
 async function runToEnd(page: Page, timeout = 150_000): Promise<string | undefined> {
@@ -194,36 +196,6 @@ describe('lab.html', () => {
     }
   });
 
-  it('explains every method with pseudo-code, and links findings rendered into the build', async () => {
-    const opened = await openPage(browser, lab());
-    const { page } = opened;
-    try {
-      // The glossary's content is checked as data (tests/app/lab/glossary.test.ts); here, that
-      // the page shows every entry, each with its methods and its pseudo-code.
-      const shown = await page
-        .locator('#glossary .glossary-entry')
-        .evaluateAll((els) => els.map((e) => (e as HTMLElement).dataset.methods));
-      expect(shown).toEqual(GLOSSARY.map((e) => e.methods.join(' ')));
-      const codes = await page.locator('#glossary pre.pseudo').allTextContents();
-      expect(codes.map((c) => c.split('\n').length)).toEqual(GLOSSARY.map((e) => e.code.length));
-      // The plain-language findings are on the page, and the full findings are a built page.
-      expect(await page.textContent('main')).toMatch(/What we found, in plain words/);
-      const link = page.locator('a[href="./findings.html"]').first();
-      await link.click();
-      await page.waitForURL(/findings\.html$/);
-      expect(await page.locator('h1').textContent()).toMatch(/findings/i);
-      expect(await page.locator('#what-we-found-in-plain-words').count()).toBe(1);
-      // docs/lab.md rendered: its headings and tables, no Markdown left over.
-      expect(await page.locator('#where-each-method-fails').count()).toBe(1);
-      expect(await page.locator('.prose table').count()).toBeGreaterThan(2);
-      const html = await page.content();
-      expect(html).not.toMatch(/<!--\s*markdown:|^\| ?method ?\|/m);
-      expect(opened.problems()).toEqual([]);
-    } finally {
-      await opened.close();
-    }
-  });
-
   it('fits a 390×844 phone: nothing is wider than the screen, before or after a run', async () => {
     const opened = await openPage(browser, lab('?scene=pong&grid=scene'), {
       viewport: { width: 390, height: 844 },
@@ -248,29 +220,6 @@ describe('lab.html', () => {
       await page.waitForSelector('table.map a.cell');
       expect(await tooWide()).toEqual([]);
       expect(opened.problems()).toEqual([]);
-    } finally {
-      await opened.close();
-    }
-  });
-
-  it('shows a notice for an uncaught error and an unhandled rejection', async () => {
-    const opened = await openPage(browser, lab());
-    const { page } = opened;
-    try {
-      await page.evaluate(() => {
-        setTimeout(() => {
-          throw new Error('deliberate lab error');
-        });
-        void Promise.reject(new Error('deliberate lab rejection'));
-      });
-      await page.waitForFunction(
-        () => document.querySelectorAll('.notice[data-kind="error"]').length >= 2,
-      );
-      const notices = (await page.locator('.notice[data-kind="error"]').allTextContents()).join(
-        '\n',
-      );
-      expect(notices).toMatch(/deliberate lab error/);
-      expect(notices).toMatch(/deliberate lab rejection/);
     } finally {
       await opened.close();
     }
@@ -348,27 +297,8 @@ describe('lab.html', () => {
     }
   });
 
-  it('loads Chart.js only when a chart has points; a chunk that fails to load says so', async () => {
-    const CHART_CHUNK = /\/assets\/(costChart|scalingChart)-[^/]*\.js$/;
-    // 1. Nothing to draw: no chart code is fetched (the page stays inside the weight budget).
-    const plain = await openPage(browser, lab());
-    try {
-      const fetched: string[] = [];
-      plain.page.on('request', (r) => fetched.push(r.url()));
-      await expect
-        .poll(() => plain.page.evaluate(() => window.ricochetLab?.calibration() ?? null), {
-          timeout: 20_000,
-        })
-        .not.toBeNull();
-      const all = await plain.page.evaluate(() =>
-        performance.getEntriesByType('resource').map((e) => e.name),
-      );
-      expect([...all, ...fetched].filter((u) => CHART_CHUNK.test(u))).toEqual([]);
-      expect(await plain.page.textContent('#chart-empty')).toMatch(/No results yet/);
-    } finally {
-      await plain.close();
-    }
-    // 2. The chart chunks blocked (a class proxy, a first visit offline): a clear message, and
+  it('a chart chunk that fails to load says so, and every result is still in the tables and maps', async () => {
+    // The chart chunks blocked (a class proxy, a first visit offline): a clear message, and
     // every result still in the tables and the maps.
     const opened = await openPage(browser, lab('?scene=wedge-30&grid=scene'));
     const { page } = opened;
@@ -414,5 +344,91 @@ describe('lab.html', () => {
     } finally {
       await opened.close();
     }
+  });
+});
+
+// The page as it loads, before any run: one page for its read-only checks. The glossary check
+// follows the findings link away and the notice check adds notices: `atRest` reloads the page
+// (same context) when a check before left it elsewhere or with a notice, and each check reads
+// only the problems that came after it started.
+describe('lab.html at rest', () => {
+  let opened: OpenedPage;
+  const fetched: string[] = [];
+  beforeAll(async () => {
+    opened = await openPage(browser, lab());
+    opened.page.on('request', (r) => fetched.push(r.url()));
+  });
+  afterAll(async () => {
+    await opened?.close();
+  });
+  async function atRest(): Promise<Page> {
+    const { page } = opened;
+    const notices = await page.evaluate(
+      () => document.querySelectorAll('.notice[data-kind="error"]').length,
+    );
+    if (page.url() !== lab() || notices > 0) {
+      fetched.length = 0;
+      await page.goto(lab());
+    }
+    return page;
+  }
+  const problemsFrom = (n: number) => opened.problems().slice(n);
+
+  it('loads no chart code while there is nothing to draw (the page stays inside its weight)', async () => {
+    const page = await atRest();
+    const from = opened.problems().length;
+    await expect
+      .poll(() => page.evaluate(() => window.ricochetLab?.calibration() ?? null), {
+        timeout: 20_000,
+      })
+      .not.toBeNull();
+    const all = await page.evaluate(() =>
+      performance.getEntriesByType('resource').map((e) => e.name),
+    );
+    expect([...all, ...fetched].filter((u) => CHART_CHUNK.test(u))).toEqual([]);
+    expect(await page.textContent('#chart-empty')).toMatch(/No results yet/);
+    expect(problemsFrom(from)).toEqual([]);
+  });
+
+  it('explains every method with pseudo-code, and links findings rendered into the build', async () => {
+    const page = await atRest();
+    const from = opened.problems().length;
+    // The glossary's content is checked as data (tests/app/lab/glossary.test.ts); here, that
+    // the page shows every entry, each with its methods and its pseudo-code.
+    const shown = await page
+      .locator('#glossary .glossary-entry')
+      .evaluateAll((els) => els.map((e) => (e as HTMLElement).dataset.methods));
+    expect(shown).toEqual(GLOSSARY.map((e) => e.methods.join(' ')));
+    const codes = await page.locator('#glossary pre.pseudo').allTextContents();
+    expect(codes.map((c) => c.split('\n').length)).toEqual(GLOSSARY.map((e) => e.code.length));
+    // The plain-language findings are on the page, and the full findings are a built page.
+    expect(await page.textContent('main')).toMatch(/What we found, in plain words/);
+    const link = page.locator('a[href="./findings.html"]').first();
+    await link.click();
+    await page.waitForURL(/findings\.html$/);
+    expect(await page.locator('h1').textContent()).toMatch(/findings/i);
+    expect(await page.locator('#what-we-found-in-plain-words').count()).toBe(1);
+    // docs/lab.md rendered: its headings and tables, no Markdown left over.
+    expect(await page.locator('#where-each-method-fails').count()).toBe(1);
+    expect(await page.locator('.prose table').count()).toBeGreaterThan(2);
+    const html = await page.content();
+    expect(html).not.toMatch(/<!--\s*markdown:|^\| ?method ?\|/m);
+    expect(problemsFrom(from)).toEqual([]);
+  });
+
+  it('shows a notice for an uncaught error and an unhandled rejection', async () => {
+    const page = await atRest();
+    await page.evaluate(() => {
+      setTimeout(() => {
+        throw new Error('deliberate lab error');
+      });
+      void Promise.reject(new Error('deliberate lab rejection'));
+    });
+    await page.waitForFunction(
+      () => document.querySelectorAll('.notice[data-kind="error"]').length >= 2,
+    );
+    const notices = (await page.locator('.notice[data-kind="error"]').allTextContents()).join('\n');
+    expect(notices).toMatch(/deliberate lab error/);
+    expect(notices).toMatch(/deliberate lab rejection/);
   });
 });
