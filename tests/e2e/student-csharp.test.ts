@@ -32,6 +32,7 @@ import {
   pageUrl,
   waitForHook,
 } from './harness';
+import { setCode } from './student-helpers';
 import { snap } from './pool-helpers';
 import { CORRECT, TWINS } from '../student/csharp/solutions';
 import { SOLUTIONS } from '../student/solutions';
@@ -52,11 +53,7 @@ type Hook = {
 };
 
 const set = (page: Page, exercise: string, source: string, language?: string) =>
-  page.evaluate(
-    ([e, s, l]) =>
-      (window.ricochet as unknown as Hook).studentCode.set(e!, s!, l ? { language: l } : {}),
-    [exercise, source, language ?? ''] as const,
-  );
+  setCode<Report>(page, exercise, source, language);
 
 const failing = (r: Report) =>
   r.cases.filter((c) => !c.ok && !c.challenge).map((c) => `${c.name}: ${c.hint}`);

@@ -14,19 +14,8 @@ import {
   launchBrowser,
   openPage,
   pageUrl,
-  waitForHook,
 } from './harness';
-
-const IS_COLLIDING = `function isCollidingWith(ball, wall) {
-  const ab = { x: wall.b.x - wall.a.x, y: wall.b.y - wall.a.y };
-  let t = ((ball.position.x - wall.a.x) * ab.x + (ball.position.y - wall.a.y) * ab.y) / (ab.x * ab.x + ab.y * ab.y);
-  t = Math.max(0, Math.min(1, t));
-  return Math.hypot(ball.position.x - (wall.a.x + t * ab.x), ball.position.y - (wall.a.y + t * ab.y)) <= ball.radius;
-}`;
-const RESPONSE = `function collisionResponse(vi, wall) {
-  const n = Vector2.Perpendicular(new Vector2(wall.b.x - wall.a.x, wall.b.y - wall.a.y)).normalized;
-  return Vector2.Project(Vector2.from(vi).negated(), n).times(2).plus(vi);
-}`;
+import { IS_COLLIDING, RESPONSE, saveOnPool } from './student-helpers';
 
 let browser: Browser;
 let opened: OpenedPage;
@@ -38,25 +27,6 @@ afterAll(async () => {
   await opened?.close();
   await browser?.close();
 });
-
-async function saveOnPool(page: Page, isColliding: string, response: string): Promise<void> {
-  await page.goto(pageUrl(inject('baseUrl'), 'pool.html'));
-  await waitForHook(page);
-  for (const [e, s] of [
-    ['isColliding', isColliding],
-    ['response', response],
-  ] as const) {
-    await page.evaluate(
-      ([e, s]) =>
-        (
-          window.ricochet as unknown as {
-            studentCode: { set(e: string, s: string): Promise<unknown> };
-          }
-        ).studentCode.set(e, s),
-      [e, s] as const,
-    );
-  }
-}
 
 /** Measures and returns the "your code" rows' cells' text. */
 async function measure(page: Page): Promise<string[][]> {

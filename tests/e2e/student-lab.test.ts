@@ -18,19 +18,9 @@ import {
   pageUrl,
   waitForHook,
 } from './harness';
+import { IS_COLLIDING, RESPONSE, saveOnPool } from './student-helpers';
 import { snap, type V } from './pool-helpers';
 import { shareHash } from '../../src/app/student/store';
-
-const IS_COLLIDING = `function isCollidingWith(ball, wall) {
-  const ab = { x: wall.b.x - wall.a.x, y: wall.b.y - wall.a.y };
-  let t = ((ball.position.x - wall.a.x) * ab.x + (ball.position.y - wall.a.y) * ab.y) / (ab.x * ab.x + ab.y * ab.y);
-  t = Math.max(0, Math.min(1, t));
-  return Math.hypot(ball.position.x - (wall.a.x + t * ab.x), ball.position.y - (wall.a.y + t * ab.y)) <= ball.radius;
-}`;
-const RESPONSE = `function collisionResponse(vi, wall) {
-  const n = Vector2.Perpendicular(new Vector2(wall.b.x - wall.a.x, wall.b.y - wall.a.y)).normalized;
-  return Vector2.Project(Vector2.from(vi).negated(), n).times(2).plus(vi);
-}`;
 
 let browser: Browser;
 beforeAll(async () => {
@@ -39,25 +29,6 @@ beforeAll(async () => {
 afterAll(async () => {
   await browser?.close();
 });
-
-async function saveOnPool(page: Page, response: string): Promise<void> {
-  await page.goto(pageUrl(inject('baseUrl'), 'pool.html'));
-  await waitForHook(page);
-  for (const [e, s] of [
-    ['isColliding', IS_COLLIDING],
-    ['response', response],
-  ] as const) {
-    await page.evaluate(
-      ([e, s]) =>
-        (
-          window.ricochet as unknown as {
-            studentCode: { set(e: string, s: string): Promise<unknown> };
-          }
-        ).studentCode.set(e, s),
-      [e, s] as const,
-    );
-  }
-}
 
 /** Presses "Measure your code" and waits for the status line to match `status`. */
 async function measure(page: Page, status: RegExp): Promise<void> {
@@ -71,7 +42,7 @@ async function measure(page: Page, status: RegExp): Promise<void> {
 
 /** Saves right answers on Pool, then measures them on the lab page (all six cases). */
 async function measureRightAnswers(page: Page): Promise<void> {
-  await saveOnPool(page, RESPONSE);
+  await saveOnPool(page, IS_COLLIDING, RESPONSE);
   await page.goto(pageUrl(inject('baseUrl'), 'lab.html'));
   await measure(page, /Measured 6 cases\./);
 }
@@ -227,7 +198,11 @@ describe('your code on the lab page', () => {
   it('a NaN response is reported with the function and the case, and the page carries on', async () => {
     const opened = measured;
     const { page } = opened;
-    await saveOnPool(page, 'function collisionResponse(vi, wall) {\n  return { x: NaN, y: 0 };\n}');
+    await saveOnPool(
+      page,
+      IS_COLLIDING,
+      'function collisionResponse(vi, wall) {\n  return { x: NaN, y: 0 };\n}',
+    );
     await page.goto(pageUrl(inject('baseUrl'), 'lab.html'));
     // Every cell fails on its own row (a NaN on one cell never stops the others).
     await measure(

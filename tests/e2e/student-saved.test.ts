@@ -16,6 +16,7 @@ import {
   pageUrl,
   waitForHook,
 } from './harness';
+import { setCode } from './student-helpers';
 
 let browser: Browser;
 let opened: OpenedPage;
@@ -30,17 +31,6 @@ afterAll(async () => {
 
 const MINE = 'function collisionResponse(vi, wall) {\n  return { x: -vi.x, y: -vi.y }; // mine\n}';
 const LINKED = 'function collisionResponse(vi, wall) {\n  return vi; // from the link\n}';
-
-const set = (page: Page, exercise: string, source: string) =>
-  page.evaluate(
-    ([e, s]) =>
-      (
-        window.ricochet as unknown as {
-          studentCode: { set(e: string, s: string): Promise<unknown> };
-        }
-      ).studentCode.set(e, s),
-    [exercise, source] as const,
-  );
 
 const saved = (page: Page) =>
   page.evaluate(() => {
@@ -65,10 +55,10 @@ describe('saved work', () => {
     await openPool(page);
     const linked = await context.newPage();
     try {
-      await set(page, 'response', LINKED);
+      await setCode(page, 'response', LINKED);
       await page.getByRole('button', { name: 'Share link' }).click();
       const url = await page.getByRole('textbox', { name: 'Share link' }).inputValue();
-      await set(page, 'response', MINE);
+      await setCode(page, 'response', MINE);
       expect(await saved(page)).toBe(MINE);
 
       await linked.goto(url);
@@ -101,14 +91,14 @@ describe('saved work', () => {
     await openPool(page);
     const other = await context.newPage();
     try {
-      await set(page, 'response', MINE);
+      await setCode(page, 'response', MINE);
       await other.goto(pageUrl(inject('baseUrl'), 'pool.html'));
       await openPool(other);
       await other.getByRole('button', { name: 'Open the code editor' }).click();
       await other.getByRole('tab', { name: 'Response' }).click();
       await expect.poll(() => shown(other)).toBe(MINE);
       // An edit in the first tab shows in the second at once, and says so.
-      await set(page, 'response', LINKED);
+      await setCode(page, 'response', LINKED);
       await expect.poll(() => shown(other), { timeout: 10_000 }).toBe(LINKED);
       expect(await other.locator('.code-status').textContent()).toMatch(
         /Response was changed in another tab/,
@@ -122,7 +112,7 @@ describe('saved work', () => {
   it('a 1 MB source is refused with the limit, not run (the link case: tests/student/store.test.ts)', async () => {
     const { page } = opened;
     await openPool(page);
-    const r = (await set(page, 'response', `${'// pad\n'.repeat(150_000)}${MINE}`)) as {
+    const r = (await setCode(page, 'response', `${'// pad\n'.repeat(150_000)}${MINE}`)) as {
       error: string;
     };
     expect(r.error).toMatch(
@@ -144,7 +134,7 @@ describe('saved work', () => {
         return real.call(this, key, value);
       };
     });
-    await set(page, 'response', MINE);
+    await setCode(page, 'response', MINE);
     await expect
       .poll(() => page.locator('.code-notice').textContent())
       .toMatch(/Your code is not being saved: .*QuotaExceededError.*Download \.ts/);

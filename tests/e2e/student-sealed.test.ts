@@ -11,6 +11,7 @@
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { type Browser, type Page, launchBrowser, openPage, pageUrl, waitForHook } from './harness';
+import { setCode } from './student-helpers';
 
 type Report = {
   passed: number;
@@ -20,16 +21,8 @@ type Report = {
   cases: { name: string; ok: boolean; challenge?: boolean }[];
 };
 
-const set = (page: Page, exercise: string, source: string): Promise<Report> =>
-  page.evaluate(
-    ([e, s]) =>
-      (
-        window.ricochet as unknown as {
-          studentCode: { set(e: string, s: string): Promise<Report> };
-        }
-      ).studentCode.set(e, s),
-    [exercise, source] as const,
-  );
+const set = (page: Page, exercise: string, source: string) =>
+  setCode<Report>(page, exercise, source);
 
 const RIGHT_RESPONSE = `function collisionResponse(vi, wall) {
   const n = Vector2.Perpendicular(new Vector2(wall.b.x - wall.a.x, wall.b.y - wall.a.y)).normalized;

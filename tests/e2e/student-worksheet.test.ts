@@ -17,6 +17,7 @@ import {
   pageUrl,
   waitForHook,
 } from './harness';
+import { printStepsPerSecond, setCode } from './student-helpers';
 import { type V, dragWorld, snap } from './pool-helpers';
 
 type Report = { passed: number; failed: number; error: string | null };
@@ -31,6 +32,9 @@ type Ws = {
   overlay: { wallVec: V; normal: V | null; vf: V | null };
   lastBounce: { vf: V; normal: V } | null;
 };
+
+const set = (page: Page, exercise: string, source: string) =>
+  setCode<Report>(page, exercise, source);
 
 const RIGHT: Record<string, string> = {
   wallVector: `function wallVector(wall) {
@@ -63,16 +67,6 @@ const ALONG = `function normalVector(wall) {
 // The default scene shot at the wall's face: it bounces at step 74 (dt 0.01).
 const SHOT = 'pool.html?scene=worksheet&method=discrete&v=10,1&paused=1';
 
-const set = (page: Page, exercise: string, source: string): Promise<Report> =>
-  page.evaluate(
-    ([e, s]) =>
-      (
-        window.ricochet as unknown as {
-          studentCode: { set(e: string, s: string): Promise<Report> };
-        }
-      ).studentCode.set(e, s),
-    [exercise, source] as const,
-  );
 const use = (page: Page, on: boolean): Promise<void> =>
   page.evaluate(
     (o) =>
@@ -153,23 +147,8 @@ describe('the worksheet scene on the student code', () => {
     );
     expect(run).toBe(120);
     // Playing in real time: the worker keeps up with the scene's 100 Hz (printed, not asserted).
-    const p0 = await page.evaluate(() => ({
-      s: (window.ricochet!.state() as { steps: number }).steps,
-      t: performance.now(),
-    }));
     await page.evaluate(() => window.ricochet!.resume());
-    await page.waitForFunction(
-      (s) => (window.ricochet!.state() as { steps: number }).steps > s + 200,
-      p0.s,
-      { timeout: 30_000 },
-    );
-    const p1 = await page.evaluate(() => ({
-      s: (window.ricochet!.state() as { steps: number }).steps,
-      t: performance.now(),
-    }));
-    console.log(
-      `student worksheet: ${(((p1.s - p0.s) / (p1.t - p0.t)) * 1000).toFixed(1)} steps/s (100 wanted)`,
-    );
+    await printStepsPerSecond(page, 'student worksheet', 200, 100, 30_000);
     // The badge on the scene says so, and takes the scene back to the built-in code.
     const badge = page.locator('#stage .code-badge');
     expect(await badge.isVisible()).toBe(true);

@@ -15,6 +15,7 @@ import {
   pageUrl,
   waitForHook,
 } from './harness';
+import { printStepsPerSecond, setCode } from './student-helpers';
 
 type Report = {
   passed: number;
@@ -22,6 +23,9 @@ type Report = {
   error: string | null;
   cases: { name: string; ok: boolean }[];
 };
+
+const set = (page: Page, exercise: string, source: string) =>
+  setCode<Report>(page, exercise, source);
 
 const GOOD = `function handleBoundaryCollision(ball, bounds) {
   const position = { x: ball.position.x, y: ball.position.y };
@@ -37,17 +41,6 @@ const GOOD = `function handleBoundaryCollision(ball, bounds) {
 }`;
 
 const body = (lines: string) => `function handleBoundaryCollision(ball, bounds) {\n${lines}\n}`;
-
-const set = (page: Page, exercise: string, source: string): Promise<Report> =>
-  page.evaluate(
-    ([e, s]) =>
-      (
-        window.ricochet as unknown as {
-          studentCode: { set(e: string, s: string): Promise<Report> };
-        }
-      ).studentCode.set(e, s),
-    [exercise, source] as const,
-  );
 
 const ticks = (page: Page): Promise<number> => page.evaluate(() => window.ricochet!.ticks ?? 0);
 
@@ -188,22 +181,7 @@ describe('student code on pong.html', () => {
       ['boundary', 'updateOrder'],
     );
     // The worker steps the game: the simulated steps keep pace with the page's 120 Hz loop.
-    const s0 = await page.evaluate(() => ({
-      steps: (window.ricochet!.state() as { steps: number }).steps,
-      t: performance.now(),
-    }));
-    await page.waitForFunction(
-      (s) => (window.ricochet!.state() as { steps: number }).steps > s + 240,
-      s0.steps,
-      { timeout: 20_000 },
-    );
-    const s1 = await page.evaluate(() => ({
-      steps: (window.ricochet!.state() as { steps: number }).steps,
-      t: performance.now(),
-    }));
-    console.log(
-      `student Pong: ${(((s1.steps - s0.steps) / (s1.t - s0.t)) * 1000).toFixed(1)} steps per second (120 wanted)`,
-    );
+    await printStepsPerSecond(page, 'student Pong', 240, 120, 20_000);
 
     // NaN once the ball is in the top half: the game pauses with the function's name.
     await set(
