@@ -9,6 +9,7 @@
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import {
   type Browser,
+  type OpenedPage,
   type Page,
   frames,
   launchBrowser,
@@ -259,15 +260,27 @@ describe('engine Pong', () => {
     }
   });
 
-  for (const viewport of [
-    { width: 390, height: 844 },
-    { width: 1024, height: 768 },
-  ]) {
-    it(`debug labels stay inside the field and apart at ${viewport.width}×${viewport.height}`, async () => {
-      const opened = await openPage(browser, url('?seed=4&debug=1'), { viewport });
-      const { page } = opened;
-      try {
-        await waitForHook(page);
+  // One page for both sizes: each check sets its own size (a live resize; the overlay lays its
+  // labels out on every frame) and then loads each demo afresh by its "Show me" button.
+  describe('debug labels', () => {
+    let opened: OpenedPage;
+    beforeAll(async () => {
+      opened = await openPage(browser, url('?seed=4&debug=1'), {
+        viewport: { width: 390, height: 844 },
+      });
+      await waitForHook(opened.page);
+    });
+    afterAll(async () => {
+      await opened?.close();
+    });
+    for (const viewport of [
+      { width: 390, height: 844 },
+      { width: 1024, height: 768 },
+    ]) {
+      it(`debug labels stay inside the field and apart at ${viewport.width}×${viewport.height}`, async () => {
+        const { page } = opened;
+        await page.setViewportSize(viewport);
+        await frames(page, 3); // drawn at this size: its resize observer ran, then a frame
         for (const name of ['Discrete step, fast ball', 'Speed drift (velocity threshold)']) {
           await page.locator('#gui .lil-controller.lil-function button', { hasText: name }).click();
           await page.evaluate(
@@ -315,11 +328,9 @@ describe('engine Pong', () => {
           }
         }
         expect(opened.problems()).toEqual([]);
-      } finally {
-        await opened.close();
-      }
-    });
-  }
+      });
+    }
+  });
 
   it('side by side: the shallow serve diverges measurably, counted and drawn, on a phone and a projector', async () => {
     type Run = {
