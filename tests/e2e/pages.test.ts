@@ -6,7 +6,7 @@
 import { readFile } from 'node:fs/promises';
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { frames, launchBrowser, openPage, pageUrl, type Browser } from './harness';
+import { frames, launchBrowser, openPage, pageUrl, type Browser, type OpenedPage } from './harness';
 
 export const PAGES = [
   'index.html',
@@ -63,85 +63,80 @@ describe('Content-Security-Policy', () => {
     // Every <script> has a src: no inline code (the CSP would block it anyway).
     for (const tag of html.match(/<script\b[^>]*>/gi) ?? []) expect(tag).toMatch(/\ssrc=/);
   });
-
-  it('blocks what it should: an injected inline script does not run and is reported', async () => {
-    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
-    try {
-      const { ran, refused } = await opened.page.evaluate(async () => {
-        // The browser's refusal is an event: wait for it, not for a while.
-        const violation = new Promise<string>((done) =>
-          document.addEventListener('securitypolicyviolation', (e) => done(e.effectiveDirective), {
-            once: true,
-          }),
-        );
-        const s = document.createElement('script');
-        s.textContent = 'window.__inlineRan = true';
-        document.body.append(s);
-        const refused = await violation;
-        return {
-          ran: (window as unknown as { __inlineRan?: boolean }).__inlineRan === true,
-          refused,
-        };
-      });
-      expect(refused).toMatch(/^script-src/);
-      expect(ran).toBe(false);
-      expect(opened.consoleErrors.join('\n')).toMatch(/Content Security Policy/);
-    } finally {
-      await opened.close();
-    }
-  });
 });
 
+// One index.html for its page checks: none reads what another leaves (a notice, a refused script,
+// the console errors those log), so one load serves them.
 describe('index.html', () => {
+  let opened: OpenedPage;
+  beforeAll(async () => {
+    opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
+  });
+  afterAll(async () => {
+    await opened?.close();
+  });
+
+  it('CSP blocks what it should: an injected inline script does not run and is reported', async () => {
+    const { ran, refused } = await opened.page.evaluate(async () => {
+      // The browser's refusal is an event: wait for it, not for a while.
+      const violation = new Promise<string>((done) =>
+        document.addEventListener('securitypolicyviolation', (e) => done(e.effectiveDirective), {
+          once: true,
+        }),
+      );
+      const s = document.createElement('script');
+      s.textContent = 'window.__inlineRan = true';
+      document.body.append(s);
+      const refused = await violation;
+      return {
+        ran: (window as unknown as { __inlineRan?: boolean }).__inlineRan === true,
+        refused,
+      };
+    });
+    expect(refused).toMatch(/^script-src/);
+    expect(ran).toBe(false);
+    expect(opened.consoleErrors.join('\n')).toMatch(/Content Security Policy/);
+  });
+
   it('shows a notice for an uncaught error and an unhandled rejection', async () => {
-    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
-    try {
-      await opened.page.evaluate(() => {
-        setTimeout(() => {
-          throw new Error('deliberate index error');
-        });
-        void Promise.reject(new Error('deliberate index rejection'));
+    await opened.page.evaluate(() => {
+      setTimeout(() => {
+        throw new Error('deliberate index error');
       });
-      await opened.page.waitForFunction(
-        () => document.querySelectorAll('.notice[data-kind="error"]').length >= 2,
-      );
-      const text = (await opened.page.locator('.notice[data-kind="error"]').allTextContents()).join(
-        '\n',
-      );
-      expect(text).toMatch(/deliberate index error/);
-      expect(text).toMatch(/deliberate index rejection/);
-    } finally {
-      await opened.close();
-    }
+      void Promise.reject(new Error('deliberate index rejection'));
+    });
+    await opened.page.waitForFunction(
+      () => document.querySelectorAll('.notice[data-kind="error"]').length >= 2,
+    );
+    const text = (await opened.page.locator('.notice[data-kind="error"]').allTextContents()).join(
+      '\n',
+    );
+    expect(text).toMatch(/deliberate index error/);
+    expect(text).toMatch(/deliberate index rejection/);
   });
 
   it('says the same worksheet parts on each card as in the worksheet list', async () => {
-    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
-    try {
-      // The parts the list sends to each page, e.g. "Part 1" and "Part 2" → pong.html.
-      const parts = await opened.page.evaluate(() => {
-        const out: Record<string, number[]> = {};
-        for (const li of document.querySelectorAll('.mapping li')) {
-          const part = /Part (\d)/.exec(li.textContent ?? '');
-          if (!part) continue;
-          for (const a of li.querySelectorAll('a')) {
-            const page = a.getAttribute('href')!;
-            (out[page] ??= []).push(Number(part[1]));
-          }
+    // The parts the list sends to each page, e.g. "Part 1" and "Part 2" → pong.html.
+    const parts = await opened.page.evaluate(() => {
+      const out: Record<string, number[]> = {};
+      for (const li of document.querySelectorAll('.mapping li')) {
+        const part = /Part (\d)/.exec(li.textContent ?? '');
+        if (!part) continue;
+        for (const a of li.querySelectorAll('a')) {
+          const page = a.getAttribute('href')!;
+          (out[page] ??= []).push(Number(part[1]));
         }
-        return out;
-      });
-      for (const [href, nums] of Object.entries(parts)) {
-        const tag = await opened.page.textContent(`.card-link[href="${href}"] .card-tag`);
-        const lo = Math.min(...nums);
-        const hi = Math.max(...nums);
-        const want = lo === hi ? `Part ${lo}` : `Parts ${lo}–${hi}`;
-        expect(tag, href).toMatch(new RegExp(`${want}(\\b|$)`));
       }
-      expect(parts['./pong.html']).toEqual(expect.arrayContaining([1, 2]));
-    } finally {
-      await opened.close();
+      return out;
+    });
+    for (const [href, nums] of Object.entries(parts)) {
+      const tag = await opened.page.textContent(`.card-link[href="${href}"] .card-tag`);
+      const lo = Math.min(...nums);
+      const hi = Math.max(...nums);
+      const want = lo === hi ? `Part ${lo}` : `Parts ${lo}–${hi}`;
+      expect(tag, href).toMatch(new RegExp(`${want}(\\b|$)`));
     }
+    expect(parts['./pong.html']).toEqual(expect.arrayContaining([1, 2]));
   });
 });
 
