@@ -277,10 +277,15 @@ describe('pong.html in a classroom', () => {
       await waitForHook(page);
       await page.keyboard.press('Tab');
       expect(await page.evaluate(() => document.activeElement?.id)).toBe('start-1p');
-      // The attract game behind the menu holds still.
+      // The attract game behind the menu holds still, and the field sleeps (draws nothing) until
+      // something changes: the 20 frames pass with the loop's frame count unmoved.
+      await page.waitForFunction(() => window.ricochet?.sleeping === true); // after the Tab's frame
       const steps = (await snap(page)).steps;
+      const loopFrames = await page.evaluate(() => window.ricochet?.frames);
       await frames(page, 20);
       expect((await snap(page)).steps).toBe(steps);
+      expect(await page.evaluate(() => window.ricochet?.sleeping)).toBe(true);
+      expect(await page.evaluate(() => window.ricochet?.frames)).toBe(loopFrames);
       // Red on the debugger's panels: at least 4.5:1.
       await page.evaluate(() =>
         (window.ricochet as unknown as { start(m: string): void }).start('2p'),
