@@ -96,6 +96,30 @@ describe('problems() and aborted requests', () => {
     }
   });
 
+  it("the tab icon's fetch dropped is not a problem; a missing icon is one", async () => {
+    const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
+    const { page } = opened;
+    try {
+      // Dropped, as Chromium drops the icon's fetch when the tab moves on.
+      await page.route('**/favicon.svg', (route) => route.abort('aborted'));
+      const dropped = page.waitForEvent('requestfailed', (r) => r.url().includes('favicon'));
+      await page.evaluate(() => void fetch('favicon.svg').catch(() => undefined));
+      expect((await dropped).failure()?.errorText).toBe('net::ERR_ABORTED');
+      expect(opened.problems()).toEqual([]);
+      // Missing: a problem.
+      await page.unroute('**/favicon.svg');
+      await page.route('**/favicon.svg', (route) => route.fulfill({ status: 404, body: '' }));
+      await page.evaluate(() => void fetch('favicon.svg').catch(() => undefined));
+      // (Chromium's own fetch of the icon may be answered 404 here too.)
+      await expect.poll(() => opened.failedRequests.length).toBeGreaterThan(0);
+      expect(opened.failedRequests).toEqual(
+        opened.failedRequests.map(() => expect.stringMatching(/favicon\.svg: HTTP 404$/)),
+      );
+    } finally {
+      await opened.close();
+    }
+  });
+
   it("the page's own abort of a request is one", async () => {
     const opened = await openPage(browser, pageUrl(inject('baseUrl'), 'index.html'));
     const { page } = opened;

@@ -271,6 +271,14 @@ export type OpenedPage = {
   close(): Promise<void>;
 };
 
+/**
+ * The tab's icon: Chromium fetches it itself, not the page, and drops the fetch whenever the tab
+ * moves on; under load its request event can reach us after the next document has committed,
+ * so the navigation count cannot tell. A cancelled icon is the browser's business; a missing
+ * one still answers 404, which is a problem.
+ */
+const isTabIcon = (url: string): boolean => /\/favicon\.(svg|ico|png)$/.test(new URL(url).pathname);
+
 /** Opens `url` in a fresh context, recording errors and failed or foreign requests. */
 export async function openPage(
   browser: Browser,
@@ -336,7 +344,7 @@ export async function openPage(
     if (new URL(u).origin !== origin) return; // already listed in otherOrigins
     const error = req.failure()?.errorText ?? 'failed';
     const cut = (startedAt.get(req) ?? navigations) < navigations;
-    if (error === 'net::ERR_ABORTED' && cut) return;
+    if (error === 'net::ERR_ABORTED' && (cut || isTabIcon(u))) return;
     failedRequests.push(`${req.method()} ${u}: ${error}`);
   });
   page.on('response', (res) => {
