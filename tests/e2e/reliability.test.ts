@@ -456,6 +456,12 @@ describe.each(GAME_PAGES)('%s', (name) => {
       });
       expect(reduce).toBe(true);
       expect(transition).toBeLessThan(0.001); // theme.css cuts transitions
+      // Reduced motion holds Pong's attract game still and its menu sleeps
+      // (e2e/pong-classroom item 15): a game started from the menu runs.
+      if (name === 'pong.html')
+        await opened.page.evaluate(() =>
+          (window.ricochet as unknown as { start(m: string): void }).start('watch'),
+        );
       await expectRunning(opened.page);
       await expectFiniteState(opened.page);
       expect(opened.problems()).toEqual([]);
