@@ -151,9 +151,12 @@ export function jobWorks(kind: GridKindOf, plan: GridPlan): number[] {
   });
 }
 
-/** Each job of a grid as `scene@speed`, in the order the pool deals them (jobs.ts splitPlan). */
+/** A job's name, `scene@speed`: what a run's progress (RunPanel.step) names its case's job by. */
+export const jobKey = (scene: string, speed: number): string => `${scene}@${speed}`;
+
+/** Each job of a grid by jobKey, in the order the pool deals them (jobs.ts splitPlan). */
 export function jobKeys(plan: GridPlan): string[] {
-  return splitPlan(plan).map((job) => `${job.scenes[0]}@${job.speeds[0]}`);
+  return splitPlan(plan).map((job) => jobKey(job.scenes[0]!, job.speeds[0]!));
 }
 
 /**

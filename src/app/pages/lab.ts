@@ -17,6 +17,7 @@
 import { calibrate } from '../../lab/calibrate';
 import { SCENE_IDS, buildScene, type SceneId } from '../../lab/scenes';
 import type { Row } from '../../lab/run';
+import { jobKey } from '../lab/estimates';
 import { glossaryElement } from '../lab/glossary';
 import type { LabHook } from '../lab/hook';
 import { byId, el, revealBuilt } from '../dom';
@@ -245,7 +246,7 @@ runButton.addEventListener('click', () => {
   pool.run(plan, {
     onRow(row, done, total) {
       rows.set(keyOf(row), row);
-      panel.step(done, total, `${row.scene}, ${row.method}`, `${row.scene}@${row.speed}`);
+      panel.step(done, total, `${row.scene}, ${row.method}`, jobKey(row.scene, row.speed));
       scheduleRedraw();
     },
     onEnd(end) {

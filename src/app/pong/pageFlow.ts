@@ -15,7 +15,7 @@ import { describePong } from './describe';
 import { drawField } from './drawField';
 import type { PongBase } from './pageBase';
 import { screenModel } from './screens';
-import type { Mode } from './session';
+import { type Mode, attractHeldStill } from './session';
 import { attachPongStudentCode } from './studentCode';
 
 export type PongFlow = ReturnType<typeof createPongFlow>;
@@ -47,7 +47,7 @@ export function createPongFlow(b: PongBase) {
     dt: PONG_DT,
     // Paused, or the menu's attract game held still by reduced motion, the field sleeps (no
     // frames) until an input or a change of the preference wakes it (page.ts).
-    settled: () => loop.paused || (session.mode === 'demo' && b.motion.reduced),
+    settled: () => loop.paused || attractHeldStill(session.mode, b.motion.reduced),
     update(dt) {
       const down = b.keyboard.sample().down;
       played(session.tick({ down, drags: b.drags.current(), stillDemo: b.motion.reduced }, dt));

@@ -58,6 +58,11 @@ type Stepper = (input: PongInput, dt: number) => boolean;
 
 const NOTHING_RAN: TickResult = { events: [], announcements: [], stepped: false };
 
+/** True when a tick in `mode` with `stillDemo` runs nothing: the menu's attract game held still. */
+export function attractHeldStill(mode: Mode, stillDemo: boolean): boolean {
+  return mode === 'demo' && stillDemo;
+}
+
 /** A new session showing the menu with its attract game running. */
 export function createPongSession(options: SessionOptions) {
   let seed = options.seed;
@@ -152,7 +157,7 @@ export function createPongSession(options: SessionOptions) {
     },
 
     tick(input: TickInput, dt: number): TickResult {
-      if (s.mode === 'demo' && input.stillDemo) return NOTHING_RAN;
+      if (attractHeldStill(s.mode, input.stillDemo === true)) return NOTHING_RAN;
       const paddles = paddleInputs(s.ai, s.game, input, s.mode, s.demo !== null, dt);
       s.ai = paddles.ai;
       const restart = s.game.phase === 'win' && (restartRequested || s.mode === 'demo');

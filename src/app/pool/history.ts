@@ -63,9 +63,9 @@ export class History {
     this.logVersion++;
   }
 
-  /** True when every contact mark is at least `life` seconds of scene time old (none is drawn). */
+  /** True when every contact mark's age (fading's) is 1 or more: none is drawn. */
   faded(now: number, life: number): boolean {
-    return this.marks.every((m) => now - m.time >= life);
+    return this.marks.every((m) => markAge(m.time, now, life) >= 1);
   }
 
   /** The contact marks with their age as a fraction of `life` seconds of scene time. */
@@ -73,10 +73,13 @@ export class History {
     return this.marks.map((m) => ({
       point: m.point,
       normal: m.normal,
-      age: Math.max(0, now - m.time) / life,
+      age: markAge(m.time, now, life),
     }));
   }
 }
+
+/** A contact mark's age at scene time `now`, as a fraction of `life` seconds (0 when new). */
+const markAge = (time: number, now: number, life: number): number => Math.max(0, now - time) / life;
 
 const energyNote = (adds: boolean): string => (adds ? ' · ⚠ adds energy' : '');
 
